@@ -1,0 +1,47 @@
+cmake_minimum_required(VERSION 3.25)
+project(aspectlab VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+endif()
+
+# Dependencies: Debian's packages, found through their own CMake config or pkg-config files
+# (see shared/notes/native-deps.md for why ODE goes through pkg-config).
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(nlohmann_json 3.11 REQUIRED)
+find_package(spdlog REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(SQLite3 REQUIRED)
+find_package(Boost 1.74 REQUIRED)
+find_package(Threads REQUIRED)
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs)
+find_package(apriltag CONFIG REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(ODE REQUIRED IMPORTED_TARGET ode)
+find_package(GTest REQUIRED)
+find_package(benchmark REQUIRED)
+
+# The git version is logged with every trial.
+execute_process(COMMAND git describe --always --dirty --abbrev=12
+                WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
+                OUTPUT_VARIABLE ASPECTLAB_GIT_VERSION OUTPUT_STRIP_TRAILING_WHITESPACE
+                ERROR_QUIET)
+if(NOT ASPECTLAB_GIT_VERSION)
+  set(ASPECTLAB_GIT_VERSION "unknown")
+endif()
+
+add_subdirectory(core)
+add_subdirectory(sim)
+add_subdirectory(db)
+add_subdirectory(server)
+
+enable_testing()
+add_subdirectory(tests)

@@ -1,0 +1,16 @@
+# aspectlab::core — the engine: pure C++ on Eigen; no I/O but model files.
+add_library(aspectlab_core
+  model/model_json.cpp
+  belief/bayes_filter.cpp
+  plan/information.cpp
+  plan/mi_planner.cpp
+  plan/planner_registry.cpp
+  world/model_world.cpp
+  task/episode.cpp
+  task/step_json.cpp
+  experiment/recognition_experiment.cpp
+)
+add_library(aspectlab::core ALIAS aspectlab_core)
+target_include_directories(aspectlab_core PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(aspectlab_core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json)
+target_compile_options(aspectlab_core PRIVATE -Wall -Wextra)

@@ -1,0 +1,23 @@
+// The BeliefFilter seam (DESIGN.md, "The one loop"): a recursive state estimator that
+// predicts through an action (Eq. 4.1) and corrects with an observation (Eq. 4.2).
+#pragma once
+#include <string>
+
+#include "core/belief/belief.hpp"
+#include "core/model/observation.hpp"
+
+namespace aspectlab {
+
+class BeliefFilter {
+ public:
+  virtual ~BeliefFilter() = default;
+  virtual std::string name() const = 0;
+  virtual void reset() = 0;                          // back to the model's prior
+  virtual void predict(std::size_t action) = 0;      // Eq. 4.1
+  // Eq. 4.2. Returns false, leaving the belief as predicted, when the model gives the
+  // observation zero probability everywhere (an expected outcome, not an error).
+  virtual bool correct(const Observation& z) = 0;
+  virtual const Belief& belief() const = 0;
+};
+
+}  // namespace aspectlab

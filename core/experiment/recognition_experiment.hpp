@@ -1,0 +1,40 @@
+// The recognition experiment of Sec. 4.4.1 as a batch: N episodes, each with its own seed
+// derived from one root seed (trial i gets trial_seed(root, i)), the object and its pose
+// drawn from that seed; summarised as accuracy, mean number of actions and a confusion matrix.
+#pragma once
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "core/task/episode.hpp"
+
+namespace aspectlab {
+
+class ObjectModel;
+
+struct RecognitionSummary {
+  int trials = 0;
+  int correct = 0;
+  long total_actions = 0;
+  std::vector<std::vector<int>> confusion;  // [truth][recognized]
+
+  double accuracy() const { return trials ? double(correct) / trials : 0.0; }
+  double mean_actions() const { return trials ? double(total_actions) / trials : 0.0; }
+  void add(const EpisodeResult& r);
+  nlohmann::json to_json(const ObjectModel& m) const;
+};
+
+// Per-trial hooks: where the steps go, and what to do with the result.
+struct TrialHooks {
+  std::function<EventSink&(int index, std::uint64_t seed)> begin;
+  std::function<void(int index, const EpisodeResult&)> end;
+};
+
+RecognitionSummary run_recognition_experiment(const ObjectModel& model, World& world, const std::string& planner,
+                                              const std::string& filter, int trials, std::uint64_t root_seed,
+                                              const EpisodeConfig& config, const TrialHooks& hooks);
+
+}  // namespace aspectlab

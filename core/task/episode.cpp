@@ -1,0 +1,71 @@
+#include "core/task/episode.hpp"
+
+#include "core/plan/information.hpp"
+
+namespace aspectlab {
+
+std::string_view to_string(StopReason r) {
+  switch (r) {
+    case StopReason::Recognized: return "recognized";
+    case StopReason::BudgetSpent: return "budget_spent";
+    case StopReason::Cancelled: return "cancelled";
+  }
+  return "?";
+}
+
+namespace {
+
+Step make_step(int index, const BeliefFilter& filter, const World& world) {
+  Step s;
+  s.index = index;
+  s.belief = filter.belief();
+  s.object_entropy_bits = entropy_bits(s.belief.objects());
+  s.state_entropy_bits = entropy_bits(Eigen::Map<const Eigen::VectorXd>(s.belief.p().data(), s.belief.p().size()));
+  s.true_aspect = world.true_aspect();
+  return s;
+}
+
+}  // namespace
+
+EpisodeResult run_episode(World& world, BeliefFilter& filter, Planner& planner,
+                          EventSink& sink, const Presentation& presentation, std::uint64_t seed,
+                          const EpisodeConfig& config) {
+  Rng planner_rng = make_rng(seed, Stream::Planner);
+  world.reset(presentation, seed);
+  filter.reset();
+
+  Observation z = world.observe();
+  bool explained = filter.correct(z);
+  Step first = make_step(0, filter, world);
+  first.observation = std::move(z);
+  first.observation_explained = explained;
+  sink.on_step(first);
+
+  EpisodeResult r;
+  r.truth = world.true_object();
+  for (;;) {
+    auto [best, p] = filter.belief().best_object();
+    r.recognized = best;
+    r.confidence = p;
+    if (p >= config.recognition_threshold) { r.reason = StopReason::Recognized; break; }
+    if (r.actions >= config.max_actions) { r.reason = StopReason::BudgetSpent; break; }
+    if (config.cancel && config.cancel->load()) { r.reason = StopReason::Cancelled; break; }
+
+    Decision d = planner.select(filter.belief(), planner_rng);
+    filter.predict(d.action);
+    z = world.execute(d.action);
+    explained = filter.correct(z);
+    ++r.actions;
+
+    Step s = make_step(r.actions, filter, world);
+    s.action = d.action;
+    s.scores = std::move(d.scores);
+    s.observation = std::move(z);
+    s.observation_explained = explained;
+    sink.on_step(s);
+  }
+  r.correct = r.recognized == r.truth;
+  return r;
+}
+
+}  // namespace aspectlab

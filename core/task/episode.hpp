@@ -1,0 +1,38 @@
+// One recognition episode: the loop of DESIGN.md —
+//   reset → observe → (update belief → select → execute)* → recognise
+// stopping when max_o bel(o) reaches the threshold, when the action budget is spent, or
+// when the cancel flag is raised. Each step goes to the event sink as it happens.
+#pragma once
+#include <atomic>
+#include <cstdint>
+
+#include "core/belief/belief_filter.hpp"
+#include "core/plan/planner.hpp"
+#include "core/task/event_sink.hpp"
+#include "core/world/world.hpp"
+
+namespace aspectlab {
+
+struct EpisodeConfig {
+  double recognition_threshold = 0.99;
+  int max_actions = 20;
+  const std::atomic<bool>* cancel = nullptr;
+};
+
+enum class StopReason { Recognized, BudgetSpent, Cancelled };
+std::string_view to_string(StopReason r);
+
+struct EpisodeResult {
+  std::size_t truth = 0;
+  std::size_t recognized = 0;
+  double confidence = 0;  // bel(recognized) at the end
+  bool correct = false;
+  int actions = 0;
+  StopReason reason = StopReason::BudgetSpent;
+};
+
+EpisodeResult run_episode(World& world, BeliefFilter& filter, Planner& planner,
+                          EventSink& sink, const Presentation& presentation, std::uint64_t seed,
+                          const EpisodeConfig& config);
+
+}  // namespace aspectlab

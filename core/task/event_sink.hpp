@@ -1,0 +1,43 @@
+// The EventSink seam (DESIGN.md, "The one loop"): every step of an episode is handed to a
+// sink as it happens — the store writes it, the WebSocket channels stream it.
+#pragma once
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/belief/belief.hpp"
+#include "core/model/observation.hpp"
+
+namespace aspectlab {
+
+struct Step {
+  int index = 0;                      // 0 is the initial observation, before any action
+  std::optional<std::size_t> action;  // the action taken to reach this step
+  std::vector<double> scores;         // the planner's score of every candidate when it chose `action`
+  Observation observation;            // z read after the action
+  bool observation_explained = true;  // false if the model gave z probability 0 (belief kept as predicted)
+  Belief belief;                      // after the correction
+  double object_entropy_bits = 0;     // H(o)
+  double state_entropy_bits = 0;      // H(o, x)
+  std::string true_aspect;            // ground truth, shown in traces, never given to the planner
+};
+
+class EventSink {
+ public:
+  virtual ~EventSink() = default;
+  virtual void on_step(const Step& step) = 0;
+};
+
+// Hands each step to several sinks in order (e.g. the store, then the live channels).
+class FanoutSink final : public EventSink {
+ public:
+  explicit FanoutSink(std::vector<EventSink*> sinks) : sinks_(std::move(sinks)) {}
+  void on_step(const Step& s) override {
+    for (EventSink* k : sinks_) k->on_step(s);
+  }
+
+ private:
+  std::vector<EventSink*> sinks_;
+};
+
+}  // namespace aspectlab

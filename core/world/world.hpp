@@ -1,0 +1,28 @@
+// The World seam (DESIGN.md, "The one loop"): something the robot acts in. A ModelWorld
+// samples from an object model; the simulated world (sim/) runs physics and perception.
+#pragma once
+#include <cstdint>
+#include <optional>
+#include <string>
+
+#include "core/model/observation.hpp"
+
+namespace aspectlab {
+
+// What is put in front of the robot at reset; unset fields are drawn from the seed.
+struct Presentation {
+  std::optional<std::size_t> object;
+  std::optional<std::size_t> aspect;
+};
+
+class World {
+ public:
+  virtual ~World() = default;
+  virtual void reset(const Presentation& p, std::uint64_t seed) = 0;
+  virtual Observation observe() = 0;                     // the visual programs' states now
+  virtual Observation execute(std::size_t action) = 0;   // run a program; the states read after it
+  virtual std::size_t true_object() const = 0;           // ground truth, for scoring only
+  virtual std::string true_aspect() const = 0;           // ground truth, for traces only
+};
+
+}  // namespace aspectlab

@@ -1,0 +1,65 @@
+// The store's schema as ordered migrations: migration i takes schema version i to i+1.
+// Applied at start inside one transaction each; never edit a released migration, add one.
+#pragma once
+#include <string_view>
+#include <vector>
+
+namespace aspectlab::db {
+
+inline const std::vector<std::string_view>& migrations() {
+  static const std::vector<std::string_view> m = {
+      // 0 -> 1: models, experiments, trials, steps.
+      R"sql(
+CREATE TABLE models (
+  id          INTEGER PRIMARY KEY,
+  name        TEXT NOT NULL,
+  version     INTEGER NOT NULL CHECK (version >= 1),
+  source      TEXT NOT NULL,
+  body        TEXT NOT NULL CHECK (json_valid(body)),
+  created_at  TEXT NOT NULL,
+  UNIQUE (name, version)
+);
+CREATE TABLE experiments (
+  id          INTEGER PRIMARY KEY,
+  name        TEXT NOT NULL,
+  parameters  TEXT NOT NULL CHECK (json_valid(parameters)),
+  status      TEXT NOT NULL CHECK (status IN ('RUNNING', 'SUCCEEDED', 'FAILED', 'CANCELLED')),
+  summary     TEXT CHECK (summary IS NULL OR json_valid(summary)),
+  created_at  TEXT NOT NULL,
+  ended_at    TEXT
+);
+CREATE TABLE trials (
+  id            INTEGER PRIMARY KEY,
+  experiment_id INTEGER REFERENCES experiments(id) ON DELETE CASCADE,
+  model_id      INTEGER REFERENCES models(id),
+  scenario      TEXT NOT NULL,
+  planner       TEXT NOT NULL,
+  parameters    TEXT NOT NULL CHECK (json_valid(parameters)),
+  root_seed     INTEGER NOT NULL CHECK (root_seed >= 0),
+  git_version   TEXT NOT NULL,
+  host          TEXT NOT NULL,
+  runner_pid    INTEGER NOT NULL,
+  status        TEXT NOT NULL CHECK (status IN ('RUNNING', 'SUCCEEDED', 'FAILED', 'CANCELLED')),
+  status_detail TEXT,
+  started_at    TEXT NOT NULL,
+  ended_at      TEXT,
+  result        TEXT CHECK (result IS NULL OR json_valid(result))
+);
+CREATE INDEX trials_by_scenario ON trials (scenario, id);
+CREATE INDEX trials_by_planner ON trials (planner, id);
+CREATE INDEX trials_by_status ON trials (status, id);
+CREATE INDEX trials_by_experiment ON trials (experiment_id, id);
+CREATE TABLE trial_steps (
+  trial_id    INTEGER NOT NULL REFERENCES trials(id) ON DELETE CASCADE,
+  step_index  INTEGER NOT NULL CHECK (step_index >= 0),
+  action      TEXT,
+  data        TEXT NOT NULL CHECK (json_valid(data)),
+  created_at  TEXT NOT NULL,
+  PRIMARY KEY (trial_id, step_index)
+) WITHOUT ROWID;
+)sql",
+  };
+  return m;
+}
+
+}  // namespace aspectlab::db

@@ -1,0 +1,303 @@
+#include "db/store.hpp"
+
+#include <cerrno>
+#include <chrono>
+#include <csignal>
+#include <ctime>
+#include <unistd.h>
+
+#include "db/migrations.hpp"
+
+namespace aspectlab::db {
+
+using nlohmann::json;
+
+std::string_view to_string(RunStatus s) {
+  switch (s) {
+    case RunStatus::Running: return "RUNNING";
+    case RunStatus::Succeeded: return "SUCCEEDED";
+    case RunStatus::Failed: return "FAILED";
+    case RunStatus::Cancelled: return "CANCELLED";
+  }
+  return "?";
+}
+
+std::optional<RunStatus> parse_run_status(std::string_view s) {
+  for (RunStatus r : {RunStatus::Running, RunStatus::Succeeded, RunStatus::Failed, RunStatus::Cancelled})
+    if (to_string(r) == s) return r;
+  return std::nullopt;
+}
+
+std::string utc_now_iso8601() {
+  using namespace std::chrono;
+  const auto now = system_clock::now();
+  const std::time_t t = system_clock::to_time_t(now);
+  const long ms = long(duration_cast<milliseconds>(now.time_since_epoch()).count() % 1000);
+  std::tm tm{};
+  gmtime_r(&t, &tm);
+  char buf[40];
+  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%S", &tm);
+  char out[48];
+  std::snprintf(out, sizeof out, "%s.%03ldZ", buf, ms);
+  return out;
+}
+
+namespace {
+
+std::string this_host() {
+  char h[256] = {};
+  gethostname(h, sizeof h - 1);
+  return h;
+}
+
+bool process_alive(std::int64_t pid) {
+  if (pid <= 0) return false;
+  return ::kill(pid_t(pid), 0) == 0 || errno == EPERM;
+}
+
+std::optional<std::int64_t> opt_int(const Statement& s, int col) {
+  if (s.is_null(col)) return std::nullopt;
+  return s.int64(col);
+}
+std::optional<std::string> opt_text(const Statement& s, int col) {
+  if (s.is_null(col)) return std::nullopt;
+  return s.text(col);
+}
+
+constexpr const char* kTrialColumns =
+    "t.id, t.experiment_id, t.model_id, t.scenario, t.planner, t.parameters, t.root_seed, t.git_version, t.host, "
+    "t.status, t.status_detail, t.started_at, t.ended_at, t.result, "
+    "(SELECT count(*) FROM trial_steps s WHERE s.trial_id = t.id)";
+
+TrialRecord read_trial(const Statement& s) {
+  TrialRecord t;
+  t.id = s.int64(0);
+  t.experiment_id = opt_int(s, 1);
+  t.model_id = opt_int(s, 2);
+  t.scenario = s.text(3);
+  t.planner = s.text(4);
+  t.parameters = json::parse(s.text(5));
+  t.root_seed = std::uint64_t(s.int64(6));
+  t.git_version = s.text(7);
+  t.host = s.text(8);
+  t.status = parse_run_status(s.text(9)).value_or(RunStatus::Failed);
+  t.status_detail = opt_text(s, 10);
+  t.started_at = s.text(11);
+  t.ended_at = opt_text(s, 12);
+  t.result = s.is_null(13) ? json(nullptr) : json::parse(s.text(13));
+  t.step_count = s.int64(14);
+  return t;
+}
+
+// Page tokens are opaque to clients; inside they carry the last id of the page before.
+std::string encode_token(std::int64_t last_id) { return "t" + std::to_string(last_id); }
+std::int64_t decode_token(const std::string& tok) {
+  if (tok.size() < 2 || tok.size() > 20 || tok[0] != 't') throw InvalidPageToken("page_token is not one this server issued");
+  std::int64_t v = 0;
+  for (std::size_t i = 1; i < tok.size(); ++i) {
+    if (tok[i] < '0' || tok[i] > '9') throw InvalidPageToken("page_token is not one this server issued");
+    v = v * 10 + (tok[i] - '0');
+  }
+  return v;
+}
+
+}  // namespace
+
+Store::Store(const std::filesystem::path& file) : c_(file.string()) {
+  std::lock_guard lock(mutex_);
+  Statement(c_, "PRAGMA journal_mode = WAL").run();
+  Statement(c_, "PRAGMA synchronous = NORMAL").run();  // WAL + NORMAL: a killed process loses no commit
+  Statement(c_, "PRAGMA foreign_keys = ON").run();
+  migrate();
+  interrupted_at_open_ = mark_interrupted();
+}
+
+void Store::migrate() {
+  Statement(c_, "CREATE TABLE IF NOT EXISTS schema_version (version INTEGER NOT NULL)").run();
+  Transaction tx(c_);
+  int version = 0;
+  {
+    Statement q(c_, "SELECT max(version) FROM schema_version");
+    if (q.step() && !q.is_null(0)) version = int(q.int64(0));
+  }
+  const auto& m = migrations();
+  if (version > int(m.size()))
+    throw DbError("database schema version " + std::to_string(version) + " is newer than this build knows (" +
+                  std::to_string(m.size()) + ")");
+  for (int v = version; v < int(m.size()); ++v) {
+    c_.execute_script(m[std::size_t(v)]);
+    Statement(c_, "INSERT INTO schema_version (version) VALUES (?)").bind(1, v + 1).run();
+  }
+  tx.commit();
+}
+
+int Store::mark_interrupted() {
+  const std::string host = this_host();
+  std::vector<std::int64_t> dead;
+  {
+    Statement q(c_, "SELECT id, host, runner_pid FROM trials WHERE status = 'RUNNING'");
+    while (q.step())
+      if (q.text(1) != host || !process_alive(q.int64(2)) || q.int64(2) == getpid()) dead.push_back(q.int64(0));
+  }
+  // A trial from another host cannot be checked; it is marked too, since this file is local.
+  for (std::int64_t id : dead)
+    Statement(c_,
+              "UPDATE trials SET status = 'FAILED', status_detail = 'interrupted', ended_at = ? "
+              "WHERE id = ? AND status = 'RUNNING'")
+        .bind(1, utc_now_iso8601())
+        .bind(2, id)
+        .run();
+  Statement(c_,
+            "UPDATE experiments SET status = 'FAILED', ended_at = ? WHERE status = 'RUNNING' AND NOT EXISTS "
+            "(SELECT 1 FROM trials t WHERE t.experiment_id = experiments.id AND t.status = 'RUNNING')")
+      .bind(1, utc_now_iso8601())
+      .run();
+  return int(dead.size());
+}
+
+int Store::schema_version() {
+  std::lock_guard lock(mutex_);
+  Statement q(c_, "SELECT max(version) FROM schema_version");
+  return q.step() ? int(q.int64(0)) : 0;
+}
+
+std::int64_t Store::put_model(const std::string& name, const std::string& source, const json& body) {
+  std::lock_guard lock(mutex_);
+  Transaction tx(c_);
+  const std::string text = body.dump();
+  int latest = 0;
+  {
+    Statement q(c_, "SELECT id, version, body FROM models WHERE name = ? ORDER BY version DESC LIMIT 1");
+    q.bind(1, name);
+    if (q.step()) {
+      if (json::parse(q.text(2)) == body) return q.int64(0);  // unchanged: same version
+      latest = int(q.int64(1));
+    }
+  }
+  Statement(c_, "INSERT INTO models (name, version, source, body, created_at) VALUES (?, ?, ?, ?, ?)")
+      .bind(1, name)
+      .bind(2, latest + 1)
+      .bind(3, source)
+      .bind(4, text)
+      .bind(5, utc_now_iso8601())
+      .run();
+  const std::int64_t id = c_.last_insert_id();
+  tx.commit();
+  return id;
+}
+
+std::vector<ModelRecord> Store::models() {
+  std::lock_guard lock(mutex_);
+  std::vector<ModelRecord> out;
+  Statement q(c_, "SELECT id, name, version, source, created_at FROM models ORDER BY name, version");
+  while (q.step()) out.push_back({q.int64(0), q.text(1), int(q.int64(2)), q.text(3), q.text(4), nullptr});
+  return out;
+}
+
+std::optional<ModelRecord> Store::model(std::int64_t id) {
+  std::lock_guard lock(mutex_);
+  Statement q(c_, "SELECT id, name, version, source, created_at, body FROM models WHERE id = ?");
+  q.bind(1, id);
+  if (!q.step()) return std::nullopt;
+  return ModelRecord{q.int64(0), q.text(1), int(q.int64(2)), q.text(3), q.text(4), json::parse(q.text(5))};
+}
+
+std::int64_t Store::begin_experiment(const std::string& name, const json& parameters) {
+  std::lock_guard lock(mutex_);
+  Statement(c_, "INSERT INTO experiments (name, parameters, status, created_at) VALUES (?, ?, 'RUNNING', ?)")
+      .bind(1, name)
+      .bind(2, parameters.dump())
+      .bind(3, utc_now_iso8601())
+      .run();
+  return c_.last_insert_id();
+}
+
+void Store::finish_experiment(std::int64_t id, RunStatus status, const json& summary) {
+  std::lock_guard lock(mutex_);
+  Statement(c_, "UPDATE experiments SET status = ?, summary = ?, ended_at = ? WHERE id = ?")
+      .bind(1, to_string(status))
+      .bind(2, summary.dump())
+      .bind(3, utc_now_iso8601())
+      .bind(4, id)
+      .run();
+}
+
+std::int64_t Store::begin_trial(const NewTrial& t) {
+  if (t.root_seed > std::uint64_t(INT64_MAX)) throw std::invalid_argument("root_seed must be below 2^63");
+  std::lock_guard lock(mutex_);
+  Statement q(c_,
+              "INSERT INTO trials (experiment_id, model_id, scenario, planner, parameters, root_seed, git_version, "
+              "host, runner_pid, status, started_at) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, 'RUNNING', ?)");
+  if (t.experiment_id) q.bind(1, *t.experiment_id); else q.bind(1, nullptr);
+  if (t.model_id) q.bind(2, *t.model_id); else q.bind(2, nullptr);
+  q.bind(3, t.scenario)
+      .bind(4, t.planner)
+      .bind(5, t.parameters.dump())
+      .bind(6, std::int64_t(t.root_seed))
+      .bind(7, t.git_version)
+      .bind(8, t.host.empty() ? this_host() : t.host)
+      .bind(9, std::int64_t(getpid()))
+      .bind(10, utc_now_iso8601());
+  q.run();
+  return c_.last_insert_id();
+}
+
+void Store::append_step(std::int64_t trial_id, int index, const std::optional<std::string>& action, const json& data) {
+  std::lock_guard lock(mutex_);
+  Statement(c_, "INSERT INTO trial_steps (trial_id, step_index, action, data, created_at) VALUES (?, ?, ?, ?, ?)")
+      .bind(1, trial_id)
+      .bind(2, index)
+      .bind(3, action)
+      .bind(4, data.dump())
+      .bind(5, utc_now_iso8601())
+      .run();
+}
+
+void Store::finish_trial(std::int64_t trial_id, RunStatus status, const std::optional<std::string>& detail,
+                         const json& result) {
+  std::lock_guard lock(mutex_);
+  Statement q(c_, "UPDATE trials SET status = ?, status_detail = ?, result = ?, ended_at = ? WHERE id = ?");
+  q.bind(1, to_string(status)).bind(2, detail);
+  if (result.is_null()) q.bind(3, nullptr); else q.bind(3, result.dump());
+  q.bind(4, utc_now_iso8601()).bind(5, trial_id).run();
+}
+
+std::optional<TrialRecord> Store::trial(std::int64_t id) {
+  std::lock_guard lock(mutex_);
+  Statement q(c_, std::string("SELECT ") + kTrialColumns + " FROM trials t WHERE t.id = ?");
+  q.bind(1, id);
+  if (!q.step()) return std::nullopt;
+  return read_trial(q);
+}
+
+TrialPage Store::trials(const TrialFilter& f, int page_size, const std::optional<std::string>& page_token) {
+  const std::int64_t before = page_token ? decode_token(*page_token) : INT64_MAX;
+  std::lock_guard lock(mutex_);
+  // Optional filters as "(? IS NULL OR col = ?)": one fixed statement, every value bound.
+  Statement q(c_, std::string("SELECT ") + kTrialColumns +
+                      " FROM trials t WHERE t.id < ?1 AND (?2 IS NULL OR t.scenario = ?2) AND "
+                      "(?3 IS NULL OR t.planner = ?3) AND (?4 IS NULL OR t.status = ?4) AND "
+                      "(?5 IS NULL OR t.experiment_id = ?5) ORDER BY t.id DESC LIMIT ?6");
+  q.bind(1, before).bind(2, f.scenario).bind(3, f.planner);
+  if (f.status) q.bind(4, to_string(*f.status)); else q.bind(4, nullptr);
+  if (f.experiment_id) q.bind(5, *f.experiment_id); else q.bind(5, nullptr);
+  q.bind(6, std::int64_t(page_size) + 1);
+  TrialPage page;
+  while (q.step()) page.trials.push_back(read_trial(q));
+  if (int(page.trials.size()) > page_size) {
+    page.trials.pop_back();
+    page.next_page_token = encode_token(page.trials.back().id);
+  }
+  return page;
+}
+
+std::vector<StepRecord> Store::steps(std::int64_t trial_id) {
+  std::lock_guard lock(mutex_);
+  Statement q(c_, "SELECT step_index, action, data, created_at FROM trial_steps WHERE trial_id = ? ORDER BY step_index");
+  q.bind(1, trial_id);
+  std::vector<StepRecord> out;
+  while (q.step()) out.push_back({int(q.int64(0)), opt_text(q, 1), json::parse(q.text(2)), q.text(3)});
+  return out;
+}
+
+}  // namespace aspectlab::db

@@ -1,0 +1,119 @@
+// The SQLite store: immutable model versions, experiments, trials and their steps.
+// WAL journal, foreign keys on, schema migrated at open (db/migrations.hpp). Steps are
+// committed as they happen, so a killed process loses at most the step in flight; trials
+// left RUNNING by a process that no longer exists are marked FAILED ("interrupted") at open.
+// Thread-safe: one connection, one mutex.
+#pragma once
+#include <cstdint>
+#include <filesystem>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "db/sqlite.hpp"
+
+namespace aspectlab::db {
+
+enum class RunStatus { Running, Succeeded, Failed, Cancelled };
+std::string_view to_string(RunStatus s);
+std::optional<RunStatus> parse_run_status(std::string_view s);
+
+struct ModelRecord {
+  std::int64_t id = 0;
+  std::string name;
+  int version = 0;
+  std::string source;  // where it came from: "file:<path>" or "learned:<experiment>"
+  std::string created_at;
+  nlohmann::json body;
+};
+
+struct NewTrial {
+  std::optional<std::int64_t> experiment_id;
+  std::optional<std::int64_t> model_id;
+  std::string scenario;
+  std::string planner;
+  nlohmann::json parameters = nlohmann::json::object();
+  std::uint64_t root_seed = 0;  // must be < 2^63
+  std::string git_version;
+  std::string host;
+};
+
+struct TrialRecord {
+  std::int64_t id = 0;
+  std::optional<std::int64_t> experiment_id;
+  std::optional<std::int64_t> model_id;
+  std::string scenario, planner;
+  nlohmann::json parameters;
+  std::uint64_t root_seed = 0;
+  std::string git_version, host;
+  RunStatus status = RunStatus::Running;
+  std::optional<std::string> status_detail;
+  std::string started_at;
+  std::optional<std::string> ended_at;
+  nlohmann::json result;  // null until the trial ends
+  std::int64_t step_count = 0;
+};
+
+struct TrialFilter {
+  std::optional<std::string> scenario, planner;
+  std::optional<RunStatus> status;
+  std::optional<std::int64_t> experiment_id;
+};
+
+struct TrialPage {
+  std::vector<TrialRecord> trials;
+  std::optional<std::string> next_page_token;
+};
+
+struct StepRecord {
+  int index = 0;
+  std::optional<std::string> action;
+  nlohmann::json data;
+  std::string created_at;
+};
+
+class InvalidPageToken : public std::invalid_argument {
+ public:
+  using std::invalid_argument::invalid_argument;
+};
+
+class Store {
+ public:
+  explicit Store(const std::filesystem::path& file);
+
+  int schema_version();
+  int interrupted_at_open() const { return interrupted_at_open_; }
+
+  // Models: a body equal to the latest version of that name is not stored again.
+  std::int64_t put_model(const std::string& name, const std::string& source, const nlohmann::json& body);
+  std::vector<ModelRecord> models();  // without bodies
+  std::optional<ModelRecord> model(std::int64_t id);
+
+  std::int64_t begin_experiment(const std::string& name, const nlohmann::json& parameters);
+  void finish_experiment(std::int64_t id, RunStatus status, const nlohmann::json& summary);
+
+  std::int64_t begin_trial(const NewTrial& t);
+  void append_step(std::int64_t trial_id, int index, const std::optional<std::string>& action,
+                   const nlohmann::json& data);
+  void finish_trial(std::int64_t trial_id, RunStatus status, const std::optional<std::string>& detail,
+                    const nlohmann::json& result);
+  std::optional<TrialRecord> trial(std::int64_t id);
+  // Newest first; page_token is the opaque next_page_token of the page before.
+  TrialPage trials(const TrialFilter& filter, int page_size, const std::optional<std::string>& page_token);
+  std::vector<StepRecord> steps(std::int64_t trial_id);
+
+ private:
+  void migrate();
+  int mark_interrupted();
+
+  std::mutex mutex_;
+  Connection c_;
+  int interrupted_at_open_ = 0;
+};
+
+std::string utc_now_iso8601();
+
+}  // namespace aspectlab::db

@@ -1,0 +1,384 @@
+#include "server/api.hpp"
+
+#include <fstream>
+#include <functional>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include "core/model/model_json.hpp"
+#include "core/plan/planner_registry.hpp"
+#include "server/problem.hpp"
+#include "server/recognize_task.hpp"
+
+namespace aspectlab::server {
+
+using nlohmann::json;
+
+namespace {
+
+using Params = std::map<std::string, std::string>;
+using Query = std::vector<std::pair<std::string, std::string>>;
+
+HttpResponse json_response(int status, const json& body) {
+  HttpResponse r;
+  r.status = status;
+  r.body = body.dump();
+  return r;
+}
+
+std::int64_t parse_id(const std::string& s, const char* what) {
+  if (s.empty() || s.size() > 18 || s.find_first_not_of("0123456789") != std::string::npos)
+    throw ApiError(404, "not_found", std::string("no ") + what + " '" + s + "'");
+  return std::stoll(s);
+}
+
+// Query parameters: unknown names and repeats are refused, so a typo never goes unnoticed.
+class QueryParams {
+ public:
+  QueryParams(const Query& q, std::set<std::string> allowed) {
+    for (const auto& [k, v] : q) {
+      if (!allowed.count(k)) throw ApiError(400, "unknown_parameter", "query parameter '" + k + "' is not accepted here");
+      if (!values_.emplace(k, v).second) throw ApiError(400, "invalid_parameter", "query parameter '" + k + "' is repeated");
+    }
+  }
+  std::optional<std::string> get(const std::string& k) const {
+    auto it = values_.find(k);
+    return it == values_.end() ? std::nullopt : std::optional(it->second);
+  }
+  int integer(const std::string& k, int lo, int hi, int dflt) const {
+    auto v = get(k);
+    if (!v) return dflt;
+    if (v->empty() || v->size() > 9 || v->find_first_not_of("0123456789") != std::string::npos || std::stoi(*v) < lo ||
+        std::stoi(*v) > hi)
+      throw ApiError(400, "invalid_parameter",
+                     "query parameter '" + k + "' must be an integer in [" + std::to_string(lo) + ", " +
+                         std::to_string(hi) + "], got '" + *v + "'");
+    return std::stoi(*v);
+  }
+
+ private:
+  std::map<std::string, std::string> values_;
+};
+
+json trial_json(const db::TrialRecord& t) {
+  auto opt = [](const auto& o) { return o ? json(*o) : json(nullptr); };
+  return {{"id", t.id},
+          {"experiment_id", opt(t.experiment_id)},
+          {"model_id", opt(t.model_id)},
+          {"scenario", t.scenario},
+          {"planner", t.planner},
+          {"parameters", t.parameters},
+          {"root_seed", t.root_seed},
+          {"git_version", t.git_version},
+          {"host", t.host},
+          {"status", db::to_string(t.status)},
+          {"status_detail", opt(t.status_detail)},
+          {"started_at", t.started_at},
+          {"ended_at", opt(t.ended_at)},
+          {"result", t.result},
+          {"steps", t.step_count},
+          {"links", {{"self", "/api/v1/trials/" + std::to_string(t.id)},
+                     {"steps", "/api/v1/trials/" + std::to_string(t.id) + "/steps"}}}};
+}
+
+json model_summary_json(const db::ModelRecord& m) {
+  return {{"id", m.id}, {"name", m.name}, {"version", m.version}, {"source", m.source}, {"created_at", m.created_at}};
+}
+
+json task_json(const TaskInfo& t) {
+  json j = t.to_json();
+  j["links"] = {{"self", "/api/v1/tasks/" + std::to_string(t.id)}};
+  if (t.trial_id) j["links"]["trial"] = "/api/v1/trials/" + std::to_string(*t.trial_id);
+  return j;
+}
+
+// A route pattern's segments: literal, or {name} with an optional ":verb" suffix.
+bool match(const std::string& pattern, const std::string& path, Params& out) {
+  auto split = [](const std::string& s) {
+    std::vector<std::string> parts;
+    std::stringstream ss(s);
+    std::string p;
+    while (std::getline(ss, p, '/')) parts.push_back(p);
+    return parts;
+  };
+  const auto ps = split(pattern), xs = split(path);
+  if (ps.size() != xs.size()) return false;
+  Params params;
+  for (std::size_t i = 0; i < ps.size(); ++i) {
+    const std::string& p = ps[i];
+    if (p.size() > 1 && p.front() == '{') {
+      const auto close = p.find('}');
+      const std::string name = p.substr(1, close - 1), suffix = p.substr(close + 1);
+      const std::string& x = xs[i];
+      if (x.size() <= suffix.size() || x.compare(x.size() - suffix.size(), suffix.size(), suffix) != 0) return false;
+      const std::string value = x.substr(0, x.size() - suffix.size());
+      if (value.find(':') != std::string::npos) return false;
+      params[name] = value;
+    } else if (p != xs[i]) {
+      return false;
+    }
+  }
+  out = std::move(params);
+  return true;
+}
+
+const std::map<std::string, std::string>& mime_types() {
+  static const std::map<std::string, std::string> m = {
+      {".html", "text/html; charset=utf-8"}, {".js", "text/javascript; charset=utf-8"},
+      {".css", "text/css; charset=utf-8"},   {".json", "application/json"},
+      {".svg", "image/svg+xml"},             {".png", "image/png"},
+      {".ico", "image/x-icon"},              {".map", "application/json"},
+      {".txt", "text/plain; charset=utf-8"}, {".woff2", "font/woff2"}};
+  return m;
+}
+
+}  // namespace
+
+const std::vector<RouteSpec>& Api::routes() {
+  static const std::vector<RouteSpec> r = {
+      {"GET", "/healthz"},
+      {"GET", "/api/openapi.json"},
+      {"GET", "/api/v1/scenarios"},
+      {"GET", "/api/v1/planners"},
+      {"GET", "/api/v1/tasks"},
+      {"POST", "/api/v1/tasks"},
+      {"GET", "/api/v1/tasks/{id}"},
+      {"POST", "/api/v1/tasks/{id}:cancel"},
+      {"GET", "/api/v1/trials"},
+      {"GET", "/api/v1/trials/{id}"},
+      {"GET", "/api/v1/trials/{id}/steps"},
+      {"GET", "/api/v1/models"},
+      {"GET", "/api/v1/models/{id}"},
+  };
+  return r;
+}
+
+HttpResponse Api::handle(const HttpRequest& req) const {
+  std::string instance;
+  try {
+    instance = parse_target(req.target).path;
+    return route(req);
+  } catch (const ApiError& e) {
+    return problem_response(e, instance);
+  } catch (const db::InvalidPageToken& e) {
+    return problem_response(ApiError(400, "invalid_page_token", e.what()), instance);
+  } catch (const std::invalid_argument& e) {
+    return problem_response(ApiError(400, "bad_request", e.what()), instance);
+  } catch (const std::exception& e) {
+    return problem_response(ApiError(500, "internal_error", e.what()), instance);
+  }
+}
+
+HttpResponse Api::route(const HttpRequest& req) const {
+  const ParsedTarget target = parse_target(req.target);
+  const std::string& path = target.path;
+  const std::string method = req.method == "HEAD" ? "GET" : req.method;
+
+  using Handler = std::function<HttpResponse(const Params&)>;
+  const std::map<std::string, Handler> handlers = {
+      {"GET /healthz",
+       [&](const Params&) {
+         QueryParams(target.query, {});
+         return json_response(200, {{"status", "ok"},
+                                    {"version", git_version()},
+                                    {"schema_version", d_.store.schema_version()},
+                                    {"scenarios", d_.catalog.names()}});
+       }},
+      {"GET /api/openapi.json",
+       [&](const Params&) {
+         HttpResponse r;
+         r.body = openapi_document();
+         return r;
+       }},
+      {"GET /api/v1/scenarios",
+       [&](const Params&) {
+         QueryParams(target.query, {});
+         json list = json::array();
+         for (const Scenario& s : d_.catalog.scenarios()) {
+           json objects = json::array(), actions = json::array();
+           for (const auto& o : s.model->objects) objects.push_back(o.name);
+           for (const auto& p : s.model->programs) actions.push_back({{"name", p.name}, {"kind", to_string(p.kind)}});
+           list.push_back({{"name", s.name},
+                           {"description", s.model->description},
+                           {"model_id", s.model_id},
+                           {"objects", objects},
+                           {"actions", actions},
+                           {"aspects", s.model->num_aspects()}});
+         }
+         return json_response(200, {{"scenarios", list}});
+       }},
+      {"GET /api/v1/planners",
+       [&](const Params&) {
+         QueryParams(target.query, {});
+         auto list = [](const std::vector<NamedEntry>& v) {
+           json a = json::array();
+           for (const NamedEntry& e : v) a.push_back({{"name", e.name}, {"description", e.description}});
+           return a;
+         };
+         return json_response(200, {{"planners", list(planner_names())}, {"filters", list(filter_names())}});
+       }},
+      {"GET /api/v1/tasks",
+       [&](const Params&) {
+         QueryParams(target.query, {});
+         json list = json::array();
+         for (const TaskInfo& t : d_.tasks.list()) list.push_back(task_json(t));
+         return json_response(200, {{"tasks", list}});
+       }},
+      {"POST /api/v1/tasks",
+       [&](const Params&) {
+         QueryParams(target.query, {});
+         const std::string ct = req.header("content-type");
+         if (ct.rfind("application/json", 0) != 0)
+           throw ApiError(415, "unsupported_media_type",
+                          "Content-Type must be application/json, got '" + (ct.empty() ? "(none)" : ct) + "'");
+         json body = json::parse(req.body, nullptr, false);
+         if (body.is_discarded()) throw ApiError(400, "malformed_json", "the request body is not valid JSON");
+         if (!body.is_object()) throw ApiError(422, "wrong_type", std::string("the body must be a JSON object, got ") + body.type_name());
+         auto kind = body.find("kind");
+         if (kind == body.end()) throw ApiError(422, "missing_field", "field 'kind' is required", "/kind");
+         if (!kind->is_string()) throw ApiError(422, "wrong_type", "field 'kind' must be a string", "/kind");
+         if (*kind != "recognize")
+           throw ApiError(422, "unknown_kind", "no task kind " + kind->dump() + "; known: recognize", "/kind");
+         RecognizeRequest rr = parse_recognize_request(body, d_.catalog);
+         const Scenario& scenario = *d_.catalog.find(rr.scenario);
+         std::int64_t id;
+         try {
+           json request = rr.to_json();
+           id = d_.tasks.submit("recognize", request, make_recognize_task(std::move(rr), scenario, d_.store, d_.hub));
+         } catch (const QueueFull& e) {
+           throw ApiError(503, "queue_full", e.what());
+         }
+         HttpResponse r = json_response(202, task_json(*d_.tasks.get(id)));
+         r.headers.emplace_back("Location", "/api/v1/tasks/" + std::to_string(id));
+         return r;
+       }},
+      {"GET /api/v1/tasks/{id}",
+       [&](const Params& p) {
+         QueryParams(target.query, {});
+         auto t = d_.tasks.get(parse_id(p.at("id"), "task"));
+         if (!t) throw ApiError(404, "not_found", "no task '" + p.at("id") + "'");
+         return json_response(200, task_json(*t));
+       }},
+      {"POST /api/v1/tasks/{id}:cancel",
+       [&](const Params& p) {
+         QueryParams(target.query, {});
+         const std::int64_t id = parse_id(p.at("id"), "task");
+         switch (d_.tasks.cancel(id)) {
+           case CancelResult::NotFound: throw ApiError(404, "not_found", "no task '" + p.at("id") + "'");
+           case CancelResult::AlreadyEnded:
+             throw ApiError(409, "task_not_cancellable",
+                            "task " + p.at("id") + " is already " + std::string(to_string(d_.tasks.get(id)->status)));
+           case CancelResult::Cancelled: return json_response(200, task_json(*d_.tasks.get(id)));
+           case CancelResult::Requested: return json_response(202, task_json(*d_.tasks.get(id)));
+         }
+         throw ApiError(500, "internal_error", "unexpected cancel result");
+       }},
+      {"GET /api/v1/trials",
+       [&](const Params&) {
+         QueryParams q(target.query, {"page_size", "page_token", "scenario", "planner", "status", "experiment_id"});
+         db::TrialFilter f;
+         f.scenario = q.get("scenario");
+         f.planner = q.get("planner");
+         if (auto s = q.get("status")) {
+           f.status = db::parse_run_status(*s);
+           if (!f.status)
+             throw ApiError(400, "invalid_parameter",
+                            "status must be one of RUNNING, SUCCEEDED, FAILED, CANCELLED; got '" + *s + "'");
+         }
+         if (auto e = q.get("experiment_id")) f.experiment_id = q.integer("experiment_id", 1, 999999999, 0);
+         const int page_size = q.integer("page_size", 1, 200, 20);
+         db::TrialPage page = d_.store.trials(f, page_size, q.get("page_token"));
+         json list = json::array();
+         for (const auto& t : page.trials) list.push_back(trial_json(t));
+         return json_response(200, {{"trials", list},
+                                    {"next_page_token", page.next_page_token ? json(*page.next_page_token) : json(nullptr)}});
+       }},
+      {"GET /api/v1/trials/{id}",
+       [&](const Params& p) {
+         QueryParams(target.query, {});
+         auto t = d_.store.trial(parse_id(p.at("id"), "trial"));
+         if (!t) throw ApiError(404, "not_found", "no trial '" + p.at("id") + "'");
+         return json_response(200, trial_json(*t));
+       }},
+      {"GET /api/v1/trials/{id}/steps",
+       [&](const Params& p) {
+         QueryParams(target.query, {});
+         const std::int64_t id = parse_id(p.at("id"), "trial");
+         if (!d_.store.trial(id)) throw ApiError(404, "not_found", "no trial '" + p.at("id") + "'");
+         json list = json::array();
+         for (const auto& s : d_.store.steps(id)) list.push_back(s.data);
+         return json_response(200, {{"trial_id", id}, {"steps", list}});
+       }},
+      {"GET /api/v1/models",
+       [&](const Params&) {
+         QueryParams(target.query, {});
+         json list = json::array();
+         for (const auto& m : d_.store.models()) list.push_back(model_summary_json(m));
+         return json_response(200, {{"models", list}});
+       }},
+      {"GET /api/v1/models/{id}",
+       [&](const Params& p) {
+         QueryParams(target.query, {});
+         auto m = d_.store.model(parse_id(p.at("id"), "model"));
+         if (!m) throw ApiError(404, "not_found", "no model '" + p.at("id") + "'");
+         json j = model_summary_json(*m);
+         j["model"] = m->body;
+         return json_response(200, j);
+       }},
+  };
+
+  std::vector<std::string> allowed;
+  for (const RouteSpec& r : routes()) {
+    Params params;
+    if (!match(r.pattern, path, params)) continue;
+    if (r.method == method) {
+      HttpResponse resp = handlers.at(r.method + " " + r.pattern)(params);
+      if (req.method == "HEAD") resp.body.clear();
+      return resp;
+    }
+    allowed.push_back(r.method);
+  }
+  if (!allowed.empty()) {
+    std::string allow;
+    for (const auto& m : allowed) allow += (allow.empty() ? "" : ", ") + m;
+    HttpResponse r = problem_response(ApiError(405, "method_not_allowed", req.method + " is not allowed on " + path + "; allowed: " + allow), path);
+    r.headers.emplace_back("Allow", allow);
+    return r;
+  }
+  if (path.rfind("/api/", 0) == 0 || path == "/api" || path == "/ws")
+    throw ApiError(404, "not_found", "no route " + req.method + " " + path);
+  if (method != "GET") {
+    HttpResponse r = problem_response(ApiError(405, "method_not_allowed", req.method + " is not allowed on " + path + "; allowed: GET"), path);
+    r.headers.emplace_back("Allow", "GET");
+    return r;
+  }
+  return static_file(path, req.method == "HEAD");
+}
+
+HttpResponse Api::static_file(const std::string& path, bool head) const {
+  // Only plain segments: no "..", no hidden files, nothing outside the web root.
+  std::string rel = path == "/" ? "index.html" : path.substr(1);
+  std::stringstream ss(rel);
+  std::string seg;
+  while (std::getline(ss, seg, '/'))
+    if (seg.empty() || seg[0] == '.') throw ApiError(404, "not_found", "no file " + path);
+  const std::filesystem::path file = d_.web_root / rel;
+  std::ifstream in(file, std::ios::binary);
+  if (!in || std::filesystem::is_directory(file)) {
+    if (rel == "index.html")
+      throw ApiError(404, "not_found", "the web app is not built in " + d_.web_root.string() + " (./lab serve builds it)");
+    throw ApiError(404, "not_found", "no file " + path);
+  }
+  HttpResponse r;
+  std::ostringstream body;
+  body << in.rdbuf();
+  if (!head) r.body = body.str();
+  auto mt = mime_types().find(file.extension().string());
+  r.content_type = mt == mime_types().end() ? "application/octet-stream" : mt->second;
+  // Vite puts a content hash in asset names: those may be cached for good; index.html never.
+  r.headers.emplace_back("Cache-Control", rel.rfind("assets/", 0) == 0 ? "public, max-age=31536000, immutable" : "no-cache");
+  return r;
+}
+
+}  // namespace aspectlab::server

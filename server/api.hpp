@@ -1,0 +1,42 @@
+// The HTTP surface apart from the WebSocket: REST under /api/v1, /healthz, the OpenAPI
+// document at /api/openapi.json and the built web app at /. Pure request -> response, so
+// it is tested and reasoned about without sockets; errors are problem+json (server/problem.hpp).
+#pragma once
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "server/catalog.hpp"
+#include "server/channel_hub.hpp"
+#include "server/http_types.hpp"
+#include "server/task_queue.hpp"
+
+namespace aspectlab::server {
+
+struct RouteSpec {
+  std::string method;
+  std::string pattern;  // OpenAPI path template, e.g. /api/v1/tasks/{id}:cancel
+};
+
+struct ApiDeps {
+  db::Store& store;
+  const Catalog& catalog;
+  TaskQueue& tasks;
+  ChannelHub& hub;
+  std::filesystem::path web_root;
+};
+
+class Api {
+ public:
+  explicit Api(ApiDeps deps) : d_(deps) {}
+  HttpResponse handle(const HttpRequest& req) const;  // never throws
+  static const std::vector<RouteSpec>& routes();
+  static const std::string& openapi_document();  // the repo's server/openapi.json, built in
+
+ private:
+  HttpResponse route(const HttpRequest& req) const;
+  HttpResponse static_file(const std::string& path, bool head) const;
+  ApiDeps d_;
+};
+
+}  // namespace aspectlab::server

@@ -1,0 +1,41 @@
+// The scenarios this lab can run: every object model under DATA/models/*.json, loaded and
+// validated at start and stored as a model version (a changed file becomes a new version),
+// so each trial names the exact model it used. Shared by the server and the CLI.
+#pragma once
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/model/object_model.hpp"
+#include "db/store.hpp"
+
+namespace aspectlab::server {
+
+struct Scenario {
+  std::string name;
+  std::filesystem::path file;
+  std::shared_ptr<const ObjectModel> model;
+  std::int64_t model_id = 0;
+};
+
+class Catalog {
+ public:
+  // Throws ModelError for an invalid model file: a broken file must be fixed, not skipped.
+  static Catalog load(const std::filesystem::path& data_dir, db::Store& store);
+
+  const Scenario* find(const std::string& name) const;
+  const std::vector<Scenario>& scenarios() const { return scenarios_; }
+  std::vector<std::string> names() const;
+
+ private:
+  std::vector<Scenario> scenarios_;
+};
+
+// The data directory: $ASPECTLAB_DATA, else the source tree's data/.
+std::filesystem::path default_data_dir();
+// The git version logged with trials: $ASPECTLAB_GIT_VERSION, else the one built in.
+std::string git_version();
+std::string host_name();
+
+}  // namespace aspectlab::server

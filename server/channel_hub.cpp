@@ -1,0 +1,130 @@
+#include "server/channel_hub.hpp"
+
+#include <algorithm>
+#include <chrono>
+
+namespace aspectlab::server {
+
+using nlohmann::json;
+
+std::uint64_t now_ns() {
+  return std::uint64_t(std::chrono::duration_cast<std::chrono::nanoseconds>(
+                           std::chrono::system_clock::now().time_since_epoch())
+                           .count());
+}
+
+ChannelHub::ChannelHub(const std::vector<ChannelSpec>& specs) {
+  std::uint32_t id = 1;
+  for (const ChannelSpec& s : specs) {
+    Channel c{{id++, s.topic, s.schema_name, s.schema}, s.droppable, std::nullopt, {}};
+    infos_.push_back(c.info);
+    channels_.push_back(std::move(c));
+  }
+}
+
+ChannelHub::Channel* ChannelHub::find(std::uint32_t id) {
+  for (Channel& c : channels_)
+    if (c.info.id == id) return &c;
+  return nullptr;
+}
+
+void ChannelHub::publish(const std::string& topic, const json& message) {
+  const std::string payload = message.dump();
+  const std::uint64_t t = now_ns();
+  std::vector<std::pair<std::shared_ptr<WsClient>, std::uint32_t>> targets;
+  bool droppable = false;
+  std::uint32_t channel_id = 0;
+  {
+    std::lock_guard lock(mutex_);
+    auto it = std::find_if(channels_.begin(), channels_.end(), [&](const Channel& c) { return c.info.topic == topic; });
+    if (it == channels_.end()) return;
+    it->last = {t, payload};
+    droppable = it->droppable;
+    channel_id = it->info.id;
+    std::erase_if(it->subs, [](const Subscription& s) { return s.client.expired(); });
+    for (const Subscription& s : it->subs)
+      if (auto c = s.client.lock()) targets.emplace_back(std::move(c), s.id);
+  }
+  for (auto& [client, sub] : targets)
+    client->deliver({foxglove::message_data(sub, t, payload), true, droppable, channel_id});
+}
+
+std::optional<std::string> ChannelHub::subscribe(const std::shared_ptr<WsClient>& c, std::uint32_t sub_id,
+                                                 std::uint32_t channel_id) {
+  std::optional<std::pair<std::uint64_t, std::string>> last;
+  bool droppable = false;
+  {
+    std::lock_guard lock(mutex_);
+    for (const Channel& ch : channels_)
+      for (const Subscription& s : ch.subs)
+        if (s.key == c.get() && s.id == sub_id)
+          return "subscription id " + std::to_string(sub_id) + " is already in use";
+    Channel* ch = find(channel_id);
+    if (!ch) return "no channel with id " + std::to_string(channel_id);
+    ch->subs.push_back({c, c.get(), sub_id});
+    last = ch->last;
+    droppable = ch->droppable;
+  }
+  if (last) c->deliver({foxglove::message_data(sub_id, last->first, last->second), true, droppable, channel_id});
+  return std::nullopt;
+}
+
+void ChannelHub::unsubscribe(const WsClient* c, std::uint32_t sub_id) {
+  std::lock_guard lock(mutex_);
+  for (Channel& ch : channels_)
+    std::erase_if(ch.subs, [&](const Subscription& s) { return s.key == c && s.id == sub_id; });
+}
+
+void ChannelHub::remove(const WsClient* c) {
+  std::lock_guard lock(mutex_);
+  for (Channel& ch : channels_) std::erase_if(ch.subs, [&](const Subscription& s) { return s.key == c; });
+}
+
+std::size_t ChannelHub::subscriber_count(const std::string& topic) const {
+  std::lock_guard lock(mutex_);
+  for (const Channel& ch : channels_)
+    if (ch.info.topic == topic) return ch.subs.size();
+  return 0;
+}
+
+std::vector<ChannelSpec> lab_channels() {
+  const json prob_map = {{"type", "object"}, {"additionalProperties", {{"type", "number"}}}};
+  const json ids = {{"task_id", {{"type", "integer"}}}, {"trial_id", {{"type", json::array({"integer", "null"})}}}};
+  json belief_props = ids;
+  belief_props["step"] = {{"type", "integer"}};
+  belief_props["objects"] = prob_map;
+  belief_props["aspects"] = prob_map;
+  belief_props["entropy"] = {{"type", "object"},
+                             {"properties", {{"object_bits", {{"type", "number"}}}, {"state_bits", {{"type", "number"}}}}}};
+  json trace_props = ids;
+  trace_props["scenario"] = {{"type", "string"}};
+  // A step of the trace, or null on the closing message that carries the result.
+  trace_props["step"] = {{"type", json::array({"object", "null"})},
+                         {"required", {"index", "action", "scores", "observation", "belief", "entropy"}}};
+  trace_props["result"] = {{"type", json::array({"object", "null"})}};
+  return {
+      {"/task/status", "aspectlab.TaskStatus",
+       {{"type", "object"},
+        {"required", {"id", "kind", "status"}},
+        {"properties",
+         {{"id", {{"type", "integer"}}},
+          {"kind", {{"type", "string"}}},
+          {"status", {{"enum", {"QUEUED", "RUNNING", "SUCCEEDED", "FAILED", "CANCELLED"}}}},
+          {"trial_id", {{"type", json::array({"integer", "null"})}}},
+          {"progress", {{"type", "object"}}}}}},
+       false},
+      {"/belief", "aspectlab.Belief",
+       {{"type", "object"}, {"required", {"task_id", "step", "objects", "aspects", "entropy"}}, {"properties", belief_props}},
+       true},
+      {"/plan/trace", "aspectlab.PlanTraceStep",
+       {{"type", "object"}, {"required", {"task_id", "step"}}, {"properties", trace_props}},
+       false},
+      {"/log", "aspectlab.Log",
+       {{"type", "object"},
+        {"required", {"level", "message"}},
+        {"properties", {{"level", {{"enum", {"debug", "info", "warning", "error"}}}}, {"message", {{"type", "string"}}}}}},
+       false},
+  };
+}
+
+}  // namespace aspectlab::server

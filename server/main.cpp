@@ -1,0 +1,133 @@
+// aspectlab: the command-line entry point — `serve` runs the lab server, `experiment`
+// runs batch experiments. Exit status 0 on success, 2 on bad usage or bad input.
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+
+#include <CLI/CLI.hpp>
+#include <spdlog/spdlog.h>
+
+#include "core/model/model_json.hpp"
+#include "db/store.hpp"
+#include "server/api.hpp"
+#include "server/catalog.hpp"
+#include "server/experiments.hpp"
+#include "server/net.hpp"
+
+using namespace aspectlab;
+using namespace aspectlab::server;
+
+namespace {
+
+struct ServeOptions {
+  std::string host = "127.0.0.1";
+  int port = 8080;
+  std::string db = "var/aspectlab.db";
+  std::string data = default_data_dir().string();
+  std::string web = (default_data_dir().parent_path() / "web" / "dist").string();
+  int workers = 2;
+  int threads = 2;
+};
+
+int serve(const ServeOptions& o) {
+  const std::filesystem::path db_path(o.db);
+  if (db_path.has_parent_path()) std::filesystem::create_directories(db_path.parent_path());
+  db::Store store(db_path);
+  if (store.interrupted_at_open())
+    spdlog::warn("{} trial(s) were running when the last server stopped; marked FAILED (interrupted)",
+                 store.interrupted_at_open());
+  const Catalog catalog = Catalog::load(o.data, store);
+  ChannelHub hub(lab_channels());
+  TaskQueue tasks(o.workers, 64, [&hub](const TaskInfo& t) { hub.publish("/task/status", t.to_json()); });
+  Api api({store, catalog, tasks, hub, o.web});
+
+  NetConfig cfg;
+  cfg.host = o.host;
+  cfg.port = std::uint16_t(o.port);
+  cfg.threads = o.threads;
+  NetServer net(cfg, api, hub);
+  net.run([&](std::uint16_t port) {
+    // This line is what scripts wait for; keep its form.
+    std::printf("aspectlab serving on http://%s:%u (db %s, %zu scenario(s))\n", o.host.c_str(), unsigned(port),
+                o.db.c_str(), catalog.scenarios().size());
+    std::fflush(stdout);
+  });
+  spdlog::info("shutting down");
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"aspectlab: a robot lab that learns skills, models objects and plans with them"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", git_version());
+
+  ServeOptions so;
+  auto* serve_cmd = app.add_subcommand("serve", "run the lab server (dashboard, REST, WebSocket)");
+  serve_cmd->add_option("--host", so.host, "address to bind")->capture_default_str();
+  serve_cmd->add_option("--port", so.port, "port (0 picks a free one)")->check(CLI::Range(0, 65535))->capture_default_str();
+  serve_cmd->add_option("--db", so.db, "SQLite store (created and migrated if needed)")->capture_default_str();
+  serve_cmd->add_option("--data", so.data, "data directory (models/, scenes/)")->capture_default_str();
+  serve_cmd->add_option("--web", so.web, "built web app to serve at /")->capture_default_str();
+  serve_cmd->add_option("--workers", so.workers, "task worker threads")->check(CLI::Range(1, 64))->capture_default_str();
+  serve_cmd->add_option("--threads", so.threads, "network threads")->check(CLI::Range(1, 64))->capture_default_str();
+
+  BoxRecognitionOptions bo;
+  bo.data_dir = default_data_dir().string();
+  bool list = false;
+  auto* exp_cmd = app.add_subcommand("experiment", "run a batch experiment");
+  exp_cmd->add_flag("--list", list, "list the experiments");
+  exp_cmd->require_subcommand(0, 1);
+  auto* box = exp_cmd->add_subcommand("box-recognition", "two-box recognition on the model world (Sec. 4.4.1)");
+  std::string planner_help = "planner:";
+  for (const auto& p : planner_names()) planner_help += " " + p.name;
+  box->add_option("--planner", bo.planner, planner_help)->capture_default_str();
+  box->add_option("--filter", bo.filter, "belief filter: bayes")->capture_default_str();
+  box->add_option("--trials", bo.trials, "number of trials")->check(CLI::Range(1, 1000000))->capture_default_str();
+  box->add_option("--seed", bo.seed, "root seed; trial i uses a seed derived from it")->capture_default_str();
+  box->add_option("--max-actions", bo.max_actions, "action budget per trial")->check(CLI::Range(1, 1000))->capture_default_str();
+  box->add_option("--threshold", bo.threshold, "stop when max P(object) reaches this")->check(CLI::Range(0.5, 1.0))->capture_default_str();
+  box->add_option("--db", bo.db, "store the experiment and its trials in this SQLite file");
+  box->add_option("--model", bo.model, "an object model file instead of data/models/two-boxes.json");
+  box->add_option("--data", bo.data_dir, "data directory")->capture_default_str();
+  box->add_flag("--json", bo.json, "print one JSON object instead of a table");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::fprintf(stderr, "aspectlab: %s (see --help)\n", e.what());
+    return 2;
+  }
+
+  try {
+    if (serve_cmd->parsed()) return serve(so);
+    if (exp_cmd->parsed()) {
+      if (list || !box->parsed()) {
+        for (const auto& e : experiment_names()) std::printf("%-18s %s\n", e.name.c_str(), e.description.c_str());
+        return list ? 0 : 2;
+      }
+      if (!make_planner(bo.planner, ObjectModel{})) {
+        std::string known;
+        for (const auto& p : planner_names()) known += " " + p.name;
+        std::fprintf(stderr, "aspectlab: unknown planner '%s' (known:%s)\n", bo.planner.c_str(), known.c_str());
+        return 2;
+      }
+      return run_box_recognition(bo);
+    }
+  } catch (const ModelError& e) {
+    std::fprintf(stderr, "aspectlab: %s\n", e.what());
+    return 2;
+  } catch (const std::invalid_argument& e) {
+    std::fprintf(stderr, "aspectlab: %s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "aspectlab: %s\n", e.what());
+    return 1;
+  }
+  return 2;
+}

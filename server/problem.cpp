@@ -1,0 +1,53 @@
+#include "server/problem.hpp"
+
+#include <map>
+
+namespace aspectlab::server {
+
+std::string title_for(const std::string& code) {
+  static const std::map<std::string, std::string> titles = {
+      {"malformed_json", "The request body is not valid JSON"},
+      {"unsupported_media_type", "The request body must be application/json"},
+      {"unknown_field", "The request has a field this API does not know"},
+      {"missing_field", "A required field is missing"},
+      {"wrong_type", "A field has the wrong type"},
+      {"invalid_value", "A field has a value out of range"},
+      {"unknown_kind", "Unknown task kind"},
+      {"unknown_scenario", "Unknown scenario"},
+      {"unknown_planner", "Unknown planner"},
+      {"unknown_filter", "Unknown belief filter"},
+      {"unknown_object", "Unknown object"},
+      {"unknown_world", "Unknown world"},
+      {"unknown_parameter", "Unknown query parameter"},
+      {"invalid_parameter", "Invalid query parameter"},
+      {"invalid_page_token", "Invalid page token"},
+      {"not_found", "Not found"},
+      {"method_not_allowed", "Method not allowed"},
+      {"payload_too_large", "Request body too large"},
+      {"bad_request", "Bad request"},
+      {"task_not_cancellable", "The task has already ended"},
+      {"queue_full", "Too many tasks are waiting"},
+      {"internal_error", "Internal server error"},
+  };
+  auto it = titles.find(code);
+  return it == titles.end() ? "Error" : it->second;
+}
+
+nlohmann::json problem_json(int status, const std::string& code, const std::string& detail, const std::string& pointer,
+                            const std::string& instance) {
+  nlohmann::json j = {{"type", "about:blank"}, {"status", status}, {"title", title_for(code)}, {"detail", detail},
+                      {"code", code}};
+  if (!pointer.empty()) j["pointer"] = pointer;
+  if (!instance.empty()) j["instance"] = instance;
+  return j;
+}
+
+HttpResponse problem_response(const ApiError& e, const std::string& instance) {
+  HttpResponse r;
+  r.status = e.status();
+  r.content_type = "application/problem+json";
+  r.body = problem_json(e.status(), e.code(), e.what(), e.pointer(), instance).dump();
+  return r;
+}
+
+}  // namespace aspectlab::server

@@ -1,0 +1,174 @@
+#include "server/recognize_task.hpp"
+
+#include <chrono>
+#include <random>
+#include <thread>
+
+#include "core/plan/planner_registry.hpp"
+#include "core/task/step_json.hpp"
+#include "core/world/model_world.hpp"
+#include "db/trial_recorder.hpp"
+#include "server/json_fields.hpp"
+
+namespace aspectlab::server {
+
+using nlohmann::json;
+
+json RecognizeRequest::to_json() const {
+  return {{"kind", "recognize"},
+          {"scenario", scenario},
+          {"planner", planner},
+          {"filter", filter},
+          {"world", world},
+          {"object", object ? json(*object) : json(nullptr)},
+          {"seed", seed},
+          {"max_actions", max_actions},
+          {"threshold", threshold},
+          {"step_delay_ms", step_delay_ms}};
+}
+
+namespace {
+
+template <class Entries>
+std::string list_names(const Entries& v) {
+  std::string s;
+  for (const auto& e : v) s += (s.empty() ? "" : ", ") + e;
+  return s;
+}
+
+std::vector<std::string> names_of(const std::vector<NamedEntry>& v) {
+  std::vector<std::string> out;
+  for (const NamedEntry& e : v) out.push_back(e.name);
+  return out;
+}
+
+}  // namespace
+
+RecognizeRequest parse_recognize_request(const json& body, const Catalog& catalog) {
+  JsonFields f(body);
+  RecognizeRequest r;
+  f.required_string("kind");  // checked by the caller
+  r.scenario = f.required_string("scenario");
+  r.planner = f.string("planner").value_or("mi");
+  r.filter = f.string("filter").value_or("bayes");
+  r.world = f.string("world").value_or("model");
+  r.object = f.string("object");
+  const auto seed = f.integer("seed", 0, INT64_MAX);
+  r.max_actions = int(f.integer("max_actions", 1, 1000).value_or(20));
+  r.threshold = f.number("threshold", 0.5, 1.0).value_or(0.99);
+  r.step_delay_ms = int(f.integer("step_delay_ms", 0, 10000).value_or(0));
+  f.no_other_fields();
+
+  const Scenario* s = catalog.find(r.scenario);
+  if (!s)
+    throw ApiError(422, "unknown_scenario",
+                   "no scenario '" + r.scenario + "'; known: " + list_names(catalog.names()), "/scenario");
+  if (!make_planner(r.planner, *s->model))
+    throw ApiError(422, "unknown_planner",
+                   "no planner '" + r.planner + "'; known: " + list_names(names_of(planner_names())), "/planner");
+  if (!make_filter(r.filter, *s->model))
+    throw ApiError(422, "unknown_filter",
+                   "no filter '" + r.filter + "'; known: " + list_names(names_of(filter_names())), "/filter");
+  if (r.world != "model")
+    throw ApiError(422, "unknown_world", "no world '" + r.world + "'; known: model", "/world");
+  if (r.object && !s->model->find_object(*r.object)) {
+    std::vector<std::string> objs;
+    for (const auto& o : s->model->objects) objs.push_back(o.name);
+    throw ApiError(422, "unknown_object",
+                   "scenario '" + r.scenario + "' has no object '" + *r.object + "'; known: " + list_names(objs),
+                   "/object");
+  }
+  r.seed = seed ? std::uint64_t(*seed) : std::uint64_t(std::random_device{}() & 0x7fffffff);
+  return r;
+}
+
+namespace {
+
+// Streams each step to the live channels and paces the trial for a watching person.
+class LiveSink final : public EventSink {
+ public:
+  LiveSink(ChannelHub& hub, const ObjectModel& m, std::int64_t task, std::int64_t trial, const std::string& scenario,
+           TaskContext& ctx, int max_actions, int delay_ms)
+      : hub_(hub), m_(m), task_(task), trial_(trial), scenario_(scenario), ctx_(ctx), max_(max_actions), delay_ms_(delay_ms) {}
+
+  void on_step(const Step& s) override {
+    json b = belief_to_json(m_, s.belief);
+    hub_.publish("/belief", {{"task_id", task_},
+                             {"trial_id", trial_},
+                             {"step", s.index},
+                             {"objects", b["objects"]},
+                             {"aspects", b["aspects"]},
+                             {"entropy", {{"object_bits", s.object_entropy_bits}, {"state_bits", s.state_entropy_bits}}}});
+    hub_.publish("/plan/trace", {{"task_id", task_},
+                                 {"trial_id", trial_},
+                                 {"scenario", scenario_},
+                                 {"step", step_to_json(m_, s)},
+                                 {"result", nullptr}});
+    ctx_.set_progress({{"step", s.index}, {"max_actions", max_}});
+    pause();
+  }
+
+ private:
+  void pause() {
+    using namespace std::chrono;
+    const auto until = steady_clock::now() + milliseconds(delay_ms_);
+    while (steady_clock::now() < until && !ctx_.cancel_flag().load()) std::this_thread::sleep_for(milliseconds(10));
+  }
+
+  ChannelHub& hub_;
+  const ObjectModel& m_;
+  std::int64_t task_, trial_;
+  std::string scenario_;
+  TaskContext& ctx_;
+  int max_;
+  int delay_ms_;
+};
+
+}  // namespace
+
+TaskBody make_recognize_task(RecognizeRequest req, const Scenario& scenario, db::Store& store, ChannelHub& hub) {
+  return [req = std::move(req), model = scenario.model, model_id = scenario.model_id, &store, &hub](TaskContext& ctx) {
+    auto planner = make_planner(req.planner, *model);
+    auto filter = make_filter(req.filter, *model);
+    ModelWorld world(*model);
+    Presentation presentation;
+    if (req.object) presentation.object = model->find_object(*req.object);
+
+    db::NewTrial t;
+    t.model_id = model_id;
+    t.scenario = req.scenario;
+    t.planner = req.planner;
+    t.parameters = req.to_json();
+    t.parameters["task_id"] = ctx.id();
+    t.root_seed = req.seed;
+    t.git_version = git_version();
+    t.host = host_name();
+    db::TrialRecorder recorder(store, *model, t);
+    ctx.set_trial(recorder.trial_id());
+    hub.publish("/log", {{"level", "info"},
+                         {"message", "task " + std::to_string(ctx.id()) + ": trial " + std::to_string(recorder.trial_id()) +
+                                         " started (" + req.scenario + ", " + req.planner + ", seed " +
+                                         std::to_string(req.seed) + ")"}});
+
+    LiveSink live(hub, *model, ctx.id(), recorder.trial_id(), req.scenario, ctx, req.max_actions, req.step_delay_ms);
+    FanoutSink sinks({&recorder, &live});
+    EpisodeConfig config;
+    config.max_actions = req.max_actions;
+    config.recognition_threshold = req.threshold;
+    config.cancel = &ctx.cancel_flag();
+    const EpisodeResult r = run_episode(world, *filter, *planner, sinks, presentation, req.seed, config);
+    recorder.finish(r);
+
+    const json result = result_to_json(*model, r);
+    hub.publish("/plan/trace", {{"task_id", ctx.id()}, {"trial_id", recorder.trial_id()}, {"scenario", req.scenario},
+                                {"step", nullptr}, {"result", result}});
+    hub.publish("/log", {{"level", "info"},
+                         {"message", "task " + std::to_string(ctx.id()) + ": " + std::string(to_string(r.reason)) +
+                                         ", recognized " + result["recognized"].get<std::string>() + " (truth " +
+                                         result["truth"].get<std::string>() + ") after " + std::to_string(r.actions) +
+                                         " actions"}});
+    return TaskOutcome{r.reason == StopReason::Cancelled ? TaskStatus::Cancelled : TaskStatus::Succeeded, nullptr};
+  };
+}
+
+}  // namespace aspectlab::server

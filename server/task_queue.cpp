@@ -1,0 +1,178 @@
+#include "server/task_queue.hpp"
+
+#include "db/store.hpp"
+#include "server/problem.hpp"
+
+namespace aspectlab::server {
+
+using nlohmann::json;
+
+std::string_view to_string(TaskStatus s) {
+  switch (s) {
+    case TaskStatus::Queued: return "QUEUED";
+    case TaskStatus::Running: return "RUNNING";
+    case TaskStatus::Succeeded: return "SUCCEEDED";
+    case TaskStatus::Failed: return "FAILED";
+    case TaskStatus::Cancelled: return "CANCELLED";
+  }
+  return "?";
+}
+
+json TaskInfo::to_json() const {
+  auto opt = [](const std::string& s) { return s.empty() ? json(nullptr) : json(s); };
+  return {{"id", id},
+          {"kind", kind},
+          {"status", to_string(status)},
+          {"trial_id", trial_id ? json(*trial_id) : json(nullptr)},
+          {"request", request},
+          {"progress", progress},
+          {"error", error},
+          {"created_at", created_at},
+          {"started_at", opt(started_at)},
+          {"ended_at", opt(ended_at)}};
+}
+
+struct TaskQueue::Entry {
+  TaskInfo info;
+  TaskBody body;
+  std::atomic<bool> cancel{false};
+};
+
+class TaskQueue::Context final : public TaskContext {
+ public:
+  Context(TaskQueue& q, Entry& e) : q_(q), e_(e) {}
+  std::int64_t id() const override { return e_.info.id; }
+  const std::atomic<bool>& cancel_flag() const override { return e_.cancel; }
+  void set_trial(std::int64_t t) override {
+    { std::lock_guard lock(q_.mutex_); e_.info.trial_id = t; }
+    q_.changed(e_);
+  }
+  void set_progress(json p) override {
+    { std::lock_guard lock(q_.mutex_); e_.info.progress = std::move(p); }
+    q_.changed(e_);
+  }
+
+ private:
+  TaskQueue& q_;
+  Entry& e_;
+};
+
+TaskQueue::TaskQueue(int workers, std::size_t max_waiting, std::function<void(const TaskInfo&)> on_change)
+    : max_waiting_(max_waiting), on_change_(std::move(on_change)) {
+  for (int i = 0; i < std::max(1, workers); ++i) workers_.emplace_back([this] { work(); });
+}
+
+TaskQueue::~TaskQueue() {
+  {
+    std::lock_guard lock(mutex_);
+    stopping_ = true;
+    for (auto& [id, e] : tasks_) e->cancel = true;
+  }
+  cv_.notify_all();
+  for (std::thread& t : workers_) t.join();
+}
+
+void TaskQueue::changed(const Entry& e) {
+  TaskInfo copy;
+  { std::lock_guard lock(mutex_); copy = e.info; }
+  if (on_change_) on_change_(copy);
+}
+
+std::int64_t TaskQueue::submit(std::string kind, json request, TaskBody body) {
+  auto e = std::make_shared<Entry>();
+  {
+    std::lock_guard lock(mutex_);
+    if (waiting_.size() >= max_waiting_)
+      throw QueueFull(std::to_string(waiting_.size()) + " tasks are already waiting; try again later");
+    // Keep the history bounded: forget the oldest ended tasks past kKeepEnded.
+    constexpr std::size_t kKeepEnded = 1000;
+    for (auto it = tasks_.begin(); tasks_.size() > kKeepEnded && it != tasks_.end();) {
+      const TaskStatus st = it->second->info.status;
+      if (st != TaskStatus::Queued && st != TaskStatus::Running) it = tasks_.erase(it); else ++it;
+    }
+    e->info.id = next_id_++;
+    e->info.kind = std::move(kind);
+    e->info.request = std::move(request);
+    e->info.created_at = db::utc_now_iso8601();
+    e->body = std::move(body);
+    tasks_[e->info.id] = e;
+    waiting_.push_back(e);
+  }
+  changed(*e);
+  cv_.notify_one();
+  return e->info.id;
+}
+
+std::optional<TaskInfo> TaskQueue::get(std::int64_t id) const {
+  std::lock_guard lock(mutex_);
+  auto it = tasks_.find(id);
+  if (it == tasks_.end()) return std::nullopt;
+  return it->second->info;
+}
+
+std::vector<TaskInfo> TaskQueue::list() const {
+  std::lock_guard lock(mutex_);
+  std::vector<TaskInfo> out;
+  for (auto it = tasks_.rbegin(); it != tasks_.rend(); ++it) out.push_back(it->second->info);
+  return out;
+}
+
+CancelResult TaskQueue::cancel(std::int64_t id) {
+  std::shared_ptr<Entry> e;
+  CancelResult r;
+  {
+    std::lock_guard lock(mutex_);
+    auto it = tasks_.find(id);
+    if (it == tasks_.end()) return CancelResult::NotFound;
+    e = it->second;
+    switch (e->info.status) {
+      case TaskStatus::Queued:
+        std::erase(waiting_, e);
+        e->info.status = TaskStatus::Cancelled;
+        e->info.ended_at = db::utc_now_iso8601();
+        r = CancelResult::Cancelled;
+        break;
+      case TaskStatus::Running:
+        e->cancel = true;
+        r = CancelResult::Requested;
+        break;
+      default:
+        return CancelResult::AlreadyEnded;
+    }
+  }
+  if (r == CancelResult::Cancelled) changed(*e);
+  return r;
+}
+
+void TaskQueue::work() {
+  for (;;) {
+    std::shared_ptr<Entry> e;
+    {
+      std::unique_lock lock(mutex_);
+      cv_.wait(lock, [&] { return stopping_ || !waiting_.empty(); });
+      if (stopping_) return;
+      e = waiting_.front();
+      waiting_.pop_front();
+      e->info.status = TaskStatus::Running;
+      e->info.started_at = db::utc_now_iso8601();
+    }
+    changed(*e);
+    Context ctx(*this, *e);
+    TaskOutcome out;
+    try {
+      out = e->body(ctx);
+    } catch (const std::exception& ex) {  // a task never takes a worker down
+      out = {TaskStatus::Failed, problem_json(500, "internal_error", ex.what())};
+    }
+    {
+      std::lock_guard lock(mutex_);
+      e->info.status = out.status;
+      e->info.error = out.error;
+      e->info.ended_at = db::utc_now_iso8601();
+      e->body = nullptr;
+    }
+    changed(*e);
+  }
+}
+
+}  // namespace aspectlab::server
