@@ -1,0 +1,114 @@
+// Browser end-to-end test: a real `aspectlab serve` on a free loopback port with a
+// temporary database, driven through Debian's headless Chromium by playwright-core.
+// Starts a recognition task from the dashboard, waits for the trace to show the recognised
+// object, checks it against the trial's truth, opens the stored trial, saves screenshots.
+import { spawn } from "node:child_process";
+import { mkdirSync, mkdtempSync, rmSync } from "node:fs";
+import net from "node:net";
+import os from "node:os";
+import path from "node:path";
+import test from "node:test";
+import assert from "node:assert/strict";
+import { fileURLToPath } from "node:url";
+import { chromium } from "playwright-core";
+
+const here = path.dirname(fileURLToPath(import.meta.url));
+const repo = path.resolve(here, "..", "..");
+const binary = process.env.ASPECTLAB_BINARY ?? path.join(repo, "build", "aspectlab");
+const outDir = process.env.ASPECTLAB_E2E_OUT ?? path.join(repo, "build", "e2e");
+const chromiumPath = process.env.CHROMIUM ?? "/usr/bin/chromium";
+
+function freePort() {
+  return new Promise((resolve, reject) => {
+    const s = net.createServer();
+    s.once("error", reject);
+    s.listen(0, "127.0.0.1", () => {
+      const { port } = s.address();
+      s.close(() => resolve(port));
+    });
+  });
+}
+
+async function startServer(port, dir) {
+  const child = spawn(
+    binary,
+    ["serve", "--port", String(port), "--db", path.join(dir, "e2e.db"), "--web", path.join(repo, "web", "dist"),
+     "--data", path.join(repo, "data")],
+    { stdio: ["ignore", "pipe", "pipe"] },
+  );
+  let output = "";
+  await new Promise((resolve, reject) => {
+    const timer = setTimeout(() => reject(new Error(`server did not start in 20 s:\n${output}`)), 20000);
+    const onData = (d) => {
+      output += d;
+      if (output.includes("aspectlab serving on")) {
+        clearTimeout(timer);
+        resolve();
+      }
+    };
+    child.stdout.on("data", onData);
+    child.stderr.on("data", onData);
+    child.once("exit", (code) => reject(new Error(`server exited with ${code}:\n${output}`)));
+  });
+  return child;
+}
+
+test("dashboard runs a recognition task live and shows the stored trial", async () => {
+  const dir = mkdtempSync(path.join(os.tmpdir(), "aspectlab-e2e-"));
+  mkdirSync(outDir, { recursive: true });
+  const port = await freePort();
+  const server = await startServer(port, dir);
+  const browser = await chromium.launch({
+    executablePath: chromiumPath,
+    headless: true,
+    args: ["--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run", "--disable-background-networking",
+           "--disable-component-update", "--disable-sync", "--disable-dev-shm-usage"],
+  });
+  try {
+    const page = await browser.newPage({ viewport: { width: 1400, height: 1000 } });
+    const errors = [];
+    page.on("pageerror", (e) => errors.push(String(e)));
+    const base = `http://127.0.0.1:${port}`;
+    await page.goto(base + "/");
+    await page.waitForSelector("#ws-state[data-state=connected]", { timeout: 15000 });
+
+    await page.selectOption("#scenario", "two-boxes");
+    await page.selectOption("#planner", "mi");
+    await page.selectOption("#object", "box2");
+    await page.fill("#seed", "7");
+    await page.fill("#delay", "150");
+    await page.click("#start");
+
+    // The trace fills in live, then the result line names the recognised object.
+    await page.waitForSelector("#trace-body tr[data-step='1']", { timeout: 30000 });
+    const result = await page.waitForSelector("#result[data-recognized]", { timeout: 30000 });
+    const recognized = await result.getAttribute("data-recognized");
+    const shownTruth = await result.getAttribute("data-truth");
+    await page.screenshot({ path: path.join(outDir, "dashboard.png"), fullPage: true });
+
+    // The truth comes from the server's stored trial, not from the page.
+    const task = await (await fetch(`${base}/api/v1/tasks/1`)).json();
+    assert.equal(task.status, "SUCCEEDED");
+    const trial = await (await fetch(`${base}/api/v1/trials/${task.trial_id}`)).json();
+    assert.equal(trial.result.truth, "box2", "the object presented was the one asked for");
+    assert.equal(shownTruth, trial.result.truth);
+    assert.equal(recognized, trial.result.recognized);
+    assert.equal(recognized, trial.result.truth, "MI recognises box2 with seed 7");
+    const rows = await page.locator("#trace-body tr").count();
+    assert.equal(rows, trial.steps, "one trace row per stored step");
+
+    // The stored trial appears in the list and opens into the same view.
+    const row = page.locator(`#trials-body tr[data-trial='${trial.id}']`);
+    await row.waitFor({ timeout: 10000 });
+    await row.click();
+    await page.waitForFunction(() => document.getElementById("view-label")?.textContent?.startsWith("stored trial"));
+    assert.equal(await page.locator("#trace-body tr").count(), trial.steps);
+    await page.screenshot({ path: path.join(outDir, "stored-trial.png"), fullPage: true });
+    assert.deepEqual(errors, [], "no script errors in the page");
+  } finally {
+    await browser.close();
+    server.kill("SIGTERM");
+    await new Promise((r) => server.once("exit", r));
+    rmSync(dir, { recursive: true, force: true });
+  }
+});

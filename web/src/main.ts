@@ -1,0 +1,252 @@
+// The dashboard: start a recognition task, watch its belief, entropy and plan trace live
+// over the Foxglove WebSocket, and browse stored trials over REST.
+import "./style.css";
+import { api, ApiError, type Scenario, type Step, type Task, type Trial, type TrialResult } from "./api";
+import { barChart, entropyChart } from "./charts";
+import { FoxgloveClient } from "./foxglove";
+import { bestObject, formatScores, observedPlus } from "./trace";
+
+const $ = <T extends HTMLElement>(id: string) => document.getElementById(id) as T;
+const esc = (s: string) => s.replace(/[&<>"]/g, (c) => ({ "&": "&amp;", "<": "&lt;", ">": "&gt;", '"': "&quot;" })[c]!);
+
+// ------------------------------------------------------------------ the episode view
+// One view renders both a live task and a stored trial, from the same step records.
+interface EpisodeView {
+  label: string;
+  truth?: string;
+  maxActions: number;
+  steps: Step[];
+  result: TrialResult | null;
+}
+
+let view: EpisodeView = { label: "no task yet", maxActions: 20, steps: [], result: null };
+// Live belief from /belief (only the newest matters; a slow link may skip some).
+let liveBelief: { step: number; objects: Record<string, number>; aspects: Record<string, number> } | null = null;
+let following: number | null = null; // the live task shown, if any
+let scenarios: Scenario[] = [];
+
+function renderView(): void {
+  $("view-label").textContent = view.label;
+  const last = view.steps[view.steps.length - 1];
+  const belief = liveBelief && (!last || liveBelief.step >= last.index) ? liveBelief : last?.belief;
+  $("belief-objects").innerHTML = belief ? barChart(belief.objects, { truth: view.result?.truth }) : "";
+  $("belief-aspects").innerHTML = belief ? barChart(belief.aspects, { limit: 8 }) : "";
+  $("entropy").innerHTML = entropyChart(
+    view.steps.map((s) => ({ step: s.index, object: s.entropy.object_bits, state: s.entropy.state_bits })),
+    view.maxActions,
+  );
+  const rows = view.steps.map((s) => {
+    const [obj, p] = bestObject(s);
+    const scores = formatScores(s)
+      .map((c) => `<span class="score${c.chosen ? " chosen" : ""}" title="${esc(c.action)}">${esc(c.action)} ${c.text}</span>`)
+      .join(" ");
+    return (
+      `<tr data-step="${s.index}"><td>${s.index}</td><td class="action">${esc(s.action ?? "(observe)")}</td>` +
+      `<td>${esc(observedPlus(s).join(" ") || "nothing")}</td><td>${esc(obj)} ${p.toFixed(3)}</td>` +
+      `<td class="scores">${s.index === 0 ? "" : scores}</td></tr>`
+    );
+  });
+  $("trace-body").innerHTML = rows.join("");
+  const r = view.result;
+  const res = $("result");
+  if (r) {
+    res.hidden = false;
+    res.dataset.recognized = r.recognized;
+    res.dataset.truth = r.truth;
+    res.dataset.correct = String(r.correct);
+    res.className = r.correct ? "result ok" : "result wrong";
+    res.textContent =
+      `Recognized ${r.recognized} (truth ${r.truth}) ${r.correct ? "correctly" : "WRONGLY"} after ${r.actions} ` +
+      `action${r.actions === 1 ? "" : "s"}, confidence ${r.confidence.toFixed(3)} — ${r.stop_reason.replace("_", " ")}`;
+  } else {
+    res.hidden = true;
+    delete res.dataset.recognized;
+  }
+}
+
+// ------------------------------------------------------------------ live channels
+interface TraceMessage {
+  task_id: number;
+  trial_id: number;
+  scenario: string;
+  step: Step | null;
+  result: TrialResult | null;
+}
+
+function onLive(topic: string, msg: unknown): void {
+  if (topic === "/task/status") {
+    const t = msg as Task;
+    if (following === t.id) showTaskStatus(t);
+    if (["SUCCEEDED", "FAILED", "CANCELLED"].includes(t.status)) void loadTrials();
+    return;
+  }
+  if (topic === "/belief") {
+    const b = msg as { task_id: number; step: number; objects: Record<string, number>; aspects: Record<string, number> };
+    if (b.task_id !== following) return;
+    liveBelief = b;
+    renderView();
+  } else if (topic === "/plan/trace") {
+    const m = msg as TraceMessage;
+    if (following === null) following = m.task_id; // watch whatever runs until the user starts one
+    if (m.task_id !== following) return;
+    if (m.step) {
+      if (m.step.index === 0) liveBelief = null;
+      if (m.step.index === 0) view = { label: `live: task ${m.task_id}, trial ${m.trial_id}`, maxActions: view.maxActions, steps: [], result: null };
+      view.steps = view.steps.filter((s) => s.index < m.step!.index).concat([m.step]);
+    }
+    if (m.result) view.result = m.result;
+    renderView();
+  } else if (topic === "/log") {
+    const m = msg as { level: string; message: string };
+    const li = document.createElement("li");
+    li.className = m.level;
+    li.textContent = m.message;
+    $("log").prepend(li);
+    while ($("log").childElementCount > 50) $("log").lastElementChild!.remove();
+  }
+}
+
+function showTaskStatus(t: Task): void {
+  const el = $("task-status");
+  el.dataset.status = t.status;
+  const progress = t.progress.step !== undefined ? `, step ${t.progress.step}/${t.progress.max_actions}` : "";
+  el.textContent = `task ${t.id}: ${t.status}${progress}${t.error ? ` — ${t.error.detail}` : ""}`;
+  ($("cancel") as HTMLButtonElement).disabled = !(t.status === "QUEUED" || t.status === "RUNNING");
+}
+
+// ------------------------------------------------------------------ starting a task
+function fillSelect(id: string, values: string[], labels?: string[]): void {
+  $(id).innerHTML = values.map((v, i) => `<option value="${esc(v)}">${esc(labels?.[i] ?? v)}</option>`).join("");
+}
+
+function onScenarioChange(): void {
+  const s = scenarios.find((x) => x.name === ($("scenario") as HTMLSelectElement).value);
+  fillSelect("object", [""].concat(s?.objects ?? []), ["drawn from the seed"].concat(s?.objects ?? []));
+}
+
+async function startTask(ev: Event): Promise<void> {
+  ev.preventDefault();
+  const seedText = ($("seed") as HTMLInputElement).value.trim();
+  const object = ($("object") as HTMLSelectElement).value;
+  const req: Record<string, unknown> = {
+    kind: "recognize",
+    scenario: ($("scenario") as HTMLSelectElement).value,
+    planner: ($("planner") as HTMLSelectElement).value,
+    step_delay_ms: Number(($("delay") as HTMLInputElement).value || 0),
+  };
+  if (object) req.object = object;
+  if (seedText) req.seed = Number(seedText);
+  $("form-error").textContent = "";
+  try {
+    const t = await api.startTask(req);
+    following = t.id;
+    liveBelief = null;
+    view = { label: `live: task ${t.id}`, maxActions: 20, steps: [], result: null };
+    renderView();
+    showTaskStatus(t);
+  } catch (e) {
+    $("form-error").textContent = e instanceof ApiError ? `${e.problem.detail} (${e.problem.code})` : String(e);
+  }
+}
+
+async function cancelTask(): Promise<void> {
+  if (following === null) return;
+  try {
+    showTaskStatus(await api.cancelTask(following));
+  } catch (e) {
+    $("form-error").textContent = e instanceof ApiError ? e.problem.detail : String(e);
+  }
+}
+
+// ------------------------------------------------------------------ stored trials
+const pageTokens: (string | null)[] = [null]; // token of each page shown so far
+let pageIndex = 0;
+let nextToken: string | null = null;
+
+async function loadTrials(): Promise<void> {
+  const q: Record<string, string> = { page_size: "10" };
+  const token = pageTokens[pageIndex];
+  if (token) q.page_token = token;
+  const planner = ($("filter-planner") as HTMLSelectElement).value;
+  const status = ($("filter-status") as HTMLSelectElement).value;
+  if (planner) q.planner = planner;
+  if (status) q.status = status;
+  const page = await api.trials(q);
+  nextToken = page.next_page_token;
+  $("trials-body").innerHTML = page.trials.map(trialRow).join("") || `<tr><td colspan="8">no trials yet</td></tr>`;
+  ($("trials-newer") as HTMLButtonElement).disabled = pageIndex === 0;
+  ($("trials-older") as HTMLButtonElement).disabled = !nextToken;
+  $("trials-page").textContent = `page ${pageIndex + 1}`;
+}
+
+function trialRow(t: Trial): string {
+  const r = t.result;
+  const verdict = r ? (r.correct ? "✓" : "✗") : "";
+  return (
+    `<tr class="trial" data-trial="${t.id}"><td>${t.id}</td><td>${esc(t.scenario)}</td><td>${esc(t.planner)}</td>` +
+    `<td>${t.root_seed}</td><td>${esc(t.status)}${t.status_detail ? ` (${esc(t.status_detail)})` : ""}</td>` +
+    `<td>${r ? `${esc(r.recognized)} ${verdict}` : ""}</td><td>${r ? esc(r.truth) : ""}</td><td>${r ? r.actions : ""}</td></tr>`
+  );
+}
+
+async function openTrial(id: number): Promise<void> {
+  const [trial, steps] = await Promise.all([api.trial(id), api.steps(id)]);
+  following = -1; // stop following live tasks until the user starts one
+  liveBelief = null;
+  view = {
+    label: `stored trial ${trial.id}: ${trial.scenario}, ${trial.planner}, seed ${trial.root_seed}`,
+    maxActions: Number(trial.parameters.max_actions ?? 20),
+    steps: steps.steps,
+    result: trial.result,
+  };
+  renderView();
+}
+
+// ------------------------------------------------------------------ start-up
+async function init(): Promise<void> {
+  $("task-form").addEventListener("submit", (e) => void startTask(e));
+  $("cancel").addEventListener("click", () => void cancelTask());
+  $("scenario").addEventListener("change", onScenarioChange);
+  $("trials-older").addEventListener("click", () => {
+    if (!nextToken) return;
+    pageTokens[++pageIndex] = nextToken;
+    void loadTrials();
+  });
+  $("trials-newer").addEventListener("click", () => {
+    if (pageIndex > 0) pageIndex--;
+    void loadTrials();
+  });
+  for (const id of ["filter-planner", "filter-status"])
+    $(id).addEventListener("change", () => {
+      pageIndex = 0;
+      void loadTrials();
+    });
+  $("trials-body").addEventListener("click", (e) => {
+    const row = (e.target as HTMLElement).closest("tr[data-trial]") as HTMLElement | null;
+    if (row) void openTrial(Number(row.dataset.trial));
+  });
+
+  const [sc, pl] = await Promise.all([api.scenarios(), api.planners()]);
+  scenarios = sc.scenarios;
+  fillSelect("scenario", scenarios.map((s) => s.name));
+  fillSelect("planner", pl.planners.map((p) => p.name), pl.planners.map((p) => `${p.name} — ${p.description}`));
+  fillSelect("filter-planner", [""].concat(pl.planners.map((p) => p.name)), ["any planner"].concat(pl.planners.map((p) => p.name)));
+  onScenarioChange();
+  renderView();
+  await loadTrials();
+
+  const wsUrl = `${location.protocol === "https:" ? "wss" : "ws"}://${location.host}/ws`;
+  new FoxgloveClient(
+    wsUrl,
+    ["/task/status", "/belief", "/plan/trace", "/log"],
+    onLive,
+    (state) => {
+      const el = $("ws-state");
+      el.textContent = state;
+      el.dataset.state = state.startsWith("connected") ? "connected" : "down";
+    },
+    (s) => onLive("/log", { level: s.level >= 2 ? "error" : s.level === 1 ? "warning" : "info", message: s.message }),
+  ).connect();
+}
+
+void init();
