@@ -137,9 +137,10 @@ int Store::mark_interrupted() {
   {
     Statement q(c_, "SELECT id, host, runner_pid FROM trials WHERE status = 'RUNNING'");
     while (q.step())
-      if (q.text(1) != host || !process_alive(q.int64(2)) || q.int64(2) == getpid()) dead.push_back(q.int64(0));
+      if (q.text(1) != host || !process_alive(q.int64(2))) dead.push_back(q.int64(0));
   }
   // A trial from another host cannot be checked; it is marked too, since this file is local.
+  // (A dead runner's pid reused by a live process leaves its trial RUNNING until that one ends.)
   for (std::int64_t id : dead)
     Statement(c_,
               "UPDATE trials SET status = 'FAILED', status_detail = 'interrupted', ended_at = ? "

@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include <CLI/CLI.hpp>
+#include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 
 #include "core/model/model_json.hpp"
@@ -59,6 +60,7 @@ int serve(const ServeOptions& o) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  spdlog::set_default_logger(spdlog::stderr_color_mt("aspectlab"));  // stdout is for results
   CLI::App app{"aspectlab: a robot lab that learns skills, models objects and plans with them"};
   app.require_subcommand(1);
   app.set_version_flag("--version", git_version());

@@ -4,5 +4,5 @@ add_library(aspectlab::sim ALIAS aspectlab_sim)
 target_include_directories(aspectlab_sim PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(aspectlab_sim
   PUBLIC aspectlab::core opencv_core
-  PRIVATE PkgConfig::ODE apriltag::apriltag opencv_imgproc)
+  PRIVATE PkgConfig::ODE apriltag::apriltag apriltag::apriltag-utils opencv_imgproc)
 target_compile_options(aspectlab_sim PRIVATE -Wall -Wextra)

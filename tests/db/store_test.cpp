@@ -1,1 +1,201 @@
+#include "db/store.hpp"
+
+#include <csignal>
+#include <filesystem>
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <gtest/gtest.h>
+
+#include "db/migrations.hpp"
+#include "db/trial_recorder.hpp"
+
+namespace aspectlab::db {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+class StoreTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("aspectlab-store-" + std::to_string(getpid()) + "-" +
+                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+    file_ = dir_ / "lab.db";
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  NewTrial trial(const std::string& planner = "mi") {
+    NewTrial t;
+    t.scenario = "two-boxes";
+    t.planner = planner;
+    t.parameters = {{"seed", 7}};
+    t.root_seed = 7;
+    t.git_version = "test";
+    return t;
+  }
+
+  fs::path dir_, file_;
+};
+
+TEST_F(StoreTest, MigratesAnEmptyFileToTheLatestSchema) {
+  Store s(file_);
+  EXPECT_EQ(s.schema_version(), int(migrations().size()));
+  // Opening again applies nothing twice.
+  Store again(file_);
+  EXPECT_EQ(again.schema_version(), int(migrations().size()));
+  EXPECT_TRUE(fs::exists(dir_ / "lab.db-wal"));  // WAL journal
+}
+
+TEST_F(StoreTest, RefusesADatabaseFromANewerBuild) {
+  { Store s(file_); }
+  {
+    Connection c(file_.string());
+    Statement(c, "INSERT INTO schema_version (version) VALUES (99)").run();
+  }
+  EXPECT_THROW(Store s(file_), DbError);
+}
+
+TEST_F(StoreTest, ModelsAreImmutableVersions) {
+  Store s(file_);
+  const json v1 = {{"a", 1}};
+  const auto id1 = s.put_model("boxes", "file:boxes.json", v1);
+  EXPECT_EQ(s.put_model("boxes", "file:boxes.json", v1), id1);  // unchanged: same version
+  const auto id2 = s.put_model("boxes", "learned:3", {{"a", 2}});
+  EXPECT_NE(id1, id2);
+  auto m1 = s.model(id1), m2 = s.model(id2);
+  ASSERT_TRUE(m1 && m2);
+  EXPECT_EQ(m1->version, 1);
+  EXPECT_EQ(m2->version, 2);
+  EXPECT_EQ(m1->body, v1);
+  EXPECT_EQ(s.models().size(), 2u);
+  EXPECT_FALSE(s.model(999));
+}
+
+TEST_F(StoreTest, RecordsATrialWithItsStepsAndResult) {
+  Store s(file_);
+  const auto id = s.begin_trial(trial());
+  s.append_step(id, 0, std::nullopt, {{"index", 0}});
+  s.append_step(id, 1, "PULL", {{"index", 1}});
+  EXPECT_THROW(s.append_step(id, 1, "PULL", {{"index", 1}}), DbError);  // one row per step
+  EXPECT_THROW(s.append_step(999, 0, std::nullopt, json::object()), DbError);  // foreign key
+  s.finish_trial(id, RunStatus::Succeeded, std::nullopt, {{"correct", true}});
+  const auto t = s.trial(id);
+  ASSERT_TRUE(t);
+  EXPECT_EQ(t->status, RunStatus::Succeeded);
+  EXPECT_EQ(t->step_count, 2);
+  EXPECT_EQ(t->root_seed, 7u);
+  EXPECT_TRUE(t->result["correct"].get<bool>());
+  EXPECT_TRUE(t->ended_at);
+  const auto steps = s.steps(id);
+  ASSERT_EQ(steps.size(), 2u);
+  EXPECT_EQ(steps[1].action, "PULL");
+}
+
+TEST_F(StoreTest, PagesAndFiltersTrialsNewestFirst) {
+  Store s(file_);
+  for (int i = 0; i < 7; ++i) {
+    const auto id = s.begin_trial(trial(i % 2 ? "random" : "mi"));
+    s.finish_trial(id, RunStatus::Succeeded, std::nullopt, nullptr);
+  }
+  auto p1 = s.trials({}, 3, std::nullopt);
+  ASSERT_EQ(p1.trials.size(), 3u);
+  EXPECT_EQ(p1.trials[0].id, 7);
+  ASSERT_TRUE(p1.next_page_token);
+  auto p2 = s.trials({}, 3, p1.next_page_token);
+  auto p3 = s.trials({}, 3, p2.next_page_token);
+  EXPECT_EQ(p2.trials[0].id, 4);
+  ASSERT_EQ(p3.trials.size(), 1u);
+  EXPECT_FALSE(p3.next_page_token);
+
+  TrialFilter f;
+  f.planner = "random";
+  auto r = s.trials(f, 10, std::nullopt);
+  EXPECT_EQ(r.trials.size(), 3u);
+  for (const auto& t : r.trials) EXPECT_EQ(t.planner, "random");
+  f.status = RunStatus::Failed;
+  EXPECT_TRUE(s.trials(f, 10, std::nullopt).trials.empty());
+  EXPECT_THROW(s.trials({}, 3, std::string("garbage")), InvalidPageToken);
+}
+
+TEST_F(StoreTest, RefusesASeedThatDoesNotFitAnSqliteInteger) {
+  Store s(file_);
+  NewTrial t = trial();
+  t.root_seed = ~0ULL;
+  EXPECT_THROW(s.begin_trial(t), std::invalid_argument);
+}
+
+// A real process writes steps and is killed with SIGKILL mid-trial: what it committed is
+// there, nothing is corrupt, and the trial reads FAILED (interrupted) once reopened.
+TEST_F(StoreTest, ATrialOfAKilledProcessIsMarkedInterruptedAndKeepsItsSteps) {
+  { Store s(file_); }
+  const pid_t child = fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    Store s(file_);
+    const auto id = s.begin_trial(trial());
+    for (int i = 0; i < 3; ++i) s.append_step(id, i, std::nullopt, {{"index", i}});
+    ::raise(SIGKILL);  // no destructor, no rollback, no clean close
+    _exit(0);
+  }
+  int status = 0;
+  waitpid(child, &status, 0);
+  ASSERT_TRUE(WIFSIGNALED(status));
+  ASSERT_EQ(WTERMSIG(status), SIGKILL);
+
+  Store s(file_);
+  EXPECT_EQ(s.interrupted_at_open(), 1);
+  const auto t = s.trial(1);
+  ASSERT_TRUE(t);
+  EXPECT_EQ(t->status, RunStatus::Failed);
+  EXPECT_EQ(t->status_detail, "interrupted");
+  EXPECT_EQ(s.steps(1).size(), 3u);
+  Connection c(file_.string());
+  Statement q(c, "PRAGMA integrity_check");
+  ASSERT_TRUE(q.step());
+  EXPECT_EQ(q.text(0), "ok");
+}
+
+TEST_F(StoreTest, ATrialOfALiveProcessIsLeftRunningUntilThatProcessDies) {
+  { Store s(file_); }
+  int ready[2];
+  ASSERT_EQ(pipe(ready), 0);
+  const pid_t child = fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    Store s(file_);
+    s.begin_trial(trial());
+    (void)!write(ready[1], "x", 1);
+    for (;;) pause();  // a long trial
+  }
+  char c;
+  ASSERT_EQ(read(ready[0], &c, 1), 1);
+  {
+    Store s(file_);
+    EXPECT_EQ(s.interrupted_at_open(), 0);
+    EXPECT_EQ(s.trial(1)->status, RunStatus::Running);
+  }
+  kill(child, SIGKILL);
+  waitpid(child, nullptr, 0);
+  Store s(file_);
+  EXPECT_EQ(s.trial(1)->status, RunStatus::Failed);
+  close(ready[0]);
+  close(ready[1]);
+}
+
+TEST_F(StoreTest, ARecorderThatIsNotFinishedMarksItsTrialFailed) {
+  Store s(file_);
+  std::int64_t id;
+  {
+    ObjectModel m;
+    TrialRecorder r(s, m, trial());
+    id = r.trial_id();
+  }
+  EXPECT_EQ(s.trial(id)->status, RunStatus::Failed);
+  EXPECT_EQ(s.trial(id)->status_detail, "aborted before the episode ended");
+}
+
+}  // namespace
+}  // namespace aspectlab::db

@@ -1,1 +1,331 @@
+// Every REST route and every error class, against a real server over loopback.
+#include <thread>
+
 #include <gtest/gtest.h>
+
+#include "test_client.hpp"
+
+namespace aspectlab::testing {
+namespace {
+
+using nlohmann::json;
+
+class Api : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() { server_ = new ServerProcess(); }
+  static void TearDownTestSuite() {
+    delete server_;
+    server_ = nullptr;
+  }
+  static std::uint16_t port() { return server_->port(); }
+
+  static json start(const json& body) {
+    const HttpResult r = http(port(), "POST", "/api/v1/tasks", body.dump());
+    EXPECT_EQ(r.status, 202) << r.body;
+    return r.json();
+  }
+  static int trial_count() {
+    int n = 0;
+    std::string token;
+    for (;;) {
+      const json page = http(port(), "GET", "/api/v1/trials?page_size=200" + (token.empty() ? "" : "&page_token=" + token)).json();
+      n += int(page["trials"].size());
+      if (page["next_page_token"].is_null()) return n;
+      token = page["next_page_token"];
+    }
+  }
+
+  static ServerProcess* server_;
+};
+ServerProcess* Api::server_ = nullptr;
+
+void expect_problem(const HttpResult& r, int status, const std::string& code, const std::string& pointer = "") {
+  EXPECT_EQ(r.status, status) << r.body;
+  EXPECT_EQ(r.header("content-type"), "application/problem+json") << r.body;
+  const json p = json::parse(r.body);
+  EXPECT_EQ(p["status"], status);
+  EXPECT_EQ(p["code"], code) << r.body;
+  EXPECT_TRUE(p["title"].is_string() && !p["title"].get<std::string>().empty());
+  EXPECT_TRUE(p["detail"].is_string() && !p["detail"].get<std::string>().empty());
+  if (!pointer.empty()) EXPECT_EQ(p.value("pointer", ""), pointer) << r.body;
+}
+
+TEST_F(Api, HealthzReportsTheSchemaAndScenarios) {
+  const HttpResult r = http(port(), "GET", "/healthz");
+  ASSERT_EQ(r.status, 200);
+  const json j = r.json();
+  EXPECT_EQ(j["status"], "ok");
+  EXPECT_EQ(j["schema_version"], 1);
+  EXPECT_EQ(j["scenarios"], json::array({"two-boxes"}));
+}
+
+TEST_F(Api, ServesTheOpenApiDocument) {
+  const HttpResult r = http(port(), "GET", "/api/openapi.json");
+  ASSERT_EQ(r.status, 200);
+  EXPECT_EQ(r.json()["openapi"], "3.1.0");
+}
+
+TEST_F(Api, ListsScenariosAndPlanners) {
+  const json s = http(port(), "GET", "/api/v1/scenarios").json();
+  ASSERT_EQ(s["scenarios"].size(), 1u);
+  EXPECT_EQ(s["scenarios"][0]["name"], "two-boxes");
+  EXPECT_EQ(s["scenarios"][0]["objects"], json::array({"box1", "box2"}));
+  EXPECT_GT(s["scenarios"][0]["model_id"].get<int>(), 0);
+  const json p = http(port(), "GET", "/api/v1/planners").json();
+  std::set<std::string> names;
+  for (const auto& e : p["planners"]) names.insert(e["name"]);
+  EXPECT_TRUE(names.count("mi") && names.count("random"));
+  EXPECT_EQ(p["filters"][0]["name"], "bayes");
+}
+
+TEST_F(Api, ARecognitionTaskRunsToAStoredTrialWithItsResult) {
+  const HttpResult r = http(port(), "POST", "/api/v1/tasks",
+                            R"({"kind":"recognize","scenario":"two-boxes","planner":"mi","object":"box2","seed":7})");
+  ASSERT_EQ(r.status, 202) << r.body;
+  const json accepted = r.json();
+  EXPECT_EQ(r.header("location"), "/api/v1/tasks/" + std::to_string(accepted["id"].get<int>()));
+
+  const json task = wait_task(port(), accepted["id"]);
+  ASSERT_EQ(task["status"], "SUCCEEDED") << task.dump();
+  ASSERT_TRUE(task["trial_id"].is_number());
+  const json trial = http(port(), "GET", "/api/v1/trials/" + std::to_string(task["trial_id"].get<int>())).json();
+  EXPECT_EQ(trial["status"], "SUCCEEDED");
+  EXPECT_EQ(trial["scenario"], "two-boxes");
+  EXPECT_EQ(trial["planner"], "mi");
+  EXPECT_EQ(trial["root_seed"], 7);
+  EXPECT_EQ(trial["parameters"]["object"], "box2");
+  EXPECT_FALSE(trial["git_version"].get<std::string>().empty());
+  EXPECT_FALSE(trial["host"].get<std::string>().empty());
+  const json result = trial["result"];
+  EXPECT_EQ(result["truth"], "box2");
+  EXPECT_EQ(result["recognized"], "box2");
+  EXPECT_EQ(result["correct"], true);
+  EXPECT_GE(result["actions"].get<int>(), 1);
+
+  const json steps = http(port(), "GET", "/api/v1/trials/" + std::to_string(trial["id"].get<int>()) + "/steps").json();
+  ASSERT_EQ(int(steps["steps"].size()), result["actions"].get<int>() + 1);
+  EXPECT_TRUE(steps["steps"][0]["action"].is_null());
+  const json last = steps["steps"].back();
+  EXPECT_GE(last["belief"]["objects"]["box2"].get<double>(), 0.99);
+  EXPECT_EQ(last["scores"].size(), 9u);  // MI of every candidate action
+
+  // The same seed replays the same trial.
+  const json again = wait_task(port(), start({{"kind", "recognize"}, {"scenario", "two-boxes"}, {"object", "box2"}, {"seed", 7}})["id"]);
+  const json steps2 = http(port(), "GET", "/api/v1/trials/" + std::to_string(again["trial_id"].get<int>()) + "/steps").json();
+  EXPECT_EQ(steps2["steps"], steps["steps"]);
+
+  const json tasks = http(port(), "GET", "/api/v1/tasks").json();
+  EXPECT_GE(tasks["tasks"].size(), 2u);
+}
+
+TEST_F(Api, ASeedIsDrawnWhenNoneIsGivenAndRecorded) {
+  const json t = wait_task(port(), start({{"kind", "recognize"}, {"scenario", "two-boxes"}})["id"]);
+  ASSERT_EQ(t["status"], "SUCCEEDED");
+  EXPECT_TRUE(t["request"]["seed"].is_number_unsigned());
+  const json trial = http(port(), "GET", "/api/v1/trials/" + std::to_string(t["trial_id"].get<int>())).json();
+  EXPECT_EQ(trial["root_seed"], t["request"]["seed"]);
+}
+
+TEST_F(Api, CancellingARunningTaskStopsItAndRecordsTheTrialCancelled) {
+  const json t = start({{"kind", "recognize"}, {"scenario", "two-boxes"}, {"seed", 3}, {"threshold", 1.0},
+                        {"max_actions", 1000}, {"step_delay_ms", 200}});
+  const std::string id = std::to_string(t["id"].get<int>());
+  // Wait until it runs.
+  for (int i = 0; i < 200 && http(port(), "GET", "/api/v1/tasks/" + id).json()["status"] != "RUNNING"; ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  const HttpResult c = http(port(), "POST", "/api/v1/tasks/" + id + ":cancel");
+  EXPECT_EQ(c.status, 202) << c.body;
+  const json done = wait_task(port(), t["id"]);
+  EXPECT_EQ(done["status"], "CANCELLED");
+  const json trial = http(port(), "GET", "/api/v1/trials/" + std::to_string(done["trial_id"].get<int>())).json();
+  EXPECT_EQ(trial["status"], "CANCELLED");
+  EXPECT_EQ(trial["result"]["stop_reason"], "cancelled");
+  EXPECT_LT(trial["result"]["actions"].get<int>(), 1000);
+
+  expect_problem(http(port(), "POST", "/api/v1/tasks/" + id + ":cancel"), 409, "task_not_cancellable");
+  expect_problem(http(port(), "POST", "/api/v1/tasks/99999:cancel"), 404, "not_found");
+}
+
+TEST_F(Api, CancellingAQueuedTaskEndsItAtOnce) {
+  // Two workers: two slow tasks occupy them, the third waits.
+  json slow = {{"kind", "recognize"}, {"scenario", "two-boxes"}, {"threshold", 1.0}, {"max_actions", 1000}, {"step_delay_ms", 100}};
+  const json a = start(slow), b = start(slow), c = start(slow);
+  const std::string cid = std::to_string(c["id"].get<int>());
+  EXPECT_EQ(http(port(), "GET", "/api/v1/tasks/" + cid).json()["status"], "QUEUED");
+  const HttpResult r = http(port(), "POST", "/api/v1/tasks/" + cid + ":cancel");
+  EXPECT_EQ(r.status, 200) << r.body;
+  EXPECT_EQ(r.json()["status"], "CANCELLED");
+  EXPECT_TRUE(r.json()["trial_id"].is_null());  // it never ran, so it has no trial
+  for (const json& t : {a, b}) http(port(), "POST", "/api/v1/tasks/" + std::to_string(t["id"].get<int>()) + ":cancel");
+  EXPECT_EQ(wait_task(port(), a["id"])["status"], "CANCELLED");
+  EXPECT_EQ(wait_task(port(), b["id"])["status"], "CANCELLED");
+}
+
+TEST_F(Api, TrialsArePagedAndFiltered) {
+  for (int i = 0; i < 3; ++i) wait_task(port(), start({{"kind", "recognize"}, {"scenario", "two-boxes"}, {"planner", "random"}, {"seed", 100 + i}})["id"]);
+  const json p1 = http(port(), "GET", "/api/v1/trials?page_size=2").json();
+  ASSERT_EQ(p1["trials"].size(), 2u);
+  ASSERT_TRUE(p1["next_page_token"].is_string());
+  const json p2 = http(port(), "GET", "/api/v1/trials?page_size=2&page_token=" + p1["next_page_token"].get<std::string>()).json();
+  ASSERT_FALSE(p2["trials"].empty());
+  EXPECT_LT(p2["trials"][0]["id"].get<int>(), p1["trials"][1]["id"].get<int>());
+
+  const json random = http(port(), "GET", "/api/v1/trials?planner=random&status=SUCCEEDED&scenario=two-boxes").json();
+  ASSERT_GE(random["trials"].size(), 3u);
+  for (const auto& t : random["trials"]) {
+    EXPECT_EQ(t["planner"], "random");
+    EXPECT_EQ(t["status"], "SUCCEEDED");
+  }
+  EXPECT_TRUE(http(port(), "GET", "/api/v1/trials?scenario=nowhere").json()["trials"].empty());
+
+  expect_problem(http(port(), "GET", "/api/v1/trials?page_size=0"), 400, "invalid_parameter");
+  expect_problem(http(port(), "GET", "/api/v1/trials?page_size=abc"), 400, "invalid_parameter");
+  expect_problem(http(port(), "GET", "/api/v1/trials?page_token=zzz"), 400, "invalid_page_token");
+  expect_problem(http(port(), "GET", "/api/v1/trials?status=DONE"), 400, "invalid_parameter");
+  expect_problem(http(port(), "GET", "/api/v1/trials?colour=red"), 400, "unknown_parameter");
+  expect_problem(http(port(), "GET", "/api/v1/trials?planner=mi&planner=random"), 400, "invalid_parameter");
+}
+
+TEST_F(Api, ModelsAreServedByVersion) {
+  const json list = http(port(), "GET", "/api/v1/models").json();
+  ASSERT_GE(list["models"].size(), 1u);
+  const json m0 = list["models"][0];
+  EXPECT_EQ(m0["name"], "two-boxes");
+  EXPECT_EQ(m0["version"], 1);
+  const json m = http(port(), "GET", "/api/v1/models/" + std::to_string(m0["id"].get<int>())).json();
+  EXPECT_EQ(m["model"]["format"], "aspectlab.model/1");
+  EXPECT_EQ(m["model"]["objects"].size(), 2u);
+}
+
+TEST_F(Api, UnknownIdsAreNotFound) {
+  expect_problem(http(port(), "GET", "/api/v1/tasks/424242"), 404, "not_found");
+  expect_problem(http(port(), "GET", "/api/v1/tasks/abc"), 404, "not_found");
+  expect_problem(http(port(), "GET", "/api/v1/trials/424242"), 404, "not_found");
+  expect_problem(http(port(), "GET", "/api/v1/trials/424242/steps"), 404, "not_found");
+  expect_problem(http(port(), "GET", "/api/v1/trials/-1"), 404, "not_found");
+  expect_problem(http(port(), "GET", "/api/v1/models/424242"), 404, "not_found");
+  expect_problem(http(port(), "GET", "/api/v1/nothing"), 404, "not_found");
+}
+
+TEST_F(Api, WrongMethodsAreRefusedWithAllow) {
+  const HttpResult r = http(port(), "DELETE", "/api/v1/trials");
+  expect_problem(r, 405, "method_not_allowed");
+  EXPECT_EQ(r.header("allow"), "GET");
+  const HttpResult t = http(port(), "PUT", "/api/v1/tasks", "{}");
+  expect_problem(t, 405, "method_not_allowed");
+  EXPECT_EQ(t.header("allow"), "GET, POST");
+  expect_problem(http(port(), "GET", "/api/v1/tasks/1:cancel"), 405, "method_not_allowed");
+}
+
+struct BadTask {
+  std::string name, body;
+  int status;
+  std::string code, pointer;
+};
+
+class ApiBadTasks : public Api, public ::testing::WithParamInterface<BadTask> {};
+
+TEST_P(ApiBadTasks, AreRefusedWithAStableCodeAndLeaveNothingBehind) {
+  const int before = trial_count();
+  const HttpResult r = http(port(), "POST", "/api/v1/tasks", GetParam().body);
+  expect_problem(r, GetParam().status, GetParam().code, GetParam().pointer);
+  EXPECT_EQ(trial_count(), before);
+  EXPECT_EQ(http(port(), "GET", "/healthz").status, 200);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    EveryErrorClass, ApiBadTasks,
+    ::testing::Values(
+        BadTask{"malformed_json", R"({"kind": "recognize", )", 400, "malformed_json", ""},
+        BadTask{"not_an_object", R"([1, 2])", 422, "wrong_type", ""},
+        BadTask{"missing_kind", R"({"scenario": "two-boxes"})", 422, "missing_field", "/kind"},
+        BadTask{"unknown_kind", R"({"kind": "dance", "scenario": "two-boxes"})", 422, "unknown_kind", "/kind"},
+        BadTask{"missing_scenario", R"({"kind": "recognize"})", 422, "missing_field", "/scenario"},
+        BadTask{"unknown_field", R"({"kind": "recognize", "scenario": "two-boxes", "colour": "red"})", 422, "unknown_field", "/colour"},
+        BadTask{"wrong_type_seed", R"({"kind": "recognize", "scenario": "two-boxes", "seed": "seven"})", 422, "wrong_type", "/seed"},
+        BadTask{"wrong_type_scenario", R"({"kind": "recognize", "scenario": 5})", 422, "wrong_type", "/scenario"},
+        BadTask{"negative_seed", R"({"kind": "recognize", "scenario": "two-boxes", "seed": -1})", 422, "invalid_value", "/seed"},
+        BadTask{"huge_seed", R"({"kind": "recognize", "scenario": "two-boxes", "seed": 18446744073709551615})", 422, "invalid_value", "/seed"},
+        BadTask{"fractional_seed", R"({"kind": "recognize", "scenario": "two-boxes", "seed": 1.5})", 422, "wrong_type", "/seed"},
+        BadTask{"zero_budget", R"({"kind": "recognize", "scenario": "two-boxes", "max_actions": 0})", 422, "invalid_value", "/max_actions"},
+        BadTask{"threshold_range", R"({"kind": "recognize", "scenario": "two-boxes", "threshold": 2})", 422, "invalid_value", "/threshold"},
+        BadTask{"unknown_scenario", R"({"kind": "recognize", "scenario": "three-boxes"})", 422, "unknown_scenario", "/scenario"},
+        BadTask{"unknown_planner", R"({"kind": "recognize", "scenario": "two-boxes", "planner": "oracle"})", 422, "unknown_planner", "/planner"},
+        BadTask{"unknown_filter", R"({"kind": "recognize", "scenario": "two-boxes", "filter": "kalman"})", 422, "unknown_filter", "/filter"},
+        BadTask{"unknown_object", R"({"kind": "recognize", "scenario": "two-boxes", "object": "box9"})", 422, "unknown_object", "/object"},
+        BadTask{"unknown_world", R"({"kind": "recognize", "scenario": "two-boxes", "world": "moon"})", 422, "unknown_world", "/world"}),
+    [](const auto& info) { return info.param.name; });
+
+TEST_F(Api, ABodyThatIsNotJsonMediaTypeIsRefused) {
+  expect_problem(http(port(), "POST", "/api/v1/tasks", R"({"kind":"recognize","scenario":"two-boxes"})", "text/plain"),
+                 415, "unsupported_media_type");
+}
+
+TEST_F(Api, AnOversizedBodyIsRefused) {
+  const std::string big = R"({"kind":"recognize","scenario":"two-boxes","pad":")" + std::string(100 * 1024, 'x') + "\"}";
+  const std::string raw = "POST /api/v1/tasks HTTP/1.1\r\nHost: x\r\nContent-Type: application/json\r\nContent-Length: " +
+                          std::to_string(big.size()) + "\r\n\r\n" + big;
+  const std::string answer = raw_http(port(), raw);
+  EXPECT_EQ(answer.rfind("HTTP/1.1 413", 0), 0u) << answer.substr(0, 200);
+  EXPECT_NE(answer.find("\"code\":\"payload_too_large\""), std::string::npos);
+  EXPECT_EQ(http(port(), "GET", "/healthz").status, 200);
+}
+
+TEST_F(Api, GarbageOnTheSocketGetsA400AndTheServerStaysUp) {
+  const std::string answer = raw_http(port(), "NOT HTTP AT ALL\r\n\r\n");
+  EXPECT_EQ(answer.rfind("HTTP/1.1 400", 0), 0u) << answer;
+  raw_http(port(), std::string("\x00\xff\xfe garbage", 12));
+  EXPECT_EQ(http(port(), "GET", "/healthz").status, 200);
+}
+
+TEST_F(Api, ServesTheWebAppAndNothingOutsideIt) {
+  const HttpResult index = http(port(), "GET", "/");
+  EXPECT_EQ(index.status, 200);
+  EXPECT_EQ(index.header("content-type"), "text/html; charset=utf-8");
+  EXPECT_NE(index.body.find("<title>t</title>"), std::string::npos);
+  const HttpResult js = http(port(), "GET", "/assets/app-1234.js");
+  EXPECT_EQ(js.status, 200);
+  EXPECT_EQ(js.header("content-type"), "text/javascript; charset=utf-8");
+  EXPECT_NE(js.header("cache-control").find("immutable"), std::string::npos);
+  const HttpResult head = http(port(), "HEAD", "/");
+  EXPECT_EQ(head.status, 200);
+  expect_problem(http(port(), "GET", "/../lab.db"), 404, "not_found");
+  expect_problem(http(port(), "GET", "/%2e%2e/lab.db"), 404, "not_found");
+  expect_problem(http(port(), "GET", "/missing.js"), 404, "not_found");
+  expect_problem(http(port(), "POST", "/index.html", "{}"), 405, "method_not_allowed");
+}
+
+// A server killed with SIGKILL mid-trial: after a restart on the same file, the trial reads
+// FAILED (interrupted) and keeps the steps written before the kill.
+TEST(ApiRestart, ATrialRunningWhenTheServerDiedShowsAsInterrupted) {
+  const auto db = std::filesystem::temp_directory_path() / ("aspectlab-restart-" + std::to_string(getpid()) + ".db");
+  std::filesystem::remove(db);
+  ServerProcess a(db);
+  const HttpResult r = http(a.port(), "POST", "/api/v1/tasks",
+                            R"({"kind":"recognize","scenario":"two-boxes","seed":5,"threshold":1.0,"max_actions":1000,"step_delay_ms":50})");
+  ASSERT_EQ(r.status, 202);
+  const std::string id = std::to_string(r.json()["id"].get<int>());
+  json t;
+  for (int i = 0; i < 300; ++i) {
+    t = http(a.port(), "GET", "/api/v1/tasks/" + id).json();
+    if (t["progress"].value("step", 0) >= 3) break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  ASSERT_EQ(t["status"], "RUNNING");
+  const int trial = t["trial_id"];
+  a.kill_hard();
+
+  ServerProcess b(db);
+  const json after = http(b.port(), "GET", "/api/v1/trials/" + std::to_string(trial)).json();
+  EXPECT_EQ(after["status"], "FAILED");
+  EXPECT_EQ(after["status_detail"], "interrupted");
+  EXPECT_GE(after["steps"].get<int>(), 4);  // steps 0..3 at least were committed
+  const json steps = http(b.port(), "GET", "/api/v1/trials/" + std::to_string(trial) + "/steps").json();
+  EXPECT_EQ(int(steps["steps"].size()), after["steps"].get<int>());
+  std::filesystem::remove(db);
+  std::filesystem::remove(db.string() + "-wal");
+  std::filesystem::remove(db.string() + "-shm");
+}
+
+}  // namespace
+}  // namespace aspectlab::testing
