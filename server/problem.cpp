@@ -1,10 +1,9 @@
 #include "server/problem.hpp"
 
-#include <map>
 
 namespace aspectlab::server {
 
-std::string title_for(const std::string& code) {
+const std::map<std::string, std::string>& problem_titles() {
   static const std::map<std::string, std::string> titles = {
       {"malformed_json", "The request body is not valid JSON"},
       {"unsupported_media_type", "The request body must be application/json"},
@@ -29,6 +28,11 @@ std::string title_for(const std::string& code) {
       {"queue_full", "Too many tasks are waiting"},
       {"internal_error", "Internal server error"},
   };
+  return titles;
+}
+
+std::string title_for(const std::string& code) {
+  const auto& titles = problem_titles();
   auto it = titles.find(code);
   return it == titles.end() ? "Error" : it->second;
 }

@@ -1,6 +1,7 @@
 // API errors as RFC 9457 problem details (application/problem+json) with a stable `code`
 // that clients can switch on; `title` is fixed per code, `detail` says what and where.
 #pragma once
+#include <map>
 #include <stdexcept>
 #include <string>
 
@@ -24,6 +25,8 @@ class ApiError : public std::runtime_error {
   std::string pointer_;
 };
 
+// Every stable code this server uses, with its fixed title.
+const std::map<std::string, std::string>& problem_titles();
 std::string title_for(const std::string& code);
 nlohmann::json problem_json(int status, const std::string& code, const std::string& detail,
                             const std::string& pointer = {}, const std::string& instance = {});

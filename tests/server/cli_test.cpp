@@ -1,1 +1,105 @@
+// The aspectlab command line, run as a user runs it.
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "db/store.hpp"
+
+namespace {
+
+using nlohmann::json;
+
+struct CliRun {
+  int status;
+  std::string out;  // stdout only
+  std::string err;
+};
+
+CliRun run(const std::string& args) {
+  const auto err_file = std::filesystem::temp_directory_path() / ("aspectlab-cli-err-" + std::to_string(getpid()));
+  const std::string cmd = std::string(ASPECTLAB_BINARY) + " " + args + " 2>" + err_file.string();
+  CliRun r{};
+  FILE* p = popen(cmd.c_str(), "r");
+  char buf[4096];
+  std::size_t n;
+  while ((n = fread(buf, 1, sizeof buf, p)) > 0) r.out.append(buf, n);
+  const int st = pclose(p);
+  r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+  std::ifstream e(err_file);
+  r.err.assign(std::istreambuf_iterator<char>(e), {});
+  std::filesystem::remove(err_file);
+  return r;
+}
+
+TEST(Cli, BoxRecognitionWithMiIsAccurateAndBeatsRandomOnTheSameSeeds) {
+  const CliRun mi = run("experiment box-recognition --planner mi --trials 200 --seed 1 --json");
+  ASSERT_EQ(mi.status, 0) << mi.err;
+  const CliRun rnd = run("experiment box-recognition --planner random --trials 200 --seed 1 --json");
+  ASSERT_EQ(rnd.status, 0) << rnd.err;
+  const json a = json::parse(mi.out), b = json::parse(rnd.out);
+  EXPECT_EQ(a["trials"], 200);
+  EXPECT_GE(a["accuracy"].get<double>(), 0.98);
+  EXPECT_LT(a["mean_actions"].get<double>(), b["mean_actions"].get<double>());
+  EXPECT_EQ(a["confusion"]["box1"]["box1"].get<int>() + a["confusion"]["box1"]["box2"].get<int>() +
+                a["confusion"]["box2"]["box1"].get<int>() + a["confusion"]["box2"]["box2"].get<int>(),
+            200);
+  EXPECT_NE(mi.err.find("trial 200/200"), std::string::npos);  // progress goes to stderr
+}
+
+TEST(Cli, BoxRecognitionStoresItsTrialsWhereTheServerReadsThem) {
+  const auto db = std::filesystem::temp_directory_path() / ("aspectlab-cli-" + std::to_string(getpid()) + ".db");
+  std::filesystem::remove(db);
+  const CliRun r = run("experiment box-recognition --planner mi --trials 5 --seed 3 --json --db " + db.string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  const json out = json::parse(r.out);
+  aspectlab::db::Store store(db);
+  aspectlab::db::TrialFilter f;
+  f.experiment_id = out["experiment_id"].get<std::int64_t>();
+  const auto page = store.trials(f, 10, std::nullopt);
+  ASSERT_EQ(page.trials.size(), 5u);
+  int correct = 0;
+  for (const auto& t : page.trials) {
+    EXPECT_EQ(t.status, aspectlab::db::RunStatus::Succeeded);
+    EXPECT_EQ(t.step_count, t.result["actions"].get<int>() + 1);
+    correct += t.result["correct"].get<bool>();
+  }
+  EXPECT_DOUBLE_EQ(out["accuracy"].get<double>(), correct / 5.0);
+  std::filesystem::remove(db);
+}
+
+TEST(Cli, ListsExperimentsAndHelpsOnEverySubcommand) {
+  const CliRun list = run("experiment --list");
+  EXPECT_EQ(list.status, 0);
+  EXPECT_NE(list.out.find("box-recognition"), std::string::npos);
+  for (const char* sub : {"--help", "serve --help", "experiment --help", "experiment box-recognition --help"}) {
+    const CliRun h = run(sub);
+    EXPECT_EQ(h.status, 0) << sub;
+    EXPECT_NE(h.out.find("Usage"), std::string::npos) << sub << ": " << h.out;
+  }
+}
+
+TEST(Cli, BadUsageAndBadInputExitWithStatusTwoAndOneLine) {
+  for (const char* args : {"", "fly", "experiment box-recognition --trials zero", "experiment box-recognition --planner oracle",
+                           "serve --port 70000", "experiment box-recognition --model /nonexistent.json"}) {
+    const CliRun r = run(args);
+    EXPECT_EQ(r.status, 2) << args << ": " << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << args << ": " << r.err;
+    EXPECT_EQ(r.err.rfind("aspectlab: ", 0), 0u) << r.err;
+  }
+}
+
+TEST(Cli, AnInvalidModelFileIsRefusedNamingTheFieldAndFile) {
+  const auto file = std::filesystem::temp_directory_path() / ("aspectlab-bad-model-" + std::to_string(getpid()) + ".json");
+  std::ofstream(file) << R"({"format":"aspectlab.model/1","name":"x","programs":[{"name":"A","kind":"visual"}],"aspects":[],"objects":[]})";
+  const CliRun r = run("experiment box-recognition --model " + file.string());
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find(file.string() + ": aspects: expected at least one aspect"), std::string::npos) << r.err;
+  std::filesystem::remove(file);
+}
+
+}  // namespace

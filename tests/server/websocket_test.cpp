@@ -1,1 +1,218 @@
+// The Foxglove WebSocket protocol at /ws, against a real server over loopback.
+#include <thread>
+
 #include <gtest/gtest.h>
+
+#include "test_client.hpp"
+
+namespace aspectlab::testing {
+namespace {
+
+using nlohmann::json;
+
+class WebSocket : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() { server_ = new ServerProcess(); }
+  static void TearDownTestSuite() {
+    delete server_;
+    server_ = nullptr;
+  }
+  static std::uint16_t port() { return server_->port(); }
+
+  // Handshake and the two opening messages; returns topic -> channel id.
+  static std::map<std::string, std::uint32_t> open(WsTestClient& c) {
+    const json info = c.read_json();
+    EXPECT_EQ(info["op"], "serverInfo");
+    EXPECT_EQ(info["name"], "aspectlab");
+    const json adv = c.read_json();
+    EXPECT_EQ(adv["op"], "advertise");
+    std::map<std::string, std::uint32_t> ids;
+    for (const auto& ch : adv["channels"]) ids[ch["topic"]] = ch["id"];
+    return ids;
+  }
+  static json start(const json& body) {
+    const HttpResult r = http(port(), "POST", "/api/v1/tasks", body.dump());
+    EXPECT_EQ(r.status, 202) << r.body;
+    return r.json();
+  }
+  static ServerProcess* server_;
+};
+ServerProcess* WebSocket::server_ = nullptr;
+
+TEST_F(WebSocket, HandshakeEchoesTheOfferedSubprotocolAndAdvertisesTheChannels) {
+  WsTestClient c(port(), {"foxglove.websocket.v1"});
+  EXPECT_EQ(c.subprotocol(), "foxglove.websocket.v1");
+  EXPECT_EQ(c.read_json()["op"], "serverInfo");
+  const json adv = c.read_json();
+  std::set<std::string> topics;
+  for (const auto& ch : adv["channels"]) {
+    topics.insert(ch["topic"]);
+    EXPECT_EQ(ch["encoding"], "json");
+    EXPECT_EQ(ch["schemaEncoding"], "jsonschema");
+    const json schema = json::parse(ch["schema"].get<std::string>());  // the schema is a JSON Schema string
+    EXPECT_EQ(schema["type"], "object");
+  }
+  EXPECT_EQ(topics, (std::set<std::string>{"/task/status", "/belief", "/plan/trace", "/log"}));
+
+  WsTestClient sdk(port(), {"some.other.protocol", "foxglove.sdk.v1"});
+  EXPECT_EQ(sdk.subprotocol(), "foxglove.sdk.v1");
+}
+
+TEST_F(WebSocket, AnUpgradeWithoutTheSubprotocolIsRefused) {
+  EXPECT_ANY_THROW(WsTestClient c(port(), {}));
+  EXPECT_ANY_THROW(WsTestClient c(port(), {"chat"}));
+  EXPECT_EQ(http(port(), "GET", "/healthz").status, 200);
+}
+
+TEST_F(WebSocket, SubscribersReceiveEachStepOfATaskAsItHappens) {
+  WsTestClient c(port(), {"foxglove.websocket.v1"});
+  auto ids = open(c);
+  c.send_text(json({{"op", "subscribe"},
+                    {"subscriptions", {{{"id", 11}, {"channelId", ids["/plan/trace"]}},
+                                       {{"id", 12}, {"channelId", ids["/belief"]}},
+                                       {{"id", 13}, {"channelId", ids["/task/status"]}}}}})
+                  .dump());
+  // Let the subscription land before the task starts; latched messages may arrive first.
+  std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  const json task = start({{"kind", "recognize"}, {"scenario", "two-boxes"}, {"object", "box1"}, {"seed", 21}});
+
+  std::vector<int> trace_steps, belief_steps;
+  json result;
+  std::string final_status;
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(20);
+  while (std::chrono::steady_clock::now() < deadline && (result.is_null() || final_status.empty())) {
+    auto f = c.read();
+    ASSERT_TRUE(f);
+    if (!f->binary) continue;
+    const DataFrame d = decode_data(f->data);
+    EXPECT_GT(d.time_ns, 1'600'000'000'000'000'000ULL);  // nanoseconds since the epoch
+    if (d.payload.value("task_id", -1) != task["id"] && d.payload.value("id", -1) != task["id"]) continue;
+    if (d.subscription == 11) {
+      if (!d.payload["step"].is_null()) trace_steps.push_back(d.payload["step"]["index"]);
+      if (!d.payload["result"].is_null()) result = d.payload["result"];
+    } else if (d.subscription == 12) {
+      belief_steps.push_back(d.payload["step"]);
+      EXPECT_NEAR(d.payload["objects"]["box1"].get<double>() + d.payload["objects"]["box2"].get<double>(), 1.0, 1e-9);
+    } else if (d.subscription == 13) {
+      const std::string s = d.payload["status"];
+      if (s == "SUCCEEDED" || s == "FAILED") final_status = s;
+    }
+  }
+  EXPECT_EQ(final_status, "SUCCEEDED");
+  ASSERT_FALSE(result.is_null());
+  EXPECT_EQ(result["truth"], "box1");
+  ASSERT_EQ(int(trace_steps.size()), result["actions"].get<int>() + 1);
+  for (int i = 0; i < int(trace_steps.size()); ++i) EXPECT_EQ(trace_steps[std::size_t(i)], i);
+  EXPECT_FALSE(belief_steps.empty());
+}
+
+TEST_F(WebSocket, ANewSubscriberGetsTheChannelsLastMessageAtOnce) {
+  const json task = start({{"kind", "recognize"}, {"scenario", "two-boxes"}, {"seed", 5}});
+  http(port(), "GET", "/api/v1/tasks/" + std::to_string(task["id"].get<int>()));
+  ASSERT_EQ(wait_task(port(), task["id"])["status"], "SUCCEEDED");
+  WsTestClient c(port(), {"foxglove.websocket.v1"});
+  auto ids = open(c);
+  c.send_text(json({{"op", "subscribe"}, {"subscriptions", {{{"id", 1}, {"channelId", ids["/task/status"]}}}}}).dump());
+  auto f = c.read(std::chrono::milliseconds(2000));
+  ASSERT_TRUE(f && f->binary);
+  const DataFrame d = decode_data(f->data);
+  EXPECT_EQ(d.subscription, 1u);
+  EXPECT_EQ(d.payload["status"], "SUCCEEDED");
+}
+
+TEST_F(WebSocket, UnsubscribedChannelsSendNothingMore) {
+  WsTestClient c(port(), {"foxglove.websocket.v1"});
+  auto ids = open(c);
+  c.send_text(json({{"op", "subscribe"}, {"subscriptions", {{{"id", 4}, {"channelId", ids["/plan/trace"]}}}}}).dump());
+  c.send_text(json({{"op", "unsubscribe"}, {"subscriptionIds", {4}}}).dump());
+  std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  const json task = start({{"kind", "recognize"}, {"scenario", "two-boxes"}, {"seed", 8}});
+  ASSERT_EQ(wait_task(port(), task["id"])["status"], "SUCCEEDED");
+  // The next frame must be the latched /log for the new subscription, not a trace frame.
+  c.send_text(json({{"op", "subscribe"}, {"subscriptions", {{{"id", 5}, {"channelId", ids["/log"]}}}}}).dump());
+  for (;;) {
+    auto f = c.read(std::chrono::milliseconds(2000));
+    ASSERT_TRUE(f);
+    if (!f->binary) continue;  // a latched trace may have been sent between subscribe and unsubscribe
+    const DataFrame d = decode_data(f->data);
+    if (d.subscription == 4) {
+      // Only the latched message sent at subscribe time may carry id 4; it predates the task.
+      EXPECT_NE(d.payload.value("task_id", -1), task["id"].get<int>());
+      continue;
+    }
+    EXPECT_EQ(d.subscription, 5u);
+    break;
+  }
+}
+
+TEST_F(WebSocket, BadClientMessagesGetAnErrorStatusAndTheConnectionLives) {
+  WsTestClient c(port(), {"foxglove.websocket.v1"});
+  auto ids = open(c);
+  for (const std::string bad : {"not json", R"({"op": 5})", R"({"op":"subscribe","subscriptions":[{"id":-1,"channelId":1}]})",
+                                R"({"op":"subscribe","subscriptions":[{"id":1,"channelId":999}]})"}) {
+    c.send_text(bad);
+    const json s = c.read_json();
+    EXPECT_EQ(s["op"], "status") << bad;
+    EXPECT_EQ(s["level"], 2) << bad;
+  }
+  c.send_text(R"({"op":"advertise","channels":[]})");
+  EXPECT_EQ(c.read_json()["level"], 1);  // not supported: a warning
+  c.send_text(json({{"op", "subscribe"}, {"subscriptions", {{{"id", 2}, {"channelId", ids["/log"]}}}}}).dump());
+  c.send_text(json({{"op", "subscribe"}, {"subscriptions", {{{"id", 2}, {"channelId", ids["/belief"]}}}}}).dump());
+  for (;;) {  // a latched /log frame may come first
+    auto f = c.read();
+    ASSERT_TRUE(f);
+    if (f->binary) continue;
+    const json s = json::parse(f->data);
+    EXPECT_EQ(s["op"], "status");
+    EXPECT_NE(s["message"].get<std::string>().find("already in use"), std::string::npos);
+    break;
+  }
+}
+
+// A client that never reads: the server drops its stale frames and tells it, while a client
+// that reads keeps receiving every task's result on time.
+TEST_F(WebSocket, ASlowClientIsToldItLostStaleBeliefsAndNeverBlocksOthers) {
+  WsTestClient slow(port(), {"foxglove.websocket.v1"}, 4096);
+  auto ids = open(slow);
+  slow.send_text(json({{"op", "subscribe"}, {"subscriptions", {{{"id", 1}, {"channelId", ids["/belief"]}},
+                                                                {{"id", 2}, {"channelId", ids["/plan/trace"]}}}}}).dump());
+  WsTestClient fast(port(), {"foxglove.websocket.v1"});
+  auto fids = open(fast);
+  fast.send_text(json({{"op", "subscribe"}, {"subscriptions", {{{"id", 9}, {"channelId", fids["/task/status"]}}}}}).dump());
+  std::this_thread::sleep_for(std::chrono::milliseconds(100));
+
+  // Three long tasks: 3 x 1000 steps of ~4 KB each on the slow client's channels, more
+  // than its queue (4 MB) and the socket buffers hold.
+  std::set<int> pending;
+  for (int i = 0; i < 3; ++i)
+    pending.insert(start({{"kind", "recognize"}, {"scenario", "two-boxes"}, {"seed", 40 + i}, {"threshold", 1.0},
+                          {"max_actions", 1000}})["id"].get<int>());
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (!pending.empty() && std::chrono::steady_clock::now() < deadline) {
+    auto f = fast.read(std::chrono::milliseconds(20000));
+    ASSERT_TRUE(f) << "the fast client stopped receiving";
+    if (!f->binary) continue;
+    const DataFrame d = decode_data(f->data);
+    if (d.payload["status"] == "SUCCEEDED") pending.erase(d.payload["id"].get<int>());
+  }
+  EXPECT_TRUE(pending.empty());
+
+  // Now the slow client reads what is left: far fewer frames than were published, and a
+  // status warning about the dropped ones.
+  int frames = 0;
+  bool told = false;
+  while (auto f = slow.read(std::chrono::milliseconds(1500))) {
+    ++frames;
+    if (!f->binary) {
+      const json s = json::parse(f->data);
+      if (s["op"] == "status" && s.value("id", "") == "dropped-messages") told = true;
+    }
+  }
+  EXPECT_TRUE(told);
+  EXPECT_LT(frames, 2 * 3 * 1000);
+  EXPECT_EQ(http(port(), "GET", "/healthz").status, 200);
+}
+
+}  // namespace
+}  // namespace aspectlab::testing

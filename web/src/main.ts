@@ -73,29 +73,45 @@ interface TraceMessage {
   result: TrialResult | null;
 }
 
+// Trace steps of recent live tasks, kept whether or not they are shown: a task's first steps
+// can arrive before the POST that started it has answered.
+const liveTasks = new Map<number, { trial: number; steps: Step[]; result: TrialResult | null }>();
+
+function follow(taskId: number): void {
+  if (following !== taskId) liveBelief = null;
+  following = taskId;
+  const t = liveTasks.get(taskId);
+  view = {
+    label: t ? `live: task ${taskId}, trial ${t.trial}` : `live: task ${taskId}`,
+    maxActions: view.maxActions,
+    steps: t ? [...t.steps] : [],
+    result: t?.result ?? null,
+  };
+  renderView();
+}
+
 function onLive(topic: string, msg: unknown): void {
   if (topic === "/task/status") {
     const t = msg as Task;
     if (following === t.id) showTaskStatus(t);
     if (["SUCCEEDED", "FAILED", "CANCELLED"].includes(t.status)) void loadTrials();
-    return;
-  }
-  if (topic === "/belief") {
+  } else if (topic === "/belief") {
     const b = msg as { task_id: number; step: number; objects: Record<string, number>; aspects: Record<string, number> };
     if (b.task_id !== following) return;
     liveBelief = b;
     renderView();
   } else if (topic === "/plan/trace") {
     const m = msg as TraceMessage;
-    if (following === null) following = m.task_id; // watch whatever runs until the user starts one
-    if (m.task_id !== following) return;
-    if (m.step) {
-      if (m.step.index === 0) liveBelief = null;
-      if (m.step.index === 0) view = { label: `live: task ${m.task_id}, trial ${m.trial_id}`, maxActions: view.maxActions, steps: [], result: null };
-      view.steps = view.steps.filter((s) => s.index < m.step!.index).concat([m.step]);
+    let t = liveTasks.get(m.task_id);
+    if (!t) {
+      t = { trial: m.trial_id, steps: [], result: null };
+      liveTasks.set(m.task_id, t);
+      for (const old of [...liveTasks.keys()].slice(0, -5)) liveTasks.delete(old);
     }
-    if (m.result) view.result = m.result;
-    renderView();
+    if (m.step) t.steps = t.steps.filter((s) => s.index < m.step!.index).concat([m.step]);
+    if (m.result) t.result = m.result;
+    if (following === null) following = m.task_id; // watch whatever runs until the user starts one
+    if (m.task_id === following) follow(m.task_id);
   } else if (topic === "/log") {
     const m = msg as { level: string; message: string };
     const li = document.createElement("li");
@@ -139,10 +155,7 @@ async function startTask(ev: Event): Promise<void> {
   $("form-error").textContent = "";
   try {
     const t = await api.startTask(req);
-    following = t.id;
-    liveBelief = null;
-    view = { label: `live: task ${t.id}`, maxActions: 20, steps: [], result: null };
-    renderView();
+    follow(t.id);
     showTaskStatus(t);
   } catch (e) {
     $("form-error").textContent = e instanceof ApiError ? `${e.problem.detail} (${e.problem.code})` : String(e);
