@@ -93,7 +93,9 @@ std::string Statement::text(int col) const {
 Transaction::Transaction(Connection& c) : c_(c) { Statement(c_, "BEGIN IMMEDIATE").run(); }
 Transaction::~Transaction() {
   if (!done_) {
-    try { Statement(c_, "ROLLBACK").run(); } catch (...) {}
+    try {
+      Statement(c_, "ROLLBACK").run();
+    } catch (...) {}
   }
 }
 void Transaction::commit() {

@@ -1,10 +1,10 @@
 #include "db/store.hpp"
 
+#include <unistd.h>
 #include <cerrno>
 #include <chrono>
 #include <csignal>
 #include <ctime>
-#include <unistd.h>
 
 #include "db/migrations.hpp"
 
@@ -14,10 +14,14 @@ using nlohmann::json;
 
 std::string_view to_string(RunStatus s) {
   switch (s) {
-    case RunStatus::Running: return "RUNNING";
-    case RunStatus::Succeeded: return "SUCCEEDED";
-    case RunStatus::Failed: return "FAILED";
-    case RunStatus::Cancelled: return "CANCELLED";
+    case RunStatus::Running:
+      return "RUNNING";
+    case RunStatus::Succeeded:
+      return "SUCCEEDED";
+    case RunStatus::Failed:
+      return "FAILED";
+    case RunStatus::Cancelled:
+      return "CANCELLED";
   }
   return "?";
 }
@@ -90,9 +94,10 @@ TrialRecord read_trial(const Statement& s) {
 }
 
 // Page tokens are opaque to clients; inside they carry the last id of the page before.
-std::string encode_token(std::int64_t last_id) { return "t" + std::to_string(last_id); }
+std::string encode_token(std::int64_t last_id) { return std::string("t").append(std::to_string(last_id)); }
 std::int64_t decode_token(const std::string& tok) {
-  if (tok.size() < 2 || tok.size() > 20 || tok[0] != 't') throw InvalidPageToken("page_token is not one this server issued");
+  if (tok.size() < 2 || tok.size() > 20 || tok[0] != 't')
+    throw InvalidPageToken("page_token is not one this server issued");
   std::int64_t v = 0;
   for (std::size_t i = 1; i < tok.size(); ++i) {
     if (tok[i] < '0' || tok[i] > '9') throw InvalidPageToken("page_token is not one this server issued");
@@ -229,8 +234,14 @@ std::int64_t Store::begin_trial(const NewTrial& t) {
   Statement q(c_,
               "INSERT INTO trials (experiment_id, model_id, scenario, planner, parameters, root_seed, git_version, "
               "host, runner_pid, status, started_at) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, 'RUNNING', ?)");
-  if (t.experiment_id) q.bind(1, *t.experiment_id); else q.bind(1, nullptr);
-  if (t.model_id) q.bind(2, *t.model_id); else q.bind(2, nullptr);
+  if (t.experiment_id)
+    q.bind(1, *t.experiment_id);
+  else
+    q.bind(1, nullptr);
+  if (t.model_id)
+    q.bind(2, *t.model_id);
+  else
+    q.bind(2, nullptr);
   q.bind(3, t.scenario)
       .bind(4, t.planner)
       .bind(5, t.parameters.dump())
@@ -259,7 +270,10 @@ void Store::finish_trial(std::int64_t trial_id, RunStatus status, const std::opt
   std::lock_guard lock(mutex_);
   Statement q(c_, "UPDATE trials SET status = ?, status_detail = ?, result = ?, ended_at = ? WHERE id = ?");
   q.bind(1, to_string(status)).bind(2, detail);
-  if (result.is_null()) q.bind(3, nullptr); else q.bind(3, result.dump());
+  if (result.is_null())
+    q.bind(3, nullptr);
+  else
+    q.bind(3, result.dump());
   q.bind(4, utc_now_iso8601()).bind(5, trial_id).run();
 }
 
@@ -280,8 +294,14 @@ TrialPage Store::trials(const TrialFilter& f, int page_size, const std::optional
                       "(?3 IS NULL OR t.planner = ?3) AND (?4 IS NULL OR t.status = ?4) AND "
                       "(?5 IS NULL OR t.experiment_id = ?5) ORDER BY t.id DESC LIMIT ?6");
   q.bind(1, before).bind(2, f.scenario).bind(3, f.planner);
-  if (f.status) q.bind(4, to_string(*f.status)); else q.bind(4, nullptr);
-  if (f.experiment_id) q.bind(5, *f.experiment_id); else q.bind(5, nullptr);
+  if (f.status)
+    q.bind(4, to_string(*f.status));
+  else
+    q.bind(4, nullptr);
+  if (f.experiment_id)
+    q.bind(5, *f.experiment_id);
+  else
+    q.bind(5, nullptr);
   q.bind(6, std::int64_t(page_size) + 1);
   TrialPage page;
   while (q.step()) page.trials.push_back(read_trial(q));
@@ -294,7 +314,8 @@ TrialPage Store::trials(const TrialFilter& f, int page_size, const std::optional
 
 std::vector<StepRecord> Store::steps(std::int64_t trial_id) {
   std::lock_guard lock(mutex_);
-  Statement q(c_, "SELECT step_index, action, data, created_at FROM trial_steps WHERE trial_id = ? ORDER BY step_index");
+  Statement q(c_,
+              "SELECT step_index, action, data, created_at FROM trial_steps WHERE trial_id = ? ORDER BY step_index");
   q.bind(1, trial_id);
   std::vector<StepRecord> out;
   while (q.step()) out.push_back({int(q.int64(0)), opt_text(q, 1), json::parse(q.text(2)), q.text(3)});

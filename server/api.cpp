@@ -1,7 +1,6 @@
 #include "server/api.hpp"
 
 #include <fstream>
-#include <functional>
 #include <map>
 #include <set>
 #include <sstream>
@@ -38,8 +37,10 @@ class QueryParams {
  public:
   QueryParams(const Query& q, std::set<std::string> allowed) {
     for (const auto& [k, v] : q) {
-      if (!allowed.count(k)) throw ApiError(400, "unknown_parameter", "query parameter '" + k + "' is not accepted here");
-      if (!values_.emplace(k, v).second) throw ApiError(400, "invalid_parameter", "query parameter '" + k + "' is repeated");
+      if (!allowed.count(k))
+        throw ApiError(400, "unknown_parameter", "query parameter '" + k + "' is not accepted here");
+      if (!values_.emplace(k, v).second)
+        throw ApiError(400, "invalid_parameter", "query parameter '" + k + "' is repeated");
     }
   }
   std::optional<std::string> get(const std::string& k) const {
@@ -78,8 +79,9 @@ json trial_json(const db::TrialRecord& t) {
           {"ended_at", opt(t.ended_at)},
           {"result", t.result},
           {"steps", t.step_count},
-          {"links", {{"self", "/api/v1/trials/" + std::to_string(t.id)},
-                     {"steps", "/api/v1/trials/" + std::to_string(t.id) + "/steps"}}}};
+          {"links",
+           {{"self", "/api/v1/trials/" + std::to_string(t.id)},
+            {"steps", "/api/v1/trials/" + std::to_string(t.id) + "/steps"}}}};
 }
 
 json model_summary_json(const db::ModelRecord& m) {
@@ -124,33 +126,210 @@ bool match(const std::string& pattern, const std::string& path, Params& out) {
 }
 
 const std::map<std::string, std::string>& mime_types() {
-  static const std::map<std::string, std::string> m = {
-      {".html", "text/html; charset=utf-8"}, {".js", "text/javascript; charset=utf-8"},
-      {".css", "text/css; charset=utf-8"},   {".json", "application/json"},
-      {".svg", "image/svg+xml"},             {".png", "image/png"},
-      {".ico", "image/x-icon"},              {".map", "application/json"},
-      {".txt", "text/plain; charset=utf-8"}, {".woff2", "font/woff2"}};
+  static const std::map<std::string, std::string> m = {{".html", "text/html; charset=utf-8"},
+                                                       {".js", "text/javascript; charset=utf-8"},
+                                                       {".css", "text/css; charset=utf-8"},
+                                                       {".json", "application/json"},
+                                                       {".svg", "image/svg+xml"},
+                                                       {".png", "image/png"},
+                                                       {".ico", "image/x-icon"},
+                                                       {".map", "application/json"},
+                                                       {".txt", "text/plain; charset=utf-8"},
+                                                       {".woff2", "font/woff2"}};
   return m;
+}
+
+// ------------------------------------------------------------------ handlers
+struct Call {
+  const HttpRequest& req;
+  const ParsedTarget& target;
+  const Params& params;
+};
+
+HttpResponse get_health(const ApiDeps& d, const Call& c) {
+  QueryParams(c.target.query, {});
+  return json_response(200, {{"status", "ok"},
+                             {"version", git_version()},
+                             {"schema_version", d.store.schema_version()},
+                             {"scenarios", d.catalog.names()}});
+}
+
+HttpResponse get_openapi(const ApiDeps&, const Call&) {
+  HttpResponse r;
+  r.body = Api::openapi_document();
+  return r;
+}
+
+HttpResponse list_scenarios(const ApiDeps& d, const Call& c) {
+  QueryParams(c.target.query, {});
+  json list = json::array();
+  for (const Scenario& s : d.catalog.scenarios()) {
+    json objects = json::array(), actions = json::array();
+    for (const auto& o : s.model->objects) objects.push_back(o.name);
+    for (const auto& p : s.model->programs) actions.push_back({{"name", p.name}, {"kind", to_string(p.kind)}});
+    list.push_back({{"name", s.name},
+                    {"description", s.model->description},
+                    {"model_id", s.model_id},
+                    {"objects", objects},
+                    {"actions", actions},
+                    {"aspects", s.model->num_aspects()}});
+  }
+  return json_response(200, {{"scenarios", list}});
+}
+
+HttpResponse list_planners(const ApiDeps&, const Call& c) {
+  QueryParams(c.target.query, {});
+  auto list = [](const std::vector<NamedEntry>& v) {
+    json a = json::array();
+    for (const NamedEntry& e : v) a.push_back({{"name", e.name}, {"description", e.description}});
+    return a;
+  };
+  return json_response(200, {{"planners", list(planner_names())}, {"filters", list(filter_names())}});
+}
+
+HttpResponse list_tasks(const ApiDeps& d, const Call& c) {
+  QueryParams(c.target.query, {});
+  json list = json::array();
+  for (const TaskInfo& t : d.tasks.list()) list.push_back(task_json(t));
+  return json_response(200, {{"tasks", list}});
+}
+
+HttpResponse create_task(const ApiDeps& d, const Call& c) {
+  QueryParams(c.target.query, {});
+  const std::string ct = c.req.header("content-type");
+  if (ct.rfind("application/json", 0) != 0)
+    throw ApiError(415, "unsupported_media_type",
+                   "Content-Type must be application/json, got '" + (ct.empty() ? "(none)" : ct) + "'");
+  json body = json::parse(c.req.body, nullptr, false);
+  if (body.is_discarded()) throw ApiError(400, "malformed_json", "the request body is not valid JSON");
+  if (!body.is_object())
+    throw ApiError(422, "wrong_type", std::string("the body must be a JSON object, got ") + body.type_name());
+  auto kind = body.find("kind");
+  if (kind == body.end()) throw ApiError(422, "missing_field", "field 'kind' is required", "/kind");
+  if (!kind->is_string()) throw ApiError(422, "wrong_type", "field 'kind' must be a string", "/kind");
+  if (*kind != "recognize")
+    throw ApiError(422, "unknown_kind", "no task kind " + kind->dump() + "; known: recognize", "/kind");
+  RecognizeRequest rr = parse_recognize_request(body, d.catalog);
+  const Scenario& scenario = *d.catalog.find(rr.scenario);
+  std::int64_t id;
+  try {
+    json request = rr.to_json();
+    id = d.tasks.submit("recognize", request, make_recognize_task(std::move(rr), scenario, d.store, d.hub));
+  } catch (const QueueFull& e) { throw ApiError(503, "queue_full", e.what()); }
+  HttpResponse r = json_response(202, task_json(*d.tasks.get(id)));
+  r.headers.emplace_back("Location", "/api/v1/tasks/" + std::to_string(id));
+  return r;
+}
+
+HttpResponse get_task(const ApiDeps& d, const Call& c) {
+  QueryParams(c.target.query, {});
+  auto t = d.tasks.get(parse_id(c.params.at("id"), "task"));
+  if (!t) throw ApiError(404, "not_found", "no task '" + c.params.at("id") + "'");
+  return json_response(200, task_json(*t));
+}
+
+HttpResponse cancel_task(const ApiDeps& d, const Call& c) {
+  QueryParams(c.target.query, {});
+  const std::int64_t id = parse_id(c.params.at("id"), "task");
+  switch (d.tasks.cancel(id)) {
+    case CancelResult::NotFound:
+      throw ApiError(404, "not_found", "no task '" + c.params.at("id") + "'");
+    case CancelResult::AlreadyEnded:
+      throw ApiError(409, "task_not_cancellable",
+                     "task " + c.params.at("id") + " is already " + std::string(to_string(d.tasks.get(id)->status)));
+    case CancelResult::Cancelled:
+      return json_response(200, task_json(*d.tasks.get(id)));
+    case CancelResult::Requested:
+      return json_response(202, task_json(*d.tasks.get(id)));
+  }
+  throw ApiError(500, "internal_error", "unexpected cancel result");
+}
+
+HttpResponse list_trials(const ApiDeps& d, const Call& c) {
+  QueryParams q(c.target.query, {"page_size", "page_token", "scenario", "planner", "status", "experiment_id"});
+  db::TrialFilter f;
+  f.scenario = q.get("scenario");
+  f.planner = q.get("planner");
+  if (auto s = q.get("status")) {
+    f.status = db::parse_run_status(*s);
+    if (!f.status)
+      throw ApiError(400, "invalid_parameter",
+                     "status must be one of RUNNING, SUCCEEDED, FAILED, CANCELLED; got '" + *s + "'");
+  }
+  if (auto e = q.get("experiment_id")) f.experiment_id = q.integer("experiment_id", 1, 999999999, 0);
+  const int page_size = q.integer("page_size", 1, 200, 20);
+  db::TrialPage page = d.store.trials(f, page_size, q.get("page_token"));
+  json list = json::array();
+  for (const auto& t : page.trials) list.push_back(trial_json(t));
+  return json_response(
+      200, {{"trials", list}, {"next_page_token", page.next_page_token ? json(*page.next_page_token) : json(nullptr)}});
+}
+
+HttpResponse get_trial(const ApiDeps& d, const Call& c) {
+  QueryParams(c.target.query, {});
+  auto t = d.store.trial(parse_id(c.params.at("id"), "trial"));
+  if (!t) throw ApiError(404, "not_found", "no trial '" + c.params.at("id") + "'");
+  return json_response(200, trial_json(*t));
+}
+
+HttpResponse get_trial_steps(const ApiDeps& d, const Call& c) {
+  QueryParams(c.target.query, {});
+  const std::int64_t id = parse_id(c.params.at("id"), "trial");
+  if (!d.store.trial(id)) throw ApiError(404, "not_found", "no trial '" + c.params.at("id") + "'");
+  json list = json::array();
+  for (const auto& s : d.store.steps(id)) list.push_back(s.data);
+  return json_response(200, {{"trial_id", id}, {"steps", list}});
+}
+
+HttpResponse list_models(const ApiDeps& d, const Call& c) {
+  QueryParams(c.target.query, {});
+  json list = json::array();
+  for (const auto& m : d.store.models()) list.push_back(model_summary_json(m));
+  return json_response(200, {{"models", list}});
+}
+
+HttpResponse get_model(const ApiDeps& d, const Call& c) {
+  QueryParams(c.target.query, {});
+  auto m = d.store.model(parse_id(c.params.at("id"), "model"));
+  if (!m) throw ApiError(404, "not_found", "no model '" + c.params.at("id") + "'");
+  json j = model_summary_json(*m);
+  j["model"] = m->body;
+  return json_response(200, j);
+}
+
+using Handler = HttpResponse (*)(const ApiDeps&, const Call&);
+struct Route {
+  RouteSpec spec;
+  Handler handler;
+};
+
+const std::vector<Route>& route_table() {
+  static const std::vector<Route> table = {
+      {{"GET", "/healthz"}, &get_health},
+      {{"GET", "/api/openapi.json"}, &get_openapi},
+      {{"GET", "/api/v1/scenarios"}, &list_scenarios},
+      {{"GET", "/api/v1/planners"}, &list_planners},
+      {{"GET", "/api/v1/tasks"}, &list_tasks},
+      {{"POST", "/api/v1/tasks"}, &create_task},
+      {{"GET", "/api/v1/tasks/{id}"}, &get_task},
+      {{"POST", "/api/v1/tasks/{id}:cancel"}, &cancel_task},
+      {{"GET", "/api/v1/trials"}, &list_trials},
+      {{"GET", "/api/v1/trials/{id}"}, &get_trial},
+      {{"GET", "/api/v1/trials/{id}/steps"}, &get_trial_steps},
+      {{"GET", "/api/v1/models"}, &list_models},
+      {{"GET", "/api/v1/models/{id}"}, &get_model},
+  };
+  return table;
 }
 
 }  // namespace
 
 const std::vector<RouteSpec>& Api::routes() {
-  static const std::vector<RouteSpec> r = {
-      {"GET", "/healthz"},
-      {"GET", "/api/openapi.json"},
-      {"GET", "/api/v1/scenarios"},
-      {"GET", "/api/v1/planners"},
-      {"GET", "/api/v1/tasks"},
-      {"POST", "/api/v1/tasks"},
-      {"GET", "/api/v1/tasks/{id}"},
-      {"POST", "/api/v1/tasks/{id}:cancel"},
-      {"GET", "/api/v1/trials"},
-      {"GET", "/api/v1/trials/{id}"},
-      {"GET", "/api/v1/trials/{id}/steps"},
-      {"GET", "/api/v1/models"},
-      {"GET", "/api/v1/models/{id}"},
-  };
+  static const std::vector<RouteSpec> r = [] {
+    std::vector<RouteSpec> out;
+    for (const Route& x : route_table()) out.push_back(x.spec);
+    return out;
+  }();
   return r;
 }
 
@@ -159,15 +338,11 @@ HttpResponse Api::handle(const HttpRequest& req) const {
   try {
     instance = parse_target(req.target).path;
     return route(req);
-  } catch (const ApiError& e) {
-    return problem_response(e, instance);
-  } catch (const db::InvalidPageToken& e) {
+  } catch (const ApiError& e) { return problem_response(e, instance); } catch (const db::InvalidPageToken& e) {
     return problem_response(ApiError(400, "invalid_page_token", e.what()), instance);
   } catch (const std::invalid_argument& e) {
     return problem_response(ApiError(400, "bad_request", e.what()), instance);
-  } catch (const std::exception& e) {
-    return problem_response(ApiError(500, "internal_error", e.what()), instance);
-  }
+  } catch (const std::exception& e) { return problem_response(ApiError(500, "internal_error", e.what()), instance); }
 }
 
 HttpResponse Api::route(const HttpRequest& req) const {
@@ -175,181 +350,30 @@ HttpResponse Api::route(const HttpRequest& req) const {
   const std::string& path = target.path;
   const std::string method = req.method == "HEAD" ? "GET" : req.method;
 
-  using Handler = std::function<HttpResponse(const Params&)>;
-  const std::map<std::string, Handler> handlers = {
-      {"GET /healthz",
-       [&](const Params&) {
-         QueryParams(target.query, {});
-         return json_response(200, {{"status", "ok"},
-                                    {"version", git_version()},
-                                    {"schema_version", d_.store.schema_version()},
-                                    {"scenarios", d_.catalog.names()}});
-       }},
-      {"GET /api/openapi.json",
-       [&](const Params&) {
-         HttpResponse r;
-         r.body = openapi_document();
-         return r;
-       }},
-      {"GET /api/v1/scenarios",
-       [&](const Params&) {
-         QueryParams(target.query, {});
-         json list = json::array();
-         for (const Scenario& s : d_.catalog.scenarios()) {
-           json objects = json::array(), actions = json::array();
-           for (const auto& o : s.model->objects) objects.push_back(o.name);
-           for (const auto& p : s.model->programs) actions.push_back({{"name", p.name}, {"kind", to_string(p.kind)}});
-           list.push_back({{"name", s.name},
-                           {"description", s.model->description},
-                           {"model_id", s.model_id},
-                           {"objects", objects},
-                           {"actions", actions},
-                           {"aspects", s.model->num_aspects()}});
-         }
-         return json_response(200, {{"scenarios", list}});
-       }},
-      {"GET /api/v1/planners",
-       [&](const Params&) {
-         QueryParams(target.query, {});
-         auto list = [](const std::vector<NamedEntry>& v) {
-           json a = json::array();
-           for (const NamedEntry& e : v) a.push_back({{"name", e.name}, {"description", e.description}});
-           return a;
-         };
-         return json_response(200, {{"planners", list(planner_names())}, {"filters", list(filter_names())}});
-       }},
-      {"GET /api/v1/tasks",
-       [&](const Params&) {
-         QueryParams(target.query, {});
-         json list = json::array();
-         for (const TaskInfo& t : d_.tasks.list()) list.push_back(task_json(t));
-         return json_response(200, {{"tasks", list}});
-       }},
-      {"POST /api/v1/tasks",
-       [&](const Params&) {
-         QueryParams(target.query, {});
-         const std::string ct = req.header("content-type");
-         if (ct.rfind("application/json", 0) != 0)
-           throw ApiError(415, "unsupported_media_type",
-                          "Content-Type must be application/json, got '" + (ct.empty() ? "(none)" : ct) + "'");
-         json body = json::parse(req.body, nullptr, false);
-         if (body.is_discarded()) throw ApiError(400, "malformed_json", "the request body is not valid JSON");
-         if (!body.is_object()) throw ApiError(422, "wrong_type", std::string("the body must be a JSON object, got ") + body.type_name());
-         auto kind = body.find("kind");
-         if (kind == body.end()) throw ApiError(422, "missing_field", "field 'kind' is required", "/kind");
-         if (!kind->is_string()) throw ApiError(422, "wrong_type", "field 'kind' must be a string", "/kind");
-         if (*kind != "recognize")
-           throw ApiError(422, "unknown_kind", "no task kind " + kind->dump() + "; known: recognize", "/kind");
-         RecognizeRequest rr = parse_recognize_request(body, d_.catalog);
-         const Scenario& scenario = *d_.catalog.find(rr.scenario);
-         std::int64_t id;
-         try {
-           json request = rr.to_json();
-           id = d_.tasks.submit("recognize", request, make_recognize_task(std::move(rr), scenario, d_.store, d_.hub));
-         } catch (const QueueFull& e) {
-           throw ApiError(503, "queue_full", e.what());
-         }
-         HttpResponse r = json_response(202, task_json(*d_.tasks.get(id)));
-         r.headers.emplace_back("Location", "/api/v1/tasks/" + std::to_string(id));
-         return r;
-       }},
-      {"GET /api/v1/tasks/{id}",
-       [&](const Params& p) {
-         QueryParams(target.query, {});
-         auto t = d_.tasks.get(parse_id(p.at("id"), "task"));
-         if (!t) throw ApiError(404, "not_found", "no task '" + p.at("id") + "'");
-         return json_response(200, task_json(*t));
-       }},
-      {"POST /api/v1/tasks/{id}:cancel",
-       [&](const Params& p) {
-         QueryParams(target.query, {});
-         const std::int64_t id = parse_id(p.at("id"), "task");
-         switch (d_.tasks.cancel(id)) {
-           case CancelResult::NotFound: throw ApiError(404, "not_found", "no task '" + p.at("id") + "'");
-           case CancelResult::AlreadyEnded:
-             throw ApiError(409, "task_not_cancellable",
-                            "task " + p.at("id") + " is already " + std::string(to_string(d_.tasks.get(id)->status)));
-           case CancelResult::Cancelled: return json_response(200, task_json(*d_.tasks.get(id)));
-           case CancelResult::Requested: return json_response(202, task_json(*d_.tasks.get(id)));
-         }
-         throw ApiError(500, "internal_error", "unexpected cancel result");
-       }},
-      {"GET /api/v1/trials",
-       [&](const Params&) {
-         QueryParams q(target.query, {"page_size", "page_token", "scenario", "planner", "status", "experiment_id"});
-         db::TrialFilter f;
-         f.scenario = q.get("scenario");
-         f.planner = q.get("planner");
-         if (auto s = q.get("status")) {
-           f.status = db::parse_run_status(*s);
-           if (!f.status)
-             throw ApiError(400, "invalid_parameter",
-                            "status must be one of RUNNING, SUCCEEDED, FAILED, CANCELLED; got '" + *s + "'");
-         }
-         if (auto e = q.get("experiment_id")) f.experiment_id = q.integer("experiment_id", 1, 999999999, 0);
-         const int page_size = q.integer("page_size", 1, 200, 20);
-         db::TrialPage page = d_.store.trials(f, page_size, q.get("page_token"));
-         json list = json::array();
-         for (const auto& t : page.trials) list.push_back(trial_json(t));
-         return json_response(200, {{"trials", list},
-                                    {"next_page_token", page.next_page_token ? json(*page.next_page_token) : json(nullptr)}});
-       }},
-      {"GET /api/v1/trials/{id}",
-       [&](const Params& p) {
-         QueryParams(target.query, {});
-         auto t = d_.store.trial(parse_id(p.at("id"), "trial"));
-         if (!t) throw ApiError(404, "not_found", "no trial '" + p.at("id") + "'");
-         return json_response(200, trial_json(*t));
-       }},
-      {"GET /api/v1/trials/{id}/steps",
-       [&](const Params& p) {
-         QueryParams(target.query, {});
-         const std::int64_t id = parse_id(p.at("id"), "trial");
-         if (!d_.store.trial(id)) throw ApiError(404, "not_found", "no trial '" + p.at("id") + "'");
-         json list = json::array();
-         for (const auto& s : d_.store.steps(id)) list.push_back(s.data);
-         return json_response(200, {{"trial_id", id}, {"steps", list}});
-       }},
-      {"GET /api/v1/models",
-       [&](const Params&) {
-         QueryParams(target.query, {});
-         json list = json::array();
-         for (const auto& m : d_.store.models()) list.push_back(model_summary_json(m));
-         return json_response(200, {{"models", list}});
-       }},
-      {"GET /api/v1/models/{id}",
-       [&](const Params& p) {
-         QueryParams(target.query, {});
-         auto m = d_.store.model(parse_id(p.at("id"), "model"));
-         if (!m) throw ApiError(404, "not_found", "no model '" + p.at("id") + "'");
-         json j = model_summary_json(*m);
-         j["model"] = m->body;
-         return json_response(200, j);
-       }},
-  };
-
   std::vector<std::string> allowed;
-  for (const RouteSpec& r : routes()) {
+  for (const Route& r : route_table()) {
     Params params;
-    if (!match(r.pattern, path, params)) continue;
-    if (r.method == method) {
-      HttpResponse resp = handlers.at(r.method + " " + r.pattern)(params);
+    if (!match(r.spec.pattern, path, params)) continue;
+    if (r.spec.method == method) {
+      HttpResponse resp = r.handler(d_, {req, target, params});
       if (req.method == "HEAD") resp.body.clear();
       return resp;
     }
-    allowed.push_back(r.method);
+    allowed.push_back(r.spec.method);
   }
   if (!allowed.empty()) {
     std::string allow;
     for (const auto& m : allowed) allow += (allow.empty() ? "" : ", ") + m;
-    HttpResponse r = problem_response(ApiError(405, "method_not_allowed", req.method + " is not allowed on " + path + "; allowed: " + allow), path);
+    HttpResponse r = problem_response(
+        ApiError(405, "method_not_allowed", req.method + " is not allowed on " + path + "; allowed: " + allow), path);
     r.headers.emplace_back("Allow", allow);
     return r;
   }
   if (path.rfind("/api/", 0) == 0 || path == "/api" || path == "/ws")
     throw ApiError(404, "not_found", "no route " + req.method + " " + path);
   if (method != "GET") {
-    HttpResponse r = problem_response(ApiError(405, "method_not_allowed", req.method + " is not allowed on " + path + "; allowed: GET"), path);
+    HttpResponse r = problem_response(
+        ApiError(405, "method_not_allowed", req.method + " is not allowed on " + path + "; allowed: GET"), path);
     r.headers.emplace_back("Allow", "GET");
     return r;
   }
@@ -367,7 +391,8 @@ HttpResponse Api::static_file(const std::string& path, bool head) const {
   std::ifstream in(file, std::ios::binary);
   if (!in || std::filesystem::is_directory(file)) {
     if (rel == "index.html")
-      throw ApiError(404, "not_found", "the web app is not built in " + d_.web_root.string() + " (./lab serve builds it)");
+      throw ApiError(404, "not_found",
+                     "the web app is not built in " + d_.web_root.string() + " (./lab serve builds it)");
     throw ApiError(404, "not_found", "no file " + path);
   }
   HttpResponse r;
@@ -377,7 +402,8 @@ HttpResponse Api::static_file(const std::string& path, bool head) const {
   auto mt = mime_types().find(file.extension().string());
   r.content_type = mt == mime_types().end() ? "application/octet-stream" : mt->second;
   // Vite puts a content hash in asset names: those may be cached for good; index.html never.
-  r.headers.emplace_back("Cache-Control", rel.rfind("assets/", 0) == 0 ? "public, max-age=31536000, immutable" : "no-cache");
+  r.headers.emplace_back("Cache-Control",
+                         rel.rfind("assets/", 0) == 0 ? "public, max-age=31536000, immutable" : "no-cache");
   return r;
 }
 

@@ -1,8 +1,8 @@
 #include "server/catalog.hpp"
 
+#include <unistd.h>
 #include <algorithm>
 #include <cstdlib>
-#include <unistd.h>
 
 #include "core/model/model_json.hpp"
 

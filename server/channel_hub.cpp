@@ -8,9 +8,9 @@ namespace aspectlab::server {
 using nlohmann::json;
 
 std::uint64_t now_ns() {
-  return std::uint64_t(std::chrono::duration_cast<std::chrono::nanoseconds>(
-                           std::chrono::system_clock::now().time_since_epoch())
-                           .count());
+  return std::uint64_t(
+      std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::system_clock::now().time_since_epoch())
+          .count());
 }
 
 ChannelHub::ChannelHub(const std::vector<ChannelSpec>& specs) {
@@ -94,8 +94,9 @@ std::vector<ChannelSpec> lab_channels() {
   belief_props["step"] = {{"type", "integer"}};
   belief_props["objects"] = prob_map;
   belief_props["aspects"] = prob_map;
-  belief_props["entropy"] = {{"type", "object"},
-                             {"properties", {{"object_bits", {{"type", "number"}}}, {"state_bits", {{"type", "number"}}}}}};
+  belief_props["entropy"] = {
+      {"type", "object"},
+      {"properties", {{"object_bits", {{"type", "number"}}}, {"state_bits", {{"type", "number"}}}}}};
   json trace_props = ids;
   trace_props["scenario"] = {{"type", "string"}};
   // A step of the trace, or null on the closing message that carries the result.
@@ -103,7 +104,8 @@ std::vector<ChannelSpec> lab_channels() {
                          {"required", {"index", "action", "scores", "observation", "belief", "entropy"}}};
   trace_props["result"] = {{"type", json::array({"object", "null"})}};
   return {
-      {"/task/status", "aspectlab.TaskStatus",
+      {"/task/status",
+       "aspectlab.TaskStatus",
        {{"type", "object"},
         {"required", {"id", "kind", "status"}},
         {"properties",
@@ -113,16 +115,22 @@ std::vector<ChannelSpec> lab_channels() {
           {"trial_id", {{"type", json::array({"integer", "null"})}}},
           {"progress", {{"type", "object"}}}}}},
        false},
-      {"/belief", "aspectlab.Belief",
-       {{"type", "object"}, {"required", {"task_id", "step", "objects", "aspects", "entropy"}}, {"properties", belief_props}},
+      {"/belief",
+       "aspectlab.Belief",
+       {{"type", "object"},
+        {"required", {"task_id", "step", "objects", "aspects", "entropy"}},
+        {"properties", belief_props}},
        true},
-      {"/plan/trace", "aspectlab.PlanTraceStep",
+      {"/plan/trace",
+       "aspectlab.PlanTraceStep",
        {{"type", "object"}, {"required", {"task_id", "step"}}, {"properties", trace_props}},
        false},
-      {"/log", "aspectlab.Log",
+      {"/log",
+       "aspectlab.Log",
        {{"type", "object"},
         {"required", {"level", "message"}},
-        {"properties", {{"level", {{"enum", {"debug", "info", "warning", "error"}}}}, {"message", {{"type", "string"}}}}}},
+        {"properties",
+         {{"level", {{"enum", {"debug", "info", "warning", "error"}}}}, {"message", {{"type", "string"}}}}}},
        false},
   };
 }

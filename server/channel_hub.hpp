@@ -38,7 +38,8 @@ class ChannelHub {
   void publish(const std::string& topic, const nlohmann::json& message);
 
   // Errors (unknown channel, duplicate subscription id) come back as a message for a status reply.
-  std::optional<std::string> subscribe(const std::shared_ptr<WsClient>& c, std::uint32_t sub_id, std::uint32_t channel_id);
+  std::optional<std::string> subscribe(const std::shared_ptr<WsClient>& c, std::uint32_t sub_id,
+                                       std::uint32_t channel_id);
   void unsubscribe(const WsClient* c, std::uint32_t sub_id);
   void remove(const WsClient* c);
   std::size_t subscriber_count(const std::string& topic) const;

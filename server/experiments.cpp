@@ -50,7 +50,7 @@ int run_box_recognition(const BoxRecognitionOptions& o) {
   }
   if (!make_planner(o.planner, *model)) throw std::invalid_argument("unknown planner '" + o.planner + "'");
 
-  const json parameters = {{"planner", o.planner}, {"filter", o.filter},         {"trials", o.trials},
+  const json parameters = {{"planner", o.planner}, {"filter", o.filter},           {"trials", o.trials},
                            {"seed", o.seed},       {"max_actions", o.max_actions}, {"threshold", o.threshold},
                            {"world", "model"}};
   std::optional<std::int64_t> experiment_id;
@@ -90,7 +90,8 @@ int run_box_recognition(const BoxRecognitionOptions& o) {
   config.max_actions = o.max_actions;
   config.recognition_threshold = o.threshold;
   ModelWorld world(*model);
-  RecognitionSummary s = run_recognition_experiment(*model, world, o.planner, o.filter, o.trials, o.seed, config, hooks);
+  RecognitionSummary s =
+      run_recognition_experiment(*model, world, o.planner, o.filter, o.trials, o.seed, config, hooks);
   json out = s.to_json(*model);
   out["planner"] = o.planner;
   out["seed"] = o.seed;

@@ -10,7 +10,8 @@ std::optional<std::string> choose_subprotocol(std::string_view header) {
   std::size_t start = 0;
   while (start < header.size()) {
     std::size_t comma = header.find(',', start);
-    std::string_view tok = header.substr(start, comma == std::string_view::npos ? std::string_view::npos : comma - start);
+    std::string_view tok =
+        header.substr(start, comma == std::string_view::npos ? std::string_view::npos : comma - start);
     while (!tok.empty() && (tok.front() == ' ' || tok.front() == '\t')) tok.remove_prefix(1);
     while (!tok.empty() && (tok.back() == ' ' || tok.back() == '\t')) tok.remove_suffix(1);
     if (tok == kSubprotocolV1 || tok == kSubprotocolSdk) return std::string(tok);

@@ -41,7 +41,8 @@ ParsedTarget parse_target(const std::string& target) {
     const std::string part = rest.substr(start, amp == std::string::npos ? std::string::npos : amp - start);
     if (!part.empty()) {
       const auto eq = part.find('=');
-      t.query.emplace_back(url_decode(part.substr(0, eq)), eq == std::string::npos ? "" : url_decode(part.substr(eq + 1)));
+      t.query.emplace_back(url_decode(part.substr(0, eq)),
+                           eq == std::string::npos ? "" : url_decode(part.substr(eq + 1)));
     }
     if (amp == std::string::npos) break;
     start = amp + 1;

@@ -9,9 +9,9 @@
 namespace aspectlab::server {
 
 struct HttpRequest {
-  std::string method;                             // "GET", "POST", ...
-  std::string target;                             // path and query, as sent
-  std::map<std::string, std::string> headers;     // lower-case names
+  std::string method;                          // "GET", "POST", ...
+  std::string target;                          // path and query, as sent
+  std::map<std::string, std::string> headers;  // lower-case names
   std::string body;
 
   std::string header(const std::string& lower_name) const {

@@ -17,7 +17,8 @@ namespace aspectlab::server {
 class JsonFields {
  public:
   explicit JsonFields(const nlohmann::json& body) : body_(body) {
-    if (!body.is_object()) throw ApiError(422, "wrong_type", std::string("the body must be a JSON object, got ") + body.type_name(), "");
+    if (!body.is_object())
+      throw ApiError(422, "wrong_type", std::string("the body must be a JSON object, got ") + body.type_name(), "");
   }
 
   std::optional<std::string> string(const char* name) {
@@ -73,8 +74,8 @@ class JsonFields {
     return &*it;
   }
   [[noreturn]] void wrong(const char* name, const char* expected, const nlohmann::json& v) const {
-    throw ApiError(422, "wrong_type", std::string("field '") + name + "' must be " + expected + ", got " + v.type_name(),
-                   pointer(name));
+    throw ApiError(422, "wrong_type",
+                   std::string("field '") + name + "' must be " + expected + ", got " + v.type_name(), pointer(name));
   }
   [[noreturn]] void out_of_range(const char* name, std::int64_t lo, std::int64_t hi, const nlohmann::json& v) const {
     throw ApiError(422, "invalid_value",

@@ -4,9 +4,9 @@
 #include <filesystem>
 #include <iostream>
 
-#include <CLI/CLI.hpp>
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
+#include <CLI/CLI.hpp>
 
 #include "core/model/model_json.hpp"
 #include "db/store.hpp"
@@ -68,11 +68,15 @@ int main(int argc, char** argv) {
   ServeOptions so;
   auto* serve_cmd = app.add_subcommand("serve", "run the lab server (dashboard, REST, WebSocket)");
   serve_cmd->add_option("--host", so.host, "address to bind")->capture_default_str();
-  serve_cmd->add_option("--port", so.port, "port (0 picks a free one)")->check(CLI::Range(0, 65535))->capture_default_str();
+  serve_cmd->add_option("--port", so.port, "port (0 picks a free one)")
+      ->check(CLI::Range(0, 65535))
+      ->capture_default_str();
   serve_cmd->add_option("--db", so.db, "SQLite store (created and migrated if needed)")->capture_default_str();
   serve_cmd->add_option("--data", so.data, "data directory (models/, scenes/)")->capture_default_str();
   serve_cmd->add_option("--web", so.web, "built web app to serve at /")->capture_default_str();
-  serve_cmd->add_option("--workers", so.workers, "task worker threads")->check(CLI::Range(1, 64))->capture_default_str();
+  serve_cmd->add_option("--workers", so.workers, "task worker threads")
+      ->check(CLI::Range(1, 64))
+      ->capture_default_str();
   serve_cmd->add_option("--threads", so.threads, "network threads")->check(CLI::Range(1, 64))->capture_default_str();
 
   BoxRecognitionOptions bo;
@@ -88,8 +92,12 @@ int main(int argc, char** argv) {
   box->add_option("--filter", bo.filter, "belief filter: bayes")->capture_default_str();
   box->add_option("--trials", bo.trials, "number of trials")->check(CLI::Range(1, 1000000))->capture_default_str();
   box->add_option("--seed", bo.seed, "root seed; trial i uses a seed derived from it")->capture_default_str();
-  box->add_option("--max-actions", bo.max_actions, "action budget per trial")->check(CLI::Range(1, 1000))->capture_default_str();
-  box->add_option("--threshold", bo.threshold, "stop when max P(object) reaches this")->check(CLI::Range(0.5, 1.0))->capture_default_str();
+  box->add_option("--max-actions", bo.max_actions, "action budget per trial")
+      ->check(CLI::Range(1, 1000))
+      ->capture_default_str();
+  box->add_option("--threshold", bo.threshold, "stop when max P(object) reaches this")
+      ->check(CLI::Range(0.5, 1.0))
+      ->capture_default_str();
   box->add_option("--db", bo.db, "store the experiment and its trials in this SQLite file");
   box->add_option("--model", bo.model, "an object model file instead of data/models/two-boxes.json");
   box->add_option("--data", bo.data_dir, "data directory")->capture_default_str();
@@ -97,9 +105,7 @@ int main(int argc, char** argv) {
 
   try {
     app.parse(argc, argv);
-  } catch (const CLI::CallForHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::CallForVersion& e) {
+  } catch (const CLI::CallForHelp& e) { return app.exit(e); } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
     std::fprintf(stderr, "aspectlab: %s (see --help)\n", e.what());

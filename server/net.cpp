@@ -1,17 +1,17 @@
 #include "server/net.hpp"
 
-#include <utility>  // before Asio: Boost 1.74 awaitable.hpp uses std::exchange
 #include <atomic>
 #include <chrono>
 #include <thread>
+#include <utility>  // before Asio: Boost 1.74 awaitable.hpp uses std::exchange
 #include <vector>
 
+#include <spdlog/spdlog.h>
 #include <boost/asio.hpp>
 #include <boost/asio/signal_set.hpp>
 #include <boost/beast/core.hpp>
 #include <boost/beast/http.hpp>
 #include <boost/beast/websocket.hpp>
-#include <spdlog/spdlog.h>
 
 #include "server/api.hpp"
 #include "server/channel_hub.hpp"
@@ -64,7 +64,8 @@ class WsSession final : public WsClient, public std::enable_shared_from_this<WsS
   }
 
   void deliver(OutFrame f) override {
-    net::post(ws_.get_executor(), [self = shared_from_this(), f = std::move(f)]() mutable { self->enqueue(std::move(f)); });
+    net::post(ws_.get_executor(),
+              [self = shared_from_this(), f = std::move(f)]() mutable { self->enqueue(std::move(f)); });
   }
 
  private:
@@ -167,7 +168,9 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
   HttpSession(tcp::socket&& socket, const Api& api, ChannelHub& hub, const NetConfig& cfg)
       : stream_(std::move(socket)), api_(api), hub_(hub), cfg_(cfg) {}
 
-  void run() { net::dispatch(stream_.get_executor(), beast::bind_front_handler(&HttpSession::do_read, shared_from_this())); }
+  void run() {
+    net::dispatch(stream_.get_executor(), beast::bind_front_handler(&HttpSession::do_read, shared_from_this()));
+  }
 
  private:
   void do_read() {
@@ -183,20 +186,19 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
       return close();
     }
     if (ec == http::error::body_limit) {
-      return send(problem(413, "payload_too_large",
-                          "the request body exceeds " + std::to_string(cfg_.body_limit) + " bytes"),
-                  11, false);
+      return send(
+          problem(413, "payload_too_large", "the request body exceeds " + std::to_string(cfg_.body_limit) + " bytes"),
+          11, false);
     }
     if (ec == http::error::header_limit) {
       return send(problem(431, "bad_request", "the request headers are too large"), 11, false);
     }
-    if (ec) {
-      return send(problem(400, "bad_request", "malformed HTTP request: " + ec.message()), 11, false);
-    }
+    if (ec) { return send(problem(400, "bad_request", "malformed HTTP request: " + ec.message()), 11, false); }
     auto req = parser_->release();
 
     if (websocket::is_upgrade(req)) {
-      if (req.target() != "/ws") return send(problem(404, "not_found", "WebSocket is served at /ws"), req.version(), false);
+      if (req.target() != "/ws")
+        return send(problem(404, "not_found", "WebSocket is served at /ws"), req.version(), false);
       auto proto = foxglove::choose_subprotocol(std::string(req[http::field::sec_websocket_protocol]));
       if (!proto)
         return send(problem(400, "bad_request",

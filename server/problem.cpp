@@ -1,6 +1,5 @@
 #include "server/problem.hpp"
 
-
 namespace aspectlab::server {
 
 const std::map<std::string, std::string>& problem_titles() {
@@ -39,8 +38,8 @@ std::string title_for(const std::string& code) {
 
 nlohmann::json problem_json(int status, const std::string& code, const std::string& detail, const std::string& pointer,
                             const std::string& instance) {
-  nlohmann::json j = {{"type", "about:blank"}, {"status", status}, {"title", title_for(code)}, {"detail", detail},
-                      {"code", code}};
+  nlohmann::json j = {
+      {"type", "about:blank"}, {"status", status}, {"title", title_for(code)}, {"detail", detail}, {"code", code}};
   if (!pointer.empty()) j["pointer"] = pointer;
   if (!instance.empty()) j["instance"] = instance;
   return j;

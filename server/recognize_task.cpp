@@ -15,16 +15,11 @@ namespace aspectlab::server {
 using nlohmann::json;
 
 json RecognizeRequest::to_json() const {
-  return {{"kind", "recognize"},
-          {"scenario", scenario},
-          {"planner", planner},
-          {"filter", filter},
-          {"world", world},
-          {"object", object ? json(*object) : json(nullptr)},
-          {"seed", seed},
-          {"max_actions", max_actions},
-          {"threshold", threshold},
-          {"step_delay_ms", step_delay_ms}};
+  return {{"kind", "recognize"},    {"scenario", scenario},
+          {"planner", planner},     {"filter", filter},
+          {"world", world},         {"object", object ? json(*object) : json(nullptr)},
+          {"seed", seed},           {"max_actions", max_actions},
+          {"threshold", threshold}, {"step_delay_ms", step_delay_ms}};
 }
 
 namespace {
@@ -61,16 +56,15 @@ RecognizeRequest parse_recognize_request(const json& body, const Catalog& catalo
 
   const Scenario* s = catalog.find(r.scenario);
   if (!s)
-    throw ApiError(422, "unknown_scenario",
-                   "no scenario '" + r.scenario + "'; known: " + list_names(catalog.names()), "/scenario");
+    throw ApiError(422, "unknown_scenario", "no scenario '" + r.scenario + "'; known: " + list_names(catalog.names()),
+                   "/scenario");
   if (!make_planner(r.planner, *s->model))
     throw ApiError(422, "unknown_planner",
                    "no planner '" + r.planner + "'; known: " + list_names(names_of(planner_names())), "/planner");
   if (!make_filter(r.filter, *s->model))
     throw ApiError(422, "unknown_filter",
                    "no filter '" + r.filter + "'; known: " + list_names(names_of(filter_names())), "/filter");
-  if (r.world != "model")
-    throw ApiError(422, "unknown_world", "no world '" + r.world + "'; known: model", "/world");
+  if (r.world != "model") throw ApiError(422, "unknown_world", "no world '" + r.world + "'; known: model", "/world");
   if (r.object && !s->model->find_object(*r.object)) {
     std::vector<std::string> objs;
     for (const auto& o : s->model->objects) objs.push_back(o.name);
@@ -89,16 +83,24 @@ class LiveSink final : public EventSink {
  public:
   LiveSink(ChannelHub& hub, const ObjectModel& m, std::int64_t task, std::int64_t trial, const std::string& scenario,
            TaskContext& ctx, int max_actions, int delay_ms)
-      : hub_(hub), m_(m), task_(task), trial_(trial), scenario_(scenario), ctx_(ctx), max_(max_actions), delay_ms_(delay_ms) {}
+      : hub_(hub),
+        m_(m),
+        task_(task),
+        trial_(trial),
+        scenario_(scenario),
+        ctx_(ctx),
+        max_(max_actions),
+        delay_ms_(delay_ms) {}
 
   void on_step(const Step& s) override {
     json b = belief_to_json(m_, s.belief);
-    hub_.publish("/belief", {{"task_id", task_},
-                             {"trial_id", trial_},
-                             {"step", s.index},
-                             {"objects", b["objects"]},
-                             {"aspects", b["aspects"]},
-                             {"entropy", {{"object_bits", s.object_entropy_bits}, {"state_bits", s.state_entropy_bits}}}});
+    hub_.publish("/belief",
+                 {{"task_id", task_},
+                  {"trial_id", trial_},
+                  {"step", s.index},
+                  {"objects", b["objects"]},
+                  {"aspects", b["aspects"]},
+                  {"entropy", {{"object_bits", s.object_entropy_bits}, {"state_bits", s.state_entropy_bits}}}});
     hub_.publish("/plan/trace", {{"task_id", task_},
                                  {"trial_id", trial_},
                                  {"scenario", scenario_},
@@ -146,9 +148,9 @@ TaskBody make_recognize_task(RecognizeRequest req, const Scenario& scenario, db:
     db::TrialRecorder recorder(store, *model, t);
     ctx.set_trial(recorder.trial_id());
     hub.publish("/log", {{"level", "info"},
-                         {"message", "task " + std::to_string(ctx.id()) + ": trial " + std::to_string(recorder.trial_id()) +
-                                         " started (" + req.scenario + ", " + req.planner + ", seed " +
-                                         std::to_string(req.seed) + ")"}});
+                         {"message", "task " + std::to_string(ctx.id()) + ": trial " +
+                                         std::to_string(recorder.trial_id()) + " started (" + req.scenario + ", " +
+                                         req.planner + ", seed " + std::to_string(req.seed) + ")"}});
 
     LiveSink live(hub, *model, ctx.id(), recorder.trial_id(), req.scenario, ctx, req.max_actions, req.step_delay_ms);
     FanoutSink sinks({&recorder, &live});
@@ -160,8 +162,11 @@ TaskBody make_recognize_task(RecognizeRequest req, const Scenario& scenario, db:
     recorder.finish(r);
 
     const json result = result_to_json(*model, r);
-    hub.publish("/plan/trace", {{"task_id", ctx.id()}, {"trial_id", recorder.trial_id()}, {"scenario", req.scenario},
-                                {"step", nullptr}, {"result", result}});
+    hub.publish("/plan/trace", {{"task_id", ctx.id()},
+                                {"trial_id", recorder.trial_id()},
+                                {"scenario", req.scenario},
+                                {"step", nullptr},
+                                {"result", result}});
     hub.publish("/log", {{"level", "info"},
                          {"message", "task " + std::to_string(ctx.id()) + ": " + std::string(to_string(r.reason)) +
                                          ", recognized " + result["recognized"].get<std::string>() + " (truth " +

@@ -9,11 +9,16 @@ using nlohmann::json;
 
 std::string_view to_string(TaskStatus s) {
   switch (s) {
-    case TaskStatus::Queued: return "QUEUED";
-    case TaskStatus::Running: return "RUNNING";
-    case TaskStatus::Succeeded: return "SUCCEEDED";
-    case TaskStatus::Failed: return "FAILED";
-    case TaskStatus::Cancelled: return "CANCELLED";
+    case TaskStatus::Queued:
+      return "QUEUED";
+    case TaskStatus::Running:
+      return "RUNNING";
+    case TaskStatus::Succeeded:
+      return "SUCCEEDED";
+    case TaskStatus::Failed:
+      return "FAILED";
+    case TaskStatus::Cancelled:
+      return "CANCELLED";
   }
   return "?";
 }
@@ -44,11 +49,17 @@ class TaskQueue::Context final : public TaskContext {
   std::int64_t id() const override { return e_.info.id; }
   const std::atomic<bool>& cancel_flag() const override { return e_.cancel; }
   void set_trial(std::int64_t t) override {
-    { std::lock_guard lock(q_.mutex_); e_.info.trial_id = t; }
+    {
+      std::lock_guard lock(q_.mutex_);
+      e_.info.trial_id = t;
+    }
     q_.changed(e_);
   }
   void set_progress(json p) override {
-    { std::lock_guard lock(q_.mutex_); e_.info.progress = std::move(p); }
+    {
+      std::lock_guard lock(q_.mutex_);
+      e_.info.progress = std::move(p);
+    }
     q_.changed(e_);
   }
 
@@ -74,7 +85,10 @@ TaskQueue::~TaskQueue() {
 
 void TaskQueue::changed(const Entry& e) {
   TaskInfo copy;
-  { std::lock_guard lock(mutex_); copy = e.info; }
+  {
+    std::lock_guard lock(mutex_);
+    copy = e.info;
+  }
   if (on_change_) on_change_(copy);
 }
 
@@ -88,7 +102,10 @@ std::int64_t TaskQueue::submit(std::string kind, json request, TaskBody body) {
     constexpr std::size_t kKeepEnded = 1000;
     for (auto it = tasks_.begin(); tasks_.size() > kKeepEnded && it != tasks_.end();) {
       const TaskStatus st = it->second->info.status;
-      if (st != TaskStatus::Queued && st != TaskStatus::Running) it = tasks_.erase(it); else ++it;
+      if (st != TaskStatus::Queued && st != TaskStatus::Running)
+        it = tasks_.erase(it);
+      else
+        ++it;
     }
     e->info.id = next_id_++;
     e->info.kind = std::move(kind);

@@ -9,8 +9,8 @@
 namespace aspectlab::sim {
 
 struct BoxSpec {
-  double size = 0.2;   // edge length, m
-  double mass = 0.5;   // kg
+  double size = 0.2;  // edge length, m
+  double mass = 0.5;  // kg
   double friction = 0.8;
   std::array<double, 3> position{0, 0, 0.5};
 };

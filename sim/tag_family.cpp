@@ -18,8 +18,8 @@ struct TagFamily::Impl {
 
 TagFamily::TagFamily() : impl_(std::make_unique<Impl>()) {
   apriltag_detector_add_family(impl_->detector, impl_->family);
-  impl_->detector->quad_decimate = 2.0f;                 // 4x fewer pixels, same hit rate (notes)
-  impl_->detector->qtp.min_white_black_diff = 20;         // faster on synthetic images (notes)
+  impl_->detector->quad_decimate = 2.0f;           // 4x fewer pixels, same hit rate (notes)
+  impl_->detector->qtp.min_white_black_diff = 20;  // faster on synthetic images (notes)
   impl_->detector->nthreads = 1;
 }
 

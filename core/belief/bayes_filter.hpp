@@ -9,7 +9,7 @@ namespace aspectlab {
 // Free functions so planners can look ahead without a filter object.
 Belief predict(const ObjectModel& m, const Belief& b, std::size_t action);  // Eq. 4.1
 // Returns false (and leaves b untouched) if η would be undefined.
-bool correct(const ObjectModel& m, Belief& b, const Observation& z);        // Eq. 4.2
+bool correct(const ObjectModel& m, Belief& b, const Observation& z);  // Eq. 4.2
 
 class BayesFilter final : public BeliefFilter {
  public:

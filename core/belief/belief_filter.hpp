@@ -12,8 +12,8 @@ class BeliefFilter {
  public:
   virtual ~BeliefFilter() = default;
   virtual std::string name() const = 0;
-  virtual void reset() = 0;                          // back to the model's prior
-  virtual void predict(std::size_t action) = 0;      // Eq. 4.1
+  virtual void reset() = 0;                      // back to the model's prior
+  virtual void predict(std::size_t action) = 0;  // Eq. 4.1
   // Eq. 4.2. Returns false, leaving the belief as predicted, when the model gives the
   // observation zero probability everywhere (an expected outcome, not an error).
   virtual bool correct(const Observation& z) = 0;

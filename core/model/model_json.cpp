@@ -40,8 +40,7 @@ class Validator {
   double expect_probability(const json& j, const std::string& path) const {
     if (!j.is_number()) fail(path, std::string("expected a probability (number), got ") + j.type_name());
     double p = j.get<double>();
-    if (!std::isfinite(p) || p < 0.0 || p > 1.0)
-      fail(path, "expected a probability in [0, 1], got " + j.dump());
+    if (!std::isfinite(p) || p < 0.0 || p > 1.0) fail(path, "expected a probability in [0, 1], got " + j.dump());
     return p;
   }
   void only_fields(const json& obj, const std::string& path, std::initializer_list<const char*> allowed) const {
@@ -77,7 +76,9 @@ std::size_t resolve(const Validator& v, const Index& index, const std::string& n
 }  // namespace
 
 ModelError::ModelError(std::string source, std::string field, const std::string& message)
-    : std::runtime_error(source + ": " + field + ": " + message), source_(std::move(source)), field_(std::move(field)) {}
+    : std::runtime_error(source + ": " + field + ": " + message),
+      source_(std::move(source)),
+      field_(std::move(field)) {}
 
 ObjectModel model_from_json(const json& j, std::string_view source) {
   Validator v(source);
@@ -105,9 +106,12 @@ ObjectModel model_from_json(const json& j, std::string_view source) {
     p.name = v.expect_name(v.member(programs[i], path, "name"), key(path, "name"));
     if (m.find_program(p.name)) v.fail(key(path, "name"), "duplicate program '" + p.name + "'");
     const json& kind = v.member(programs[i], path, "kind");
-    if (kind == "visual") p.kind = ProgramKind::Visual;
-    else if (kind == "manual") p.kind = ProgramKind::Manual;
-    else v.fail(key(path, "kind"), "expected \"visual\" or \"manual\", got " + kind.dump());
+    if (kind == "visual")
+      p.kind = ProgramKind::Visual;
+    else if (kind == "manual")
+      p.kind = ProgramKind::Manual;
+    else
+      v.fail(key(path, "kind"), "expected \"visual\" or \"manual\", got " + kind.dump());
     m.programs.push_back(std::move(p));
   }
 
@@ -126,7 +130,8 @@ ObjectModel model_from_json(const json& j, std::string_view source) {
     v.expect_object(p_plus, pp);
     a.p_plus.assign(m.num_programs(), -1.0);
     for (auto it = p_plus.begin(); it != p_plus.end(); ++it) {
-      std::size_t prog = resolve(v, [&](auto& n) { return m.find_program(n); }, it.key(), key(pp, it.key()), "program");
+      std::size_t prog = resolve(
+          v, [&](auto& n) { return m.find_program(n); }, it.key(), key(pp, it.key()), "program");
       a.p_plus[prog] = v.expect_probability(it.value(), key(pp, it.key()));
     }
     for (std::size_t p = 0; p < m.num_programs(); ++p)
@@ -166,7 +171,8 @@ ObjectModel model_from_json(const json& j, std::string_view source) {
       v.expect_object(*t, tp);
       for (auto ai = t->begin(); ai != t->end(); ++ai) {
         const std::string ap = key(tp, ai.key());
-        std::size_t a = resolve(v, [&](auto& n) { return m.find_program(n); }, ai.key(), ap, "action");
+        std::size_t a = resolve(
+            v, [&](auto& n) { return m.find_program(n); }, ai.key(), ap, "action");
         v.expect_object(ai.value(), ap);
         for (auto xi = ai->begin(); xi != ai->end(); ++xi) {
           const std::string xp = key(ap, xi.key());
@@ -235,7 +241,12 @@ ObjectModel parse_model(std::string_view text, std::string_view source) {
     // Turn the byte offset into LINE:COL so an editor can jump there.
     std::size_t line = 1, col = 1;
     for (std::size_t i = 0; i + 1 < e.byte && i < text.size(); ++i) {
-      if (text[i] == '\n') { ++line; col = 1; } else { ++col; }
+      if (text[i] == '\n') {
+        ++line;
+        col = 1;
+      } else {
+        ++col;
+      }
     }
     std::string what = e.what();
     if (auto p = what.find("syntax error"); p != std::string::npos) what = what.substr(p);

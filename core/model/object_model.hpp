@@ -24,7 +24,7 @@ using TransitionRow = std::vector<Successor>;
 
 struct ObjectClass {
   std::string name;
-  std::vector<double> prior;                          // P(x | o), indexed by aspect
+  std::vector<double> prior;                           // P(x | o), indexed by aspect
   std::vector<std::vector<TransitionRow>> transition;  // [action][aspect] -> P(x' | x, a, o)
 };
 

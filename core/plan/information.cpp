@@ -42,9 +42,9 @@ Observation OutcomeTable::outcome(std::size_t z) const {
 }
 
 double mutual_information(const OutcomeTable& table, const Belief& predicted, InformationTarget target) {
-  const Eigen::MatrixXd& lik = table.likelihood();                     // Z × X
-  const Eigen::MatrixXd joint = lik * predicted.p().transpose();      // Z × O: Pr(z, o) summed over x'
-  const Eigen::VectorXd pz = joint.rowwise().sum();                   // Eq. 4.7
+  const Eigen::MatrixXd& lik = table.likelihood();                // Z × X
+  const Eigen::MatrixXd joint = lik * predicted.p().transpose();  // Z × O: Pr(z, o) summed over x'
+  const Eigen::VectorXd pz = joint.rowwise().sum();               // Eq. 4.7
   double mi = 0;
   if (target == InformationTarget::State) {
     const Eigen::VectorXd px = predicted.aspects();

@@ -6,9 +6,12 @@ namespace aspectlab {
 
 std::string_view to_string(StopReason r) {
   switch (r) {
-    case StopReason::Recognized: return "recognized";
-    case StopReason::BudgetSpent: return "budget_spent";
-    case StopReason::Cancelled: return "cancelled";
+    case StopReason::Recognized:
+      return "recognized";
+    case StopReason::BudgetSpent:
+      return "budget_spent";
+    case StopReason::Cancelled:
+      return "cancelled";
   }
   return "?";
 }
@@ -27,9 +30,8 @@ Step make_step(int index, const BeliefFilter& filter, const World& world) {
 
 }  // namespace
 
-EpisodeResult run_episode(World& world, BeliefFilter& filter, Planner& planner,
-                          EventSink& sink, const Presentation& presentation, std::uint64_t seed,
-                          const EpisodeConfig& config) {
+EpisodeResult run_episode(World& world, BeliefFilter& filter, Planner& planner, EventSink& sink,
+                          const Presentation& presentation, std::uint64_t seed, const EpisodeConfig& config) {
   Rng planner_rng = make_rng(seed, Stream::Planner);
   world.reset(presentation, seed);
   filter.reset();
@@ -47,9 +49,18 @@ EpisodeResult run_episode(World& world, BeliefFilter& filter, Planner& planner,
     auto [best, p] = filter.belief().best_object();
     r.recognized = best;
     r.confidence = p;
-    if (p >= config.recognition_threshold) { r.reason = StopReason::Recognized; break; }
-    if (r.actions >= config.max_actions) { r.reason = StopReason::BudgetSpent; break; }
-    if (config.cancel && config.cancel->load()) { r.reason = StopReason::Cancelled; break; }
+    if (p >= config.recognition_threshold) {
+      r.reason = StopReason::Recognized;
+      break;
+    }
+    if (r.actions >= config.max_actions) {
+      r.reason = StopReason::BudgetSpent;
+      break;
+    }
+    if (config.cancel && config.cancel->load()) {
+      r.reason = StopReason::Cancelled;
+      break;
+    }
 
     Decision d = planner.select(filter.belief(), planner_rng);
     filter.predict(d.action);

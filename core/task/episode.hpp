@@ -31,8 +31,7 @@ struct EpisodeResult {
   StopReason reason = StopReason::BudgetSpent;
 };
 
-EpisodeResult run_episode(World& world, BeliefFilter& filter, Planner& planner,
-                          EventSink& sink, const Presentation& presentation, std::uint64_t seed,
-                          const EpisodeConfig& config);
+EpisodeResult run_episode(World& world, BeliefFilter& filter, Planner& planner, EventSink& sink,
+                          const Presentation& presentation, std::uint64_t seed, const EpisodeConfig& config);
 
 }  // namespace aspectlab

@@ -22,13 +22,13 @@ constexpr std::uint64_t derive_seed(std::uint64_t root, std::uint64_t stream) {
 
 // The seed of trial i of a batch: 63 bits, so it is stored exactly as a signed SQLite integer
 // and the trial replays from the stored value.
-constexpr std::uint64_t trial_seed(std::uint64_t batch_root, std::uint64_t i) { return derive_seed(batch_root, i) >> 1; }
+constexpr std::uint64_t trial_seed(std::uint64_t batch_root, std::uint64_t i) {
+  return derive_seed(batch_root, i) >> 1;
+}
 
 // Named streams, so adding a consumer never shifts another's draws.
 enum class Stream : std::uint64_t { Presentation = 1, World = 2, Planner = 3 };
 
-inline Rng make_rng(std::uint64_t root, Stream s) {
-  return Rng(derive_seed(root, static_cast<std::uint64_t>(s)));
-}
+inline Rng make_rng(std::uint64_t root, Stream s) { return Rng(derive_seed(root, static_cast<std::uint64_t>(s))); }
 
 }  // namespace aspectlab

@@ -15,7 +15,8 @@ std::size_t draw(Rng& rng, const Weights& w) {
 void ModelWorld::reset(const Presentation& p, std::uint64_t seed) {
   rng_ = make_rng(seed, Stream::World);
   Rng presentation = make_rng(seed, Stream::Presentation);
-  object_ = p.object ? *p.object : std::uniform_int_distribution<std::size_t>(0, model_.num_objects() - 1)(presentation);
+  object_ =
+      p.object ? *p.object : std::uniform_int_distribution<std::size_t>(0, model_.num_objects() - 1)(presentation);
   if (object_ >= model_.num_objects()) throw std::out_of_range("presentation: object index out of range");
   aspect_ = p.aspect ? *p.aspect : draw(presentation, model_.objects[object_].prior);
   if (aspect_ >= model_.num_aspects()) throw std::out_of_range("presentation: aspect index out of range");

@@ -19,10 +19,10 @@ class World {
  public:
   virtual ~World() = default;
   virtual void reset(const Presentation& p, std::uint64_t seed) = 0;
-  virtual Observation observe() = 0;                     // the visual programs' states now
-  virtual Observation execute(std::size_t action) = 0;   // run a program; the states read after it
-  virtual std::size_t true_object() const = 0;           // ground truth, for scoring only
-  virtual std::string true_aspect() const = 0;           // ground truth, for traces only
+  virtual Observation observe() = 0;                    // the visual programs' states now
+  virtual Observation execute(std::size_t action) = 0;  // run a program; the states read after it
+  virtual std::size_t true_object() const = 0;          // ground truth, for scoring only
+  virtual std::string true_aspect() const = 0;          // ground truth, for traces only
 };
 
 }  // namespace aspectlab

@@ -1,9 +1,9 @@
 #include "db/store.hpp"
 
-#include <csignal>
-#include <filesystem>
 #include <sys/wait.h>
 #include <unistd.h>
+#include <csignal>
+#include <filesystem>
 
 #include <gtest/gtest.h>
 
@@ -79,7 +79,7 @@ TEST_F(StoreTest, RecordsATrialWithItsStepsAndResult) {
   const auto id = s.begin_trial(trial());
   s.append_step(id, 0, std::nullopt, {{"index", 0}});
   s.append_step(id, 1, "PULL", {{"index", 1}});
-  EXPECT_THROW(s.append_step(id, 1, "PULL", {{"index", 1}}), DbError);  // one row per step
+  EXPECT_THROW(s.append_step(id, 1, "PULL", {{"index", 1}}), DbError);         // one row per step
   EXPECT_THROW(s.append_step(999, 0, std::nullopt, json::object()), DbError);  // foreign key
   s.finish_trial(id, RunStatus::Succeeded, std::nullopt, {{"correct", true}});
   const auto t = s.trial(id);

@@ -28,7 +28,8 @@ class Api : public ::testing::Test {
     int n = 0;
     std::string token;
     for (;;) {
-      const json page = http(port(), "GET", "/api/v1/trials?page_size=200" + (token.empty() ? "" : "&page_token=" + token)).json();
+      const json page =
+          http(port(), "GET", "/api/v1/trials?page_size=200" + (token.empty() ? "" : "&page_token=" + token)).json();
       n += int(page["trials"].size());
       if (page["next_page_token"].is_null()) return n;
       token = page["next_page_token"];
@@ -110,8 +111,10 @@ TEST_F(Api, ARecognitionTaskRunsToAStoredTrialWithItsResult) {
   EXPECT_EQ(last["scores"].size(), 9u);  // MI of every candidate action
 
   // The same seed replays the same trial.
-  const json again = wait_task(port(), start({{"kind", "recognize"}, {"scenario", "two-boxes"}, {"object", "box2"}, {"seed", 7}})["id"]);
-  const json steps2 = http(port(), "GET", "/api/v1/trials/" + std::to_string(again["trial_id"].get<int>()) + "/steps").json();
+  const json again = wait_task(
+      port(), start({{"kind", "recognize"}, {"scenario", "two-boxes"}, {"object", "box2"}, {"seed", 7}})["id"]);
+  const json steps2 =
+      http(port(), "GET", "/api/v1/trials/" + std::to_string(again["trial_id"].get<int>()) + "/steps").json();
   EXPECT_EQ(steps2["steps"], steps["steps"]);
 
   const json tasks = http(port(), "GET", "/api/v1/tasks").json();
@@ -127,8 +130,12 @@ TEST_F(Api, ASeedIsDrawnWhenNoneIsGivenAndRecorded) {
 }
 
 TEST_F(Api, CancellingARunningTaskStopsItAndRecordsTheTrialCancelled) {
-  const json t = start({{"kind", "recognize"}, {"scenario", "two-boxes"}, {"seed", 3}, {"threshold", 1.0},
-                        {"max_actions", 1000}, {"step_delay_ms", 200}});
+  const json t = start({{"kind", "recognize"},
+                        {"scenario", "two-boxes"},
+                        {"seed", 3},
+                        {"threshold", 1.0},
+                        {"max_actions", 1000},
+                        {"step_delay_ms", 200}});
   const std::string id = std::to_string(t["id"].get<int>());
   // Wait until it runs.
   for (int i = 0; i < 200 && http(port(), "GET", "/api/v1/tasks/" + id).json()["status"] != "RUNNING"; ++i)
@@ -148,7 +155,11 @@ TEST_F(Api, CancellingARunningTaskStopsItAndRecordsTheTrialCancelled) {
 
 TEST_F(Api, CancellingAQueuedTaskEndsItAtOnce) {
   // Two workers: two slow tasks occupy them, the third waits.
-  json slow = {{"kind", "recognize"}, {"scenario", "two-boxes"}, {"threshold", 1.0}, {"max_actions", 1000}, {"step_delay_ms", 100}};
+  json slow = {{"kind", "recognize"},
+               {"scenario", "two-boxes"},
+               {"threshold", 1.0},
+               {"max_actions", 1000},
+               {"step_delay_ms", 100}};
   const json a = start(slow), b = start(slow), c = start(slow);
   const std::string cid = std::to_string(c["id"].get<int>());
   EXPECT_EQ(http(port(), "GET", "/api/v1/tasks/" + cid).json()["status"], "QUEUED");
@@ -162,11 +173,15 @@ TEST_F(Api, CancellingAQueuedTaskEndsItAtOnce) {
 }
 
 TEST_F(Api, TrialsArePagedAndFiltered) {
-  for (int i = 0; i < 3; ++i) wait_task(port(), start({{"kind", "recognize"}, {"scenario", "two-boxes"}, {"planner", "random"}, {"seed", 100 + i}})["id"]);
+  for (int i = 0; i < 3; ++i)
+    wait_task(
+        port(),
+        start({{"kind", "recognize"}, {"scenario", "two-boxes"}, {"planner", "random"}, {"seed", 100 + i}})["id"]);
   const json p1 = http(port(), "GET", "/api/v1/trials?page_size=2").json();
   ASSERT_EQ(p1["trials"].size(), 2u);
   ASSERT_TRUE(p1["next_page_token"].is_string());
-  const json p2 = http(port(), "GET", "/api/v1/trials?page_size=2&page_token=" + p1["next_page_token"].get<std::string>()).json();
+  const json p2 =
+      http(port(), "GET", "/api/v1/trials?page_size=2&page_token=" + p1["next_page_token"].get<std::string>()).json();
   ASSERT_FALSE(p2["trials"].empty());
   EXPECT_LT(p2["trials"][0]["id"].get<int>(), p1["trials"][1]["id"].get<int>());
 
@@ -241,19 +256,31 @@ INSTANTIATE_TEST_SUITE_P(
         BadTask{"missing_kind", R"({"scenario": "two-boxes"})", 422, "missing_field", "/kind"},
         BadTask{"unknown_kind", R"({"kind": "dance", "scenario": "two-boxes"})", 422, "unknown_kind", "/kind"},
         BadTask{"missing_scenario", R"({"kind": "recognize"})", 422, "missing_field", "/scenario"},
-        BadTask{"unknown_field", R"({"kind": "recognize", "scenario": "two-boxes", "colour": "red"})", 422, "unknown_field", "/colour"},
-        BadTask{"wrong_type_seed", R"({"kind": "recognize", "scenario": "two-boxes", "seed": "seven"})", 422, "wrong_type", "/seed"},
+        BadTask{"unknown_field", R"({"kind": "recognize", "scenario": "two-boxes", "colour": "red"})", 422,
+                "unknown_field", "/colour"},
+        BadTask{"wrong_type_seed", R"({"kind": "recognize", "scenario": "two-boxes", "seed": "seven"})", 422,
+                "wrong_type", "/seed"},
         BadTask{"wrong_type_scenario", R"({"kind": "recognize", "scenario": 5})", 422, "wrong_type", "/scenario"},
-        BadTask{"negative_seed", R"({"kind": "recognize", "scenario": "two-boxes", "seed": -1})", 422, "invalid_value", "/seed"},
-        BadTask{"huge_seed", R"({"kind": "recognize", "scenario": "two-boxes", "seed": 18446744073709551615})", 422, "invalid_value", "/seed"},
-        BadTask{"fractional_seed", R"({"kind": "recognize", "scenario": "two-boxes", "seed": 1.5})", 422, "wrong_type", "/seed"},
-        BadTask{"zero_budget", R"({"kind": "recognize", "scenario": "two-boxes", "max_actions": 0})", 422, "invalid_value", "/max_actions"},
-        BadTask{"threshold_range", R"({"kind": "recognize", "scenario": "two-boxes", "threshold": 2})", 422, "invalid_value", "/threshold"},
-        BadTask{"unknown_scenario", R"({"kind": "recognize", "scenario": "three-boxes"})", 422, "unknown_scenario", "/scenario"},
-        BadTask{"unknown_planner", R"({"kind": "recognize", "scenario": "two-boxes", "planner": "oracle"})", 422, "unknown_planner", "/planner"},
-        BadTask{"unknown_filter", R"({"kind": "recognize", "scenario": "two-boxes", "filter": "kalman"})", 422, "unknown_filter", "/filter"},
-        BadTask{"unknown_object", R"({"kind": "recognize", "scenario": "two-boxes", "object": "box9"})", 422, "unknown_object", "/object"},
-        BadTask{"unknown_world", R"({"kind": "recognize", "scenario": "two-boxes", "world": "moon"})", 422, "unknown_world", "/world"}),
+        BadTask{"negative_seed", R"({"kind": "recognize", "scenario": "two-boxes", "seed": -1})", 422, "invalid_value",
+                "/seed"},
+        BadTask{"huge_seed", R"({"kind": "recognize", "scenario": "two-boxes", "seed": 18446744073709551615})", 422,
+                "invalid_value", "/seed"},
+        BadTask{"fractional_seed", R"({"kind": "recognize", "scenario": "two-boxes", "seed": 1.5})", 422, "wrong_type",
+                "/seed"},
+        BadTask{"zero_budget", R"({"kind": "recognize", "scenario": "two-boxes", "max_actions": 0})", 422,
+                "invalid_value", "/max_actions"},
+        BadTask{"threshold_range", R"({"kind": "recognize", "scenario": "two-boxes", "threshold": 2})", 422,
+                "invalid_value", "/threshold"},
+        BadTask{"unknown_scenario", R"({"kind": "recognize", "scenario": "three-boxes"})", 422, "unknown_scenario",
+                "/scenario"},
+        BadTask{"unknown_planner", R"({"kind": "recognize", "scenario": "two-boxes", "planner": "oracle"})", 422,
+                "unknown_planner", "/planner"},
+        BadTask{"unknown_filter", R"({"kind": "recognize", "scenario": "two-boxes", "filter": "kalman"})", 422,
+                "unknown_filter", "/filter"},
+        BadTask{"unknown_object", R"({"kind": "recognize", "scenario": "two-boxes", "object": "box9"})", 422,
+                "unknown_object", "/object"},
+        BadTask{"unknown_world", R"({"kind": "recognize", "scenario": "two-boxes", "world": "moon"})", 422,
+                "unknown_world", "/world"}),
     [](const auto& info) { return info.param.name; });
 
 TEST_F(Api, ABodyThatIsNotJsonMediaTypeIsRefused) {
@@ -262,9 +289,11 @@ TEST_F(Api, ABodyThatIsNotJsonMediaTypeIsRefused) {
 }
 
 TEST_F(Api, AnOversizedBodyIsRefused) {
-  const std::string big = R"({"kind":"recognize","scenario":"two-boxes","pad":")" + std::string(100 * 1024, 'x') + "\"}";
-  const std::string raw = "POST /api/v1/tasks HTTP/1.1\r\nHost: x\r\nContent-Type: application/json\r\nContent-Length: " +
-                          std::to_string(big.size()) + "\r\n\r\n" + big;
+  const std::string big =
+      R"({"kind":"recognize","scenario":"two-boxes","pad":")" + std::string(100 * 1024, 'x') + "\"}";
+  const std::string raw =
+      "POST /api/v1/tasks HTTP/1.1\r\nHost: x\r\nContent-Type: application/json\r\nContent-Length: " +
+      std::to_string(big.size()) + "\r\n\r\n" + big;
   const std::string answer = raw_http(port(), raw);
   EXPECT_EQ(answer.rfind("HTTP/1.1 413", 0), 0u) << answer.substr(0, 200);
   EXPECT_NE(answer.find("\"code\":\"payload_too_large\""), std::string::npos);
@@ -301,8 +330,9 @@ TEST(ApiRestart, ATrialRunningWhenTheServerDiedShowsAsInterrupted) {
   const auto db = std::filesystem::temp_directory_path() / ("aspectlab-restart-" + std::to_string(getpid()) + ".db");
   std::filesystem::remove(db);
   ServerProcess a(db);
-  const HttpResult r = http(a.port(), "POST", "/api/v1/tasks",
-                            R"({"kind":"recognize","scenario":"two-boxes","seed":5,"threshold":1.0,"max_actions":1000,"step_delay_ms":50})");
+  const HttpResult r = http(
+      a.port(), "POST", "/api/v1/tasks",
+      R"({"kind":"recognize","scenario":"two-boxes","seed":5,"threshold":1.0,"max_actions":1000,"step_delay_ms":50})");
   ASSERT_EQ(r.status, 202);
   const std::string id = std::to_string(r.json()["id"].get<int>());
   json t;

@@ -84,8 +84,9 @@ TEST(Cli, ListsExperimentsAndHelpsOnEverySubcommand) {
 }
 
 TEST(Cli, BadUsageAndBadInputExitWithStatusTwoAndOneLine) {
-  for (const char* args : {"", "fly", "experiment box-recognition --trials zero", "experiment box-recognition --planner oracle",
-                           "serve --port 70000", "experiment box-recognition --model /nonexistent.json"}) {
+  for (const char* args :
+       {"", "fly", "experiment box-recognition --trials zero", "experiment box-recognition --planner oracle",
+        "serve --port 70000", "experiment box-recognition --model /nonexistent.json"}) {
     const CliRun r = run(args);
     EXPECT_EQ(r.status, 2) << args << ": " << r.err;
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << args << ": " << r.err;
@@ -94,8 +95,10 @@ TEST(Cli, BadUsageAndBadInputExitWithStatusTwoAndOneLine) {
 }
 
 TEST(Cli, AnInvalidModelFileIsRefusedNamingTheFieldAndFile) {
-  const auto file = std::filesystem::temp_directory_path() / ("aspectlab-bad-model-" + std::to_string(getpid()) + ".json");
-  std::ofstream(file) << R"({"format":"aspectlab.model/1","name":"x","programs":[{"name":"A","kind":"visual"}],"aspects":[],"objects":[]})";
+  const auto file =
+      std::filesystem::temp_directory_path() / ("aspectlab-bad-model-" + std::to_string(getpid()) + ".json");
+  std::ofstream(file)
+      << R"({"format":"aspectlab.model/1","name":"x","programs":[{"name":"A","kind":"visual"}],"aspects":[],"objects":[]})";
   const CliRun r = run("experiment box-recognition --model " + file.string());
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.err.find(file.string() + ": aspects: expected at least one aspect"), std::string::npos) << r.err;

@@ -30,7 +30,7 @@ TEST(SendQueue, StaysWithinItsLimitsWhateverIsPushed) {
   std::size_t dropped = 0;
   for (int i = 0; i < 1000; ++i) {
     dropped += q.push(frame(std::uint32_t(1 + i % 3), i % 3 == 0, 50), i > 0);
-    ASSERT_LE(q.size(), 9u);         // the limit, plus the frame in flight
+    ASSERT_LE(q.size(), 9u);  // the limit, plus the frame in flight
     ASSERT_LE(q.bytes(), 1000u + 50u);
   }
   EXPECT_GT(dropped, 900u);

@@ -1,12 +1,12 @@
 #include "test_client.hpp"
 
-#include <utility>
+#include <sys/wait.h>
+#include <unistd.h>
 #include <csignal>
 #include <cstdio>
 #include <stdexcept>
-#include <sys/wait.h>
 #include <thread>
-#include <unistd.h>
+#include <utility>
 
 #include <boost/asio.hpp>
 #include <boost/beast/core.hpp>
@@ -24,17 +24,29 @@ namespace fs = std::filesystem;
 
 ServerProcess::ServerProcess(fs::path db, std::vector<std::string> extra) {
   static int counter = 0;
-  dir_ = fs::temp_directory_path() / ("aspectlab-server-test-" + std::to_string(getpid()) + "-" + std::to_string(++counter));
+  dir_ = fs::temp_directory_path() /
+         ("aspectlab-server-test-" + std::to_string(getpid()) + "-" + std::to_string(++counter));
   fs::create_directories(dir_ / "web" / "assets");
   own_dir_ = true;
   db_ = db.empty() ? dir_ / "lab.db" : db;
-  { std::FILE* f = std::fopen((dir_ / "web" / "index.html").c_str(), "w"); std::fputs("<!doctype html><title>t</title>", f); std::fclose(f); }
-  { std::FILE* f = std::fopen((dir_ / "web" / "assets" / "app-1234.js").c_str(), "w"); std::fputs("console.log(1)", f); std::fclose(f); }
+  {
+    std::FILE* f = std::fopen((dir_ / "web" / "index.html").c_str(), "w");
+    std::fputs("<!doctype html><title>t</title>", f);
+    std::fclose(f);
+  }
+  {
+    std::FILE* f = std::fopen((dir_ / "web" / "assets" / "app-1234.js").c_str(), "w");
+    std::fputs("console.log(1)", f);
+    std::fclose(f);
+  }
 
   int out[2];
   if (pipe(out) != 0) throw std::runtime_error("pipe");
-  std::vector<std::string> args = {ASPECTLAB_BINARY, "serve", "--port", "0", "--db", db_.string(),
-                                   "--web", (dir_ / "web").string(), "--data", std::string(ASPECTLAB_SOURCE_DIR) + "/data"};
+  std::vector<std::string> args = {ASPECTLAB_BINARY, "serve",
+                                   "--port",         "0",
+                                   "--db",           db_.string(),
+                                   "--web",          (dir_ / "web").string(),
+                                   "--data",         std::string(ASPECTLAB_SOURCE_DIR) + "/data"};
   args.insert(args.end(), extra.begin(), extra.end());
   pid_ = fork();
   if (pid_ == 0) {
@@ -65,7 +77,8 @@ ServerProcess::~ServerProcess() {
   if (pid_ > 0) {
     kill(pid_, SIGTERM);
     int status;
-    for (int i = 0; i < 100 && waitpid(pid_, &status, WNOHANG) == 0; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    for (int i = 0; i < 100 && waitpid(pid_, &status, WNOHANG) == 0; ++i)
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
     kill(pid_, SIGKILL);
     waitpid(pid_, &status, 0);
   }

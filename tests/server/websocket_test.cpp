@@ -68,9 +68,10 @@ TEST_F(WebSocket, SubscribersReceiveEachStepOfATaskAsItHappens) {
   WsTestClient c(port(), {"foxglove.websocket.v1"});
   auto ids = open(c);
   c.send_text(json({{"op", "subscribe"},
-                    {"subscriptions", {{{"id", 11}, {"channelId", ids["/plan/trace"]}},
-                                       {{"id", 12}, {"channelId", ids["/belief"]}},
-                                       {{"id", 13}, {"channelId", ids["/task/status"]}}}}})
+                    {"subscriptions",
+                     {{{"id", 11}, {"channelId", ids["/plan/trace"]}},
+                      {{"id", 12}, {"channelId", ids["/belief"]}},
+                      {{"id", 13}, {"channelId", ids["/task/status"]}}}}})
                   .dump());
   // Let the subscription land before the task starts; latched messages may arrive first.
   std::this_thread::sleep_for(std::chrono::milliseconds(100));
@@ -148,8 +149,9 @@ TEST_F(WebSocket, UnsubscribedChannelsSendNothingMore) {
 TEST_F(WebSocket, BadClientMessagesGetAnErrorStatusAndTheConnectionLives) {
   WsTestClient c(port(), {"foxglove.websocket.v1"});
   auto ids = open(c);
-  for (const std::string bad : {"not json", R"({"op": 5})", R"({"op":"subscribe","subscriptions":[{"id":-1,"channelId":1}]})",
-                                R"({"op":"subscribe","subscriptions":[{"id":1,"channelId":999}]})"}) {
+  for (const std::string bad :
+       {"not json", R"({"op": 5})", R"({"op":"subscribe","subscriptions":[{"id":-1,"channelId":1}]})",
+        R"({"op":"subscribe","subscriptions":[{"id":1,"channelId":999}]})"}) {
     c.send_text(bad);
     const json s = c.read_json();
     EXPECT_EQ(s["op"], "status") << bad;
@@ -175,19 +177,26 @@ TEST_F(WebSocket, BadClientMessagesGetAnErrorStatusAndTheConnectionLives) {
 TEST_F(WebSocket, ASlowClientIsToldItLostStaleBeliefsAndNeverBlocksOthers) {
   WsTestClient slow(port(), {"foxglove.websocket.v1"}, 4096);
   auto ids = open(slow);
-  slow.send_text(json({{"op", "subscribe"}, {"subscriptions", {{{"id", 1}, {"channelId", ids["/belief"]}},
-                                                                {{"id", 2}, {"channelId", ids["/plan/trace"]}}}}}).dump());
+  slow.send_text(json({{"op", "subscribe"},
+                       {"subscriptions",
+                        {{{"id", 1}, {"channelId", ids["/belief"]}}, {{"id", 2}, {"channelId", ids["/plan/trace"]}}}}})
+                     .dump());
   WsTestClient fast(port(), {"foxglove.websocket.v1"});
   auto fids = open(fast);
-  fast.send_text(json({{"op", "subscribe"}, {"subscriptions", {{{"id", 9}, {"channelId", fids["/task/status"]}}}}}).dump());
+  fast.send_text(
+      json({{"op", "subscribe"}, {"subscriptions", {{{"id", 9}, {"channelId", fids["/task/status"]}}}}}).dump());
   std::this_thread::sleep_for(std::chrono::milliseconds(100));
 
   // Three long tasks: 3 x 1000 steps of ~4 KB each on the slow client's channels, more
   // than its queue (4 MB) and the socket buffers hold.
   std::set<int> pending;
   for (int i = 0; i < 3; ++i)
-    pending.insert(start({{"kind", "recognize"}, {"scenario", "two-boxes"}, {"seed", 40 + i}, {"threshold", 1.0},
-                          {"max_actions", 1000}})["id"].get<int>());
+    pending.insert(start({{"kind", "recognize"},
+                          {"scenario", "two-boxes"},
+                          {"seed", 40 + i},
+                          {"threshold", 1.0},
+                          {"max_actions", 1000}})["id"]
+                       .get<int>());
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
   while (!pending.empty() && std::chrono::steady_clock::now() < deadline) {
     auto f = fast.read(std::chrono::milliseconds(20000));

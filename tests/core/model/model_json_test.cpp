@@ -39,7 +39,8 @@ TEST(ModelJson, RoundTripsThroughJsonAndThroughAFile) {
   EXPECT_EQ(model_to_json(load_model(file)), once);
   std::filesystem::remove(file);
 
-  EXPECT_EQ(model_to_json(model_from_json(model_to_json(testing::tiny_model()), "x")), model_to_json(testing::tiny_model()));
+  EXPECT_EQ(model_to_json(model_from_json(model_to_json(testing::tiny_model()), "x")),
+            model_to_json(testing::tiny_model()));
 }
 
 TEST(ModelJson, AnActionWithoutTransitionsLeavesTheAspectUnchanged) {
@@ -100,7 +101,10 @@ INSTANTIATE_TEST_SUITE_P(
                  "duplicate aspect 'x0'"},
         BadModel{"prior_sum", [](json& j) { j["objects"][1]["prior"]["x1"] = 0.3; }, "objects[1].prior",
                  "probabilities sum to 0.8, expected 1"},
-        BadModel{"prior_unknown_aspect", [](json& j) { j["objects"][0]["prior"] = {{"x9", 1.0}}; },
+        BadModel{"prior_unknown_aspect",
+                 [](json& j) {
+                   j["objects"][0]["prior"] = {{"x9", 1.0}};
+                 },
                  "objects[0].prior.x9", "unknown aspect 'x9'"},
         BadModel{"missing_prior", [](json& j) { j["objects"][0].erase("prior"); }, "objects[0].prior",
                  "missing required field"},
@@ -108,13 +112,20 @@ INSTANTIATE_TEST_SUITE_P(
                  "objects[0].transitions.JUMP", "unknown action 'JUMP'"},
         BadModel{"transition_row_sum", [](json& j) { j["objects"][0]["transitions"]["PUSH"]["x0"]["x1"] = 0.5; },
                  "objects[0].transitions.PUSH.x0", "probabilities sum to 0.9"},
-        BadModel{"transition_unknown_target", [](json& j) { j["objects"][1]["transitions"]["PUSH"]["x1"] = {{"x7", 1.0}}; },
+        BadModel{"transition_unknown_target",
+                 [](json& j) {
+                   j["objects"][1]["transitions"]["PUSH"]["x1"] = {{"x7", 1.0}};
+                 },
                  "objects[1].transitions.PUSH.x1.x7", "unknown aspect 'x7'"},
-        BadModel{"negative_transition", [](json& j) { j["objects"][0]["transitions"]["PUSH"]["x0"] = {{"x0", -0.5}, {"x1", 1.5}}; },
+        BadModel{"negative_transition",
+                 [](json& j) {
+                   j["objects"][0]["transitions"]["PUSH"]["x0"] = {{"x0", -0.5}, {"x1", 1.5}};
+                 },
                  "objects[0].transitions.PUSH.x0.x0", "expected a probability in [0, 1], got -0.5"},
         BadModel{"duplicate_object", [](json& j) { j["objects"][1]["name"] = "A"; }, "objects[1].name",
                  "duplicate object 'A'"},
-        BadModel{"unknown_object_field", [](json& j) { j["objects"][0]["mass"] = 2; }, "objects[0].mass", "unknown field"},
+        BadModel{"unknown_object_field", [](json& j) { j["objects"][0]["mass"] = 2; }, "objects[0].mass",
+                 "unknown field"},
         BadModel{"no_objects", [](json& j) { j["objects"] = json::array(); }, "objects", "at least one object"}),
     [](const auto& info) { return info.param.name; });
 

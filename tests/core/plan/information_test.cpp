@@ -19,7 +19,8 @@ ObjectModel two_state_model() {
     "programs": [{"name": "SEE", "kind": "visual"}],
     "aspects": [{"name": "x0", "p_plus": {"SEE": 0.9}}, {"name": "x1", "p_plus": {"SEE": 0.2}}],
     "objects": [{"name": "A", "prior": {"x0": 1}}, {"name": "B", "prior": {"x1": 1}}]
-  })"), "two-state");
+  })"),
+                         "two-state");
 }
 
 TEST(Entropy, InBits) {
@@ -72,7 +73,8 @@ TEST(MutualInformation, ObjectTargetIgnoresInformationAboutTheAspectAlone) {
     "programs": [{"name": "SEE", "kind": "visual"}],
     "aspects": [{"name": "x0", "p_plus": {"SEE": 0.9}}, {"name": "x1", "p_plus": {"SEE": 0.2}}],
     "objects": [{"name": "A", "prior": {"x0": 0.5, "x1": 0.5}}]
-  })"), "one-object");
+  })"),
+                                        "one-object");
   OutcomeTable t(m, 0);
   const Belief b = Belief::prior(m);
   EXPECT_GT(mutual_information(t, b, InformationTarget::State), 0.39);

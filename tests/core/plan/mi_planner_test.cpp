@@ -17,7 +17,8 @@ ObjectModel probe_model() {
     "aspects": [{"name": "a", "p_plus": {"LOOK": 0.9, "PROBE": 0.95, "WAVE": 0.5}},
                 {"name": "b", "p_plus": {"LOOK": 0.9, "PROBE": 0.05, "WAVE": 0.5}}],
     "objects": [{"name": "one", "prior": {"a": 1}}, {"name": "two", "prior": {"b": 1}}]
-  })"), "probe");
+  })"),
+                         "probe");
 }
 
 TEST(MiPlanner, ScoresEveryActionAndChoosesTheMostInformative) {
