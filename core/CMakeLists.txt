@@ -9,6 +9,8 @@ add_library(aspectlab_core
   task/episode.cpp
   task/step_json.cpp
   experiment/recognition_experiment.cpp
+  pomdp/pomdp.cpp
+  pomdp/pomdp_format.cpp
 )
 add_library(aspectlab::core ALIAS aspectlab_core)
 target_include_directories(aspectlab_core PUBLIC ${PROJECT_SOURCE_DIR})

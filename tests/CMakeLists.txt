@@ -16,6 +16,7 @@ aspectlab_test(core_tests
   core/plan/mi_planner_test.cpp
   core/world/model_world_test.cpp
   core/task/episode_test.cpp
+  core/pomdp/pomdp_format_test.cpp
 )
 
 set(ASPECTLAB_TEST_LIBS aspectlab::db)

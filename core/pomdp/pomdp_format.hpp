@@ -1,0 +1,40 @@
+// Cassandra's .pomdp text format, read and written completely: discount, values
+// (reward|cost), states/actions/observations as a count or as names, start as a distribution,
+// `uniform`, `include:`/`exclude:` or a single state, T/O/R entries with `*` wildcards by
+// index or by name, row and matrix forms, `identity` and `uniform`, and comments.
+// Semantics as the reference parser has them: unspecified entries are 0, later entries
+// override earlier ones, rows of T and O must sum to 1 within 1e-5, `values: cost` is negated
+// into rewards, and R(a,s,s',o) is folded to R(s,a) = Σ T(s'|s,a) O(o|s',a) R(a,s,s',o).
+#pragma once
+#include <filesystem>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+
+#include "core/pomdp/pomdp.hpp"
+
+namespace aspectlab::pomdp {
+
+// what() reads "FILE:LINE:COL: message".
+class FormatError : public std::runtime_error {
+ public:
+  FormatError(const std::string& source, int line, int col, const std::string& message)
+      : std::runtime_error(source + ":" + std::to_string(line) + ":" + std::to_string(col) + ": " + message),
+        line_(line),
+        col_(col) {}
+  int line() const { return line_; }
+  int col() const { return col_; }
+
+ private:
+  int line_, col_;
+};
+
+Pomdp parse_pomdp(std::string_view text, const std::string& source);
+Pomdp load_pomdp(const std::filesystem::path& file);
+
+// Writes every entry explicitly (sparse T and O entries, R(s,a) with wildcards over s' and o),
+// with enough digits that reading it back gives the same model.
+std::string format_pomdp(const Pomdp& m);
+void save_pomdp(const Pomdp& m, const std::filesystem::path& file);
+
+}  // namespace aspectlab::pomdp
