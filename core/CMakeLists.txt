@@ -11,6 +11,11 @@ add_library(aspectlab_core
   experiment/recognition_experiment.cpp
   pomdp/pomdp.cpp
   pomdp/pomdp_format.cpp
+  pomdp/belief_update.cpp
+  pomdp/policy.cpp
+  pomdp/bounds.cpp
+  pomdp/hsvi.cpp
+  pomdp/evaluate.cpp
 )
 add_library(aspectlab::core ALIAS aspectlab_core)
 target_include_directories(aspectlab_core PUBLIC ${PROJECT_SOURCE_DIR})

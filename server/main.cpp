@@ -14,6 +14,8 @@
 #include "server/catalog.hpp"
 #include "server/experiments.hpp"
 #include "server/net.hpp"
+#include "server/pomdp_commands.hpp"
+#include "core/pomdp/pomdp_format.hpp"
 
 using namespace aspectlab;
 using namespace aspectlab::server;
@@ -103,6 +105,22 @@ int main(int argc, char** argv) {
   box->add_option("--data", bo.data_dir, "data directory")->capture_default_str();
   box->add_flag("--json", bo.json, "print one JSON object instead of a table");
 
+  SolveOptions solve_o;
+  auto* solve_cmd = app.add_subcommand("solve", "solve a .pomdp file with HSVI2, printing the bounds as it goes");
+  solve_cmd->add_option("file", solve_o.file, "the .pomdp file")->required();
+  solve_cmd->add_option("--timeout", solve_o.timeout_s, "seconds")->check(CLI::PositiveNumber)->capture_default_str();
+  solve_cmd->add_option("--precision", solve_o.precision, "target gap at the initial belief")->check(CLI::PositiveNumber)->capture_default_str();
+  solve_cmd->add_option("--policy-out", solve_o.policy_out, "write the policy (.json, or APPL XML for .policy/.xml)");
+  solve_cmd->add_flag("--json", solve_o.json, "print one JSON object at the end");
+
+  SimulateOptions sim_o;
+  auto* sim_cmd = app.add_subcommand("simulate", "evaluate a policy on a .pomdp file by simulation");
+  sim_cmd->add_option("file", sim_o.file, "the .pomdp file")->required();
+  sim_cmd->add_option("--policy", sim_o.policy, "policy file (.json or APPL XML)")->required();
+  sim_cmd->add_option("--runs", sim_o.runs, "number of runs")->check(CLI::Range(1, 100000000))->capture_default_str();
+  sim_cmd->add_option("--seed", sim_o.seed, "seed")->capture_default_str();
+  sim_cmd->add_flag("--json", sim_o.json, "print one JSON object");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) { return app.exit(e); } catch (const CLI::CallForVersion& e) {
@@ -114,6 +132,8 @@ int main(int argc, char** argv) {
 
   try {
     if (serve_cmd->parsed()) return serve(so);
+    if (solve_cmd->parsed()) return run_solve(solve_o);
+    if (sim_cmd->parsed()) return run_simulate(sim_o);
     if (exp_cmd->parsed()) {
       if (list || !box->parsed()) {
         for (const auto& e : experiment_names()) std::printf("%-18s %s\n", e.name.c_str(), e.description.c_str());
@@ -127,6 +147,9 @@ int main(int argc, char** argv) {
       }
       return run_box_recognition(bo);
     }
+  } catch (const pomdp::FormatError& e) {
+    std::fprintf(stderr, "aspectlab: %s\n", e.what());
+    return 2;
   } catch (const ModelError& e) {
     std::fprintf(stderr, "aspectlab: %s\n", e.what());
     return 2;

@@ -1,0 +1,39 @@
+// Belief arithmetic on a sparse POMDP: the prediction b^a(s') = Σ_s T(s'|s,a) b(s) and its
+// split by observation, P(o|b,a) and b^{a,o}(s') ∝ O(o|s',a) b^a(s') — the Bayes filter of
+// Sec. 4.1 in the POMDP's terms, used by the solver, the evaluator and the planner.
+#pragma once
+#include <vector>
+
+#include "core/pomdp/pomdp.hpp"
+
+namespace aspectlab::pomdp {
+
+struct Successor {
+  int observation = 0;
+  double probability = 0;  // P(o | b, a)
+  SparseVector belief;      // b^{a,o}, normalised
+};
+
+class BeliefUpdater {
+ public:
+  explicit BeliefUpdater(const Pomdp& m) : m_(m), scratch_(std::size_t(m.num_states), 0.0), mark_(std::size_t(m.num_states), 0) {}
+
+  SparseVector predict(const SparseVector& b, int a);
+  // Every observation with P(o|b,a) > 0, in increasing order of o.
+  std::vector<Successor> successors(const SparseVector& b, int a);
+  // One successor (the filter step); probability 0 and an empty belief if o is impossible.
+  Successor update(const SparseVector& b, int a, int o);
+  double reward(const SparseVector& b, int a) const {
+    double r = 0;
+    for (std::size_t i = 0; i < b.size(); ++i) r += b.value[i] * m_.R(b.index[i], a);
+    return r;
+  }
+
+ private:
+  const Pomdp& m_;
+  std::vector<double> scratch_;
+  std::vector<char> mark_;
+  std::vector<int> touched_;
+};
+
+}  // namespace aspectlab::pomdp

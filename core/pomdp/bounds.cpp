@@ -1,0 +1,169 @@
+#include "core/pomdp/bounds.hpp"
+
+#include <chrono>
+#include <limits>
+
+namespace aspectlab::pomdp {
+namespace {
+
+double elapsed(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+}  // namespace
+
+void LowerBound::init_blind(const Pomdp& m, double budget) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const double g = m.discount;
+  policy_ = {};
+  policy_.num_states = m.num_states;
+  witness_.clear();
+  for (int a = 0; a < m.num_actions; ++a) {
+    // α_a = R(·,a) + γ T_a α_a, from the constant min_s R(s,a) / (1-γ) below it (each
+    // iterate stays a lower bound on always doing a).
+    Eigen::VectorXd alpha = Eigen::VectorXd::Constant(m.num_states, m.R.col(a).minCoeff() / (1.0 - g));
+    const SparseMatrix& T = m.T[std::size_t(a)];
+    Eigen::VectorXd next(m.num_states);
+    for (int it = 0; it < 10000; ++it) {
+      double change = 0;
+      for (int s = 0; s < m.num_states; ++s) {
+        double v = 0;
+        for (int k = T.row_begin(s); k < T.row_end(s); ++k) v += T.value[std::size_t(k)] * alpha[T.index[std::size_t(k)]];
+        next[s] = m.R(s, a) + g * v;
+        change = std::max(change, std::abs(next[s] - alpha[s]));
+      }
+      alpha.swap(next);
+      if (change < 1e-9 * (1.0 + alpha.cwiseAbs().maxCoeff()) || elapsed(t0) > budget) break;
+    }
+    policy_.alpha.push_back(std::move(alpha));
+    policy_.action.push_back(a);
+    witness_.push_back(SparseVector::from_dense(m.initial));
+  }
+}
+
+bool LowerBound::add(Eigen::VectorXd alpha, int action, const SparseVector& witness) {
+  if (!policy_.alpha.empty() && witness.dot(alpha) <= value(witness) + 1e-10) return false;
+  policy_.alpha.push_back(std::move(alpha));
+  policy_.action.push_back(action);
+  witness_.push_back(witness);
+  return true;
+}
+
+void LowerBound::prune(const SparseVector& keep_at) {
+  std::vector<char> keep(policy_.size(), 0);
+  keep[best(keep_at)] = 1;
+  for (const SparseVector& w : witness_) keep[best(w)] = 1;
+  Policy kept;
+  kept.num_states = policy_.num_states;
+  std::vector<SparseVector> kept_w;
+  for (std::size_t i = 0; i < policy_.size(); ++i)
+    if (keep[i]) {
+      kept.alpha.push_back(std::move(policy_.alpha[i]));
+      kept.action.push_back(policy_.action[i]);
+      kept_w.push_back(std::move(witness_[i]));
+    }
+  policy_ = std::move(kept);
+  witness_ = std::move(kept_w);
+}
+
+void UpperBound::init_fib(const Pomdp& m, double budget) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const int S = m.num_states, A = m.num_actions;
+  const double g = m.discount;
+  // Fast informed bound: Q(s,a) = R(s,a) + γ Σ_o max_a' Σ_s' T(s'|s,a) O(o|s',a) Q(s',a'),
+  // iterated down from R_max / (1-γ); every iterate is an upper bound.
+  const double rmax = m.R.maxCoeff();
+  Eigen::MatrixXd Q = Eigen::MatrixXd::Constant(S, A, rmax / (1.0 - g));
+  const auto terminal = m.terminal_states();
+  for (int s = 0; s < S; ++s)
+    if (terminal[std::size_t(s)]) Q.row(s).setZero();
+  Eigen::MatrixXd next(S, A);
+  std::vector<double> acc(std::size_t(m.num_observations) * std::size_t(A), 0.0);
+  std::vector<int> seen;
+  for (int it = 0; it < 100000; ++it) {
+    double change = 0;
+    for (int a = 0; a < A; ++a) {
+      const SparseMatrix& T = m.T[std::size_t(a)];
+      const SparseMatrix& Z = m.Z[std::size_t(a)];
+      for (int s = 0; s < S; ++s) {
+        seen.clear();
+        for (int k = T.row_begin(s); k < T.row_end(s); ++k) {
+          const int sp = T.index[std::size_t(k)];
+          const double t = T.value[std::size_t(k)];
+          for (int j = Z.row_begin(sp); j < Z.row_end(sp); ++j) {
+            const int o = Z.index[std::size_t(j)];
+            double* row = &acc[std::size_t(o) * std::size_t(A)];
+            bool fresh = true;
+            for (int x : seen) fresh = fresh && x != o;
+            if (fresh) seen.push_back(o);
+            const double w = t * Z.value[std::size_t(j)];
+            for (int ap = 0; ap < A; ++ap) row[ap] += w * Q(sp, ap);
+          }
+        }
+        double future = 0;
+        for (int o : seen) {
+          double* row = &acc[std::size_t(o) * std::size_t(A)];
+          double best = -std::numeric_limits<double>::infinity();
+          for (int ap = 0; ap < A; ++ap) {
+            best = std::max(best, row[ap]);
+            row[ap] = 0;
+          }
+          future += best;
+        }
+        next(s, a) = m.R(s, a) + g * future;
+        change = std::max(change, std::abs(next(s, a) - Q(s, a)));
+      }
+    }
+    Q.swap(next);
+    if (change < 1e-9 * (1.0 + Q.cwiseAbs().maxCoeff()) || elapsed(t0) > budget) break;
+  }
+  corner_ = Q.rowwise().maxCoeff();
+  points_.clear();
+  dense_.assign(std::size_t(S), 0.0);
+}
+
+double UpperBound::value(const SparseVector& b) const { return value_excluding(b, points_.size()); }
+
+double UpperBound::value_excluding(const SparseVector& b, std::size_t skip, const std::vector<char>* removed) const {
+  const double cb = b.dot(corner_);
+  for (std::size_t i = 0; i < b.size(); ++i) dense_[std::size_t(b.index[i])] = b.value[i];
+  double best = 0;  // min over points of ratio * excess, each <= 0
+  for (std::size_t p = 0; p < points_.size(); ++p) {
+    if (p == skip || (removed && (*removed)[p])) continue;
+    const Point& pt = points_[p];
+    if (pt.excess >= best) continue;  // cannot beat the current minimum even with ratio 1
+    double ratio = std::numeric_limits<double>::infinity();
+    for (std::size_t k = 0; k < pt.b.size() && ratio > 0; ++k)
+      ratio = std::min(ratio, dense_[std::size_t(pt.b.index[k])] / pt.b.value[k]);
+    best = std::min(best, ratio * pt.excess);
+  }
+  for (std::size_t i = 0; i < b.size(); ++i) dense_[std::size_t(b.index[i])] = 0.0;
+  return cb + best;
+}
+
+void UpperBound::add(const SparseVector& b, double v) {
+  const double excess = v - b.dot(corner_);
+  if (excess >= 0) return;  // the corners already say as much
+  for (Point& p : points_)
+    if (p.b == b) {
+      if (v < p.v) {
+        p.v = v;
+        p.excess = excess;
+      }
+      return;
+    }
+  points_.push_back({b, v, excess});
+}
+
+void UpperBound::prune() {
+  // Any subset of points is still an upper bound; drop those the remaining ones imply.
+  std::vector<char> removed(points_.size(), 0);
+  for (std::size_t i = 0; i < points_.size(); ++i)
+    if (value_excluding(points_[i].b, i, &removed) <= points_[i].v + 1e-12) removed[i] = 1;
+  std::vector<Point> kept;
+  for (std::size_t i = 0; i < points_.size(); ++i)
+    if (!removed[i]) kept.push_back(std::move(points_[i]));
+  points_ = std::move(kept);
+}
+
+}  // namespace aspectlab::pomdp

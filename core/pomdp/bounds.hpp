@@ -1,0 +1,54 @@
+// The two value-function bounds HSVI keeps (Smith & Simmons 2004, 2005):
+//  - LowerBound: a set of alpha vectors, V_lo(b) = max_i b·α_i, initialised from the blind
+//    policies (always doing one action);
+//  - UpperBound: state ("corner") values from the fast informed bound and a set of belief
+//    points, interpolated with the sawtooth approximation
+//      V_up(b) = c·b + min_i ratio_i(b) (v_i - c·b_i),  ratio_i(b) = min_{s∈b_i} b(s)/b_i(s).
+#pragma once
+#include <vector>
+
+#include "core/pomdp/policy.hpp"
+#include "core/pomdp/pomdp.hpp"
+
+namespace aspectlab::pomdp {
+
+class LowerBound {
+ public:
+  void init_blind(const Pomdp& m, double seconds_budget);
+  double value(const SparseVector& b) const { return policy_.value(b); }
+  std::size_t best(const SparseVector& b) const { return policy_.best(b); }
+  // Adds α (created at witness b) unless it adds nothing there.
+  bool add(Eigen::VectorXd alpha, int action, const SparseVector& witness);
+  // Drops vectors that are the best at none of the witnesses (plus `keep_at`).
+  void prune(const SparseVector& keep_at);
+  std::size_t size() const { return policy_.size(); }
+  const Eigen::VectorXd& alpha(std::size_t i) const { return policy_.alpha[i]; }
+  const Policy& policy() const { return policy_; }
+
+ private:
+  Policy policy_;
+  std::vector<SparseVector> witness_;
+};
+
+class UpperBound {
+ public:
+  void init_fib(const Pomdp& m, double seconds_budget);
+  double value(const SparseVector& b) const;
+  void add(const SparseVector& b, double v);  // keeps the smaller value at an existing point
+  void prune();                                // drops points the others already imply
+  std::size_t size() const { return points_.size(); }
+  const Eigen::VectorXd& corners() const { return corner_; }
+
+ private:
+  double value_excluding(const SparseVector& b, std::size_t skip, const std::vector<char>* removed = nullptr) const;
+  struct Point {
+    SparseVector b;
+    double v;
+    double excess;  // v - c·b (<= 0)
+  };
+  Eigen::VectorXd corner_;
+  std::vector<Point> points_;
+  mutable std::vector<double> dense_;  // scratch: b as a dense vector during one evaluation
+};
+
+}  // namespace aspectlab::pomdp

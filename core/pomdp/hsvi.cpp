@@ -1,0 +1,205 @@
+#include "core/pomdp/hsvi.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+#include "core/pomdp/belief_update.hpp"
+
+namespace aspectlab::pomdp {
+
+std::string_view to_string(SolveStatus s) {
+  switch (s) {
+    case SolveStatus::Converged: return "converged";
+    case SolveStatus::Timeout: return "timeout";
+    case SolveStatus::Cancelled: return "cancelled";
+  }
+  return "?";
+}
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+class Hsvi {
+ public:
+  Hsvi(const Pomdp& m, const SolverOptions& o) : m_(m), opt_(o), up_(m), t0_(Clock::now()) {
+    b0_ = SparseVector::from_dense(m.initial);
+    const double init_budget = std::max(0.05, 0.2 * o.timeout_s);
+    lo_.init_blind(m, init_budget / 2);
+    hi_.init_fib(m, init_budget / 2);
+    record();
+  }
+
+  SolveResult run() {
+    SolveResult r;
+    std::size_t lo_pruned = lo_.size(), hi_pruned = 1;
+    for (;;) {
+      if (gap() <= opt_.precision) { r.status = SolveStatus::Converged; break; }
+      if (stop_requested()) { r.status = cancelled() ? SolveStatus::Cancelled : SolveStatus::Timeout; break; }
+      explore(b0_, 0);
+      ++p_.trials;
+      record();
+      if (lo_.size() > 2 * lo_pruned) {
+        lo_.prune(b0_);
+        lo_pruned = std::max<std::size_t>(lo_.size(), 16);
+      }
+      if (hi_.size() > 2 * hi_pruned) {
+        hi_.prune();
+        hi_pruned = std::max<std::size_t>(hi_.size(), 16);
+      }
+      report(false);
+    }
+    record();
+    report(true);
+    r.final = p_;
+    r.policy = lo_.policy();
+    return r;
+  }
+
+ private:
+  double elapsed() const { return std::chrono::duration<double>(Clock::now() - t0_).count(); }
+  bool cancelled() const { return opt_.cancel && opt_.cancel->load(); }
+  bool stop_requested() const { return cancelled() || elapsed() >= opt_.timeout_s; }
+  double gap() const { return p_.upper - p_.lower; }
+
+  // The bounds at b0 only ever tighten: keep the best of what each has shown.
+  void record() {
+    p_.lower = std::max(p_.lower, lo_.value(b0_));
+    p_.upper = std::min(p_.upper, hi_.value(b0_));
+    p_.alpha_vectors = lo_.size();
+    p_.upper_points = hi_.size();
+    p_.time_s = elapsed();
+  }
+  void report(bool last) {
+    if (!opt_.progress) return;
+    if (!last && p_.time_s - last_report_ < opt_.progress_interval_s) return;
+    last_report_ = p_.time_s;
+    opt_.progress(p_);
+  }
+
+  struct Node {
+    std::vector<std::vector<Successor>> next;  // [a]
+    std::vector<double> reward;                // R(b,a)
+  };
+
+  Node expand(const SparseVector& b) {
+    Node n;
+    n.next.resize(std::size_t(m_.num_actions));
+    n.reward.resize(std::size_t(m_.num_actions));
+    for (int a = 0; a < m_.num_actions; ++a) {
+      n.next[std::size_t(a)] = up_.successors(b, a);
+      n.reward[std::size_t(a)] = up_.reward(b, a);
+    }
+    return n;
+  }
+
+  double q_upper(const Node& n, int a) const {
+    double v = 0;
+    for (const Successor& s : n.next[std::size_t(a)]) v += s.probability * hi_.value(s.belief);
+    return n.reward[std::size_t(a)] + m_.discount * v;
+  }
+
+  void explore(const SparseVector& b, int depth) {
+    if (stop_requested() || depth >= opt_.max_depth) return;
+    const double threshold = opt_.precision * std::pow(m_.discount, -depth);
+    if (hi_.value(b) - lo_.value(b) <= threshold) return;
+    Node n = expand(b);
+    // IE-MAX: the action whose upper bound is highest.
+    int best_a = 0;
+    double best_q = -std::numeric_limits<double>::infinity();
+    for (int a = 0; a < m_.num_actions; ++a) {
+      const double q = q_upper(n, a);
+      if (q > best_q) {
+        best_q = q;
+        best_a = a;
+      }
+    }
+    // The observation with the largest weighted excess uncertainty.
+    const double next_threshold = threshold / m_.discount;
+    const Successor* pick = nullptr;
+    double best_excess = 0;
+    for (const Successor& s : n.next[std::size_t(best_a)]) {
+      const double excess = s.probability * (hi_.value(s.belief) - lo_.value(s.belief) - next_threshold);
+      if (excess > best_excess) {
+        best_excess = excess;
+        pick = &s;
+      }
+    }
+    if (pick) explore(pick->belief, depth + 1);
+    backup(b, n);
+  }
+
+  void backup(const SparseVector& b, const Node& n) {
+    ++p_.backups;
+    // Upper bound: V_up(b) = max_a R(b,a) + γ Σ_o P(o|b,a) V_up(b^{a,o}).
+    double v_up = -std::numeric_limits<double>::infinity();
+    for (int a = 0; a < m_.num_actions; ++a) v_up = std::max(v_up, q_upper(n, a));
+    hi_.add(b, v_up);
+
+    // Lower bound: choose the action by its backed-up lower value (sparse dot products),
+    // then build that one alpha vector densely.
+    int best_a = 0;
+    double best_q = -std::numeric_limits<double>::infinity();
+    std::vector<std::vector<std::size_t>> choice(std::size_t(m_.num_actions));
+    for (int a = 0; a < m_.num_actions; ++a) {
+      double q = n.reward[std::size_t(a)];
+      for (const Successor& s : n.next[std::size_t(a)]) {
+        const std::size_t i = lo_.best(s.belief);
+        choice[std::size_t(a)].push_back(i);
+        q += m_.discount * s.probability * s.belief.dot(lo_.alpha(i));
+      }
+      if (q > best_q) {
+        best_q = q;
+        best_a = a;
+      }
+    }
+    if (best_q <= lo_.value(b) + 1e-10) return;  // nothing to gain here
+    const std::size_t fallback = lo_.best(b);    // for observations b cannot produce: any vector is sound
+    std::vector<std::size_t> by_o(std::size_t(m_.num_observations), fallback);
+    const auto& nexts = n.next[std::size_t(best_a)];
+    for (std::size_t k = 0; k < nexts.size(); ++k) by_o[std::size_t(nexts[k].observation)] = choice[std::size_t(best_a)][k];
+
+    // g(s') = Σ_o O(o|s',a) α_{i(o)}(s');  α(s) = R(s,a) + γ Σ_s' T(s'|s,a) g(s').
+    const SparseMatrix& Z = m_.Z[std::size_t(best_a)];
+    const SparseMatrix& T = m_.T[std::size_t(best_a)];
+    Eigen::VectorXd g(m_.num_states);
+    for (int sp = 0; sp < m_.num_states; ++sp) {
+      double v = 0;
+      for (int k = Z.row_begin(sp); k < Z.row_end(sp); ++k)
+        v += Z.value[std::size_t(k)] * lo_.alpha(by_o[std::size_t(Z.index[std::size_t(k)])])[sp];
+      g[sp] = v;
+    }
+    Eigen::VectorXd alpha(m_.num_states);
+    for (int s = 0; s < m_.num_states; ++s) {
+      double v = 0;
+      for (int k = T.row_begin(s); k < T.row_end(s); ++k) v += T.value[std::size_t(k)] * g[T.index[std::size_t(k)]];
+      alpha[s] = m_.R(s, best_a) + m_.discount * v;
+    }
+    lo_.add(std::move(alpha), best_a, b);
+  }
+
+  const Pomdp& m_;
+  SolverOptions opt_;
+  BeliefUpdater up_;
+  LowerBound lo_;
+  UpperBound hi_;
+  SparseVector b0_;
+  Clock::time_point t0_;
+  SolverProgress p_{0, -std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(), 0, 0, 0, 0};
+  double last_report_ = -1e9;
+};
+
+}  // namespace
+
+SolveResult solve_hsvi(const Pomdp& m, const SolverOptions& options) {
+  if (!(m.discount < 1.0))
+    throw std::invalid_argument("discount " + std::to_string(m.discount) +
+                                ": the infinite-horizon solver needs a discount below 1 (this file is meant for a "
+                                "finite-horizon or undiscounted solver)");
+  if (m.num_states == 0 || m.num_actions == 0) throw std::invalid_argument("the model has no states or no actions");
+  return Hsvi(m, options).run();
+}
+
+}  // namespace aspectlab::pomdp

@@ -1,0 +1,99 @@
+#include "server/pomdp_commands.hpp"
+
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "core/pomdp/evaluate.hpp"
+#include "core/pomdp/hsvi.hpp"
+#include "core/pomdp/pomdp_format.hpp"
+
+namespace aspectlab::server {
+
+using nlohmann::json;
+using namespace aspectlab::pomdp;
+
+namespace {
+
+bool is_xml_path(const std::string& p) {
+  return p.size() > 4 && (p.ends_with(".xml") || p.ends_with(".policy"));
+}
+
+Policy read_policy(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::invalid_argument(path + ": cannot open the policy");
+  std::ostringstream s;
+  s << in.rdbuf();
+  try {
+    if (is_xml_path(path)) return Policy::from_appl_xml(s.str());
+    return Policy::from_json(json::parse(s.str()));
+  } catch (const json::exception& e) {
+    throw std::invalid_argument(path + ": " + e.what());
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(path + ": " + e.what());
+  }
+}
+
+}  // namespace
+
+int run_solve(const SolveOptions& o) {
+  const auto t_load = std::chrono::steady_clock::now();
+  const Pomdp m = load_pomdp(o.file);
+  const double load_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_load).count();
+  std::FILE* table = o.json ? stderr : stdout;
+  std::fprintf(table, "%s: %d states, %d actions, %d observations, discount %g (loaded in %.3f s)\n", o.file.c_str(),
+               m.num_states, m.num_actions, m.num_observations, m.discount, load_s);
+  std::fprintf(table, "%10s %14s %14s %12s %8s %8s %8s\n", "time_s", "lower", "upper", "gap", "|alpha|", "|upper|", "trials");
+  SolverOptions so;
+  so.timeout_s = o.timeout_s;
+  so.precision = o.precision;
+  so.progress = [&](const SolverProgress& p) {
+    std::fprintf(table, "%10.2f %14.6f %14.6f %12.6f %8zu %8zu %8ld\n", p.time_s, p.lower, p.upper, p.upper - p.lower,
+                 p.alpha_vectors, p.upper_points, p.trials);
+    std::fflush(table);
+  };
+  const SolveResult r = solve_hsvi(m, so);
+  if (o.policy_out) {
+    std::ofstream out(*o.policy_out, std::ios::binary | std::ios::trunc);
+    if (!out) throw std::invalid_argument(*o.policy_out + ": cannot open for writing");
+    out << (is_xml_path(*o.policy_out) ? r.policy.to_appl_xml() : r.policy.to_json().dump() + "\n");
+  }
+  const json result = {{"lower", r.final.lower},
+                       {"upper", r.final.upper},
+                       {"gap", r.final.upper - r.final.lower},
+                       {"time_s", r.final.time_s},
+                       {"status", to_string(r.status)},
+                       {"alpha_vectors", r.policy.size()},
+                       {"upper_points", r.final.upper_points},
+                       {"trials", r.final.trials},
+                       {"backups", r.final.backups},
+                       {"states", m.num_states},
+                       {"actions", m.num_actions},
+                       {"observations", m.num_observations},
+                       {"load_s", load_s}};
+  if (o.json) std::cout << result.dump() << '\n';
+  else std::printf("%s: [%.6f, %.6f] gap %.6f after %.2f s, %zu alpha vectors\n", std::string(to_string(r.status)).c_str(),
+                   r.final.lower, r.final.upper, r.final.upper - r.final.lower, r.final.time_s, r.policy.size());
+  return 0;
+}
+
+int run_simulate(const SimulateOptions& o) {
+  const Pomdp m = load_pomdp(o.file);
+  const Policy p = read_policy(o.policy);
+  if (p.num_states != m.num_states)
+    throw std::invalid_argument(o.policy + ": the policy has " + std::to_string(p.num_states) + " states, the model " +
+                                std::to_string(m.num_states));
+  for (int a : p.action)
+    if (a < 0 || a >= m.num_actions) throw std::invalid_argument(o.policy + ": action " + std::to_string(a) + " is not in the model");
+  const Evaluation e = evaluate_policy(m, p, o.runs, o.seed);
+  const json out = {{"runs", e.runs}, {"mean_reward", e.mean_reward}, {"ci95", e.ci95}, {"mean_steps", e.mean_steps}};
+  if (o.json) std::cout << out.dump() << '\n';
+  else std::printf("%d runs: mean discounted reward %.4f ± %.4f (95%%), %.1f steps on average\n", e.runs, e.mean_reward, e.ci95, e.mean_steps);
+  return 0;
+}
+
+}  // namespace aspectlab::server

@@ -1,0 +1,27 @@
+// `aspectlab solve` and `aspectlab simulate`: the POMDP engine on .pomdp files.
+#pragma once
+#include <cstdint>
+#include <optional>
+#include <string>
+
+namespace aspectlab::server {
+
+struct SolveOptions {
+  std::string file;
+  double timeout_s = 60;
+  double precision = 1e-3;
+  std::optional<std::string> policy_out;  // .json, or APPL XML for .policy/.xml
+  bool json = false;
+};
+int run_solve(const SolveOptions& o);
+
+struct SimulateOptions {
+  std::string file;
+  std::string policy;
+  int runs = 1000;
+  std::uint64_t seed = 1;
+  bool json = false;
+};
+int run_simulate(const SimulateOptions& o);
+
+}  // namespace aspectlab::server
