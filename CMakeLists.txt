@@ -42,6 +42,7 @@ add_subdirectory(core)
 add_subdirectory(sim)
 add_subdirectory(db)
 add_subdirectory(server)
+add_subdirectory(bench)
 
 enable_testing()
 add_subdirectory(tests)

@@ -17,6 +17,7 @@ aspectlab_test(core_tests
   core/world/model_world_test.cpp
   core/task/episode_test.cpp
   core/pomdp/pomdp_format_test.cpp
+  core/pomdp/hsvi_test.cpp
 )
 
 set(ASPECTLAB_TEST_LIBS aspectlab::db)

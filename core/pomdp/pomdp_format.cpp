@@ -121,10 +121,55 @@ struct RowBuild {
   void clear() { entries.clear(); }
 };
 
-struct RewardRule {
-  int next_state;  // -1: any
-  int observation;  // -1: any
-  double value;
+// R entries as given, each with '*' (-1) in any position; the value of R(a,s,s',o) is the
+// latest entry that matches. Entries are kept in one map per wildcard pattern (16 of them),
+// keyed by their given positions, so a lookup is at most 16 hash probes and a wildcard never
+// has to be broadcast over every state.
+class RewardRules {
+ public:
+  void set_sizes(int S, int O) {
+    S_ = S;
+    O_ = O;
+  }
+  void add(int a, int s, int sp, int o, double v) {
+    const int pattern = (a < 0) | (s < 0) << 1 | (sp < 0) << 2 | (o < 0) << 3;
+    maps_[pattern][key(a, s, sp, o)] = {order_++, v};
+    if (sp >= 0 || o >= 0) needs_fold_ = true;
+  }
+  bool empty() const { return order_ == 0; }
+  // True if some entry names a next state or an observation (R must then be folded).
+  bool needs_fold() const { return needs_fold_; }
+  double value(int a, int s, int sp, int o) const {
+    long best = -1;
+    double v = 0;
+    for (int pattern = 0; pattern < 16; ++pattern) {
+      const auto& m = maps_[pattern];
+      if (m.empty()) continue;
+      auto it = m.find(key(pattern & 1 ? -1 : a, pattern & 2 ? -1 : s, pattern & 4 ? -1 : sp, pattern & 8 ? -1 : o));
+      if (it != m.end() && it->second.first > best) {
+        best = it->second.first;
+        v = it->second.second;
+      }
+    }
+    return v;
+  }
+
+ private:
+  using Key = unsigned __int128;
+  struct Hash {
+    std::size_t operator()(Key k) const { return std::hash<std::uint64_t>()(std::uint64_t(k) ^ std::uint64_t(k >> 64) * 0x9e3779b97f4a7c15ULL); }
+  };
+  Key key(int a, int s, int sp, int o) const {
+    // Mixed radix with one extra digit per position for '*'.
+    Key k = Key(a + 1);
+    k = k * Key(S_ + 1) + Key(s + 1);
+    k = k * Key(S_ + 1) + Key(sp + 1);
+    return k * Key(O_ + 1) + Key(o + 1);
+  }
+  std::unordered_map<Key, std::pair<long, double>, Hash> maps_[16];
+  long order_ = 0;
+  int S_ = 0, O_ = 0;
+  bool needs_fold_ = false;
 };
 
 enum class Dimension { States, Actions, Observations };
@@ -256,7 +301,7 @@ class Parser {
       const std::size_t rows = std::size_t(m_.num_actions) * std::size_t(m_.num_states);
       t_.resize(rows);
       z_.resize(rows);
-      r_.resize(rows);
+      r_.set_sizes(m_.num_states, m_.num_observations);
     }
   }
 
@@ -286,7 +331,6 @@ class Parser {
 
   RowBuild& trow(int a, int s) { return t_[std::size_t(a) * std::size_t(m_.num_states) + std::size_t(s)]; }
   RowBuild& zrow(int a, int s) { return z_[std::size_t(a) * std::size_t(m_.num_states) + std::size_t(s)]; }
-  std::vector<RewardRule>& rrules(int a, int s) { return r_[std::size_t(a) * std::size_t(m_.num_states) + std::size_t(s)]; }
   static void touch(RowBuild& r, const Token& t) {
     r.line = t.line;
     r.col = t.col;
@@ -367,9 +411,7 @@ class Parser {
     // R: a : s : s' : o value | R: a : s : s' <O values> | R: a : s <S x O values>
     colon();
     const int s = element(Dimension::States);
-    auto add = [&](int sp, int o, double v) {
-      each(a, m_.num_actions, [&](int aa) { each(s, S, [&](int ss) { rrules(aa, ss).push_back({sp, o, v}); }); });
-    };
+    auto add = [&](int sp, int o, double v) { r_.add(a, s, sp, o, v); };
     if (lex_.peek().kind != Token::Colon) {
       check_dense(std::size_t(S) * std::size_t(O), k);
       for (int sp = 0; sp < S; ++sp)
@@ -379,10 +421,7 @@ class Parser {
     colon();
     const int sp = element(Dimension::States);
     if (lex_.peek().kind != Token::Colon) {
-      for (int o = 0; o < O; ++o) {
-        const double v = number("a reward");
-        each(sp, S, [&](int x) { add(x, o, v); });
-      }
+      for (int o = 0; o < O; ++o) add(sp, o, number("a reward"));
       return;
     }
     colon();
@@ -485,30 +524,26 @@ class Parser {
     for (int a = 0; a < A; ++a) m_.Z.push_back(build(z_, a, m_.num_observations, 'O'));
 
     m_.R = Eigen::MatrixXd::Zero(S, A);
-    for (int a = 0; a < A; ++a)
-      for (int s = 0; s < S; ++s) {
-        const auto& rules = r_[std::size_t(a) * std::size_t(S) + std::size_t(s)];
-        if (rules.empty()) continue;
-        if (rules.back().next_state < 0 && rules.back().observation < 0) {  // overrides everything before
-          m_.R(s, a) = rules.back().value;
-          continue;
+    if (!r_.empty())
+      for (int a = 0; a < A; ++a)
+        for (int s = 0; s < S; ++s) {
+          if (!r_.needs_fold()) {
+            m_.R(s, a) = r_.value(a, s, -1, -1);
+            continue;
+          }
+          // R(s,a) = Σ_s' T(s'|s,a) Σ_o O(o|s',a) R(a,s,s',o)
+          const SparseMatrix& T = m_.T[std::size_t(a)];
+          const SparseMatrix& Z = m_.Z[std::size_t(a)];
+          double r = 0;
+          for (int k = T.row_begin(s); k < T.row_end(s); ++k) {
+            const int sp = T.index[std::size_t(k)];
+            double inner = 0;
+            for (int j = Z.row_begin(sp); j < Z.row_end(sp); ++j)
+              inner += Z.value[std::size_t(j)] * r_.value(a, s, sp, Z.index[std::size_t(j)]);
+            r += T.value[std::size_t(k)] * inner;
+          }
+          m_.R(s, a) = r;
         }
-        auto value = [&](int sp, int o) {
-          for (auto it = rules.rbegin(); it != rules.rend(); ++it)
-            if ((it->next_state < 0 || it->next_state == sp) && (it->observation < 0 || it->observation == o)) return it->value;
-          return 0.0;
-        };
-        const SparseMatrix& T = m_.T[std::size_t(a)];
-        const SparseMatrix& Z = m_.Z[std::size_t(a)];
-        double r = 0;
-        for (int k = T.row_begin(s); k < T.row_end(s); ++k) {
-          const int sp = T.index[std::size_t(k)];
-          double inner = 0;
-          for (int j = Z.row_begin(sp); j < Z.row_end(sp); ++j) inner += Z.value[std::size_t(j)] * value(sp, Z.index[std::size_t(j)]);
-          r += T.value[std::size_t(k)] * inner;
-        }
-        m_.R(s, a) = r;
-      }
     if (cost_) m_.R = -m_.R;
 
     if (start_) {
@@ -530,7 +565,7 @@ class Parser {
   bool cost_ = false;
   std::unordered_map<std::string, int> states_, actions_, observations_;
   std::vector<RowBuild> t_, z_;
-  std::vector<std::vector<RewardRule>> r_;
+  RewardRules r_;
   std::optional<Eigen::VectorXd> start_;
   Token start_token_, last_number_;
 };

@@ -1,0 +1,194 @@
+#include "core/pomdp/hsvi.hpp"
+
+#include <filesystem>
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include "core/pomdp/belief_update.hpp"
+#include "core/pomdp/evaluate.hpp"
+#include "core/pomdp/pomdp_format.hpp"
+
+namespace aspectlab::pomdp {
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path benchmarks() { return fs::path(ASPECTLAB_SOURCE_DIR) / ".." / "shared" / "benchmarks" / "pomdp"; }
+
+Pomdp tiger() {
+  const fs::path f = benchmarks() / "cassandra_tiger.95.POMDP";
+  return load_pomdp(f);
+}
+
+SolverOptions quick(double timeout, double precision = 1e-3) {
+  SolverOptions o;
+  o.timeout_s = timeout;
+  o.precision = precision;
+  return o;
+}
+
+TEST(Hsvi, BracketsTheExactValueOfTiger) {
+  if (!fs::exists(benchmarks())) GTEST_SKIP() << "no shared benchmarks";
+  const SolveResult r = solve_hsvi(tiger(), quick(10));
+  EXPECT_EQ(r.status, SolveStatus::Converged);
+  EXPECT_LE(r.final.upper - r.final.lower, 1e-3);
+  // V*(b0) = 19.3716 ± 0.0005 (SARSOP's and ZMDP's converged bounds agree on [19.3711, 19.3721]).
+  EXPECT_LE(r.final.lower, 19.3721 + 1e-6);
+  EXPECT_GE(r.final.upper, 19.3711 - 1e-6);
+}
+
+TEST(Hsvi, BoundsNeverLoosenOverTime) {
+  if (!fs::exists(benchmarks())) GTEST_SKIP() << "no shared benchmarks";
+  std::vector<SolverProgress> seen;
+  SolverOptions o = quick(3, 1e-6);
+  o.progress_interval_s = 0;
+  o.progress = [&](const SolverProgress& p) { seen.push_back(p); };
+  solve_hsvi(load_pomdp(benchmarks() / "cassandra_4x3.95.POMDP"), o);
+  ASSERT_GT(seen.size(), 10u);
+  for (std::size_t i = 1; i < seen.size(); ++i) {
+    EXPECT_GE(seen[i].lower, seen[i - 1].lower);
+    EXPECT_LE(seen[i].upper, seen[i - 1].upper);
+    EXPECT_LE(seen[i].lower, seen[i].upper);
+  }
+}
+
+// A random POMDP small enough for exact finite-horizon values over the belief tree.
+Pomdp random_pomdp(std::uint64_t seed, int S, int A, int O, double discount) {
+  std::mt19937_64 rng(seed);
+  std::gamma_distribution<double> gamma(0.5, 1.0);
+  std::uniform_real_distribution<double> reward(-1.0, 1.0);
+  auto row = [&](int n) {
+    std::vector<double> w(static_cast<std::size_t>(n));
+    double sum = 0;
+    for (double& x : w) sum += x = gamma(rng) + 1e-3;
+    for (double& x : w) x /= sum;
+    return w;
+  };
+  auto matrix = [&](int rows, int cols) {
+    SparseMatrix m;
+    m.rows = rows;
+    m.cols = cols;
+    for (int r = 0; r < rows; ++r) {
+      const auto w = row(cols);
+      for (int c = 0; c < cols; ++c) {
+        m.index.push_back(c);
+        m.value.push_back(w[std::size_t(c)]);
+      }
+      m.start.push_back(int(m.index.size()));
+    }
+    return m;
+  };
+  Pomdp m;
+  m.num_states = S;
+  m.num_actions = A;
+  m.num_observations = O;
+  m.discount = discount;
+  for (int a = 0; a < A; ++a) {
+    m.T.push_back(matrix(S, S));
+    m.Z.push_back(matrix(S, O));
+  }
+  m.R.resize(S, A);
+  for (int s = 0; s < S; ++s)
+    for (int a = 0; a < A; ++a) m.R(s, a) = reward(rng);
+  const auto b = row(S);
+  m.initial = Eigen::Map<const Eigen::VectorXd>(b.data(), S);
+  return m;
+}
+
+double exact_finite_horizon(const Pomdp& m, BeliefUpdater& up, const SparseVector& b, int h) {
+  if (h == 0) return 0;
+  double best = -1e300;
+  for (int a = 0; a < m.num_actions; ++a) {
+    double q = up.reward(b, a);
+    for (const Successor& s : up.successors(b, a)) q += m.discount * s.probability * exact_finite_horizon(m, up, s.belief, h - 1);
+    best = std::max(best, q);
+  }
+  return best;
+}
+
+TEST(Hsvi, BracketsExactValuesOfSmallRandomPomdps) {
+  for (std::uint64_t seed = 1; seed <= 6; ++seed) {
+    SCOPED_TRACE(seed);
+    const Pomdp m = random_pomdp(seed, 3, 2, 2, 0.5);
+    BeliefUpdater up(m);
+    const int H = 10;
+    const double vh = exact_finite_horizon(m, up, SparseVector::from_dense(m.initial), H);
+    // V* lies within the horizon-H value plus what the remaining steps can add or take.
+    const double tail = std::pow(m.discount, H) / (1 - m.discount);
+    const double lo = vh + tail * m.R.minCoeff(), hi = vh + tail * m.R.maxCoeff();
+    const SolveResult r = solve_hsvi(m, quick(5, 1e-5));
+    EXPECT_EQ(r.status, SolveStatus::Converged);
+    EXPECT_LE(r.final.lower, hi + 1e-9);
+    EXPECT_GE(r.final.upper, lo - 1e-9);
+    EXPECT_NEAR(r.final.lower, vh, hi - lo + 1e-4);  // and it converged to it
+  }
+}
+
+TEST(Hsvi, RefusesADiscountOfOne) {
+  Pomdp m = random_pomdp(1, 2, 2, 2, 1.0);
+  try {
+    solve_hsvi(m, quick(1));
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("needs a discount below 1"), std::string::npos);
+  }
+}
+
+TEST(Hsvi, StopsWhenCancelled) {
+  const Pomdp m = random_pomdp(3, 4, 3, 3, 0.99);
+  std::atomic<bool> cancel{true};
+  SolverOptions o = quick(60, 1e-9);
+  o.cancel = &cancel;
+  const SolveResult r = solve_hsvi(m, o);
+  EXPECT_EQ(r.status, SolveStatus::Cancelled);
+  EXPECT_LT(r.final.time_s, 20);
+  EXPECT_GT(r.policy.size(), 0u);
+}
+
+TEST(Policy, RoundTripsThroughJsonAndApplXml) {
+  const SolveResult r = solve_hsvi(random_pomdp(2, 3, 2, 2, 0.9), quick(2));
+  const Policy& p = r.policy;
+  const Policy j = Policy::from_json(p.to_json());
+  const Policy x = Policy::from_appl_xml(p.to_appl_xml());
+  ASSERT_EQ(j.size(), p.size());
+  ASSERT_EQ(x.size(), p.size());
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    EXPECT_EQ(j.action[i], p.action[i]);
+    EXPECT_EQ(x.action[i], p.action[i]);
+    EXPECT_EQ(j.alpha[i], p.alpha[i]);
+    EXPECT_TRUE(x.alpha[i].isApprox(p.alpha[i], 1e-15));
+  }
+  EXPECT_THROW(Policy::from_json({{"format", "nope"}}), std::invalid_argument);
+  EXPECT_THROW(Policy::from_appl_xml("<Policy></Policy>"), std::invalid_argument);
+}
+
+TEST(Policy, ReadsApplSparseVectors) {
+  const std::string xml =
+      "<Policy><AlphaVector vectorLength=\"3\" numObsValue=\"1\" numVectors=\"1\">"
+      "<SparseVector action=\"2\" obsValue=\"0\"><Entry>1 4.5</Entry><Entry>2 -1</Entry></SparseVector>"
+      "</AlphaVector></Policy>";
+  const Policy p = Policy::from_appl_xml(xml);
+  ASSERT_EQ(p.size(), 1u);
+  EXPECT_EQ(p.action[0], 2);
+  EXPECT_EQ(p.alpha[0], Eigen::Vector3d(0, 4.5, -1));
+}
+
+// On every shared file the tests solve, the simulated value of the policy lies between the
+// bounds (within its confidence interval).
+TEST(Evaluate, SimulatedValueLiesBetweenTheBounds) {
+  if (!fs::exists(benchmarks())) GTEST_SKIP() << "no shared benchmarks";
+  for (const char* name : {"cassandra_tiger.95.POMDP", "cassandra_shuttle.95.POMDP", "cassandra_parr95.95.POMDP",
+                           "cassandra_cheese.95.POMDP", "nova_paint_95.pomdp", "cassandra_4x3.95.POMDP",
+                           "RockSample_4_4.pomdp", "nova_tiger_grid.pomdp", "sarsop_Hallway.pomdp"}) {
+    SCOPED_TRACE(name);
+    const Pomdp m = load_pomdp(benchmarks() / name);
+    const SolveResult r = solve_hsvi(m, quick(2));
+    const Evaluation e = evaluate_policy(m, r.policy, 2000, 7);
+    EXPECT_GE(e.mean_reward + e.ci95, r.final.lower) << "mean " << e.mean_reward << " ± " << e.ci95;
+    EXPECT_LE(e.mean_reward - e.ci95, r.final.upper) << "mean " << e.mean_reward << " ± " << e.ci95;
+  }
+}
+
+}  // namespace
+}  // namespace aspectlab::pomdp
