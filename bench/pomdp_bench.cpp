@@ -22,10 +22,12 @@ int main(int argc, char** argv) {
   }
   std::string file = argv[1];
   double seconds = 60;
+  double gap_fraction = 0;
   std::vector<double> checkpoints = {1, 10, 60};
   for (int i = 2; i + 1 < argc; i += 2) {
     const std::string k = argv[i];
     if (k == "--seconds") seconds = std::atof(argv[i + 1]);
+    else if (k == "--gap-fraction") gap_fraction = std::atof(argv[i + 1]);
     else if (k == "--checkpoints") {
       checkpoints.clear();
       std::stringstream ss(argv[i + 1]);
@@ -50,6 +52,7 @@ int main(int argc, char** argv) {
   SolverOptions o;
   o.timeout_s = seconds;
   o.precision = 1e-3;
+  o.gap_fraction = gap_fraction;
   o.progress_interval_s = 0.05;
   o.progress = [&](const SolverProgress& p) {
     for (std::size_t i = 0; i < checkpoints.size(); ++i)

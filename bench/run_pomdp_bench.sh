@@ -6,7 +6,7 @@ root="$(cd "$(dirname "$0")/.." && pwd)"
 seconds=${1:-60}
 parallel=${2:-1}
 files="$root/../shared/benchmarks/pomdp"
-bin="$root/build/pomdp_bench"
+bin="${POMDP_BENCH:-$root/build/pomdp_bench}"
 out="$root/bench/results/pomdp-hsvi2.md"
 [[ -x $bin ]] || { echo "build first: ./lab test (or cmake --build build)"; exit 2; }
 tmp=$(mktemp -d)

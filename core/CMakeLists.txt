@@ -5,6 +5,8 @@ add_library(aspectlab_core
   plan/information.cpp
   plan/mi_planner.cpp
   plan/planner_registry.cpp
+  plan/object_pomdp.cpp
+  plan/pomdp_planner.cpp
   world/model_world.cpp
   task/episode.cpp
   task/step_json.cpp

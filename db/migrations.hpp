@@ -58,6 +58,20 @@ CREATE TABLE trial_steps (
   PRIMARY KEY (trial_id, step_index)
 ) WITHOUT ROWID;
 )sql",
+      // 1 -> 2: solved POMDP policies, cached per model version, task and solver settings.
+      R"sql(
+CREATE TABLE policies (
+  id          INTEGER PRIMARY KEY,
+  model_id    INTEGER NOT NULL REFERENCES models(id),
+  task        TEXT NOT NULL CHECK (json_valid(task)),
+  solver      TEXT NOT NULL CHECK (json_valid(solver)),
+  lower       REAL NOT NULL,
+  upper       REAL NOT NULL,
+  body        TEXT NOT NULL CHECK (json_valid(body)),
+  created_at  TEXT NOT NULL,
+  UNIQUE (model_id, task, solver)
+);
+)sql",
   };
   return m;
 }

@@ -208,6 +208,30 @@ std::optional<ModelRecord> Store::model(std::int64_t id) {
   return ModelRecord{q.int64(0), q.text(1), int(q.int64(2)), q.text(3), q.text(4), json::parse(q.text(5))};
 }
 
+std::optional<Store::PolicyRecord> Store::policy(std::int64_t model_id, const std::string& task, const std::string& solver) {
+  std::lock_guard lock(mutex_);
+  Statement q(c_, "SELECT id, lower, upper, body FROM policies WHERE model_id = ? AND task = ? AND solver = ?");
+  q.bind(1, model_id).bind(2, task).bind(3, solver);
+  if (!q.step()) return std::nullopt;
+  return PolicyRecord{q.int64(0), q.real(1), q.real(2), json::parse(q.text(3))};
+}
+
+void Store::put_policy(std::int64_t model_id, const std::string& task, const std::string& solver, double lower,
+                       double upper, const json& body) {
+  std::lock_guard lock(mutex_);
+  Statement(c_,
+            "INSERT OR IGNORE INTO policies (model_id, task, solver, lower, upper, body, created_at) "
+            "VALUES (?, ?, ?, ?, ?, ?, ?)")
+      .bind(1, model_id)
+      .bind(2, task)
+      .bind(3, solver)
+      .bind(4, lower)
+      .bind(5, upper)
+      .bind(6, body.dump())
+      .bind(7, utc_now_iso8601())
+      .run();
+}
+
 std::int64_t Store::begin_experiment(const std::string& name, const json& parameters) {
   std::lock_guard lock(mutex_);
   Statement(c_, "INSERT INTO experiments (name, parameters, status, created_at) VALUES (?, ?, 'RUNNING', ?)")

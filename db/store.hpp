@@ -92,6 +92,16 @@ class Store {
   std::vector<ModelRecord> models();  // without bodies
   std::optional<ModelRecord> model(std::int64_t id);
 
+  // Policies: one per (model version, task, solver settings); a second put of the same key is ignored.
+  struct PolicyRecord {
+    std::int64_t id = 0;
+    double lower = 0, upper = 0;
+    nlohmann::json body;
+  };
+  std::optional<PolicyRecord> policy(std::int64_t model_id, const std::string& task, const std::string& solver);
+  void put_policy(std::int64_t model_id, const std::string& task, const std::string& solver, double lower, double upper,
+                  const nlohmann::json& body);
+
   std::int64_t begin_experiment(const std::string& name, const nlohmann::json& parameters);
   void finish_experiment(std::int64_t id, RunStatus status, const nlohmann::json& summary);
 

@@ -6,9 +6,13 @@
 
 #include "core/experiment/recognition_experiment.hpp"
 #include "core/model/model_json.hpp"
+#include "core/plan/object_pomdp.hpp"
+#include "core/plan/pomdp_planner.hpp"
+#include "core/pomdp/pomdp_format.hpp"
 #include "core/world/model_world.hpp"
 #include "db/trial_recorder.hpp"
 #include "server/catalog.hpp"
+#include "server/policy_cache.hpp"
 
 namespace aspectlab::server {
 
@@ -17,7 +21,8 @@ using nlohmann::json;
 const std::vector<NamedEntry>& experiment_names() {
   static const std::vector<NamedEntry> names = {
       {"box-recognition",
-       "uBot two-box recognition (Sec. 4.4.1) on the model world: accuracy, mean actions, confusion matrix"},
+       "uBot two-box recognition (Sec. 4.4.1, 5.2.2) on the model world: accuracy, mean actions, confusion matrix"},
+      {"box-goal", "uBot goal task (Sec. 5.2.1): act until a goal program state (e.g. tag 4 seen) holds; success rate"},
   };
   return names;
 }
@@ -48,7 +53,7 @@ int run_box_recognition(const BoxRecognitionOptions& o) {
   } else {
     model = std::make_shared<ObjectModel>(load_model(std::filesystem::path(o.data_dir) / "models" / "two-boxes.json"));
   }
-  if (!make_planner(o.planner, *model)) throw std::invalid_argument("unknown planner '" + o.planner + "'");
+  if (!is_planner(o.planner)) throw std::invalid_argument("unknown planner '" + o.planner + "'");
 
   const json parameters = {{"planner", o.planner}, {"filter", o.filter},           {"trials", o.trials},
                            {"seed", o.seed},       {"max_actions", o.max_actions}, {"threshold", o.threshold},
@@ -117,6 +122,121 @@ int run_box_recognition(const BoxRecognitionOptions& o) {
     }
     std::fflush(stdout);
   }
+  return 0;
+}
+
+namespace {
+
+std::shared_ptr<const ObjectModel> load_named_model(const std::string& name_or_file, const std::string& data_dir) {
+  const std::filesystem::path file = std::filesystem::exists(name_or_file)
+                                         ? std::filesystem::path(name_or_file)
+                                         : std::filesystem::path(data_dir) / "models" / (name_or_file + ".json");
+  return std::make_shared<ObjectModel>(load_model(file));
+}
+
+GoalSpec parse_goal(const ObjectModel& m, std::string goal) {
+  GoalSpec g;
+  if (auto eq = goal.find('='); eq != std::string::npos) {
+    const std::string v = goal.substr(eq + 1);
+    if (v != "+" && v != "-") throw std::invalid_argument("--goal: expected PROGRAM, PROGRAM=+ or PROGRAM=-, got '" + goal + "'");
+    g.gamma = v == "+" ? Gamma::Plus : Gamma::Minus;
+    goal = goal.substr(0, eq);
+  }
+  auto p = m.find_program(goal);
+  if (!p) p = m.find_program("TRACK-" + goal);
+  if (!p) throw std::invalid_argument("--goal: model '" + m.name + "' has no program '" + goal + "' (nor TRACK-" + goal + ")");
+  g.program = *p;
+  return g;
+}
+
+}  // namespace
+
+int run_box_goal(const BoxGoalOptions& o) {
+  std::unique_ptr<db::Store> store;
+  std::optional<std::int64_t> model_id;
+  std::shared_ptr<const ObjectModel> model = load_named_model(o.model.value_or("two-boxes"), o.data_dir);
+  if (o.db) {
+    store = std::make_unique<db::Store>(*o.db);
+    model_id = store->put_model(model->name, "file:" + o.model.value_or("two-boxes.json"), model_to_json(*model));
+  }
+  const GoalSpec goal = parse_goal(*model, o.goal);
+  const auto object = model->find_object(o.object);
+  if (!object) throw std::invalid_argument("--object: model '" + model->name + "' has no object '" + o.object + "'");
+
+  std::unique_ptr<Planner> planner;
+  if (o.planner == "pomdp") {
+    auto task = std::make_shared<const ObjectPomdp>(ObjectPomdp::goal(*model, goal));
+    auto policy = store ? stored_policies(*store, *model_id)(*model, *task) : solve_policy(*task);
+    planner = std::make_unique<PomdpPlanner>(std::move(task), std::move(policy));
+  } else {
+    if (!is_planner(o.planner)) throw std::invalid_argument("unknown planner '" + o.planner + "'");
+    planner = make_planner(o.planner, *model);
+  }
+  auto filter = make_filter("bayes", *model);
+  ModelWorld world(*model);
+  EpisodeConfig config;
+  config.max_actions = o.max_actions;
+  config.goal = Reading{goal.program, goal.gamma};
+  NullSink null_sink;
+  const json parameters = {{"goal", o.goal}, {"planner", o.planner}, {"object", o.object}, {"trials", o.trials},
+                           {"seed", o.seed}, {"max_actions", o.max_actions}, {"world", "model"}};
+  std::optional<std::int64_t> experiment_id;
+  if (store) experiment_id = store->begin_experiment("box-goal", parameters);
+  int reached = 0;
+  long steps_when_reached = 0;
+  const int every = std::max(1, o.trials / 10);
+  for (int i = 0; i < o.trials; ++i) {
+    const std::uint64_t seed = trial_seed(o.seed, std::uint64_t(i));
+    std::unique_ptr<db::TrialRecorder> recorder;
+    if (store) {
+      db::NewTrial t;
+      t.experiment_id = experiment_id;
+      t.model_id = model_id;
+      t.scenario = model->name;
+      t.planner = o.planner;
+      t.parameters = parameters;
+      t.root_seed = seed;
+      t.git_version = git_version();
+      t.host = host_name();
+      recorder = std::make_unique<db::TrialRecorder>(*store, *model, t);
+    }
+    EventSink& sink = recorder ? static_cast<EventSink&>(*recorder) : null_sink;
+    const EpisodeResult r = run_episode(world, *filter, *planner, sink, {object, std::nullopt}, seed, config);
+    if (recorder) recorder->finish(r);
+    if (r.goal_reached) {
+      ++reached;
+      steps_when_reached += r.actions;
+    }
+    if ((i + 1) % every == 0 || i + 1 == o.trials)
+      std::fprintf(stderr, "box-goal: trial %d/%d  success %.3f\n", i + 1, o.trials, double(reached) / (i + 1));
+  }
+  json out = {{"trials", o.trials},
+              {"success_rate", double(reached) / o.trials},
+              {"mean_steps", reached ? double(steps_when_reached) / reached : 0.0},
+              {"goal", model->programs[goal.program].name + "=" + std::string(1, to_char(goal.gamma))},
+              {"object", o.object},
+              {"planner", o.planner},
+              {"seed", o.seed}};
+  if (experiment_id) {
+    out["experiment_id"] = *experiment_id;
+    store->finish_experiment(*experiment_id, db::RunStatus::Succeeded, out);
+  }
+  if (o.json) std::cout << out.dump() << '\n';
+  else
+    std::printf("box-goal  planner %s  goal %s  object %s  trials %d\nsuccess rate  %.3f\nmean steps    %.2f (successful trials)\n",
+                o.planner.c_str(), out["goal"].get<std::string>().c_str(), o.object.c_str(), o.trials,
+                out["success_rate"].get<double>(), out["mean_steps"].get<double>());
+  return 0;
+}
+
+int run_export_pomdp(const ExportPomdpOptions& o) {
+  const auto model = load_named_model(o.model, o.data_dir);
+  ObjectPomdp task = o.task == "recognize" ? ObjectPomdp::recognition(*model)
+                     : o.task == "goal"    ? ObjectPomdp::goal(*model, parse_goal(*model, o.goal))
+                                           : throw std::invalid_argument("--task: expected recognize or goal, got '" + o.task + "'");
+  std::cout << "# aspectlab export-pomdp --model " << o.model << " --task " << o.task
+            << (o.task == "goal" ? " --goal " + o.goal : "") << "\n# task " << task.key() << '\n'
+            << pomdp::format_pomdp(task.pomdp());
   return 0;
 }
 

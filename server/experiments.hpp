@@ -28,4 +28,27 @@ struct BoxRecognitionOptions {
 // Returns the process exit status; prints progress on stderr and the result on stdout.
 int run_box_recognition(const BoxRecognitionOptions& o);
 
+struct BoxGoalOptions {
+  std::string goal = "tag4";  // a program (TRACK-tag4) or its tag shorthand, optionally =+ or =-
+  std::string planner = "pomdp";
+  std::string object = "box1";  // the box that has the goal face
+  int trials = 100;
+  std::uint64_t seed = 1;
+  int max_actions = 30;
+  std::optional<std::string> db;
+  std::optional<std::string> model;
+  std::string data_dir;
+  bool json = false;
+};
+// The goal task of Sec. 5.2.1: act until the goal program state is observed.
+int run_box_goal(const BoxGoalOptions& o);
+
+struct ExportPomdpOptions {
+  std::string model = "two-boxes";  // a scenario name or a model file
+  std::string task = "recognize";   // recognize | goal
+  std::string goal = "tag4";
+  std::string data_dir;
+};
+int run_export_pomdp(const ExportPomdpOptions& o);
+
 }  // namespace aspectlab::server

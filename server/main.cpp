@@ -105,11 +105,35 @@ int main(int argc, char** argv) {
   box->add_option("--data", bo.data_dir, "data directory")->capture_default_str();
   box->add_flag("--json", bo.json, "print one JSON object instead of a table");
 
+  BoxGoalOptions go;
+  go.data_dir = default_data_dir().string();
+  auto* goal_cmd = exp_cmd->add_subcommand("box-goal", "goal task on the model world (Sec. 5.2.1)");
+  goal_cmd->add_option("--goal", go.goal, "goal program state: PROGRAM[=+|-], tagK for TRACK-tagK")->capture_default_str();
+  goal_cmd->add_option("--planner", go.planner, planner_help)->capture_default_str();
+  goal_cmd->add_option("--object", go.object, "object presented")->capture_default_str();
+  goal_cmd->add_option("--trials", go.trials, "number of trials")->check(CLI::Range(1, 1000000))->capture_default_str();
+  goal_cmd->add_option("--seed", go.seed, "root seed")->capture_default_str();
+  goal_cmd->add_option("--max-actions", go.max_actions, "action budget per trial")->check(CLI::Range(1, 1000))->capture_default_str();
+  goal_cmd->add_option("--db", go.db, "store the experiment and its trials (and the solved policy) in this SQLite file");
+  goal_cmd->add_option("--model", go.model, "a model file or name instead of two-boxes");
+  goal_cmd->add_option("--data", go.data_dir, "data directory")->capture_default_str();
+  goal_cmd->add_flag("--json", go.json, "print one JSON object");
+
+  ExportPomdpOptions eo;
+  eo.data_dir = default_data_dir().string();
+  auto* export_cmd = app.add_subcommand("export-pomdp", "write a task's POMDP in Cassandra's .pomdp format on stdout");
+  export_cmd->add_option("--model", eo.model, "a scenario name or a model file")->capture_default_str();
+  export_cmd->add_option("--task", eo.task, "recognize | goal")->check(CLI::IsMember({"recognize", "goal"}))->capture_default_str();
+  export_cmd->add_option("--goal", eo.goal, "for --task goal: PROGRAM[=+|-]")->capture_default_str();
+  export_cmd->add_option("--data", eo.data_dir, "data directory")->capture_default_str();
+
   SolveOptions solve_o;
   auto* solve_cmd = app.add_subcommand("solve", "solve a .pomdp file with HSVI2, printing the bounds as it goes");
   solve_cmd->add_option("file", solve_o.file, "the .pomdp file")->required();
   solve_cmd->add_option("--timeout", solve_o.timeout_s, "seconds")->check(CLI::PositiveNumber)->capture_default_str();
   solve_cmd->add_option("--precision", solve_o.precision, "target gap at the initial belief")->check(CLI::PositiveNumber)->capture_default_str();
+  solve_cmd->add_option("--gap-fraction", solve_o.gap_fraction,
+                        "aim each trial at this fraction of the open gap (0: plain HSVI2)")->check(CLI::Range(0.0, 1.0))->capture_default_str();
   solve_cmd->add_option("--policy-out", solve_o.policy_out, "write the policy (.json, or APPL XML for .policy/.xml)");
   solve_cmd->add_flag("--json", solve_o.json, "print one JSON object at the end");
 
@@ -133,13 +157,15 @@ int main(int argc, char** argv) {
   try {
     if (serve_cmd->parsed()) return serve(so);
     if (solve_cmd->parsed()) return run_solve(solve_o);
+    if (export_cmd->parsed()) return run_export_pomdp(eo);
     if (sim_cmd->parsed()) return run_simulate(sim_o);
     if (exp_cmd->parsed()) {
+      if (goal_cmd->parsed()) return run_box_goal(go);
       if (list || !box->parsed()) {
         for (const auto& e : experiment_names()) std::printf("%-18s %s\n", e.name.c_str(), e.description.c_str());
         return list ? 0 : 2;
       }
-      if (!make_planner(bo.planner, ObjectModel{})) {
+      if (!is_planner(bo.planner)) {
         std::string known;
         for (const auto& p : planner_names()) known += " " + p.name;
         std::fprintf(stderr, "aspectlab: unknown planner '%s' (known:%s)\n", bo.planner.c_str(), known.c_str());

@@ -51,6 +51,7 @@ int run_solve(const SolveOptions& o) {
   SolverOptions so;
   so.timeout_s = o.timeout_s;
   so.precision = o.precision;
+  so.gap_fraction = o.gap_fraction;
   so.progress = [&](const SolverProgress& p) {
     std::fprintf(table, "%10.2f %14.6f %14.6f %12.6f %8zu %8zu %8ld\n", p.time_s, p.lower, p.upper, p.upper - p.lower,
                  p.alpha_vectors, p.upper_points, p.trials);

@@ -10,6 +10,7 @@ struct SolveOptions {
   std::string file;
   double timeout_s = 60;
   double precision = 1e-3;
+  double gap_fraction = 0.0;
   std::optional<std::string> policy_out;  // .json, or APPL XML for .policy/.xml
   bool json = false;
 };

@@ -9,6 +9,7 @@
 #include "core/world/model_world.hpp"
 #include "db/trial_recorder.hpp"
 #include "server/json_fields.hpp"
+#include "server/policy_cache.hpp"
 
 namespace aspectlab::server {
 
@@ -58,7 +59,7 @@ RecognizeRequest parse_recognize_request(const json& body, const Catalog& catalo
   if (!s)
     throw ApiError(422, "unknown_scenario", "no scenario '" + r.scenario + "'; known: " + list_names(catalog.names()),
                    "/scenario");
-  if (!make_planner(r.planner, *s->model))
+  if (!is_planner(r.planner))
     throw ApiError(422, "unknown_planner",
                    "no planner '" + r.planner + "'; known: " + list_names(names_of(planner_names())), "/planner");
   if (!make_filter(r.filter, *s->model))
@@ -130,7 +131,8 @@ class LiveSink final : public EventSink {
 
 TaskBody make_recognize_task(RecognizeRequest req, const Scenario& scenario, db::Store& store, ChannelHub& hub) {
   return [req = std::move(req), model = scenario.model, model_id = scenario.model_id, &store, &hub](TaskContext& ctx) {
-    auto planner = make_planner(req.planner, *model);
+    if (req.planner == "pomdp") ctx.set_progress({{"step", 0}, {"max_actions", req.max_actions}, {"phase", "solving the POMDP"}});
+    auto planner = make_planner(req.planner, *model, stored_policies(store, model_id));
     auto filter = make_filter(req.filter, *model);
     ModelWorld world(*model);
     Presentation presentation;

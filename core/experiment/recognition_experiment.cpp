@@ -23,8 +23,9 @@ nlohmann::json RecognitionSummary::to_json(const ObjectModel& m) const {
 
 RecognitionSummary run_recognition_experiment(const ObjectModel& model, World& world, const std::string& planner_name,
                                               const std::string& filter_name, int trials, std::uint64_t root_seed,
-                                              const EpisodeConfig& config, const TrialHooks& hooks) {
-  auto planner = make_planner(planner_name, model);
+                                              const EpisodeConfig& config, const TrialHooks& hooks,
+                                              const PolicyProvider& policies) {
+  auto planner = make_planner(planner_name, model, policies);
   if (!planner) throw std::invalid_argument("unknown planner '" + planner_name + "'");
   auto filter = make_filter(filter_name, model);
   if (!filter) throw std::invalid_argument("unknown filter '" + filter_name + "'");

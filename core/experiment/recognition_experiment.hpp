@@ -9,6 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/plan/planner_registry.hpp"
 #include "core/task/episode.hpp"
 
 namespace aspectlab {
@@ -35,6 +36,7 @@ struct TrialHooks {
 
 RecognitionSummary run_recognition_experiment(const ObjectModel& model, World& world, const std::string& planner,
                                               const std::string& filter, int trials, std::uint64_t root_seed,
-                                              const EpisodeConfig& config, const TrialHooks& hooks);
+                                              const EpisodeConfig& config, const TrialHooks& hooks,
+                                              const PolicyProvider& policies = {});
 
 }  // namespace aspectlab

@@ -1,6 +1,7 @@
 // The Planner seam (DESIGN.md, "The one loop"): given the current belief, choose the next
 // action and say how each candidate scored, so a trace can show why.
 #pragma once
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -12,6 +13,10 @@ namespace aspectlab {
 struct Decision {
   std::size_t action = 0;
   std::vector<double> scores;  // one per action; the planner's criterion (MI in bits for "mi")
+  // A planner that decides recognition itself (the POMDP's RECOGNIZE actions) names the object
+  // here instead of acting; its pseudo-actions' scores come in extra_scores.
+  std::optional<std::size_t> recognize;
+  std::vector<std::pair<std::string, double>> extra_scores;
 };
 
 class Planner {
@@ -19,6 +24,8 @@ class Planner {
   virtual ~Planner() = default;
   virtual std::string name() const = 0;
   virtual Decision select(const Belief& b, Rng& rng) = 0;
+  // True if the planner says when to recognise (then no belief threshold stops the episode).
+  virtual bool decides_recognition() const { return false; }
 };
 
 }  // namespace aspectlab

@@ -2,7 +2,9 @@
 
 #include "core/belief/bayes_filter.hpp"
 #include "core/plan/mi_planner.hpp"
+#include "core/plan/pomdp_planner.hpp"
 #include "core/plan/random_planner.hpp"
+#include "core/pomdp/hsvi.hpp"
 
 namespace aspectlab {
 
@@ -11,6 +13,7 @@ const std::vector<NamedEntry>& planner_names() {
       {"mi", "greedy mutual information over the hidden state (Eqs. 4.6-4.10)"},
       {"mi-object", "greedy mutual information over the object's identity only"},
       {"random", "an action drawn uniformly at random (baseline)"},
+      {"pomdp", "the recognition POMDP of Sec. 5.2.2 solved by HSVI2; recognises by its RECOGNIZE actions"},
   };
   return names;
 }
@@ -20,7 +23,25 @@ const std::vector<NamedEntry>& filter_names() {
   return names;
 }
 
-std::unique_ptr<Planner> make_planner(const std::string& name, const ObjectModel& m) {
+std::shared_ptr<const pomdp::Policy> solve_policy(const ObjectPomdp& task, double timeout_s) {
+  pomdp::SolverOptions o;
+  o.timeout_s = timeout_s;
+  o.precision = 1e-3;
+  return std::make_shared<const pomdp::Policy>(pomdp::solve_hsvi(task.pomdp(), o).policy);
+}
+
+bool is_planner(const std::string& name) {
+  for (const NamedEntry& e : planner_names())
+    if (e.name == name) return true;
+  return false;
+}
+
+std::unique_ptr<Planner> make_planner(const std::string& name, const ObjectModel& m, const PolicyProvider& policies) {
+  if (name == "pomdp") {
+    auto task = std::make_shared<const ObjectPomdp>(ObjectPomdp::recognition(m));
+    auto policy = policies ? policies(m, *task) : solve_policy(*task);
+    return std::make_unique<PomdpPlanner>(std::move(task), std::move(policy));
+  }
   if (name == "mi") return std::make_unique<MiPlanner>(m, InformationTarget::State);
   if (name == "mi-object") return std::make_unique<MiPlanner>(m, InformationTarget::Object);
   if (name == "random") return std::make_unique<RandomPlanner>(m.num_actions());

@@ -1,6 +1,7 @@
 // Planners and belief filters by the names used everywhere (REST, CLI, store): one place
 // that knows which exist, so an unknown name is refused the same way on every surface.
 #pragma once
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -18,8 +19,19 @@ struct NamedEntry {
 const std::vector<NamedEntry>& planner_names();
 const std::vector<NamedEntry>& filter_names();
 
+class ObjectPomdp;
+namespace pomdp {
+class Policy;
+}
+
+// How a planner that needs a solved policy gets one: by default it is solved here (HSVI2,
+// a few seconds); the server and the CLI pass one that caches policies in the store.
+using PolicyProvider = std::function<std::shared_ptr<const pomdp::Policy>(const ObjectModel&, const ObjectPomdp&)>;
+std::shared_ptr<const pomdp::Policy> solve_policy(const ObjectPomdp& task, double timeout_s = 10.0);
+
 // Return nullptr for an unknown name; the caller says where the name came from.
-std::unique_ptr<Planner> make_planner(const std::string& name, const ObjectModel& m);
+std::unique_ptr<Planner> make_planner(const std::string& name, const ObjectModel& m, const PolicyProvider& policies = {});
+bool is_planner(const std::string& name);
 std::unique_ptr<BeliefFilter> make_filter(const std::string& name, const ObjectModel& m);
 
 }  // namespace aspectlab

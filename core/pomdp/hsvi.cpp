@@ -38,6 +38,9 @@ class Hsvi {
     for (;;) {
       if (gap() <= opt_.precision) { r.status = SolveStatus::Converged; break; }
       if (stop_requested()) { r.status = cancelled() ? SolveStatus::Cancelled : SolveStatus::Timeout; break; }
+      // The trial's target: the final precision, or a fraction of the gap still open at b0 when
+      // that is larger, so early trials stay shallow and the bounds tighten sooner.
+      trial_epsilon_ = std::max(opt_.precision, opt_.gap_fraction * gap());
       explore(b0_, 0);
       ++p_.trials;
       record();
@@ -82,12 +85,14 @@ class Hsvi {
   struct Node {
     std::vector<std::vector<Successor>> next;  // [a]
     std::vector<double> reward;                // R(b,a)
+    std::vector<std::vector<double>> upper;    // [a][k]: V_up at next[a][k], as last computed
   };
 
   Node expand(const SparseVector& b) {
     Node n;
     n.next.resize(std::size_t(m_.num_actions));
     n.reward.resize(std::size_t(m_.num_actions));
+    n.upper.resize(std::size_t(m_.num_actions));
     for (int a = 0; a < m_.num_actions; ++a) {
       n.next[std::size_t(a)] = up_.successors(b, a);
       n.reward[std::size_t(a)] = up_.reward(b, a);
@@ -95,22 +100,31 @@ class Hsvi {
     return n;
   }
 
+  // Recomputes the successors' upper values of action a, and returns Q_up(b, a).
+  double refresh_upper(Node& n, int a) const {
+    auto& next = n.next[std::size_t(a)];
+    auto& up = n.upper[std::size_t(a)];
+    up.resize(next.size());
+    for (std::size_t k = 0; k < next.size(); ++k) up[k] = hi_.value(next[k].belief);
+    return q_upper(n, a);
+  }
   double q_upper(const Node& n, int a) const {
     double v = 0;
-    for (const Successor& s : n.next[std::size_t(a)]) v += s.probability * hi_.value(s.belief);
+    const auto& next = n.next[std::size_t(a)];
+    for (std::size_t k = 0; k < next.size(); ++k) v += next[k].probability * n.upper[std::size_t(a)][k];
     return n.reward[std::size_t(a)] + m_.discount * v;
   }
 
   void explore(const SparseVector& b, int depth) {
     if (stop_requested() || depth >= opt_.max_depth) return;
-    const double threshold = opt_.precision * std::pow(m_.discount, -depth);
+    const double threshold = trial_epsilon_ * std::pow(m_.discount, -depth);
     if (hi_.value(b) - lo_.value(b) <= threshold) return;
     Node n = expand(b);
     // IE-MAX: the action whose upper bound is highest.
     int best_a = 0;
     double best_q = -std::numeric_limits<double>::infinity();
     for (int a = 0; a < m_.num_actions; ++a) {
-      const double q = q_upper(n, a);
+      const double q = refresh_upper(n, a);
       if (q > best_q) {
         best_q = q;
         best_a = a;
@@ -120,20 +134,26 @@ class Hsvi {
     const double next_threshold = threshold / m_.discount;
     const Successor* pick = nullptr;
     double best_excess = 0;
-    for (const Successor& s : n.next[std::size_t(best_a)]) {
-      const double excess = s.probability * (hi_.value(s.belief) - lo_.value(s.belief) - next_threshold);
+    const auto& next = n.next[std::size_t(best_a)];
+    for (std::size_t k = 0; k < next.size(); ++k) {
+      const double excess =
+          next[k].probability * (n.upper[std::size_t(best_a)][k] - lo_.value(next[k].belief) - next_threshold);
       if (excess > best_excess) {
         best_excess = excess;
-        pick = &s;
+        pick = &next[k];
       }
     }
     if (pick) explore(pick->belief, depth + 1);
-    backup(b, n);
+    backup(b, n, best_a);
   }
 
-  void backup(const SparseVector& b, const Node& n) {
+  // `explored` is the action whose successors the trial went through: only its successors'
+  // upper values are recomputed; the others keep the values computed on the way down, which
+  // are still upper bounds (bounds only tighten), so the backup stays sound.
+  void backup(const SparseVector& b, Node& n, int explored) {
     ++p_.backups;
     // Upper bound: V_up(b) = max_a R(b,a) + γ Σ_o P(o|b,a) V_up(b^{a,o}).
+    refresh_upper(n, explored);
     double v_up = -std::numeric_limits<double>::infinity();
     for (int a = 0; a < m_.num_actions; ++a) v_up = std::max(v_up, q_upper(n, a));
     hi_.add(b, v_up);
@@ -189,6 +209,7 @@ class Hsvi {
   Clock::time_point t0_;
   SolverProgress p_{0, -std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(), 0, 0, 0, 0};
   double last_report_ = -1e9;
+  double trial_epsilon_ = 0;
 };
 
 }  // namespace

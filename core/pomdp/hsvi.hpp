@@ -27,6 +27,9 @@ struct SolverOptions {
   std::function<void(const SolverProgress&)> progress;
   double progress_interval_s = 0.5;
   int max_depth = 2000;
+  // A trial aims at max(precision, gap_fraction × the gap at b0); 0 gives plain HSVI2, whose
+  // trials always aim at the final precision.
+  double gap_fraction = 0.0;
 };
 
 enum class SolveStatus { Converged, Timeout, Cancelled };

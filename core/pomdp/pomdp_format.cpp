@@ -613,6 +613,10 @@ void put_names(std::string& out, const char* key, int count, const std::vector<s
 }  // namespace
 
 std::string format_pomdp(const Pomdp& m) {
+  for (const auto* names : {&m.state_names, &m.action_names, &m.observation_names})
+    for (const std::string& n : *names)
+      if (n.empty() || n.find_first_of(": \t\r\n#*") != std::string::npos || to_integer(n))
+        throw std::invalid_argument("the name '" + n + "' cannot be written in the .pomdp format");
   std::string out;
   out.reserve(64 * (m.T.empty() ? 1 : m.T[0].nonzeros() * std::size_t(m.num_actions) * 2));
   out += "# written by aspectlab\n";

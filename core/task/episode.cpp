@@ -6,12 +6,10 @@ namespace aspectlab {
 
 std::string_view to_string(StopReason r) {
   switch (r) {
-    case StopReason::Recognized:
-      return "recognized";
-    case StopReason::BudgetSpent:
-      return "budget_spent";
-    case StopReason::Cancelled:
-      return "cancelled";
+    case StopReason::Recognized: return "recognized";
+    case StopReason::GoalReached: return "goal_reached";
+    case StopReason::BudgetSpent: return "budget_spent";
+    case StopReason::Cancelled: return "cancelled";
   }
   return "?";
 }
@@ -45,11 +43,24 @@ EpisodeResult run_episode(World& world, BeliefFilter& filter, Planner& planner, 
 
   EpisodeResult r;
   r.truth = world.true_object();
+  auto goal_seen = [&](const Observation& obs) {
+    if (!config.goal) return false;
+    for (const Reading& x : obs.readings)
+      if (x == *config.goal) return true;
+    return false;
+  };
+  r.goal_reached = goal_seen(first.observation);
+  // A planner that recognises by its own actions is not stopped by a belief threshold, nor is a goal task.
+  const bool by_threshold = !planner.decides_recognition() && !config.goal;
   for (;;) {
     auto [best, p] = filter.belief().best_object();
     r.recognized = best;
     r.confidence = p;
-    if (p >= config.recognition_threshold) {
+    if (r.goal_reached) {
+      r.reason = StopReason::GoalReached;
+      break;
+    }
+    if (by_threshold && p >= config.recognition_threshold) {
       r.reason = StopReason::Recognized;
       break;
     }
@@ -63,6 +74,17 @@ EpisodeResult run_episode(World& world, BeliefFilter& filter, Planner& planner, 
     }
 
     Decision d = planner.select(filter.belief(), planner_rng);
+    if (d.recognize) {  // the planner names the object (the POMDP's RECOGNIZE action)
+      r.recognized = *d.recognize;
+      r.confidence = filter.belief().objects()[Eigen::Index(*d.recognize)];
+      r.reason = StopReason::Recognized;
+      Step s = make_step(r.actions + 1, filter, world);
+      s.recognized = d.recognize;
+      s.scores = std::move(d.scores);
+      s.extra_scores = std::move(d.extra_scores);
+      sink.on_step(s);
+      break;
+    }
     filter.predict(d.action);
     z = world.execute(d.action);
     explained = filter.correct(z);
@@ -71,8 +93,10 @@ EpisodeResult run_episode(World& world, BeliefFilter& filter, Planner& planner, 
     Step s = make_step(r.actions, filter, world);
     s.action = d.action;
     s.scores = std::move(d.scores);
+    s.extra_scores = std::move(d.extra_scores);
     s.observation = std::move(z);
     s.observation_explained = explained;
+    r.goal_reached = goal_seen(s.observation);
     sink.on_step(s);
   }
   r.correct = r.recognized == r.truth;

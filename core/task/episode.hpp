@@ -1,6 +1,7 @@
 // One recognition episode: the loop of DESIGN.md —
 //   reset → observe → (update belief → select → execute)* → recognise
-// stopping when max_o bel(o) reaches the threshold, when the action budget is spent, or
+// stopping when max_o bel(o) reaches the threshold (or, for a planner that decides recognition
+// itself, when it recognises), when the goal is observed, when the action budget is spent, or
 // when the cancel flag is raised. Each step goes to the event sink as it happens.
 #pragma once
 #include <atomic>
@@ -17,9 +18,10 @@ struct EpisodeConfig {
   double recognition_threshold = 0.99;
   int max_actions = 20;
   const std::atomic<bool>* cancel = nullptr;
+  std::optional<Reading> goal;  // stop once an observation contains this reading (Sec. 5.2.1)
 };
 
-enum class StopReason { Recognized, BudgetSpent, Cancelled };
+enum class StopReason { Recognized, GoalReached, BudgetSpent, Cancelled };
 std::string_view to_string(StopReason r);
 
 struct EpisodeResult {
@@ -29,6 +31,7 @@ struct EpisodeResult {
   bool correct = false;
   int actions = 0;
   StopReason reason = StopReason::BudgetSpent;
+  bool goal_reached = false;
 };
 
 EpisodeResult run_episode(World& world, BeliefFilter& filter, Planner& planner, EventSink& sink,

@@ -14,6 +14,8 @@ struct Step {
   int index = 0;                      // 0 is the initial observation, before any action
   std::optional<std::size_t> action;  // the action taken to reach this step
   std::vector<double> scores;         // the planner's score of every candidate when it chose `action`
+  std::vector<std::pair<std::string, double>> extra_scores;  // pseudo-actions (RECOGNIZE-<object>)
+  std::optional<std::size_t> recognized;  // set on the closing step of a planner that recognises
   Observation observation;            // z read after the action
   bool observation_explained = true;  // false if the model gave z probability 0 (belief kept as predicted)
   Belief belief;                      // after the correction

@@ -24,8 +24,12 @@ json step_to_json(const ObjectModel& m, const Step& s) {
   json scores = json::object();
   for (std::size_t a = 0; a < s.scores.size(); ++a)
     scores[m.programs[a].name] = std::isfinite(s.scores[a]) ? json(s.scores[a]) : json(nullptr);
+  for (const auto& [name, v] : s.extra_scores) scores[name] = std::isfinite(v) ? json(v) : json(nullptr);
+  json action = nullptr;
+  if (s.action) action = m.programs[*s.action].name;
+  if (s.recognized) action = "RECOGNIZE-" + m.objects[*s.recognized].name;
   return {{"index", s.index},
-          {"action", s.action ? json(m.programs[*s.action].name) : json(nullptr)},
+          {"action", action},
           {"scores", scores},
           {"observation", observation_to_json(m, s.observation)},
           {"observation_explained", s.observation_explained},
@@ -40,6 +44,7 @@ json result_to_json(const ObjectModel& m, const EpisodeResult& r) {
           {"confidence", r.confidence},
           {"correct", r.correct},
           {"actions", r.actions},
+          {"goal_reached", r.goal_reached},
           {"stop_reason", to_string(r.reason)}};
 }
 

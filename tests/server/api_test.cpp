@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include "db/migrations.hpp"
 #include "test_client.hpp"
 
 namespace aspectlab::testing {
@@ -56,7 +57,7 @@ TEST_F(Api, HealthzReportsTheSchemaAndScenarios) {
   ASSERT_EQ(r.status, 200);
   const json j = r.json();
   EXPECT_EQ(j["status"], "ok");
-  EXPECT_EQ(j["schema_version"], 1);
+  EXPECT_EQ(j["schema_version"], int(aspectlab::db::migrations().size()));
   EXPECT_EQ(j["scenarios"], json::array({"two-boxes"}));
 }
 

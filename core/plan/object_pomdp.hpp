@@ -1,0 +1,61 @@
+// POMDPs built from an object model (Ch. 5): states are the (object, aspect) pairs plus a
+// Sink; T comes from P(x'|x,a,o); an observation is the joint state of the programs read
+// after the action (bit j = program observed_programs(a)[j]), with Ω from Eq. 3.3.
+//  - Recognition (Sec. 5.2.2): one RECOGNIZE-<object> action per object, each leading to the
+//    Sink (Eq. 5.4), rewarded by Pr(o_i | x) (Eq. 5.5) with a penalty for a wrong answer so
+//    that guessing does not pay, and a small cost per action.
+//  - Goal (Sec. 5.2.1): the goal is a program state z_g (e.g. γ(TRACK-tag4) = +) and the
+//    reward is R = Pr(z_g | x, a) (Eq. 5.3).
+#pragma once
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/belief/belief.hpp"
+#include "core/model/object_model.hpp"
+#include "core/pomdp/pomdp.hpp"
+
+namespace aspectlab {
+
+struct RecognitionRewards {
+  double correct = 10.0;
+  double wrong = -100.0;
+  double action_cost = -0.5;
+  double discount = 0.95;
+};
+
+struct GoalSpec {
+  std::size_t program = 0;
+  Gamma gamma = Gamma::Plus;
+  double discount = 0.95;
+};
+
+class ObjectPomdp {
+ public:
+  static ObjectPomdp recognition(const ObjectModel& m, const RecognitionRewards& r = {});
+  static ObjectPomdp goal(const ObjectModel& m, const GoalSpec& g);
+
+  const pomdp::Pomdp& pomdp() const { return pomdp_; }
+  int state(std::size_t object, std::size_t aspect) const { return int(object * num_aspects_ + aspect); }
+  int sink() const { return pomdp_.num_states - 1; }
+  // POMDP action -> model program, or the object a RECOGNIZE action names.
+  std::optional<std::size_t> program_of(int action) const;
+  std::optional<std::size_t> recognized_by(int action) const;
+  int action_of_program(std::size_t program) const { return int(program); }
+  // The POMDP observation index of what the world returned after `program`.
+  int observation_of(std::size_t program, const Observation& z) const;
+  pomdp::SparseVector belief(const Belief& b) const;  // the model's belief as a POMDP belief
+  // {"kind": "recognize"|"goal", ...}: what makes two tasks the same (for caching a policy).
+  const std::string& key() const { return key_; }
+
+ private:
+  ObjectPomdp(const ObjectModel& m, int extra_actions);
+  void fill_dynamics(const ObjectModel& m);
+
+  pomdp::Pomdp pomdp_;
+  std::size_t num_aspects_ = 0, num_objects_ = 0, num_programs_ = 0;
+  std::vector<std::vector<std::size_t>> observed_;  // [program] -> programs read after it
+  std::string key_;
+};
+
+}  // namespace aspectlab

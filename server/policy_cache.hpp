@@ -1,0 +1,15 @@
+// A PolicyProvider backed by the store: a POMDP task's policy is solved once per (model
+// version, task, solver settings) and reused by every later trial, in the server and the CLI.
+#pragma once
+#include <cstdint>
+
+#include "core/plan/planner_registry.hpp"
+#include "db/store.hpp"
+
+namespace aspectlab::server {
+
+inline constexpr double kPolicySolveSeconds = 10.0;
+
+PolicyProvider stored_policies(db::Store& store, std::int64_t model_id, double solve_seconds = kPolicySolveSeconds);
+
+}  // namespace aspectlab::server
