@@ -203,7 +203,7 @@ int run_box_goal(const BoxGoalOptions& o) {
     EventSink& sink = recorder ? static_cast<EventSink&>(*recorder) : null_sink;
     const EpisodeResult r = run_episode(world, *filter, *planner, sink, {object, std::nullopt}, seed, config);
     if (recorder) recorder->finish(r);
-    if (r.goal_reached) {
+    if (r.goal_true) {  // observed, and really there: a false detection is not a success
       ++reached;
       steps_when_reached += r.actions;
     }

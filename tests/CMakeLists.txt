@@ -14,6 +14,7 @@ aspectlab_test(core_tests
   core/belief/bayes_filter_test.cpp
   core/plan/information_test.cpp
   core/plan/mi_planner_test.cpp
+  core/plan/object_pomdp_test.cpp
   core/world/model_world_test.cpp
   core/task/episode_test.cpp
   core/pomdp/pomdp_format_test.cpp

@@ -100,6 +100,7 @@ EpisodeResult run_episode(World& world, BeliefFilter& filter, Planner& planner, 
     sink.on_step(s);
   }
   r.correct = r.recognized == r.truth;
+  if (config.goal) r.goal_true = r.goal_reached && world.true_state(config.goal->program) == config.goal->gamma;
   return r;
 }
 

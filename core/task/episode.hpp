@@ -31,7 +31,8 @@ struct EpisodeResult {
   bool correct = false;
   int actions = 0;
   StopReason reason = StopReason::BudgetSpent;
-  bool goal_reached = false;
+  bool goal_reached = false;  // the goal was observed (what stops the episode)
+  bool goal_true = false;     // and the world really showed it then (for scoring)
 };
 
 EpisodeResult run_episode(World& world, BeliefFilter& filter, Planner& planner, EventSink& sink,

@@ -45,6 +45,7 @@ json result_to_json(const ObjectModel& m, const EpisodeResult& r) {
           {"correct", r.correct},
           {"actions", r.actions},
           {"goal_reached", r.goal_reached},
+          {"goal_true", r.goal_true},
           {"stop_reason", to_string(r.reason)}};
 }
 

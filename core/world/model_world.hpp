@@ -17,6 +17,10 @@ class ModelWorld final : public World {
   Observation execute(std::size_t action) override;
   std::size_t true_object() const override { return object_; }
   std::string true_aspect() const override { return model_.aspects[aspect_].name; }
+  // A program is truly '+' in an aspect where it reads '+' more often than not.
+  std::optional<Gamma> true_state(std::size_t program) const override {
+    return model_.aspects[aspect_].p_plus[program] >= 0.5 ? Gamma::Plus : Gamma::Minus;
+  }
 
  private:
   Observation sample(const std::vector<std::size_t>& programs);

@@ -23,6 +23,9 @@ class World {
   virtual Observation execute(std::size_t action) = 0;  // run a program; the states read after it
   virtual std::size_t true_object() const = 0;          // ground truth, for scoring only
   virtual std::string true_aspect() const = 0;          // ground truth, for traces only
+  // The ground-truth state of a program now (e.g. is tag k really facing the camera), for
+  // scoring only; nullopt where the world cannot say.
+  virtual std::optional<Gamma> true_state(std::size_t program) const = 0;
 };
 
 }  // namespace aspectlab

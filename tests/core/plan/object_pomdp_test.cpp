@@ -1,0 +1,103 @@
+#include "core/plan/object_pomdp.hpp"
+
+#include <gtest/gtest.h>
+
+#include "../../support/tiny_model.hpp"
+#include "core/belief/bayes_filter.hpp"
+#include "core/experiment/recognition_experiment.hpp"
+#include "core/plan/planner_registry.hpp"
+#include "core/plan/pomdp_planner.hpp"
+#include "core/pomdp/pomdp_format.hpp"
+#include "core/world/model_world.hpp"
+
+namespace aspectlab {
+namespace {
+
+ObjectModel two_boxes() { return load_model(testing::source_path("data/models/two-boxes.json")); }
+
+TEST(ObjectPomdp, RecognitionHasTheModelsActionsRecognizeActionsAndASink) {
+  const ObjectModel m = testing::tiny_model();
+  const ObjectPomdp task = ObjectPomdp::recognition(m);
+  const pomdp::Pomdp& p = task.pomdp();
+  EXPECT_EQ(p.num_states, 2 * 2 + 1);
+  EXPECT_EQ(p.num_actions, 2 + 2);
+  EXPECT_EQ(p.action_names[2], "RECOGNIZE-A");
+  EXPECT_EQ(p.num_observations, 4);  // PUSH reads SEE and PUSH
+  // PUSH on (A, x0): to (A, x1) with 0.6 (Fig. 3.2's P(x'|x,a,o)).
+  EXPECT_DOUBLE_EQ(p.T[1].at(task.state(0, 0), task.state(0, 1)), 0.6);
+  // Every RECOGNIZE leads to the Sink (Eq. 5.4), which is terminal.
+  EXPECT_DOUBLE_EQ(p.T[3].at(task.state(1, 1), task.sink()), 1.0);
+  EXPECT_TRUE(p.terminal_states()[std::size_t(task.sink())]);
+  // Ω: after SEE (bit 0 = SEE) in x1, SEE+ has 0.2 (Eq. 3.3).
+  EXPECT_DOUBLE_EQ(p.Z[0].at(task.state(1, 1), 1), 0.2);
+  // Eq. 5.5 with a penalty: recognising the true object pays, the other one costs.
+  RecognitionRewards r;
+  EXPECT_DOUBLE_EQ(p.R(task.state(0, 0), 2), r.correct);
+  EXPECT_DOUBLE_EQ(p.R(task.state(0, 0), 3), r.wrong);
+  EXPECT_NEAR(p.initial.sum(), 1.0, 1e-12);
+}
+
+TEST(ObjectPomdp, GoalRewardIsTheProbabilityOfTheGoalObservation) {
+  const ObjectModel m = testing::tiny_model();
+  const ObjectPomdp task = ObjectPomdp::goal(m, {0, Gamma::Plus, 0.9});
+  // Eq. 5.3: PUSH on (A, x0) reaches x0 with 0.4 and x1 with 0.6: 0.4*0.9 + 0.6*0.2.
+  EXPECT_NEAR(task.pomdp().R(task.state(0, 0), 1), 0.4 * 0.9 + 0.6 * 0.2, 1e-12);
+  EXPECT_NEAR(task.pomdp().R(task.state(1, 1), 0), 0.2, 1e-12);
+}
+
+TEST(ObjectPomdp, ExportsAFileThatReadsBackAsTheSameModel) {
+  const ObjectPomdp task = ObjectPomdp::recognition(two_boxes());
+  const pomdp::Pomdp back = pomdp::parse_pomdp(pomdp::format_pomdp(task.pomdp()), "exported.pomdp");
+  EXPECT_TRUE(back == task.pomdp());
+}
+
+TEST(ObjectPomdp, ObservationsIndexTheProgramsReadAfterTheAction) {
+  const ObjectModel m = testing::tiny_model();
+  const ObjectPomdp task = ObjectPomdp::recognition(m);
+  Observation z{{{0, Gamma::Minus}, {1, Gamma::Plus}}};
+  EXPECT_EQ(task.observation_of(1, z), 2);  // bit 1 = PUSH
+}
+
+TEST(PomdpPlanner, RecognisesEachBoxWithAccuracyOfAtLeast98PercentOver200Trials) {
+  const ObjectModel m = two_boxes();
+  ModelWorld world(m);
+  struct Null final : EventSink {
+    void on_step(const Step&) override {}
+  } sink;
+  TrialHooks hooks{[&](int, std::uint64_t) -> EventSink& { return sink; }, nullptr};
+  const auto s = run_recognition_experiment(m, world, "pomdp", "bayes", 200, 1, {}, hooks);
+  EXPECT_GE(s.accuracy(), 0.98);
+  for (std::size_t o = 0; o < m.num_objects(); ++o) {
+    int n = 0;
+    for (int c : s.confusion[o]) n += c;
+    EXPECT_GE(double(s.confusion[o][o]) / n, 0.95) << m.objects[o].name;  // each box, not just on average
+  }
+}
+
+TEST(PomdpPlanner, TheGoalPolicyMakesTag4Visible) {
+  const ObjectModel m = two_boxes();
+  const std::size_t tag4 = *m.find_program("TRACK-tag4");
+  auto task = std::make_shared<const ObjectPomdp>(ObjectPomdp::goal(m, {tag4, Gamma::Plus, 0.95}));
+  PomdpPlanner planner(task, solve_policy(*task, 10.0));
+  BayesFilter filter(m);
+  ModelWorld world(m);
+  struct Null final : EventSink {
+    void on_step(const Step&) override {}
+  } sink;
+  EpisodeConfig c;
+  c.max_actions = 30;
+  c.goal = Reading{tag4, Gamma::Plus};
+  int reached = 0, shown = 0;
+  for (int i = 0; i < 50; ++i) {
+    const EpisodeResult r = run_episode(world, filter, planner, sink, {m.find_object("box1"), std::nullopt}, trial_seed(9, i), c);
+    reached += r.goal_reached;
+    shown += r.goal_true;
+    EXPECT_EQ(r.goal_true, r.goal_reached && world.true_aspect().find("tag4") != std::string::npos);
+  }
+  EXPECT_GE(reached, 48);
+  // A false detection (3% per look) can stop a trial early; the world must show tag 4 in nearly all.
+  EXPECT_GE(shown, 45);
+}
+
+}  // namespace
+}  // namespace aspectlab
