@@ -19,6 +19,7 @@ aspectlab_test(core_tests
   core/task/episode_test.cpp
   core/pomdp/pomdp_format_test.cpp
   core/pomdp/hsvi_test.cpp
+  core/pomdp/pomdp_fuzz_test.cpp
 )
 
 set(ASPECTLAB_TEST_LIBS aspectlab::db)

@@ -299,6 +299,7 @@ class Parser {
     if (m_.num_observations == 0) lex_.fail(at, "'observations:' must come before '" + std::string(at.text) + "'");
     if (t_.empty()) {
       const std::size_t rows = std::size_t(m_.num_actions) * std::size_t(m_.num_states);
+      if (rows > 200'000'000) lex_.fail(at, std::to_string(m_.num_actions) + " actions x " + std::to_string(m_.num_states) + " states is too large");
       t_.resize(rows);
       z_.resize(rows);
       r_.set_sizes(m_.num_states, m_.num_observations);

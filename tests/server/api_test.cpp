@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "db/migrations.hpp"
+#include "db/sqlite.hpp"
 #include "test_client.hpp"
 
 namespace aspectlab::testing {
@@ -120,6 +121,29 @@ TEST_F(Api, ARecognitionTaskRunsToAStoredTrialWithItsResult) {
 
   const json tasks = http(port(), "GET", "/api/v1/tasks").json();
   EXPECT_GE(tasks["tasks"].size(), 2u);
+}
+
+TEST_F(Api, APomdpTaskSolvesOncePerModelAndRecognisesByItsRecognizeAction) {
+  const json first = wait_task(port(), start({{"kind", "recognize"}, {"scenario", "two-boxes"}, {"planner", "pomdp"},
+                                             {"object", "box1"}, {"seed", 11}})["id"],
+                               std::chrono::seconds(60));
+  ASSERT_EQ(first["status"], "SUCCEEDED") << first.dump();
+  const json trial = http(port(), "GET", "/api/v1/trials/" + std::to_string(first["trial_id"].get<int>())).json();
+  EXPECT_EQ(trial["result"]["stop_reason"], "recognized");
+  const json steps = http(port(), "GET", "/api/v1/trials/" + std::to_string(trial["id"].get<int>()) + "/steps").json();
+  const json last = steps["steps"].back();
+  EXPECT_EQ(last["action"], "RECOGNIZE-" + trial["result"]["recognized"].get<std::string>());
+  EXPECT_TRUE(last["scores"].contains("RECOGNIZE-box1"));  // the value of every action, recognitions included
+  EXPECT_TRUE(last["scores"].contains("PULL"));
+
+  // The policy is stored with the model version; a second task reuses it.
+  const json second = wait_task(port(), start({{"kind", "recognize"}, {"scenario", "two-boxes"}, {"planner", "pomdp"},
+                                              {"object", "box2"}, {"seed", 12}})["id"]);
+  ASSERT_EQ(second["status"], "SUCCEEDED");
+  aspectlab::db::Connection c(server_->db().string());
+  aspectlab::db::Statement q(c, "SELECT count(*) FROM policies");
+  ASSERT_TRUE(q.step());
+  EXPECT_EQ(q.int64(0), 1);
 }
 
 TEST_F(Api, ASeedIsDrawnWhenNoneIsGivenAndRecorded) {

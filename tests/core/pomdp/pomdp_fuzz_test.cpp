@@ -1,0 +1,89 @@
+// Seeded mutation fuzzing of the .pomdp reader: thousands of corrupted variants of real
+// files must each be read or refused with a FormatError — never another exception, never a
+// crash — and whatever is read must write and read back to the same model.
+// ASPECTLAB_FUZZ_ITERATIONS scales the run (default 20000 per seed file, about a second).
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <sstream>
+
+#include <gtest/gtest.h>
+
+#include "core/pomdp/pomdp_format.hpp"
+
+namespace aspectlab::pomdp {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string read(const fs::path& p) {
+  std::ifstream in(p);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::string mutate(std::string text, std::mt19937_64& rng) {
+  static const std::vector<std::string> pieces = {":", "*", "#", "\n", " ", "-", "1e308", "0", "1", "-1", "nan",
+                                                  "inf", "999999999", "T:", "O:", "R:", "start:", "uniform",
+                                                  "identity", "include:", "exclude:", "states:", "actions:", "0.5"};
+  const int edits = 1 + int(rng() % 4);
+  for (int e = 0; e < edits && !text.empty(); ++e) {
+    const std::size_t at = rng() % text.size();
+    switch (rng() % 6) {
+      case 0: text.erase(at, 1 + rng() % 8); break;                                      // delete
+      case 1: text.insert(at, pieces[rng() % pieces.size()]); break;                     // insert a token
+      case 2: text[at] = char(32 + rng() % 95); break;                                    // replace a byte
+      case 3: text.resize(at); break;                                                      // truncate
+      case 4: {                                                                            // duplicate a line
+        const auto b = text.rfind('\n', at), f = text.find('\n', at);
+        const std::size_t start = b == std::string::npos ? 0 : b + 1;
+        text.insert(start, text.substr(start, (f == std::string::npos ? text.size() : f) - start) + "\n");
+        break;
+      }
+      default: text[at] = char(rng() % 256); break;                                        // any byte
+    }
+  }
+  return text;
+}
+
+TEST(PomdpFuzz, CorruptedFilesAreReadOrRefusedNeverCrash) {
+  const fs::path dir = fs::path(ASPECTLAB_SOURCE_DIR) / ".." / "shared" / "benchmarks" / "pomdp";
+  std::vector<std::string> seeds = {
+      "discount: 0.9\nvalues: cost\nstates: a b c\nactions: 2\nobservations: x y\nstart include: a c\n"
+      "T: * identity\nT: 1 : a\n0.2 0.3 0.5\nO: * uniform\nO: 0 : * : x 0.7\nO: 0 : * : y 0.3\n"
+      "R: 0 : * : b : * 4\nR: 1 : c : a\n1 2\n"};
+  for (const char* f : {"cassandra_tiger.95.POMDP", "cassandra_4x3.95.POMDP", "cassandra_parr95.95.POMDP", "nova_paint_95.pomdp"})
+    if (fs::exists(dir / f)) seeds.push_back(read(dir / f));
+  const char* env = std::getenv("ASPECTLAB_FUZZ_ITERATIONS");
+  const int iterations = env ? std::max(1, std::atoi(env)) : 20000;
+  std::mt19937_64 rng(20261213);
+  int accepted = 0, refused = 0;
+  for (const std::string& seed : seeds)
+    for (int i = 0; i < iterations; ++i) {
+      const std::string text = mutate(seed, rng);
+      try {
+        const Pomdp m = parse_pomdp(text, "fuzz.pomdp");
+        ++accepted;
+        std::string written;
+        try {
+          written = format_pomdp(m);
+        } catch (const std::invalid_argument&) {
+          continue;  // a name the format cannot write (e.g. one that reads as a number)
+        }
+        ASSERT_TRUE(parse_pomdp(written, "fuzz-written.pomdp") == m) << text;
+      } catch (const FormatError& e) {
+        ++refused;
+        ASSERT_EQ(std::string(e.what()).rfind("fuzz.pomdp:", 0), 0u) << e.what();
+      } catch (const std::exception& e) {
+        FAIL() << "unexpected " << typeid(e).name() << ": " << e.what() << "\non input:\n" << text;
+      }
+    }
+  EXPECT_GT(accepted, 0);
+  EXPECT_GT(refused, 0);
+  std::printf("fuzz: %d variants read, %d refused\n", accepted, refused);
+}
+
+}  // namespace
+}  // namespace aspectlab::pomdp
