@@ -132,8 +132,9 @@ int main(int argc, char** argv) {
   solve_cmd->add_option("file", solve_o.file, "the .pomdp file")->required();
   solve_cmd->add_option("--timeout", solve_o.timeout_s, "seconds")->check(CLI::PositiveNumber)->capture_default_str();
   solve_cmd->add_option("--precision", solve_o.precision, "target gap at the initial belief")->check(CLI::PositiveNumber)->capture_default_str();
-  solve_cmd->add_option("--gap-fraction", solve_o.gap_fraction,
-                        "aim each trial at this fraction of the open gap (0: plain HSVI2)")->check(CLI::Range(0.0, 1.0))->capture_default_str();
+  solve_cmd->add_option("--algorithm", solve_o.algorithm, "hsvi2 (as Smith & Simmons) or hsvi2-gap (early trials aim at half the open gap)")
+      ->check(CLI::IsMember({"hsvi2", "hsvi2-gap"}))
+      ->capture_default_str();
   solve_cmd->add_option("--policy-out", solve_o.policy_out, "write the policy (.json, or APPL XML for .policy/.xml)");
   solve_cmd->add_flag("--json", solve_o.json, "print one JSON object at the end");
 

@@ -51,7 +51,9 @@ int run_solve(const SolveOptions& o) {
   SolverOptions so;
   so.timeout_s = o.timeout_s;
   so.precision = o.precision;
-  so.gap_fraction = o.gap_fraction;
+  // hsvi2: every trial aims at the final precision (Smith & Simmons); hsvi2-gap: early trials
+  // aim at half the gap still open, which tightens the upper bound sooner on most files.
+  so.gap_fraction = o.algorithm == "hsvi2-gap" ? 0.5 : 0.0;
   so.progress = [&](const SolverProgress& p) {
     std::fprintf(table, "%10.2f %14.6f %14.6f %12.6f %8zu %8zu %8ld\n", p.time_s, p.lower, p.upper, p.upper - p.lower,
                  p.alpha_vectors, p.upper_points, p.trials);
@@ -68,6 +70,7 @@ int run_solve(const SolveOptions& o) {
                        {"gap", r.final.upper - r.final.lower},
                        {"time_s", r.final.time_s},
                        {"status", to_string(r.status)},
+                       {"algorithm", o.algorithm},
                        {"alpha_vectors", r.policy.size()},
                        {"upper_points", r.final.upper_points},
                        {"trials", r.final.trials},

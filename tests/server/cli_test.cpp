@@ -105,4 +105,47 @@ TEST(Cli, AnInvalidModelFileIsRefusedNamingTheFieldAndFile) {
   std::filesystem::remove(file);
 }
 
+std::string shared(const std::string& f) { return std::string(ASPECTLAB_SOURCE_DIR) + "/../shared/benchmarks/pomdp/" + f; }
+
+TEST(Cli, SolvePrintsProgressAndOneJsonResult) {
+  if (!std::filesystem::exists(shared("cassandra_tiger.95.POMDP"))) GTEST_SKIP();
+  const auto policy = std::filesystem::temp_directory_path() / ("aspectlab-tiger-" + std::to_string(getpid()) + ".policy");
+  const CliRun r = run("solve " + shared("cassandra_tiger.95.POMDP") + " --timeout 5 --json --policy-out " + policy.string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  const json j = json::parse(r.out);
+  for (const char* k : {"lower", "upper", "gap", "time_s", "alpha_vectors", "states", "actions", "observations"})
+    EXPECT_TRUE(j.contains(k)) << k;
+  EXPECT_LE(j["gap"].get<double>(), 1e-3);
+  EXPECT_NE(r.err.find("time_s"), std::string::npos);  // the progress table goes to stderr with --json
+  const CliRun s = run("simulate " + shared("cassandra_tiger.95.POMDP") + " --policy " + policy.string() + " --runs 2000 --seed 4 --json");
+  ASSERT_EQ(s.status, 0) << s.err;
+  const json e = json::parse(s.out);
+  EXPECT_EQ(e["runs"], 2000);
+  EXPECT_NEAR(e["mean_reward"].get<double>(), 19.37, 3 * e["ci95"].get<double>() + 0.5);
+  std::filesystem::remove(policy);
+}
+
+TEST(Cli, SolveRefusesBrokenFilesAndADiscountOfOneWithStatusTwo) {
+  const auto bad = std::filesystem::temp_directory_path() / ("aspectlab-bad-" + std::to_string(getpid()) + ".pomdp");
+  std::ofstream(bad) << "discount: 0.9\nstates: 2\nactions: 1\nobservations: 1\nT: 0 : 0 : 5 1\n";
+  const CliRun r = run("solve " + bad.string());
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find(bad.string() + ":5:12: state index 5 is out of range"), std::string::npos) << r.err;
+  std::filesystem::remove(bad);
+  if (!std::filesystem::exists(shared("cassandra_concert.POMDP"))) return;
+  const CliRun d = run("solve " + shared("cassandra_concert.POMDP"));
+  EXPECT_EQ(d.status, 2);
+  EXPECT_NE(d.err.find("needs a discount below 1"), std::string::npos) << d.err;
+}
+
+TEST(Cli, BoxGoalReachesTag4AndExportPomdpWritesAReadableFile) {
+  const CliRun g = run("experiment box-goal --goal tag4 --planner pomdp --trials 30 --seed 2 --json");
+  ASSERT_EQ(g.status, 0) << g.err;
+  EXPECT_GE(json::parse(g.out)["success_rate"].get<double>(), 0.9);
+  const CliRun e = run("export-pomdp --model two-boxes --task recognize");
+  ASSERT_EQ(e.status, 0) << e.err;
+  EXPECT_NE(e.out.find("RECOGNIZE-box1"), std::string::npos);
+  EXPECT_NE(e.out.find("discount: 0.95"), std::string::npos);
+}
+
 }  // namespace

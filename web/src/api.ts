@@ -42,7 +42,7 @@ export interface Task {
   status: "QUEUED" | "RUNNING" | "SUCCEEDED" | "FAILED" | "CANCELLED";
   trial_id: number | null;
   request: Record<string, unknown>;
-  progress: { step?: number; max_actions?: number };
+  progress: { step?: number; max_actions?: number; phase?: string };
   error: Problem | null;
 }
 export interface TrialResult {

@@ -125,7 +125,8 @@ function onLive(topic: string, msg: unknown): void {
 function showTaskStatus(t: Task): void {
   const el = $("task-status");
   el.dataset.status = t.status;
-  const progress = t.progress.step !== undefined ? `, step ${t.progress.step}/${t.progress.max_actions}` : "";
+  const phase = t.status === "RUNNING" && t.progress.phase ? `, ${t.progress.phase}` : "";
+  const progress = t.progress.step !== undefined ? `, step ${t.progress.step}/${t.progress.max_actions}${phase}` : "";
   el.textContent = `task ${t.id}: ${t.status}${progress}${t.error ? ` — ${t.error.detail}` : ""}`;
   ($("cancel") as HTMLButtonElement).disabled = !(t.status === "QUEUED" || t.status === "RUNNING");
 }
