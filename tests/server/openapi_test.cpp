@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "server/api.hpp"
+#include "core/plan/planner_registry.hpp"
 #include "server/problem.hpp"
 
 namespace aspectlab::server {
@@ -59,6 +60,14 @@ TEST(OpenApi, DocumentsEveryProblemCodeTheServerUses) {
   for (const auto& c : doc["components"]["schemas"]["Problem"]["properties"]["code"]["enum"]) documented.insert(c);
   for (const auto& [code, title] : problem_titles()) used.insert(code);
   EXPECT_EQ(documented, used);
+}
+
+TEST(OpenApi, ListsThePlannersTheServerKnows) {
+  std::set<std::string> documented, known;
+  for (const auto& p : repo_document()["components"]["schemas"]["RecognizeRequest"]["properties"]["planner"]["enum"])
+    documented.insert(p);
+  for (const auto& p : planner_names()) known.insert(p.name);
+  EXPECT_EQ(documented, known);
 }
 
 }  // namespace
