@@ -64,8 +64,8 @@ TEST(OpenApi, DocumentsEveryProblemCodeTheServerUses) {
 
 TEST(OpenApi, ListsThePlannersTheServerKnows) {
   std::set<std::string> documented, known;
-  for (const auto& p : repo_document()["components"]["schemas"]["RecognizeRequest"]["properties"]["planner"]["enum"])
-    documented.insert(p);
+  const nlohmann::json doc = repo_document();
+  for (const auto& p : doc["components"]["schemas"]["RecognizeRequest"]["properties"]["planner"]["enum"]) documented.insert(p);
   for (const auto& p : planner_names()) known.insert(p.name);
   EXPECT_EQ(documented, known);
 }
