@@ -120,31 +120,50 @@ void UpperBound::init_fib(const Pomdp& m, double budget) {
   corner_ = Q.rowwise().maxCoeff();
   points_.clear();
   dense_.assign(std::size_t(S), 0.0);
+  by_state_.assign(std::size_t(S), {});
+  shared_.clear();
 }
 
 double UpperBound::value(const SparseVector& b) const { return value_excluding(b, points_.size()); }
 
 double UpperBound::value_excluding(const SparseVector& b, std::size_t skip, const std::vector<char>* removed) const {
   const double cb = b.dot(corner_);
+  if (points_.empty()) return cb;
   for (std::size_t i = 0; i < b.size(); ++i) dense_[std::size_t(b.index[i])] = b.value[i];
+  // Count, for each point sharing a state with b, how many of its states b has.
+  touched_.clear();
+  for (std::size_t i = 0; i < b.size(); ++i)
+    for (int p : by_state_[std::size_t(b.index[i])]) {
+      if (shared_[std::size_t(p)]++ == 0) touched_.push_back(p);
+    }
   double best = 0;  // min over points of ratio * excess, each <= 0
-  for (std::size_t p = 0; p < points_.size(); ++p) {
-    if (p == skip || (removed && (*removed)[p])) continue;
-    const Point& pt = points_[p];
+  for (int p : touched_) {
+    const std::size_t pi = std::size_t(p);
+    const bool inside = std::size_t(shared_[pi]) == points_[pi].b.size();
+    shared_[pi] = 0;
+    if (!inside || pi == skip || (removed && (*removed)[pi])) continue;
+    const Point& pt = points_[pi];
     if (pt.excess >= best) continue;  // cannot beat the current minimum even with ratio 1
     double ratio = std::numeric_limits<double>::infinity();
-    for (std::size_t k = 0; k < pt.b.size() && ratio > 0; ++k)
-      ratio = std::min(ratio, dense_[std::size_t(pt.b.index[k])] / pt.b.value[k]);
+    for (std::size_t k = 0; k < pt.b.size(); ++k) ratio = std::min(ratio, dense_[std::size_t(pt.b.index[k])] / pt.b.value[k]);
     best = std::min(best, ratio * pt.excess);
   }
   for (std::size_t i = 0; i < b.size(); ++i) dense_[std::size_t(b.index[i])] = 0.0;
   return cb + best;
 }
 
+void UpperBound::reindex() {
+  for (auto& v : by_state_) v.clear();
+  for (std::size_t p = 0; p < points_.size(); ++p)
+    for (int s : points_[p].b.index) by_state_[std::size_t(s)].push_back(int(p));
+  shared_.assign(points_.size(), 0);
+}
+
 void UpperBound::add(const SparseVector& b, double v) {
   const double excess = v - b.dot(corner_);
-  if (excess >= 0) return;  // the corners already say as much
-  for (Point& p : points_)
+  if (excess >= 0 || b.size() == 0) return;  // the corners already say as much
+  for (int id : by_state_[std::size_t(b.index[0])]) {  // an equal belief shares its first state
+    Point& p = points_[std::size_t(id)];
     if (p.b == b) {
       if (v < p.v) {
         p.v = v;
@@ -152,7 +171,11 @@ void UpperBound::add(const SparseVector& b, double v) {
       }
       return;
     }
+  }
   points_.push_back({b, v, excess});
+  const int id = int(points_.size()) - 1;
+  for (int s : b.index) by_state_[std::size_t(s)].push_back(id);
+  shared_.push_back(0);
 }
 
 void UpperBound::prune() {
@@ -164,6 +187,7 @@ void UpperBound::prune() {
   for (std::size_t i = 0; i < points_.size(); ++i)
     if (!removed[i]) kept.push_back(std::move(points_[i]));
   points_ = std::move(kept);
+  reindex();
 }
 
 }  // namespace aspectlab::pomdp

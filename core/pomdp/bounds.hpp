@@ -46,9 +46,16 @@ class UpperBound {
     double v;
     double excess;  // v - c·b (<= 0)
   };
+  void reindex();
+
   Eigen::VectorXd corner_;
   std::vector<Point> points_;
+  // Points by state: a point constrains V_up(b) only if its support lies inside b's, so an
+  // evaluation visits just the points that share states with b and counts the shared ones.
+  std::vector<std::vector<int>> by_state_;
   mutable std::vector<double> dense_;  // scratch: b as a dense vector during one evaluation
+  mutable std::vector<int> shared_;     // scratch: per point, how many of its states b has
+  mutable std::vector<int> touched_;
 };
 
 }  // namespace aspectlab::pomdp
