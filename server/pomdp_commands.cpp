@@ -75,6 +75,7 @@ int run_solve(const SolveOptions& o) {
                        {"upper_points", r.final.upper_points},
                        {"trials", r.final.trials},
                        {"backups", r.final.backups},
+                       {"memory_mb", r.final.memory_mb},
                        {"states", m.num_states},
                        {"actions", m.num_actions},
                        {"observations", m.num_observations},

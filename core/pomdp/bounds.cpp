@@ -35,13 +35,14 @@ void LowerBound::init_blind(const Pomdp& m, double budget) {
       alpha.swap(next);
       if (change < 1e-9 * (1.0 + alpha.cwiseAbs().maxCoeff()) || elapsed(t0) > budget) break;
     }
-    policy_.alpha.push_back(std::move(alpha));
+    policy_.alpha.push_back(to_alpha(alpha));
     policy_.action.push_back(a);
     witness_.push_back(SparseVector::from_dense(m.initial));
   }
 }
 
-bool LowerBound::add(Eigen::VectorXd alpha, int action, const SparseVector& witness) {
+bool LowerBound::add(const Eigen::VectorXd& computed, int action, const SparseVector& witness) {
+  AlphaVector alpha = to_alpha(computed);
   if (!policy_.alpha.empty() && witness.dot(alpha) <= value(witness) + 1e-10) return false;
   policy_.alpha.push_back(std::move(alpha));
   policy_.action.push_back(action);
@@ -64,6 +65,33 @@ void LowerBound::prune(const SparseVector& keep_at) {
     }
   policy_ = std::move(kept);
   witness_ = std::move(kept_w);
+}
+
+void LowerBound::drop_oldest(std::size_t n, const SparseVector& keep_at) {
+  if (policy_.size() <= n) return;
+  const std::size_t keep = best(keep_at);
+  const std::size_t drop = policy_.size() - n;
+  Policy kept;
+  kept.num_states = policy_.num_states;
+  std::vector<SparseVector> kept_w;
+  std::size_t dropped = 0;
+  for (std::size_t i = 0; i < policy_.size(); ++i) {
+    if (dropped < drop && i != keep) {
+      ++dropped;
+      continue;
+    }
+    kept.alpha.push_back(std::move(policy_.alpha[i]));
+    kept.action.push_back(policy_.action[i]);
+    kept_w.push_back(std::move(witness_[i]));
+  }
+  policy_ = std::move(kept);
+  witness_ = std::move(kept_w);
+}
+
+std::size_t LowerBound::bytes() const {
+  std::size_t b = policy_.size() * std::size_t(policy_.num_states) * sizeof(float);
+  for (const SparseVector& w : witness_) b += w.size() * (sizeof(int) + sizeof(double));
+  return b;
 }
 
 void UpperBound::init_fib(const Pomdp& m, double budget) {
@@ -172,7 +200,9 @@ void UpperBound::add(const SparseVector& b, double v) {
       return;
     }
   }
+  if (frozen_) return;
   points_.push_back({b, v, excess});
+  entries_ += b.size();
   const int id = int(points_.size()) - 1;
   for (int s : b.index) by_state_[std::size_t(s)].push_back(id);
   shared_.push_back(0);
@@ -187,6 +217,8 @@ void UpperBound::prune() {
   for (std::size_t i = 0; i < points_.size(); ++i)
     if (!removed[i]) kept.push_back(std::move(points_[i]));
   points_ = std::move(kept);
+  entries_ = 0;
+  for (const Point& p : points_) entries_ += p.b.size();
   reindex();
 }
 

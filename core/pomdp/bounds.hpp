@@ -18,12 +18,16 @@ class LowerBound {
   double value(const SparseVector& b) const { return policy_.value(b); }
   std::size_t best(const SparseVector& b) const { return policy_.best(b); }
   // Adds α (created at witness b) unless it adds nothing there.
-  bool add(Eigen::VectorXd alpha, int action, const SparseVector& witness);
+  bool add(const Eigen::VectorXd& alpha, int action, const SparseVector& witness);
   // Drops vectors that are the best at none of the witnesses (plus `keep_at`).
   void prune(const SparseVector& keep_at);
+  // Drops the vectors with the oldest witnesses (never the best at keep_at) until at most n remain.
+  void drop_oldest(std::size_t n, const SparseVector& keep_at);
+  std::size_t bytes() const;
   std::size_t size() const { return policy_.size(); }
-  const Eigen::VectorXd& alpha(std::size_t i) const { return policy_.alpha[i]; }
+  const AlphaVector& alpha(std::size_t i) const { return policy_.alpha[i]; }
   const Policy& policy() const { return policy_; }
+  Policy take_policy() && { return std::move(policy_); }  // at the end: no copy of every vector
 
  private:
   Policy policy_;
@@ -37,6 +41,9 @@ class UpperBound {
   void add(const SparseVector& b, double v);  // keeps the smaller value at an existing point
   void prune();                                // drops points the others already imply
   std::size_t size() const { return points_.size(); }
+  std::size_t bytes() const { return entries_ * (sizeof(int) + sizeof(double)) * 2; }  // beliefs and index
+  void freeze() { frozen_ = true; }  // no more points: the bound stays valid, it just stops tightening
+  bool frozen() const { return frozen_; }
   const Eigen::VectorXd& corners() const { return corner_; }
 
  private:
@@ -56,6 +63,8 @@ class UpperBound {
   mutable std::vector<double> dense_;  // scratch: b as a dense vector during one evaluation
   mutable std::vector<int> shared_;     // scratch: per point, how many of its states b has
   mutable std::vector<int> touched_;
+  std::size_t entries_ = 0;
+  bool frozen_ = false;
 };
 
 }  // namespace aspectlab::pomdp

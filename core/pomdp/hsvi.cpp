@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <stdexcept>
 
 #include "core/pomdp/belief_update.hpp"
@@ -52,12 +53,13 @@ class Hsvi {
         hi_.prune();
         hi_pruned = std::max<std::size_t>(hi_.size(), 16);
       }
+      keep_within_memory();
       report(false);
     }
     record();
     report(true);
     r.final = p_;
-    r.policy = lo_.policy();
+    r.policy = std::move(lo_).take_policy();
     return r;
   }
 
@@ -67,12 +69,27 @@ class Hsvi {
   bool stop_requested() const { return cancelled() || elapsed() >= opt_.timeout_s; }
   double gap() const { return p_.upper - p_.lower; }
 
+  void keep_within_memory() {
+    const double mb = 1024.0 * 1024.0;
+    if (!hi_.frozen() && double(hi_.bytes()) > opt_.memory_mb * mb / 3) {
+      hi_.prune();
+      if (double(hi_.bytes()) > opt_.memory_mb * mb / 3) hi_.freeze();
+    }
+    if (double(lo_.bytes()) > opt_.memory_mb * mb * 2 / 3) {
+      lo_.prune(b0_);
+      const double per_vector = double(lo_.bytes()) / double(std::max<std::size_t>(1, lo_.size()));
+      const auto allowed = std::size_t(0.8 * opt_.memory_mb * mb * 2 / 3 / per_vector);
+      lo_.drop_oldest(std::max<std::size_t>(allowed, 1), b0_);
+    }
+  }
+
   // The bounds at b0 only ever tighten: keep the best of what each has shown.
   void record() {
     p_.lower = std::max(p_.lower, lo_.value(b0_));
     p_.upper = std::min(p_.upper, hi_.value(b0_));
     p_.alpha_vectors = lo_.size();
     p_.upper_points = hi_.size();
+    p_.memory_mb = double(lo_.bytes() + hi_.bytes()) / (1024.0 * 1024.0);
     p_.time_s = elapsed();
   }
   void report(bool last) {
@@ -132,7 +149,7 @@ class Hsvi {
     }
     // The observation with the largest weighted excess uncertainty.
     const double next_threshold = threshold / m_.discount;
-    const Successor* pick = nullptr;
+    std::optional<SparseVector> pick;
     double best_excess = 0;
     const auto& next = n.next[std::size_t(best_a)];
     for (std::size_t k = 0; k < next.size(); ++k) {
@@ -140,10 +157,19 @@ class Hsvi {
           next[k].probability * (n.upper[std::size_t(best_a)][k] - lo_.value(next[k].belief) - next_threshold);
       if (excess > best_excess) {
         best_excess = excess;
-        pick = &next[k];
+        pick = next[k].belief;
       }
     }
-    if (pick) explore(pick->belief, depth + 1);
+    if (pick) {
+      // Deep trials would hold every level's successor beliefs: free them while descending and
+      // compute them again for the backup (the same order, so the cached upper values still fit).
+      for (auto& v : n.next) std::vector<Successor>().swap(v);
+      explore(*pick, depth + 1);
+      // Past the deadline the trial still backs up on its way out (that is where it gains),
+      // but gives up if that would overrun the deadline by more than 5%.
+      if (cancelled() || elapsed() > 1.05 * opt_.timeout_s + 0.1) return;
+      for (int a = 0; a < m_.num_actions; ++a) n.next[std::size_t(a)] = up_.successors(b, a);
+    }
     backup(b, n, best_a);
   }
 
@@ -188,7 +214,7 @@ class Hsvi {
     for (int sp = 0; sp < m_.num_states; ++sp) {
       double v = 0;
       for (int k = Z.row_begin(sp); k < Z.row_end(sp); ++k)
-        v += Z.value[std::size_t(k)] * lo_.alpha(by_o[std::size_t(Z.index[std::size_t(k)])])[sp];
+        v += Z.value[std::size_t(k)] * double(lo_.alpha(by_o[std::size_t(Z.index[std::size_t(k)])])[sp]);
       g[sp] = v;
     }
     Eigen::VectorXd alpha(m_.num_states);
@@ -197,7 +223,7 @@ class Hsvi {
       for (int k = T.row_begin(s); k < T.row_end(s); ++k) v += T.value[std::size_t(k)] * g[T.index[std::size_t(k)]];
       alpha[s] = m_.R(s, best_a) + m_.discount * v;
     }
-    lo_.add(std::move(alpha), best_a, b);
+    lo_.add(alpha, best_a, b);
   }
 
   const Pomdp& m_;

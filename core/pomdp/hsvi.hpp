@@ -18,6 +18,7 @@ struct SolverProgress {
   double lower = 0, upper = 0;  // bounds at b0 (the best seen so far: they never loosen)
   std::size_t alpha_vectors = 0, upper_points = 0;
   long trials = 0, backups = 0;
+  double memory_mb = 0;  // held by the two bounds
 };
 
 struct SolverOptions {
@@ -30,6 +31,9 @@ struct SolverOptions {
   // A trial aims at max(precision, gap_fraction × the gap at b0); 0 gives plain HSVI2, whose
   // trials always aim at the final precision.
   double gap_fraction = 0.0;
+  // The bounds' memory budget: past a third of it the upper bound stops adding points; past
+  // two thirds the lower bound drops its oldest vectors. Either way both stay valid bounds.
+  double memory_mb = 384;
 };
 
 enum class SolveStatus { Converged, Timeout, Cancelled };

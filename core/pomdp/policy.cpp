@@ -1,12 +1,24 @@
 #include "core/pomdp/policy.hpp"
 
 #include <charconv>
+#include <cmath>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 
 namespace aspectlab::pomdp {
 
 using nlohmann::json;
+
+AlphaVector to_alpha(const Eigen::VectorXd& v) {
+  AlphaVector out(v.size());
+  for (Eigen::Index i = 0; i < v.size(); ++i) {
+    float f = float(v[i]);
+    if (double(f) > v[i]) f = std::nextafter(f, -std::numeric_limits<float>::infinity());
+    out[i] = f;
+  }
+  return out;
+}
 
 std::size_t Policy::best(const SparseVector& b) const {
   std::size_t best_i = 0;
@@ -47,7 +59,7 @@ Policy Policy::from_json(const json& j) {
       if (!v["values"][std::size_t(s)].is_number()) fail(at + ".values[" + std::to_string(s) + "]", "expected a number");
       a[s] = v["values"][std::size_t(s)];
     }
-    p.alpha.push_back(std::move(a));
+    p.alpha.push_back(to_alpha(a));
     p.action.push_back(v["action"]);
   }
   return p;
@@ -124,7 +136,7 @@ Policy Policy::from_appl_xml(const std::string& xml) {
       for (int s = 0; s < p.num_states; ++s)
         if (!(in >> a[s])) throw std::invalid_argument("policy XML: a <Vector> has fewer than " + std::to_string(p.num_states) + " values");
     }
-    p.alpha.push_back(std::move(a));
+    p.alpha.push_back(to_alpha(a));
     p.action.push_back(to_int(attribute(tag, "action"), "action"));
     pos = body_end;
   }

@@ -1,6 +1,8 @@
 // A POMDP policy as alpha vectors with their actions (Sec. 5.1.1): V(b) = max_i b·α_i
 // (Eq. 5.1) and the best action is the maximising vector's. Saved as JSON, and written and
 // read in the policy XML that APPL/SARSOP's tools use, so another toolchain can check it.
+// Vectors are stored in single precision, each entry rounded down (to_alpha), so a vector
+// computed as a lower bound stays one at half the memory; values are summed in double.
 #pragma once
 #include <filesystem>
 #include <string>
@@ -13,9 +15,14 @@
 
 namespace aspectlab::pomdp {
 
+using AlphaVector = Eigen::VectorXf;
+
+// Rounds each entry towards -inf: the stored vector is pointwise <= the computed one.
+AlphaVector to_alpha(const Eigen::VectorXd& v);
+
 class Policy {
  public:
-  std::vector<Eigen::VectorXd> alpha;
+  std::vector<AlphaVector> alpha;
   std::vector<int> action;
   int num_states = 0;
 

@@ -29,9 +29,10 @@ struct SparseVector {
   std::vector<int> index;
   std::vector<double> value;
   std::size_t size() const { return index.size(); }
-  double dot(const Eigen::VectorXd& dense) const {
+  template <class Dense>
+  double dot(const Dense& dense) const {
     double s = 0;
-    for (std::size_t i = 0; i < index.size(); ++i) s += value[i] * dense[index[i]];
+    for (std::size_t i = 0; i < index.size(); ++i) s += value[i] * double(dense[index[i]]);
     return s;
   }
   Eigen::VectorXd to_dense(int n) const {

@@ -156,8 +156,8 @@ TEST(Policy, RoundTripsThroughJsonAndApplXml) {
   for (std::size_t i = 0; i < p.size(); ++i) {
     EXPECT_EQ(j.action[i], p.action[i]);
     EXPECT_EQ(x.action[i], p.action[i]);
-    EXPECT_EQ(j.alpha[i], p.alpha[i]);
-    EXPECT_TRUE(x.alpha[i].isApprox(p.alpha[i], 1e-15));
+    EXPECT_EQ(j.alpha[i], p.alpha[i]);  // single-precision entries read back exactly
+    EXPECT_EQ(x.alpha[i], p.alpha[i]);
   }
   EXPECT_THROW(Policy::from_json({{"format", "nope"}}), std::invalid_argument);
   EXPECT_THROW(Policy::from_appl_xml("<Policy></Policy>"), std::invalid_argument);
@@ -171,7 +171,17 @@ TEST(Policy, ReadsApplSparseVectors) {
   const Policy p = Policy::from_appl_xml(xml);
   ASSERT_EQ(p.size(), 1u);
   EXPECT_EQ(p.action[0], 2);
-  EXPECT_EQ(p.alpha[0], Eigen::Vector3d(0, 4.5, -1));
+  EXPECT_EQ(p.alpha[0], Eigen::Vector3f(0, 4.5f, -1));
+}
+
+TEST(Policy, StoredVectorsAreRoundedDownSoTheyStayLowerBounds) {
+  Eigen::VectorXd v(3);
+  v << 0.1, -1.0 / 3.0, 19.371057095548146;
+  const AlphaVector a = to_alpha(v);
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_LE(double(a[i]), v[i]);
+    EXPECT_GT(double(a[i]), v[i] - 1e-5 * (1 + std::abs(v[i])));
+  }
 }
 
 // On every shared file the tests solve, the simulated value of the policy lies between the
