@@ -229,10 +229,24 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
     });
   }
 
+  // Half-close, then read and discard what the client still sends (e.g. the rest of an
+  // oversized body) for a moment: closing with unread input would reset the connection and
+  // could destroy the response before the client reads it.
   void close() {
     beast::error_code ec;
     stream_.socket().shutdown(tcp::socket::shutdown_send, ec);
+    stream_.expires_after(std::chrono::seconds(2));
+    drain();
   }
+  void drain() {
+    drain_buffer_.resize(16 * 1024);
+    stream_.async_read_some(net::buffer(drain_buffer_), [self = shared_from_this()](beast::error_code ec, std::size_t n) {
+      self->drained_ += n;
+      if (!ec && self->drained_ < 16 * 1024 * 1024) self->drain();
+    });
+  }
+  std::vector<char> drain_buffer_;
+  std::size_t drained_ = 0;
 
   beast::tcp_stream stream_;
   beast::flat_buffer buffer_;

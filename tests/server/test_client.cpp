@@ -132,9 +132,9 @@ std::string raw_http(std::uint16_t port, const std::string& request) {
   net::io_context ioc;
   tcp::socket s(ioc);
   s.connect(tcp::endpoint(net::ip::make_address("127.0.0.1"), port));
-  net::write(s, net::buffer(request));
-  std::string out;
   beast::error_code ec;
+  net::write(s, net::buffer(request), ec);  // the server may answer (and stop reading) before all is sent
+  std::string out;
   char buf[4096];
   for (;;) {
     const std::size_t n = s.read_some(net::buffer(buf), ec);
