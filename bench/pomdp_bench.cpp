@@ -46,8 +46,9 @@ int main(int argc, char** argv) {
     return 2;
   }
   std::vector<SolverProgress> at(checkpoints.size());
-  std::vector<bool> filled(checkpoints.size(), false);
+  std::vector<bool> filled(checkpoints.size(), false), initialised(checkpoints.size(), true);
   SolverProgress last{};
+  bool reported = false;
   double converged_at = -1;
   SolverOptions o;
   o.timeout_s = seconds;
@@ -58,9 +59,11 @@ int main(int argc, char** argv) {
     for (std::size_t i = 0; i < checkpoints.size(); ++i)
       if (!filled[i] && p.time_s > checkpoints[i]) {
         at[i] = last;  // the bounds as they stood at the checkpoint
+        initialised[i] = reported;
         filled[i] = true;
       }
     last = p;
+    reported = true;
     if (converged_at < 0 && p.upper - p.lower <= o.precision) converged_at = p.time_s;
   };
   SolveResult r;
@@ -78,7 +81,10 @@ int main(int argc, char** argv) {
   std::printf("| %s | %d | %d | %d | %.2f | %s |", file.substr(file.find_last_of('/') + 1).c_str(), m.num_states,
               m.num_actions, m.num_observations, load_s,
               converged_at >= 0 ? (std::to_string(converged_at).substr(0, 6) + " s").c_str() : "-");
-  for (const SolverProgress& p : at) std::printf(" %.4f / %.4f |", p.lower, p.upper);
+  for (std::size_t i = 0; i < at.size(); ++i) {
+    if (initialised[i]) std::printf(" %.4f / %.4f |", at[i].lower, at[i].upper);
+    else std::printf(" (initialising) |");
+  }
   std::printf(" %zu | %.0f |\n", r.policy.size(), double(u.ru_maxrss) / 1024.0);
   return 0;
 }
