@@ -1,4 +1,4 @@
-// pomdp_bench FILE [--seconds 60] [--checkpoints 1,10,60]: solves one .pomdp file with HSVI2 and
+// pomdp_bench FILE [--seconds 60] [--checkpoints 1,10,60] [--algorithm A]: solves one .pomdp file and
 // prints one Markdown table row: problem, |S|, |A|, |O|, load time, time to reach the gap
 // 1e-3 (or "-"), the bounds at each checkpoint, the number of alpha vectors and the peak
 // resident memory. One file per process, so the memory figure is that file's alone.
@@ -17,17 +17,17 @@ using namespace aspectlab::pomdp;
 
 int main(int argc, char** argv) {
   if (argc < 2) {
-    std::fprintf(stderr, "usage: pomdp_bench FILE [--seconds S] [--checkpoints 1,10,60]\n");
+    std::fprintf(stderr, "usage: pomdp_bench FILE [--seconds S] [--checkpoints 1,10,60] [--algorithm hsvi2|hsvi2-gap|hsvi2-mixed]\n");
     return 2;
   }
   std::string file = argv[1];
   double seconds = 60;
-  double gap_fraction = 0;
+  std::string algorithm = kDefaultAlgorithm;
   std::vector<double> checkpoints = {1, 10, 60};
   for (int i = 2; i + 1 < argc; i += 2) {
     const std::string k = argv[i];
     if (k == "--seconds") seconds = std::atof(argv[i + 1]);
-    else if (k == "--gap-fraction") gap_fraction = std::atof(argv[i + 1]);
+    else if (k == "--algorithm") algorithm = argv[i + 1];
     else if (k == "--checkpoints") {
       checkpoints.clear();
       std::stringstream ss(argv[i + 1]);
@@ -53,7 +53,7 @@ int main(int argc, char** argv) {
   SolverOptions o;
   o.timeout_s = seconds;
   o.precision = 1e-3;
-  o.gap_fraction = gap_fraction;
+  set_algorithm(o, algorithm);
   o.progress_interval_s = 0.05;
   o.progress = [&](const SolverProgress& p) {
     for (std::size_t i = 0; i < checkpoints.size(); ++i)

@@ -132,8 +132,9 @@ int main(int argc, char** argv) {
   solve_cmd->add_option("file", solve_o.file, "the .pomdp file")->required();
   solve_cmd->add_option("--timeout", solve_o.timeout_s, "seconds")->check(CLI::PositiveNumber)->capture_default_str();
   solve_cmd->add_option("--precision", solve_o.precision, "target gap at the initial belief")->check(CLI::PositiveNumber)->capture_default_str();
-  solve_cmd->add_option("--algorithm", solve_o.algorithm, "hsvi2 (as Smith & Simmons) or hsvi2-gap (early trials aim at half the open gap)")
-      ->check(CLI::IsMember({"hsvi2", "hsvi2-gap"}))
+  solve_cmd->add_option("--algorithm", solve_o.algorithm,
+                        "hsvi2 (as Smith & Simmons), hsvi2-gap (trials aim at half the open gap) or hsvi2-mixed (both share the time)")
+      ->check(CLI::IsMember({"hsvi2", "hsvi2-gap", "hsvi2-mixed"}))
       ->capture_default_str();
   solve_cmd->add_option("--policy-out", solve_o.policy_out, "write the policy (.json, or APPL XML for .policy/.xml)");
   solve_cmd->add_flag("--json", solve_o.json, "print one JSON object at the end");

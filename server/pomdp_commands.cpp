@@ -51,9 +51,7 @@ int run_solve(const SolveOptions& o) {
   SolverOptions so;
   so.timeout_s = o.timeout_s;
   so.precision = o.precision;
-  // hsvi2: every trial aims at the final precision (Smith & Simmons); hsvi2-gap: early trials
-  // aim at half the gap still open, which tightens the upper bound sooner on most files.
-  so.gap_fraction = o.algorithm == "hsvi2-gap" ? 0.5 : 0.0;
+  set_algorithm(so, o.algorithm);
   so.progress = [&](const SolverProgress& p) {
     std::fprintf(table, "%10.2f %14.6f %14.6f %12.6f %8zu %8zu %8ld\n", p.time_s, p.lower, p.upper, p.upper - p.lower,
                  p.alpha_vectors, p.upper_points, p.trials);

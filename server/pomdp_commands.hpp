@@ -10,7 +10,7 @@ struct SolveOptions {
   std::string file;
   double timeout_s = 60;
   double precision = 1e-3;
-  std::string algorithm = "hsvi2";  // hsvi2 | hsvi2-gap
+  std::string algorithm = "hsvi2-mixed";  // hsvi2 | hsvi2-gap | hsvi2-mixed
   std::optional<std::string> policy_out;  // .json, or APPL XML for .policy/.xml
   bool json = false;
 };

@@ -27,6 +27,7 @@ std::shared_ptr<const pomdp::Policy> solve_policy(const ObjectPomdp& task, doubl
   pomdp::SolverOptions o;
   o.timeout_s = timeout_s;
   o.precision = 1e-3;
+  pomdp::set_algorithm(o, pomdp::kDefaultAlgorithm);
   return std::make_shared<const pomdp::Policy>(pomdp::solve_hsvi(task.pomdp(), o).policy);
 }
 

@@ -19,6 +19,21 @@ std::string_view to_string(SolveStatus s) {
   return "?";
 }
 
+void set_algorithm(SolverOptions& o, std::string_view name) {
+  if (name == "hsvi2") {
+    o.gap_fraction = 0.0;
+    o.alternate_trials = false;
+  } else if (name == "hsvi2-gap") {
+    o.gap_fraction = 0.5;
+    o.alternate_trials = false;
+  } else if (name == "hsvi2-mixed") {
+    o.gap_fraction = 0.5;
+    o.alternate_trials = true;
+  } else {
+    throw std::invalid_argument("unknown algorithm '" + std::string(name) + "' (known: hsvi2, hsvi2-gap, hsvi2-mixed)");
+  }
+}
+
 namespace {
 
 using Clock = std::chrono::steady_clock;
@@ -41,8 +56,14 @@ class Hsvi {
       if (stop_requested()) { r.status = cancelled() ? SolveStatus::Cancelled : SolveStatus::Timeout; break; }
       // The trial's target: the final precision, or a fraction of the gap still open at b0 when
       // that is larger, so early trials stay shallow and the bounds tighten sooner.
-      trial_epsilon_ = std::max(opt_.precision, opt_.gap_fraction * gap());
+      // With alternate_trials, plain trials (aiming at the final precision, so deep rewards as in
+      // Tag are still found) and gap trials (shallow, tightening the bounds sooner) share the time
+      // equally: the next trial is of the kind that has had less of it.
+      const bool plain = opt_.alternate_trials && plain_time_ < gap_time_;
+      trial_epsilon_ = plain ? opt_.precision : std::max(opt_.precision, opt_.gap_fraction * gap());
+      const double trial_start = elapsed();
       explore(b0_, 0);
+      (plain ? plain_time_ : gap_time_) += elapsed() - trial_start;
       ++p_.trials;
       record();
       if (lo_.size() > 2 * lo_pruned) {
@@ -236,6 +257,7 @@ class Hsvi {
   SolverProgress p_{0, -std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(), 0, 0, 0, 0};
   double last_report_ = -1e9;
   double trial_epsilon_ = 0;
+  double plain_time_ = 0, gap_time_ = 0;
 };
 
 }  // namespace

@@ -31,10 +31,17 @@ struct SolverOptions {
   // A trial aims at max(precision, gap_fraction × the gap at b0); 0 gives plain HSVI2, whose
   // trials always aim at the final precision.
   double gap_fraction = 0.0;
+  bool alternate_trials = false;  // with gap_fraction: half the time goes to plain trials
   // The bounds' memory budget: past a third of it the upper bound stops adding points; past
   // two thirds the lower bound drops its oldest vectors. Either way both stay valid bounds.
   double memory_mb = 384;
 };
+
+// The named variants: "hsvi2" (every trial aims at the final precision, as Smith & Simmons),
+// "hsvi2-gap" (trials aim at half the gap still open), "hsvi2-mixed" (the default: the two
+// kinds of trial share the time). Throws std::invalid_argument for another name.
+inline constexpr const char* kDefaultAlgorithm = "hsvi2-mixed";
+void set_algorithm(SolverOptions& o, std::string_view name);
 
 enum class SolveStatus { Converged, Timeout, Cancelled };
 std::string_view to_string(SolveStatus s);
