@@ -34,6 +34,22 @@ class NullSink final : public EventSink {
   void on_step(const Step&) override {}
 };
 
+// The row of one trial of a batch experiment.
+db::NewTrial batch_trial(std::optional<std::int64_t> experiment_id, std::optional<std::int64_t> model_id,
+                         const std::string& scenario, const std::string& planner, const json& parameters,
+                         std::uint64_t seed) {
+  db::NewTrial t;
+  t.experiment_id = experiment_id;
+  t.model_id = model_id;
+  t.scenario = scenario;
+  t.planner = planner;
+  t.parameters = parameters;
+  t.root_seed = seed;
+  t.git_version = git_version();
+  t.host = host_name();
+  return t;
+}
+
 }  // namespace
 
 int run_box_recognition(const BoxRecognitionOptions& o) {
@@ -70,16 +86,8 @@ int run_box_recognition(const BoxRecognitionOptions& o) {
   TrialHooks hooks;
   hooks.begin = [&](int, std::uint64_t seed) -> EventSink& {
     if (!store) return null_sink;
-    db::NewTrial t;
-    t.experiment_id = experiment_id;
-    t.model_id = model_id;
-    t.scenario = model->name;
-    t.planner = o.planner;
-    t.parameters = parameters;
-    t.root_seed = seed;
-    t.git_version = git_version();
-    t.host = host_name();
-    recorder = std::make_unique<db::TrialRecorder>(*store, *model, t);
+    recorder = std::make_unique<db::TrialRecorder>(
+        *store, *model, batch_trial(experiment_id, model_id, model->name, o.planner, parameters, seed));
     return *recorder;
   };
   hooks.end = [&](int i, const EpisodeResult& r) {
@@ -188,18 +196,9 @@ int run_box_goal(const BoxGoalOptions& o) {
   for (int i = 0; i < o.trials; ++i) {
     const std::uint64_t seed = trial_seed(o.seed, std::uint64_t(i));
     std::unique_ptr<db::TrialRecorder> recorder;
-    if (store) {
-      db::NewTrial t;
-      t.experiment_id = experiment_id;
-      t.model_id = model_id;
-      t.scenario = model->name;
-      t.planner = o.planner;
-      t.parameters = parameters;
-      t.root_seed = seed;
-      t.git_version = git_version();
-      t.host = host_name();
-      recorder = std::make_unique<db::TrialRecorder>(*store, *model, t);
-    }
+    if (store)
+      recorder = std::make_unique<db::TrialRecorder>(
+          *store, *model, batch_trial(experiment_id, model_id, model->name, o.planner, parameters, seed));
     EventSink& sink = recorder ? static_cast<EventSink&>(*recorder) : null_sink;
     const EpisodeResult r = run_episode(world, *filter, *planner, sink, {object, std::nullopt}, seed, config);
     if (recorder) recorder->finish(r);

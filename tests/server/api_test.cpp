@@ -12,20 +12,8 @@ namespace {
 
 using nlohmann::json;
 
-class Api : public ::testing::Test {
+class Api : public SharedServerTest<Api> {
  protected:
-  static void SetUpTestSuite() { server_ = new ServerProcess(); }
-  static void TearDownTestSuite() {
-    delete server_;
-    server_ = nullptr;
-  }
-  static std::uint16_t port() { return server_->port(); }
-
-  static json start(const json& body) {
-    const HttpResult r = http(port(), "POST", "/api/v1/tasks", body.dump());
-    EXPECT_EQ(r.status, 202) << r.body;
-    return r.json();
-  }
   static int trial_count() {
     int n = 0;
     std::string token;
@@ -37,10 +25,7 @@ class Api : public ::testing::Test {
       token = page["next_page_token"];
     }
   }
-
-  static ServerProcess* server_;
 };
-ServerProcess* Api::server_ = nullptr;
 
 void expect_problem(const HttpResult& r, int status, const std::string& code, const std::string& pointer = "") {
   EXPECT_EQ(r.status, status) << r.body;

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
 namespace aspectlab::testing {
@@ -83,5 +84,23 @@ struct DataFrame {
   nlohmann::json payload;
 };
 DataFrame decode_data(const std::string& frame);
+
+// A test suite whose tests share one server process (started once for the suite).
+template <class Suite>
+class SharedServerTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() { server_ = new ServerProcess(); }
+  static void TearDownTestSuite() {
+    delete server_;
+    server_ = nullptr;
+  }
+  static std::uint16_t port() { return server_->port(); }
+  static nlohmann::json start(const nlohmann::json& body) {
+    const HttpResult r = http(port(), "POST", "/api/v1/tasks", body.dump());
+    EXPECT_EQ(r.status, 202) << r.body;
+    return r.json();
+  }
+  static inline ServerProcess* server_ = nullptr;
+};
 
 }  // namespace aspectlab::testing

@@ -10,14 +10,8 @@ namespace {
 
 using nlohmann::json;
 
-class WebSocket : public ::testing::Test {
+class WebSocket : public SharedServerTest<WebSocket> {
  protected:
-  static void SetUpTestSuite() { server_ = new ServerProcess(); }
-  static void TearDownTestSuite() {
-    delete server_;
-    server_ = nullptr;
-  }
-  static std::uint16_t port() { return server_->port(); }
 
   // Handshake and the two opening messages; returns topic -> channel id.
   static std::map<std::string, std::uint32_t> open(WsTestClient& c) {
@@ -30,14 +24,7 @@ class WebSocket : public ::testing::Test {
     for (const auto& ch : adv["channels"]) ids[ch["topic"]] = ch["id"];
     return ids;
   }
-  static json start(const json& body) {
-    const HttpResult r = http(port(), "POST", "/api/v1/tasks", body.dump());
-    EXPECT_EQ(r.status, 202) << r.body;
-    return r.json();
-  }
-  static ServerProcess* server_;
 };
-ServerProcess* WebSocket::server_ = nullptr;
 
 TEST_F(WebSocket, HandshakeEchoesTheOfferedSubprotocolAndAdvertisesTheChannels) {
   WsTestClient c(port(), {"foxglove.websocket.v1"});
