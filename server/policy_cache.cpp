@@ -7,8 +7,9 @@
 
 namespace aspectlab::server {
 
-PolicyProvider stored_policies(db::Store& store, std::int64_t model_id, double solve_seconds) {
-  return [&store, model_id, solve_seconds](const ObjectModel&, const ObjectPomdp& task) {
+PolicyProvider stored_policies(db::Store& store, std::int64_t model_id, double solve_seconds,
+                               std::function<void(const pomdp::SolverProgress&)> progress) {
+  return [&store, model_id, solve_seconds, progress](const ObjectModel&, const ObjectPomdp& task) {
     const std::string solver =
         nlohmann::json({{"algorithm", pomdp::kDefaultAlgorithm}, {"timeout_s", solve_seconds}, {"precision", 1e-3}}).dump();
     if (auto cached = store.policy(model_id, task.key(), solver))
@@ -17,6 +18,7 @@ PolicyProvider stored_policies(db::Store& store, std::int64_t model_id, double s
     o.timeout_s = solve_seconds;
     o.precision = 1e-3;
     pomdp::set_algorithm(o, pomdp::kDefaultAlgorithm);
+    o.progress = progress;
     const pomdp::SolveResult r = pomdp::solve_hsvi(task.pomdp(), o);
     spdlog::info("solved {} for model {}: [{:.4f}, {:.4f}] in {:.2f} s, {} alpha vectors", task.key(), model_id,
                  r.final.lower, r.final.upper, r.final.time_s, r.policy.size());

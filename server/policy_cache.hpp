@@ -4,12 +4,15 @@
 #include <cstdint>
 
 #include "core/plan/planner_registry.hpp"
+#include "core/pomdp/hsvi.hpp"
 #include "db/store.hpp"
 
 namespace aspectlab::server {
 
 inline constexpr double kPolicySolveSeconds = 10.0;
 
-PolicyProvider stored_policies(db::Store& store, std::int64_t model_id, double solve_seconds = kPolicySolveSeconds);
+// `progress` sees the solver's bounds while a policy is being solved (not when it is cached).
+PolicyProvider stored_policies(db::Store& store, std::int64_t model_id, double solve_seconds = kPolicySolveSeconds,
+                               std::function<void(const pomdp::SolverProgress&)> progress = {});
 
 }  // namespace aspectlab::server

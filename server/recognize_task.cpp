@@ -132,7 +132,14 @@ class LiveSink final : public EventSink {
 TaskBody make_recognize_task(RecognizeRequest req, const Scenario& scenario, db::Store& store, ChannelHub& hub) {
   return [req = std::move(req), model = scenario.model, model_id = scenario.model_id, &store, &hub](TaskContext& ctx) {
     if (req.planner == "pomdp") ctx.set_progress({{"step", 0}, {"max_actions", req.max_actions}, {"phase", "solving the POMDP"}});
-    auto planner = make_planner(req.planner, *model, stored_policies(store, model_id));
+    // A first pomdp task solves the recognition POMDP: its bounds go out as task progress.
+    auto solving = [&ctx, &req](const pomdp::SolverProgress& p) {
+      ctx.set_progress({{"step", 0},
+                        {"max_actions", req.max_actions},
+                        {"phase", "solving the POMDP"},
+                        {"solver", {{"time_s", p.time_s}, {"lower", p.lower}, {"upper", p.upper}, {"alpha_vectors", p.alpha_vectors}}}});
+    };
+    auto planner = make_planner(req.planner, *model, stored_policies(store, model_id, kPolicySolveSeconds, solving));
     auto filter = make_filter(req.filter, *model);
     ModelWorld world(*model);
     Presentation presentation;

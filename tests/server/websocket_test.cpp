@@ -94,6 +94,32 @@ TEST_F(WebSocket, SubscribersReceiveEachStepOfATaskAsItHappens) {
   EXPECT_FALSE(belief_steps.empty());
 }
 
+TEST_F(WebSocket, APomdpTaskStreamsTheSolversBoundsWhileItSolves) {
+  WsTestClient c(port(), {"foxglove.websocket.v1"});
+  auto ids = open(c);
+  c.send_text(json({{"op", "subscribe"}, {"subscriptions", {{{"id", 3}, {"channelId", ids["/task/status"]}}}}}).dump());
+  std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  const json task = start({{"kind", "recognize"}, {"scenario", "two-boxes"}, {"planner", "pomdp"}, {"seed", 2}});
+  int solver_updates = 0;
+  std::string status;
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (status != "SUCCEEDED" && status != "FAILED" && std::chrono::steady_clock::now() < deadline) {
+    auto f = c.read(std::chrono::milliseconds(30000));
+    ASSERT_TRUE(f);
+    if (!f->binary) continue;
+    const DataFrame d = decode_data(f->data);
+    if (d.payload.value("id", -1) != task["id"].get<int>()) continue;
+    status = d.payload["status"];
+    if (d.payload["progress"].contains("solver")) {
+      const json& sv = d.payload["progress"]["solver"];
+      EXPECT_LE(sv["lower"].get<double>(), sv["upper"].get<double>());
+      ++solver_updates;
+    }
+  }
+  EXPECT_EQ(status, "SUCCEEDED");
+  EXPECT_GE(solver_updates, 3);  // about 10 s of solving, reported at most every 0.5 s
+}
+
 TEST_F(WebSocket, ANewSubscriberGetsTheChannelsLastMessageAtOnce) {
   const json task = start({{"kind", "recognize"}, {"scenario", "two-boxes"}, {"seed", 5}});
   http(port(), "GET", "/api/v1/tasks/" + std::to_string(task["id"].get<int>()));

@@ -42,7 +42,12 @@ export interface Task {
   status: "QUEUED" | "RUNNING" | "SUCCEEDED" | "FAILED" | "CANCELLED";
   trial_id: number | null;
   request: Record<string, unknown>;
-  progress: { step?: number; max_actions?: number; phase?: string };
+  progress: {
+    step?: number;
+    max_actions?: number;
+    phase?: string;
+    solver?: { time_s: number; lower: number; upper: number; alpha_vectors: number };
+  };
   error: Problem | null;
 }
 export interface TrialResult {

@@ -125,7 +125,9 @@ function onLive(topic: string, msg: unknown): void {
 function showTaskStatus(t: Task): void {
   const el = $("task-status");
   el.dataset.status = t.status;
-  const phase = t.status === "RUNNING" && t.progress.phase ? `, ${t.progress.phase}` : "";
+  const s = t.progress.solver;
+  const bounds = s ? ` (${s.time_s.toFixed(1)} s, value in [${s.lower.toFixed(3)}, ${s.upper.toFixed(3)}])` : "";
+  const phase = t.status === "RUNNING" && t.progress.phase ? `, ${t.progress.phase}${bounds}` : "";
   const progress = t.progress.step !== undefined ? `, step ${t.progress.step}/${t.progress.max_actions}${phase}` : "";
   el.textContent = `task ${t.id}: ${t.status}${progress}${t.error ? ` — ${t.error.detail}` : ""}`;
   ($("cancel") as HTMLButtonElement).disabled = !(t.status === "QUEUED" || t.status === "RUNNING");
