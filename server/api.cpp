@@ -336,8 +336,9 @@ const std::vector<RouteSpec>& Api::routes() {
 HttpResponse Api::handle(const HttpRequest& req) const {
   std::string instance;
   try {
-    instance = parse_target(req.target).path;
-    return route(req);
+    const ParsedTarget target = parse_target(req.target);  // once per request
+    instance = target.path;
+    return route(req, target);
   } catch (const ApiError& e) { return problem_response(e, instance); } catch (const db::InvalidPageToken& e) {
     return problem_response(ApiError(400, "invalid_page_token", e.what()), instance);
   } catch (const std::invalid_argument& e) {
@@ -345,8 +346,7 @@ HttpResponse Api::handle(const HttpRequest& req) const {
   } catch (const std::exception& e) { return problem_response(ApiError(500, "internal_error", e.what()), instance); }
 }
 
-HttpResponse Api::route(const HttpRequest& req) const {
-  const ParsedTarget target = parse_target(req.target);
+HttpResponse Api::route(const HttpRequest& req, const ParsedTarget& target) const {
   const std::string& path = target.path;
   const std::string method = req.method == "HEAD" ? "GET" : req.method;
 

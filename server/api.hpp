@@ -34,7 +34,7 @@ class Api {
   static const std::string& openapi_document();  // the repo's server/openapi.json, built in
 
  private:
-  HttpResponse route(const HttpRequest& req) const;
+  HttpResponse route(const HttpRequest& req, const ParsedTarget& target) const;
   HttpResponse static_file(const std::string& path, bool head) const;
   ApiDeps d_;
 };

@@ -80,13 +80,6 @@ void ChannelHub::remove(const WsClient* c) {
   for (Channel& ch : channels_) std::erase_if(ch.subs, [&](const Subscription& s) { return s.key == c; });
 }
 
-std::size_t ChannelHub::subscriber_count(const std::string& topic) const {
-  std::lock_guard lock(mutex_);
-  for (const Channel& ch : channels_)
-    if (ch.info.topic == topic) return ch.subs.size();
-  return 0;
-}
-
 std::vector<ChannelSpec> lab_channels() {
   const json prob_map = {{"type", "object"}, {"additionalProperties", {{"type", "number"}}}};
   const json ids = {{"task_id", {{"type", "integer"}}}, {"trial_id", {{"type", json::array({"integer", "null"})}}}};

@@ -42,7 +42,6 @@ class ChannelHub {
                                        std::uint32_t channel_id);
   void unsubscribe(const WsClient* c, std::uint32_t sub_id);
   void remove(const WsClient* c);
-  std::size_t subscriber_count(const std::string& topic) const;
 
  private:
   struct Subscription {

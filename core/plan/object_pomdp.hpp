@@ -41,7 +41,6 @@ class ObjectPomdp {
   // POMDP action -> model program, or the object a RECOGNIZE action names.
   std::optional<std::size_t> program_of(int action) const;
   std::optional<std::size_t> recognized_by(int action) const;
-  int action_of_program(std::size_t program) const { return int(program); }
   // The POMDP observation index of what the world returned after `program`.
   int observation_of(std::size_t program, const Observation& z) const;
   pomdp::SparseVector belief(const Belief& b) const;  // the model's belief as a POMDP belief

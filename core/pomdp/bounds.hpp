@@ -26,7 +26,6 @@ class LowerBound {
   std::size_t bytes() const;
   std::size_t size() const { return policy_.size(); }
   const AlphaVector& alpha(std::size_t i) const { return policy_.alpha[i]; }
-  const Policy& policy() const { return policy_; }
   Policy take_policy() && { return std::move(policy_); }  // at the end: no copy of every vector
 
  private:

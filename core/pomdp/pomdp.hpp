@@ -35,11 +35,6 @@ struct SparseVector {
     for (std::size_t i = 0; i < index.size(); ++i) s += value[i] * double(dense[index[i]]);
     return s;
   }
-  Eigen::VectorXd to_dense(int n) const {
-    Eigen::VectorXd d = Eigen::VectorXd::Zero(n);
-    for (std::size_t i = 0; i < index.size(); ++i) d[index[i]] = value[i];
-    return d;
-  }
   static SparseVector from_dense(const Eigen::VectorXd& d, double eps = 0.0) {
     SparseVector v;
     for (int i = 0; i < d.size(); ++i)
