@@ -1,6 +1,10 @@
 # aspectlab::core — the engine: pure C++ on Eigen; no I/O but model files.
 add_library(aspectlab_core
   model/model_json.cpp
+  control/pseudo_inverse.cpp
+  control/potential.cpp
+  control/controller.cpp
+  control/controller_state.cpp
   belief/bayes_filter.cpp
   plan/information.cpp
   plan/mi_planner.cpp

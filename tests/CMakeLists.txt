@@ -11,6 +11,7 @@ endfunction()
 set(ASPECTLAB_TEST_LIBS aspectlab::core)
 aspectlab_test(core_tests
   core/model/model_json_test.cpp
+  core/control/controller_test.cpp
   core/belief/bayes_filter_test.cpp
   core/plan/information_test.cpp
   core/plan/mi_planner_test.cpp
