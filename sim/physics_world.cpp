@@ -2,8 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <mutex>
-#include <vector>
+#include <stdexcept>
 
 #include <ode/ode.h>
 
@@ -15,49 +16,103 @@ void init_ode_once() {
   std::call_once(once, [] { dInitODE2(0); });
 }
 
+Eigen::Quaterniond to_eigen(const dReal* q) { return {q[0], q[1], q[2], q[3]}; }
+
+void set_ode_rotation(dBodyID b, const Eigen::Quaterniond& q) {
+  const dQuaternion dq{q.w(), q.x(), q.y(), q.z()};
+  dBodySetQuaternion(b, dq);
+}
+
+struct BodyInfo {
+  dBodyID body = nullptr;
+  Eigen::Vector3d com;  // the centre of mass in the body's given frame (ODE needs it at the origin)
+  BodyOptions options;
+};
+
+struct GeomInfo {
+  int body = kStatic;
+  double friction = 0.5;
+};
+
 }  // namespace
 
 struct PhysicsWorld::Impl {
   dWorldID world = nullptr;
   dSpaceID space = nullptr;
   dJointGroupID contacts = nullptr;
-  std::vector<std::pair<dBodyID, double>> boxes;  // body, friction
-  double step_s = 0.002;
+  std::vector<BodyInfo> bodies;
+  std::vector<GeomInfo> geoms;   // indexed by the geom's data
+  std::vector<dJointID> joints;  // null once removed
+  std::vector<dJointFeedback> feedback;
+  std::vector<std::pair<int, int>> feedback_pairs;
+  std::map<std::pair<int, int>, double> forces;
 
-  // The table's coefficient is 1, so a contact takes the box's own.
-  double friction(dGeomID g) const {
-    dBodyID b = dGeomGetBody(g);
-    if (!b) return 1.0;
-    return boxes[reinterpret_cast<std::size_t>(dBodyGetData(b))].second;
+  const GeomInfo& info(dGeomID g) const { return geoms[reinterpret_cast<std::size_t>(dGeomGetData(g))]; }
+
+  bool collide(int a, int b) const {
+    if (a == kStatic && b == kStatic) return false;
+    if (a == b) return false;
+    if (a == kStatic || b == kStatic) return bodies[std::size_t(a == kStatic ? b : a)].options.collide_static;
+    const int ga = bodies[std::size_t(a)].options.group, gb = bodies[std::size_t(b)].options.group;
+    return ga == 0 || ga != gb;
   }
 
-  static void near_callback(void* data, dGeomID a, dGeomID b) {
+  static void near_callback(void* data, dGeomID ga, dGeomID gb) {
     auto* self = static_cast<Impl*>(data);
+    const GeomInfo& a = self->info(ga);
+    const GeomInfo& b = self->info(gb);
+    if (!self->collide(a.body, b.body)) return;
     constexpr int kMax = 8;
     dContact c[kMax];
-    const int n = dCollide(a, b, kMax, &c[0].geom, sizeof(dContact));
+    const int n = dCollide(ga, gb, kMax, &c[0].geom, sizeof(dContact));
     for (int i = 0; i < n; ++i) {
       // Coulomb friction as a coefficient (dContactApprox1), soft to stop jitter (notes).
       c[i].surface.mode = dContactApprox1 | dContactSoftCFM | dContactSoftERP;
-      c[i].surface.mu = std::min(self->friction(a), self->friction(b));
+      c[i].surface.mu = std::min(a.friction, b.friction);
       c[i].surface.soft_cfm = 1e-5;
       c[i].surface.soft_erp = 0.2;
       dJointID j = dJointCreateContact(self->world, self->contacts, &c[i]);
-      dJointAttach(j, dGeomGetBody(a), dGeomGetBody(b));
+      dJointAttach(j, dGeomGetBody(ga), dGeomGetBody(gb));
+      if (self->feedback.size() < self->feedback.capacity()) {
+        self->feedback.emplace_back();
+        dJointSetFeedback(j, &self->feedback.back());
+        self->feedback_pairs.emplace_back(std::min(a.body, b.body), std::max(a.body, b.body));
+      }
     }
+  }
+
+  dGeomID new_geom(dGeomID g, int body, double friction) {
+    dGeomSetData(g, reinterpret_cast<void*>(geoms.size()));
+    geoms.push_back({body, friction});
+    return g;
+  }
+
+  dBodyID body_or_null(int b) const { return b == kStatic ? nullptr : bodies.at(std::size_t(b)).body; }
+
+  dJointID joint(int j) const {
+    if (j < 0 || std::size_t(j) >= joints.size() || !joints[std::size_t(j)])
+      throw std::out_of_range("no joint " + std::to_string(j));
+    return joints[std::size_t(j)];
+  }
+
+  int keep(dJointID j) {
+    joints.push_back(j);
+    return int(joints.size()) - 1;
   }
 };
 
-PhysicsWorld::PhysicsWorld(std::uint64_t seed, double step_s) : impl_(std::make_unique<Impl>()) {
+PhysicsWorld::PhysicsWorld(std::uint64_t seed, double step_s, Eigen::Vector3d gravity)
+    : impl_(std::make_unique<Impl>()), step_s_(step_s) {
   init_ode_once();
   dRandSetSeed(static_cast<unsigned long>(seed));  // quickStep's global generator (notes)
-  impl_->step_s = step_s;
   impl_->world = dWorldCreate();
-  dWorldSetGravity(impl_->world, 0, 0, -9.81);
+  dWorldSetGravity(impl_->world, gravity.x(), gravity.y(), gravity.z());
   dWorldSetContactSurfaceLayer(impl_->world, 0.001);
+  dWorldSetQuickStepNumIterations(impl_->world, 40);
   impl_->space = dHashSpaceCreate(nullptr);
   impl_->contacts = dJointGroupCreate(0);
-  dCreatePlane(impl_->space, 0, 0, 1, 0);  // the table top at z = 0
+  impl_->feedback.reserve(512);
+  impl_->new_geom(dCreatePlane(impl_->space, 0, 0, 1, -2.0), kStatic, 1.0);  // the floor, far below
 }
 
 PhysicsWorld::~PhysicsWorld() {
@@ -66,37 +121,203 @@ PhysicsWorld::~PhysicsWorld() {
   dWorldDestroy(impl_->world);
 }
 
-int PhysicsWorld::add_box(const BoxSpec& s) {
+void PhysicsWorld::add_table(const TableSpec& t) {
+  dGeomID g = impl_->new_geom(dCreateBox(impl_->space, t.size.x(), t.size.y(), t.size.z()), kStatic, t.friction);
+  dGeomSetPosition(g, t.center.x(), t.center.y(), -t.size.z() / 2);
+}
+
+int PhysicsWorld::add_body(const std::vector<Part>& parts, const Eigen::Isometry3d& pose, BodyOptions options) {
+  if (parts.empty()) throw std::invalid_argument("a body needs parts");
+  const int id = int(impl_->bodies.size());
+  dBodyID body = dBodyCreate(impl_->world);
+  dMass total;
+  dMassSetZero(&total);
+  for (const Part& p : parts) {
+    dMass m;
+    if (p.shape == Part::Shape::Box)
+      dMassSetBoxTotal(&m, p.mass, p.size.x(), p.size.y(), p.size.z());
+    else
+      dMassSetCylinderTotal(&m, p.mass, 3, p.size.x() / 2, p.size.z());
+    dMatrix3 R;
+    const Eigen::Matrix3d r = p.offset.linear();
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) R[i * 4 + j] = r(i, j);
+    R[3] = R[7] = R[11] = 0;
+    dMassRotate(&m, R);
+    const Eigen::Vector3d t = p.offset.translation();
+    dMassTranslate(&m, t.x(), t.y(), t.z());
+    dMassAdd(&total, &m);
+  }
+  const Eigen::Vector3d com(total.c[0], total.c[1], total.c[2]);
+  dMassTranslate(&total, -com.x(), -com.y(), -com.z());  // ODE wants the centre of mass at the origin (notes)
+  dBodySetMass(body, &total);
+  for (const Part& p : parts) {
+    if (!options.geometry) break;
+    dGeomID g = p.shape == Part::Shape::Box ? dCreateBox(impl_->space, p.size.x(), p.size.y(), p.size.z())
+                                            : dCreateCylinder(impl_->space, p.size.x() / 2, p.size.z());
+    impl_->new_geom(g, id, p.friction);
+    dGeomSetBody(g, body);
+    const Eigen::Vector3d t = p.offset.translation() - com;
+    dGeomSetOffsetPosition(g, t.x(), t.y(), t.z());
+    const Eigen::Quaterniond q(p.offset.linear());
+    const dQuaternion dq{q.w(), q.x(), q.y(), q.z()};
+    dGeomSetOffsetQuaternion(g, dq);
+  }
+  impl_->bodies.push_back({body, com, options});
+  set_pose(id, pose);
+  return id;
+}
+
+int PhysicsWorld::add_sphere(double radius, double mass, double friction, const Eigen::Vector3d& position,
+                             BodyOptions options) {
+  const int id = int(impl_->bodies.size());
   dBodyID body = dBodyCreate(impl_->world);
   dMass m;
-  dMassSetBoxTotal(&m, s.mass, s.size, s.size, s.size);
+  dMassSetSphereTotal(&m, mass, radius);
   dBodySetMass(body, &m);
-  dBodySetPosition(body, s.position[0], s.position[1], s.position[2]);
-  dBodySetData(body, reinterpret_cast<void*>(impl_->boxes.size()));
-  dGeomID g = dCreateBox(impl_->space, s.size, s.size, s.size);
+  dGeomID g = impl_->new_geom(dCreateSphere(impl_->space, radius), id, friction);
   dGeomSetBody(g, body);
-  impl_->boxes.emplace_back(body, s.friction);
-  return int(impl_->boxes.size()) - 1;
+  impl_->bodies.push_back({body, Eigen::Vector3d::Zero(), options});
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  pose.translation() = position;
+  set_pose(id, pose);
+  return id;
+}
+
+Eigen::Isometry3d PhysicsWorld::pose(int b) const {
+  const BodyInfo& info = impl_->bodies.at(std::size_t(b));
+  const dReal* p = dBodyGetPosition(info.body);
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.linear() = to_eigen(dBodyGetQuaternion(info.body)).normalized().toRotationMatrix();
+  T.translation() = Eigen::Vector3d(p[0], p[1], p[2]) - T.linear() * info.com;
+  return T;
+}
+
+void PhysicsWorld::set_pose(int b, const Eigen::Isometry3d& pose) {
+  const BodyInfo& info = impl_->bodies.at(std::size_t(b));
+  const Eigen::Vector3d c = pose * info.com;
+  dBodySetPosition(info.body, c.x(), c.y(), c.z());
+  set_ode_rotation(info.body, Eigen::Quaterniond(pose.linear()));
+  dBodySetLinearVel(info.body, 0, 0, 0);
+  dBodySetAngularVel(info.body, 0, 0, 0);
+}
+
+Eigen::Vector3d PhysicsWorld::linear_velocity(int b) const {
+  const dReal* v = dBodyGetLinearVel(impl_->bodies.at(std::size_t(b)).body);
+  return {v[0], v[1], v[2]};
+}
+
+Eigen::Vector3d PhysicsWorld::angular_velocity(int b) const {
+  const dReal* v = dBodyGetAngularVel(impl_->bodies.at(std::size_t(b)).body);
+  return {v[0], v[1], v[2]};
+}
+
+double PhysicsWorld::mass(int b) const {
+  dMass m;
+  dBodyGetMass(impl_->bodies.at(std::size_t(b)).body, &m);
+  return m.mass;
+}
+
+void PhysicsWorld::set_kinematic(int b, bool kinematic) {
+  dBodyID body = impl_->bodies.at(std::size_t(b)).body;
+  if (kinematic)
+    dBodySetKinematic(body);
+  else
+    dBodySetDynamic(body);
+}
+
+void PhysicsWorld::set_velocity(int b, const Eigen::Vector3d& v, const Eigen::Vector3d& w) {
+  dBodyID body = impl_->bodies.at(std::size_t(b)).body;
+  dBodySetLinearVel(body, v.x(), v.y(), v.z());
+  dBodySetAngularVel(body, w.x(), w.y(), w.z());
+}
+
+int PhysicsWorld::add_hinge(int a, int b, const Eigen::Vector3d& anchor, const Eigen::Vector3d& axis) {
+  dJointID j = dJointCreateHinge(impl_->world, nullptr);
+  // ODE's hinge rate is body1's rotation relative to body2: attached as (b, a), a positive angle
+  // and motor velocity turn b about the axis by the right-hand rule.
+  dJointAttach(j, impl_->body_or_null(b), impl_->body_or_null(a));
+  dJointSetHingeAnchor(j, anchor.x(), anchor.y(), anchor.z());
+  const Eigen::Vector3d n = axis.normalized();
+  dJointSetHingeAxis(j, n.x(), n.y(), n.z());
+  return impl_->keep(j);
+}
+
+int PhysicsWorld::add_ball(int a, int b, const Eigen::Vector3d& anchor) {
+  dJointID j = dJointCreateBall(impl_->world, nullptr);
+  dJointAttach(j, impl_->body_or_null(a), impl_->body_or_null(b));
+  dJointSetBallAnchor(j, anchor.x(), anchor.y(), anchor.z());
+  return impl_->keep(j);
+}
+
+int PhysicsWorld::add_fixed(int a, int b) {
+  dJointID j = dJointCreateFixed(impl_->world, nullptr);
+  dJointAttach(j, impl_->body_or_null(a), impl_->body_or_null(b));
+  dJointSetFixed(j);
+  return impl_->keep(j);
+}
+
+int PhysicsWorld::add_angular_motor(int b, const Eigen::Vector3d& axis) {
+  dJointID j = dJointCreateAMotor(impl_->world, nullptr);
+  dJointAttach(j, impl_->body_or_null(b), nullptr);
+  dJointSetAMotorMode(j, dAMotorUser);
+  dJointSetAMotorNumAxes(j, 1);
+  const Eigen::Vector3d n = axis.normalized();
+  dJointSetAMotorAxis(j, 0, 0, n.x(), n.y(), n.z());  // rel 0: a world axis
+  return impl_->keep(j);
+}
+
+void PhysicsWorld::remove_joint(int j) {
+  dJointDestroy(impl_->joint(j));
+  impl_->joints[std::size_t(j)] = nullptr;
+}
+
+void PhysicsWorld::set_motor(int j, double velocity, double max_torque) {
+  dJointID joint = impl_->joint(j);
+  if (dJointGetType(joint) == dJointTypeHinge) {
+    dJointSetHingeParam(joint, dParamVel, velocity);
+    dJointSetHingeParam(joint, dParamFMax, max_torque);
+  } else if (dJointGetType(joint) == dJointTypeAMotor) {
+    dJointSetAMotorParam(joint, dParamVel, velocity);
+    dJointSetAMotorParam(joint, dParamFMax, max_torque);
+  } else {
+    throw std::invalid_argument("joint " + std::to_string(j) + " has no motor");
+  }
+}
+
+double PhysicsWorld::hinge_angle(int j) const { return dJointGetHingeAngle(impl_->joint(j)); }
+
+Eigen::Vector3d PhysicsWorld::hinge_anchor(int j) const {
+  dVector3 a;
+  dJointGetHingeAnchor(impl_->joint(j), a);
+  return {a[0], a[1], a[2]};
+}
+
+Eigen::Vector3d PhysicsWorld::hinge_axis(int j) const {
+  dVector3 a;
+  dJointGetHingeAxis(impl_->joint(j), a);
+  return {a[0], a[1], a[2]};
+}
+
+double PhysicsWorld::contact_force(int a, int b) const {
+  const auto it = impl_->forces.find({std::min(a, b), std::max(a, b)});
+  return it == impl_->forces.end() ? 0.0 : it->second;
 }
 
 void PhysicsWorld::step(int n) {
   for (int i = 0; i < n; ++i) {
+    impl_->feedback.clear();
+    impl_->feedback_pairs.clear();
     dSpaceCollide(impl_->space, impl_.get(), &Impl::near_callback);
-    dWorldQuickStep(impl_->world, impl_->step_s);
+    dWorldQuickStep(impl_->world, step_s_);
+    impl_->forces.clear();
+    for (std::size_t k = 0; k < impl_->feedback.size(); ++k) {
+      const dReal* f = impl_->feedback[k].f1;
+      impl_->forces[impl_->feedback_pairs[k]] += std::sqrt(f[0] * f[0] + f[1] * f[1] + f[2] * f[2]);
+    }
     dJointGroupEmpty(impl_->contacts);
+    time_ += step_s_;
   }
-}
-
-BoxPose PhysicsWorld::pose(int box) const {
-  dBodyID b = impl_->boxes.at(std::size_t(box)).first;
-  const dReal* p = dBodyGetPosition(b);
-  const dReal* q = dBodyGetQuaternion(b);
-  return {{p[0], p[1], p[2]}, {q[0], q[1], q[2], q[3]}};
-}
-
-double PhysicsWorld::speed(int box) const {
-  const dReal* v = dBodyGetLinearVel(impl_->boxes.at(std::size_t(box)).first);
-  return std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
 }
 
 }  // namespace aspectlab::sim

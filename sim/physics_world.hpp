@@ -1,40 +1,73 @@
-// The ODE physics world (double precision): a table top and rigid boxes that settle on it,
-// stepped at a fixed rate and seeded so a run replays exactly. The first slice of sim/;
-// robots, cameras and skills build on it.
+// The ODE physics world (double precision): a static table, rigid bodies composed of box and
+// cylinder parts, hinges with velocity motors, temporary joints, and the contact forces between
+// bodies. Fixed step and seeded (quickStep's generator is reseeded), so a run replays exactly.
+// Bodies are addressed by small integers; the world knows nothing of robots or skills.
 #pragma once
-#include <array>
+#include <Eigen/Geometry>
 #include <cstdint>
 #include <memory>
+#include <vector>
+
+#include "sim/scene.hpp"
 
 namespace aspectlab::sim {
 
-struct BoxSpec {
-  double size = 0.2;  // edge length, m
-  double mass = 0.5;  // kg
-  double friction = 0.8;
-  std::array<double, 3> position{0, 0, 0.5};
-};
+constexpr int kStatic = -1;  // the table and the ground, as a body id
 
-struct BoxPose {
-  std::array<double, 3> position;
-  std::array<double, 4> quaternion;  // w, x, y, z
+struct BodyOptions {
+  int group = 0;               // bodies of one nonzero group never collide with each other
+  bool collide_static = true;  // false: passes through the table (arm links)
+  bool geometry = true;        // false: mass only, touches nothing (a kinematic carrier)
 };
 
 class PhysicsWorld {
  public:
-  explicit PhysicsWorld(std::uint64_t seed, double step_s = 0.002);
+  explicit PhysicsWorld(std::uint64_t seed, double step_s = 0.002, Eigen::Vector3d gravity = {0, 0, -9.81});
   ~PhysicsWorld();
   PhysicsWorld(const PhysicsWorld&) = delete;
   PhysicsWorld& operator=(const PhysicsWorld&) = delete;
 
-  int add_box(const BoxSpec& spec);
+  void add_table(const TableSpec& table);
+  // A rigid body from parts given in its own frame, placed with that frame at `pose`.
+  int add_body(const std::vector<Part>& parts, const Eigen::Isometry3d& pose, BodyOptions options = {});
+  int add_sphere(double radius, double mass, double friction, const Eigen::Vector3d& position,
+                 BodyOptions options = {});
+
+  Eigen::Isometry3d pose(int body) const;                  // the frame the parts were given in
+  void set_pose(int body, const Eigen::Isometry3d& pose);  // and stops it
+  Eigen::Vector3d linear_velocity(int body) const;
+  Eigen::Vector3d angular_velocity(int body) const;
+  double speed(int body) const { return linear_velocity(body).norm(); }
+  double mass(int body) const;
+  void set_kinematic(int body, bool kinematic);
+  // A kinematic body moves at the velocity it is given, pushing dynamic bodies aside.
+  void set_velocity(int body, const Eigen::Vector3d& linear, const Eigen::Vector3d& angular);
+
+  // Joints between two bodies (or a body and kStatic). Ids stay valid until removed. A hinge's
+  // angle and motor velocity are b's rotation relative to a, right-handed about the axis.
+  int add_hinge(int a, int b, const Eigen::Vector3d& anchor, const Eigen::Vector3d& axis);
+  int add_ball(int a, int b, const Eigen::Vector3d& anchor);
+  int add_fixed(int a, int b);
+  int add_angular_motor(int body, const Eigen::Vector3d& world_axis);  // about a world axis
+  void remove_joint(int joint);
+  // Velocity motor on a hinge or angular motor: target speed (rad/s) with a torque limit.
+  void set_motor(int joint, double velocity, double max_torque);
+  double hinge_angle(int joint) const;  // relative to the configuration it was attached in
+  Eigen::Vector3d hinge_anchor(int joint) const;
+  Eigen::Vector3d hinge_axis(int joint) const;
+
+  // Total normal force between two bodies over the last step (newtons); kStatic for the table.
+  double contact_force(int a, int b) const;
+
   void step(int n = 1);
-  BoxPose pose(int box) const;
-  double speed(int box) const;  // linear speed, m/s
+  double time() const { return time_; }
+  double step_s() const { return step_s_; }
 
  private:
   struct Impl;
   std::unique_ptr<Impl> impl_;
+  double step_s_;
+  double time_ = 0;
 };
 
 }  // namespace aspectlab::sim

@@ -9,9 +9,10 @@ features, red and blue in Fig. 4.3), +z tag 3, and the discriminating face -z ca
 box1 and tag 5 on box2 (green in Fig. 4.3). So the boxes agree on five faces and no single view
 of a repeated tag tells the pose.
 
-Viewpoint: the robot looks along +y. A box within reach ("near") shows its front (-y) and top
-(+z) faces to the camera; a box out of reach ("far") is seen face-on and only its front tag is
-detected (the top is too foreshortened).
+Viewpoint: the robot looks along +y and down at the table (data/scenes/two-boxes.json). A box
+within reach ("near") and one out of reach ("far") both show their front (-y) and top (+z) faces:
+the simulated camera reads the top tag even at the far box's 68 degrees, so the two reaches look
+alike and only the manual programs (GRASP, ROTATE-*) tell them apart.
 
 Aspects are the distinct patterns of program states: (reach, tags visible). Within an aspect
 every box orientation is equally likely (uniform placement; rotations preserve uniformity), so
@@ -72,10 +73,8 @@ def tag_facing(obj, R, world_dir):
 
 
 def aspect_of(obj, R, reach):
-    if reach == "far":
-        return f"far:tag{tag_facing(obj, R, FRONT)}"
     a, b = sorted({tag_facing(obj, R, FRONT), tag_facing(obj, R, TOP)})
-    return f"near:tag{a}+tag{b}"
+    return f"{reach}:tag{a}+tag{b}"
 
 
 def visible(aspect):

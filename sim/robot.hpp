@@ -1,0 +1,56 @@
+// A robot's arms as articulated ODE bodies: each arm a serial chain of links joined by
+// motorised hinges (velocity references with a torque limit), ending in a hand pad. The robot
+// publishes the control basis's feedback entities (hand positions with their Jacobians over
+// every motor, the joint angles) and takes joint-velocity references from controllers.
+#pragma once
+#include <Eigen/Geometry>
+#include <vector>
+
+#include "core/control/controller.hpp"
+#include "sim/physics_world.hpp"
+#include "sim/renderer.hpp"
+#include "sim/scene.hpp"
+
+namespace aspectlab::sim {
+
+class Robot {
+ public:
+  Robot(PhysicsWorld& world, const RobotSpec& spec, int collision_group);
+
+  const RobotSpec& spec() const { return spec_; }
+  std::size_t arms() const { return spec_.arms.size(); }
+  std::size_t motors() const { return hinges_.size(); }
+  std::vector<int> motors_of(std::size_t arm) const;  // τ of one arm
+
+  Eigen::VectorXd joint_angles() const;
+  Eigen::VectorXd lower_limits() const;
+  Eigen::VectorXd upper_limits() const;
+  Eigen::VectorXd home() const;
+  Eigen::Vector3d hand(std::size_t arm) const;
+  int hand_body(std::size_t arm) const { return arm_bodies_[arm].back(); }
+  double reach(std::size_t arm) const { return spec_.arms[arm].reach(); }
+  Eigen::Vector3d shoulder(std::size_t arm) const { return spec_.arms[arm].base; }
+
+  // σ = hand position; ∂σ/∂u from each hinge's axis and anchor: a_i × (p_hand - p_i).
+  control::Feedback hand_feedback(std::size_t arm) const;
+  control::Feedback joint_feedback() const;  // σ = q, ∂σ/∂u = I
+
+  // Δu from the controllers for a control period of dt seconds: velocity references Δu/dt,
+  // clamped to the robot's joint speed.
+  void command(const Eigen::VectorXd& du, double dt);
+  void hold();
+
+  std::vector<Drawable> drawables() const;
+
+ private:
+  PhysicsWorld& world_;
+  RobotSpec spec_;
+  std::vector<int> hinges_;                   // all arms' joints, in order
+  std::vector<double> hinge_offset_;          // q = offset + ODE angle (ODE's zero is where it was attached)
+  std::vector<std::vector<int>> arm_bodies_;  // links per arm; the last carries the hand
+  std::vector<std::vector<Part>> link_parts_;
+  std::vector<int> link_bodies_;
+  std::vector<Eigen::Vector3d> hand_offset_;  // the hand's centre in its link's frame
+};
+
+}  // namespace aspectlab::sim

@@ -1,0 +1,368 @@
+#include "sim/scene.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <numbers>
+#include <set>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+namespace aspectlab::sim {
+namespace {
+
+using json = nlohmann::json;
+
+// Reads fields of one JSON object, naming the path of whatever is wrong.
+class Reader {
+ public:
+  Reader(const json& j, std::string source, std::string path)
+      : j_(j), source_(std::move(source)), path_(std::move(path)) {
+    if (!j_.is_object()) fail("expected an object");
+  }
+
+  [[noreturn]] void fail(const std::string& msg, const std::string& field = "") const {
+    throw SceneError(source_ + ": " + (field.empty() ? path_ : at(field)) + ": " + msg);
+  }
+  std::string at(const std::string& field) const { return path_.empty() ? field : path_ + "." + field; }
+  bool has(const std::string& f) const { return j_.contains(f); }
+  const json& raw(const std::string& f) const {
+    if (!j_.contains(f)) fail("missing", f);
+    return j_.at(f);
+  }
+  Reader child(const std::string& f) const { return {raw(f), source_, at(f)}; }
+  Reader element(const std::string& f, std::size_t i) const {
+    return {raw(f).at(i), source_, at(f) + "[" + std::to_string(i) + "]"};
+  }
+  std::size_t count(const std::string& f) const {
+    if (!raw(f).is_array()) fail("expected an array", f);
+    return raw(f).size();
+  }
+
+  double number(const std::string& f, std::optional<double> fallback = std::nullopt) const {
+    if (!has(f) && fallback) return *fallback;
+    const json& v = raw(f);
+    if (!v.is_number()) fail("expected a number", f);
+    return v.get<double>();
+  }
+  double positive(const std::string& f, std::optional<double> fallback = std::nullopt) const {
+    const double v = number(f, fallback);
+    if (!(v > 0)) fail("must be positive, got " + std::to_string(v), f);
+    return v;
+  }
+  std::string string(const std::string& f, std::optional<std::string> fallback = std::nullopt) const {
+    if (!has(f) && fallback) return *fallback;
+    const json& v = raw(f);
+    if (!v.is_string()) fail("expected a string", f);
+    return v.get<std::string>();
+  }
+  Eigen::VectorXd numbers(const std::string& f, std::size_t n) const {
+    const json& v = raw(f);
+    if (!v.is_array() || v.size() != n || !std::all_of(v.begin(), v.end(), [](const json& x) { return x.is_number(); }))
+      fail("expected an array of " + std::to_string(n) + " numbers", f);
+    Eigen::VectorXd out(n);
+    for (std::size_t i = 0; i < n; ++i) out(Eigen::Index(i)) = v[i].get<double>();
+    return out;
+  }
+  Eigen::Vector3d vec3(const std::string& f, std::optional<Eigen::Vector3d> fallback = std::nullopt) const {
+    if (!has(f) && fallback) return *fallback;
+    return numbers(f, 3);
+  }
+  std::array<double, 2> range(const std::string& f) const {
+    const Eigen::VectorXd r = numbers(f, 2);
+    if (!(r(0) <= r(1))) fail("expected [low, high] with low <= high", f);
+    return {r(0), r(1)};
+  }
+  Rgb colour(const std::string& f, Rgb fallback) const {
+    if (!has(f)) return fallback;
+    const Eigen::VectorXd c = numbers(f, 3);
+    Rgb out{};
+    for (int i = 0; i < 3; ++i) {
+      if (c(i) < 0 || c(i) > 255) fail("colour components are 0..255", f);
+      out[std::size_t(i)] = static_cast<unsigned char>(std::lround(c(i)));
+    }
+    return out;
+  }
+
+ private:
+  const json& j_;
+  std::string source_;
+  std::string path_;
+};
+
+Eigen::Quaterniond rpy_deg(const Eigen::Vector3d& rpy) {
+  const double k = std::numbers::pi / 180.0;
+  return Eigen::AngleAxisd(rpy.z() * k, Eigen::Vector3d::UnitZ()) *
+         Eigen::AngleAxisd(rpy.y() * k, Eigen::Vector3d::UnitY()) *
+         Eigen::AngleAxisd(rpy.x() * k, Eigen::Vector3d::UnitX());
+}
+
+// The 24 rotations of a cube: every one rests a face on the table.
+std::vector<Eigen::Quaterniond> cube_rotations() {
+  std::vector<Eigen::Quaterniond> out;
+  const int perms[6][3] = {{0, 1, 2}, {0, 2, 1}, {1, 0, 2}, {1, 2, 0}, {2, 0, 1}, {2, 1, 0}};
+  for (const auto& p : perms)
+    for (int signs = 0; signs < 8; ++signs) {
+      Eigen::Matrix3d m = Eigen::Matrix3d::Zero();
+      for (int i = 0; i < 3; ++i) m(i, p[i]) = (signs >> i) & 1 ? -1 : 1;
+      if (m.determinant() > 0) out.emplace_back(m);
+    }
+  return out;
+}
+
+Part read_part(const Reader& r) {
+  Part p;
+  const std::string shape = r.string("shape");
+  if (shape == "box") {
+    p.shape = Part::Shape::Box;
+    p.size = r.vec3("size");
+  } else if (shape == "cylinder") {
+    p.shape = Part::Shape::Cylinder;
+    const double d = 2 * r.positive("radius");
+    p.size = {d, d, r.positive("length")};
+  } else {
+    r.fail("expected \"box\" or \"cylinder\", got \"" + shape + "\"", "shape");
+  }
+  if ((p.size.array() <= 0).any()) r.fail("sizes must be positive", "size");
+  p.offset = Eigen::Isometry3d::Identity();
+  p.offset.translate(r.vec3("offset", Eigen::Vector3d::Zero()));
+  p.offset.rotate(rpy_deg(r.vec3("rpy_deg", Eigen::Vector3d::Zero())));
+  p.mass = r.positive("mass");
+  p.friction = r.positive("friction", 0.5);
+  p.colour = r.colour("colour", {200, 200, 200});
+  return p;
+}
+
+ObjectSpec read_object(const Reader& r) {
+  ObjectSpec o;
+  o.name = r.string("name");
+  for (std::size_t i = 0; i < r.count("parts"); ++i) o.parts.push_back(read_part(r.element("parts", i)));
+  if (o.parts.empty()) r.fail("an object needs at least one part", "parts");
+  if (r.has("tags"))
+    for (std::size_t i = 0; i < r.count("tags"); ++i) {
+      const Reader t = r.element("tags", i);
+      TagSpec tag;
+      const double id = t.number("id");
+      if (id < 0 || id > 586 || id != std::floor(id)) t.fail("tag36h11 ids are integers 0..586", "id");
+      tag.id = int(id);
+      tag.part = std::size_t(t.number("part", 0));
+      if (tag.part >= o.parts.size()) t.fail("no part " + std::to_string(tag.part), "part");
+      if (o.parts[tag.part].shape != Part::Shape::Box) t.fail("tags go on box parts", "part");
+      tag.face = t.string("face");
+      if (std::find(face_names().begin(), face_names().end(), tag.face) == face_names().end())
+        t.fail("expected one of +x -x +y -y +z -z", "face");
+      tag.size = t.positive("size");
+      const FaceFrame f = face_frame(o.parts[tag.part].size, tag.face);
+      if (tag.size > 2 * std::min(f.half_u, f.half_v) + 1e-9) t.fail("the tag is larger than its face", "size");
+      o.tags.push_back(tag);
+    }
+  return o;
+}
+
+ArmSpec read_arm(const Reader& r) {
+  ArmSpec a;
+  a.name = r.string("name");
+  a.base = r.vec3("base");
+  const std::size_t n = r.count("joints");
+  if (n == 0 || r.count("links") != n) r.fail("an arm needs as many links as joints (at least one)", "links");
+  for (std::size_t i = 0; i < n; ++i) {
+    const Reader j = r.element("joints", i);
+    JointSpec js;
+    js.axis = j.vec3("axis").normalized();
+    js.limits = j.range("limits");
+    js.home = j.number("home", 0);
+    if (js.home < js.limits[0] || js.home > js.limits[1]) j.fail("home is outside the limits", "home");
+    a.joints.push_back(js);
+    const Reader l = r.element("links", i);
+    LinkSpec ls;
+    ls.direction = l.vec3("direction").normalized();
+    ls.length = l.number("length");
+    if (ls.length < 0) l.fail("must not be negative", "length");
+    ls.width = l.positive("width", 0.05);
+    ls.mass = l.positive("mass", 0.3);
+    a.links.push_back(ls);
+  }
+  a.hand_radius = r.positive("hand_radius", 0.03);
+  a.hand_friction = r.positive("hand_friction", 1.0);
+  return a;
+}
+
+}  // namespace
+
+double ArmSpec::reach() const {
+  double s = 0;
+  for (const auto& l : links) s += l.length;
+  return s;
+}
+
+Eigen::Isometry3d CameraSpec::pose() const {
+  const Eigen::Vector3d z = (look_at - position).normalized();
+  Eigen::Vector3d x = z.cross(Eigen::Vector3d::UnitZ());
+  if (x.norm() < 1e-9) x = Eigen::Vector3d::UnitX();
+  x.normalize();
+  const Eigen::Vector3d y = z.cross(x);
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.linear().col(0) = x;
+  T.linear().col(1) = y;
+  T.linear().col(2) = z;
+  T.translation() = position;
+  return T;
+}
+
+const ObjectSpec& Scene::object(const std::string& name) const {
+  for (const auto& o : objects)
+    if (o.name == name) return o;
+  std::string known;
+  for (const auto& o : objects) known += (known.empty() ? "" : ", ") + o.name;
+  throw SceneError("scene " + this->name + " has no object '" + name + "'; known: " + known);
+}
+
+std::vector<int> Scene::tag_ids() const {
+  std::set<int> ids;
+  for (const auto& o : objects)
+    for (const auto& t : o.tags) ids.insert(t.id);
+  return {ids.begin(), ids.end()};
+}
+
+const std::array<std::string, 6>& face_names() {
+  static const std::array<std::string, 6> names{"+x", "-x", "+y", "-y", "+z", "-z"};
+  return names;
+}
+
+FaceFrame face_frame(const Eigen::Vector3d& s, const std::string& face) {
+  const double sign = face[0] == '+' ? 1.0 : -1.0;
+  const int axis = face[1] - 'x';
+  FaceFrame f;
+  f.normal = Eigen::Vector3d::Zero();
+  f.normal(axis) = sign;
+  // u, v complete a right-handed frame with the outward normal: u × v = n.
+  const int a1 = (axis + 1) % 3, a2 = (axis + 2) % 3;
+  f.u = Eigen::Vector3d::Zero();
+  f.v = Eigen::Vector3d::Zero();
+  f.u(a1) = 1;
+  f.v(a2) = sign;
+  f.half_u = s(a1) / 2;
+  f.half_v = s(a2) / 2;
+  f.offset = s(axis) / 2;
+  return f;
+}
+
+Eigen::AlignedBox3d world_bounds(const std::vector<Part>& parts, const Eigen::Isometry3d& pose) {
+  Eigen::AlignedBox3d box;
+  for (const Part& p : parts)
+    for (int c = 0; c < 8; ++c) {
+      const Eigen::Vector3d corner((c & 1 ? 0.5 : -0.5) * p.size.x(), (c & 2 ? 0.5 : -0.5) * p.size.y(),
+                                   (c & 4 ? 0.5 : -0.5) * p.size.z());
+      box.extend(pose * (p.offset * corner));
+    }
+  return box;
+}
+
+Scene parse_scene(const std::string& text, const std::string& source) {
+  json j;
+  try {
+    j = json::parse(text);
+  } catch (const json::parse_error& e) { throw SceneError(source + ": not JSON: " + e.what()); }
+  const Reader r(j, source, "");
+  if (r.string("format") != "aspectlab.scene/1") r.fail("expected \"aspectlab.scene/1\"", "format");
+  Scene s;
+  s.name = r.string("name");
+  s.description = r.string("description", "");
+  if (r.has("physics")) {
+    const Reader p = r.child("physics");
+    s.step_s = p.positive("step_s", 0.002);
+    s.gravity = p.vec3("gravity", s.gravity);
+  }
+  if (r.has("table")) {
+    const Reader t = r.child("table");
+    s.table.size = t.vec3("size");
+    s.table.center = t.numbers("center", 2);
+    s.table.friction = t.positive("friction", 0.5);
+    s.table.colour = t.colour("colour", s.table.colour);
+  }
+  {
+    const Reader c = r.child("camera");
+    s.camera.width = int(c.positive("width"));
+    s.camera.height = int(c.positive("height"));
+    s.camera.fx = c.positive("fx");
+    s.camera.fy = c.positive("fy");
+    s.camera.cx = c.number("cx");
+    s.camera.cy = c.number("cy");
+    s.camera.position = c.vec3("position");
+    s.camera.look_at = c.vec3("look_at");
+    if ((s.camera.look_at - s.camera.position).norm() < 1e-6) c.fail("look_at must differ from position", "look_at");
+    s.camera.noise_sigma = c.number("noise_sigma", 0);
+    s.camera.frame_rate = c.positive("frame_rate", 15);
+  }
+  s.light_direction = r.vec3("light_direction", s.light_direction).normalized();
+  for (std::size_t i = 0; i < r.count("objects"); ++i) {
+    s.objects.push_back(read_object(r.element("objects", i)));
+    for (std::size_t k = 0; k + 1 < s.objects.size(); ++k)
+      if (s.objects[k].name == s.objects.back().name)
+        r.fail("duplicate object name '" + s.objects.back().name + "'", "objects[" + std::to_string(i) + "].name");
+  }
+  if (s.objects.empty()) r.fail("a scene needs at least one object", "objects");
+  {
+    const Reader p = r.child("placement");
+    const json& regions = p.raw("regions");
+    if (!regions.is_object() || regions.empty()) p.fail("expected an object of named regions", "regions");
+    for (const auto& [name, _] : regions.items()) {
+      const Reader g = p.child("regions").child(name);
+      s.placement.regions[name] = {g.range("x"), g.range("y")};
+    }
+    const json& o = p.raw("orientations");
+    if (o.is_string()) {
+      if (o.get<std::string>() != "cube-24")
+        p.fail("expected \"cube-24\" or a list of [roll, pitch, yaw] in degrees", "orientations");
+      s.placement.orientations = cube_rotations();
+    } else {
+      for (std::size_t i = 0; i < p.count("orientations"); ++i) {
+        const std::string f = "orientations[" + std::to_string(i) + "]";
+        const json& e = o[i];
+        if (!e.is_array() || e.size() != 3) p.fail("expected [roll, pitch, yaw] in degrees", f);
+        s.placement.orientations.push_back(rpy_deg({e[0].get<double>(), e[1].get<double>(), e[2].get<double>()}));
+      }
+    }
+    if (s.placement.orientations.empty()) p.fail("at least one stable orientation", "orientations");
+    s.placement.yaw_jitter_rad = p.number("yaw_jitter_deg", 0) * std::numbers::pi / 180.0;
+  }
+  if (r.has("perception")) {
+    const Reader pc = r.child("perception");
+    if (pc.has("hues"))
+      for (std::size_t i = 0; i < pc.count("hues"); ++i) {
+        const Reader h = pc.element("hues", i);
+        HueClass c;
+        c.name = h.string("name");
+        const auto range = h.numbers("hue", 2);
+        if ((range.array() < 0).any() || (range.array() > 180).any()) h.fail("OpenCV hues are 0..180", "hue");
+        c.hue = {int(range(0)), int(range(1))};
+        c.min_saturation = int(h.number("min_saturation", 100));
+        c.min_value = int(h.number("min_value", 50));
+        s.perception.hues.push_back(c);
+      }
+    s.perception.min_blob_area_px = pc.positive("min_blob_area_px", s.perception.min_blob_area_px);
+    s.perception.min_tag_margin = pc.positive("min_tag_margin", s.perception.min_tag_margin);
+  }
+  if (r.has("robot")) {
+    const Reader rb = r.child("robot");
+    RobotSpec robot;
+    robot.name = rb.string("name");
+    for (std::size_t i = 0; i < rb.count("arms"); ++i) robot.arms.push_back(read_arm(rb.element("arms", i)));
+    robot.max_joint_speed = rb.positive("max_joint_speed", robot.max_joint_speed);
+    robot.max_torque = rb.positive("max_torque", robot.max_torque);
+    robot.colour = rb.colour("colour", robot.colour);
+    s.robot = std::move(robot);
+  }
+  return s;
+}
+
+Scene load_scene(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  if (!in) throw SceneError(file.string() + ": cannot read the scene file");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return parse_scene(ss.str(), file.string());
+}
+
+}  // namespace aspectlab::sim

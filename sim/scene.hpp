@@ -1,0 +1,157 @@
+// A scene as a data file (data/scenes/*.json, format "aspectlab.scene/1"): the table, the camera
+// (pinhole intrinsics and pose), the light, the objects as composed boxes and cylinders with
+// mass, friction and colour per part and fiducial tags per face, where objects may be placed
+// (named workspace regions and stable orientations) and the robot's arms as serial chains of
+// hinges. A new object or another tag layout is a new file, not new code.
+#pragma once
+#include <Eigen/Geometry>
+#include <array>
+#include <filesystem>
+#include <map>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace aspectlab::sim {
+
+using Rgb = std::array<unsigned char, 3>;
+
+struct Part {
+  enum class Shape { Box, Cylinder };  // a cylinder's axis is its local z
+  Shape shape = Shape::Box;
+  Eigen::Vector3d size{0.1, 0.1, 0.1};  // box: edge lengths; cylinder: (diameter, diameter, length)
+  Eigen::Isometry3d offset = Eigen::Isometry3d::Identity();  // in the object's frame
+  double mass = 0.1;
+  double friction = 0.5;
+  Rgb colour{200, 200, 200};
+};
+
+// A tag centred on one face of a box part; `size` is the printed square with its white border.
+struct TagSpec {
+  int id = 0;
+  std::size_t part = 0;
+  std::string face;  // "+x", "-x", "+y", "-y", "+z", "-z" of the part
+  double size = 0.1;
+};
+
+struct ObjectSpec {
+  std::string name;
+  std::vector<Part> parts;
+  std::vector<TagSpec> tags;
+};
+
+struct CameraSpec {
+  int width = 640, height = 480;
+  double fx = 525, fy = 525, cx = 319.5, cy = 239.5;
+  Eigen::Vector3d position{0, 0, 1};
+  Eigen::Vector3d look_at{0, 1, 0};
+  double noise_sigma = 0;  // grey levels, Gaussian
+  double frame_rate = 15;  // frames a second while a skill runs (for streaming and --out)
+  // World-from-camera with the OpenCV convention: x right, y down, z along the line of sight.
+  Eigen::Isometry3d pose() const;
+};
+
+struct Region {
+  std::array<double, 2> x{0, 0}, y{0, 0};
+  bool contains(double px, double py) const { return px >= x[0] && px <= x[1] && py >= y[0] && py <= y[1]; }
+};
+
+struct Placement {
+  std::map<std::string, Region> regions;
+  std::vector<Eigen::Quaterniond> orientations;  // stable poses on the table
+  double yaw_jitter_rad = 0;
+};
+
+struct JointSpec {
+  Eigen::Vector3d axis{0, 0, 1};  // in the zero configuration, world frame
+  std::array<double, 2> limits{-3.1, 3.1};
+  double home = 0;
+};
+
+// A link from its joint along `direction`; length 0 makes a knuckle between two joints at one place.
+struct LinkSpec {
+  Eigen::Vector3d direction{0, 1, 0};  // in the zero configuration, world frame
+  double length = 0.3;
+  double width = 0.05;
+  double mass = 0.3;
+};
+
+// A serial arm: joint i at the start of link i; the hand is a sphere at the end of the last link.
+struct ArmSpec {
+  std::string name;
+  Eigen::Vector3d base{0, 0, 0};
+  std::vector<JointSpec> joints;
+  std::vector<LinkSpec> links;
+  double hand_radius = 0.03;
+  double hand_friction = 1.0;
+  double reach() const;  // the sum of link lengths
+};
+
+struct RobotSpec {
+  std::string name;
+  std::vector<ArmSpec> arms;
+  double max_joint_speed = 2.0;  // rad/s
+  double max_torque = 40;        // N m per hinge motor
+  Rgb colour{60, 60, 70};
+};
+
+struct TableSpec {
+  Eigen::Vector3d size{1.6, 1.2, 0.04};  // the top surface is at z = 0
+  Eigen::Vector2d center{0, 0.5};
+  double friction = 0.5;
+  Rgb colour{140, 110, 80};
+};
+
+// A colour class for segmentation, in OpenCV's HSV (hue 0..180); hue ranges may wrap (lo > hi).
+struct HueClass {
+  std::string name;
+  std::array<int, 2> hue{0, 10};
+  int min_saturation = 100;
+  int min_value = 50;
+};
+
+struct PerceptionSpec {
+  std::vector<HueClass> hues;
+  double min_blob_area_px = 150;
+  double min_tag_margin = 30;  // AprilTag decision margin below which a detection is dropped
+};
+
+struct Scene {
+  std::string name;
+  std::string description;
+  double step_s = 0.002;
+  Eigen::Vector3d gravity{0, 0, -9.81};
+  TableSpec table;
+  CameraSpec camera;
+  Eigen::Vector3d light_direction{0.3, -0.5, 1.0};  // toward the light
+  std::vector<ObjectSpec> objects;
+  Placement placement;
+  std::optional<RobotSpec> robot;
+  PerceptionSpec perception;
+
+  const ObjectSpec& object(const std::string& name) const;
+  std::vector<int> tag_ids() const;  // every tag on every object, sorted, unique
+};
+
+// "SOURCE: FIELD: message", as model files report errors.
+class SceneError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+Scene load_scene(const std::filesystem::path& file);
+Scene parse_scene(const std::string& text, const std::string& source);
+
+// The face of an axis-aligned box part: outward normal and two in-plane axes (u right, v up).
+struct FaceFrame {
+  Eigen::Vector3d normal, u, v;
+  double half_u = 0, half_v = 0, offset = 0;  // half extents along u, v; distance of the face from the centre
+};
+FaceFrame face_frame(const Eigen::Vector3d& box_size, const std::string& face);
+
+// The axis-aligned bounds of parts placed at `pose` (a cylinder by its enclosing box).
+Eigen::AlignedBox3d world_bounds(const std::vector<Part>& parts, const Eigen::Isometry3d& pose);
+const std::array<std::string, 6>& face_names();
+
+}  // namespace aspectlab::sim

@@ -1,0 +1,366 @@
+#include "sim/ubot_skills.hpp"
+
+#include <cmath>
+#include <numbers>
+#include <optional>
+
+#include "core/control/potential.hpp"
+
+namespace aspectlab::sim {
+namespace {
+
+using control::ControllerState;
+
+constexpr double kControlPeriod = 0.01;                // s
+constexpr double kWorkspace = 0.95;                    // the part of an arm's reach it can act in
+constexpr double kPhiRateEpsilon = 1e-3;               // |φ̇| below which a reach has converged (m²/s)
+constexpr double kContactLoad = 2.0;                   // N, a hand "feels" the box above this
+constexpr double kHandSpeed = 0.6, kDragSpeed = 0.15;  // m/s
+constexpr double kReachGain = 0.25, kLimitGain = 0.05, kPostureGain = 0.02, kHomeGain = 0.2;
+
+enum class MotionEnd { Converged, Stopped, TimedOut };
+
+int steps_per_period(const Rig& rig) { return std::max(1, int(std::lround(kControlPeriod / rig.world.step_s()))); }
+
+void tick(Rig& rig) {
+  rig.world.step(steps_per_period(rig));
+  if (rig.on_tick) rig.on_tick();
+}
+
+Eigen::AlignedBox3d object_bounds(const Rig& rig) {
+  return world_bounds(rig.object_spec.parts, rig.world.pose(rig.object));
+}
+
+bool in_workspace(const Rig& rig, std::size_t arm, const Eigen::Vector3d& target) {
+  return (target - rig.robot.shoulder(arm)).norm() <= kWorkspace * rig.robot.reach(arm);
+}
+
+double hand_load(const Rig& rig, std::size_t arm) {
+  return rig.world.contact_force(rig.robot.hand_body(arm), rig.object);
+}
+
+bool both_hands_loaded(const Rig& rig) {
+  for (std::size_t a = 0; a < rig.robot.arms(); ++a)
+    if (hand_load(rig, a) < kContactLoad) return false;
+  return true;
+}
+
+// Drives the hands to their targets: one Cartesian controller per hand (disjoint τ), joint
+// limits subject to both and a posture potential subject to all three (Eq. 2.3, n-fold). Ends when the summed φ is
+// quiescent, `stop` holds, or time runs out. The references move to the targets along straight lines at `speed` (m/s),
+// so the hands follow straight paths instead of the arcs a distant reference would give.
+MotionEnd move_hands(Rig& rig, const std::vector<Eigen::Vector3d>& targets, double timeout_s, std::string& trajectory,
+                     const std::function<bool()>& stop = {}, double speed = kHandSpeed) {
+  Robot& robot = rig.robot;
+  std::vector<int> all;
+  std::vector<Eigen::Vector3d> from;
+  double path = 0;
+  for (std::size_t a = 0; a < targets.size(); ++a) {
+    for (const int m : robot.motors_of(a)) all.push_back(m);
+    from.push_back(robot.hand(a));
+    path = std::max(path, (targets[a] - from.back()).norm());
+  }
+  const control::Controller limits(control::joint_limits(robot.lower_limits(), robot.upper_limits()), "q", all,
+                                   kLimitGain);
+  const control::Controller posture(control::configuration(robot.home()), "q", all, kPostureGain);
+  control::StateClassifier state(kPhiRateEpsilon, 5);
+  const double start = rig.world.time();
+  for (;;) {
+    const double along = path > 0 ? std::min(1.0, (rig.world.time() - start + kControlPeriod) * speed / path) : 1.0;
+    std::vector<control::ControlTerm> terms;
+    double phi = 0;
+    for (std::size_t a = 0; a < targets.size(); ++a) {
+      const control::Controller reach(control::cartesian_position(from[a] + along * (targets[a] - from[a])),
+                                      "hand:" + robot.spec().arms[a].name, robot.motors_of(a), kReachGain);
+      terms.push_back(*reach.evaluate(robot.hand_feedback(a)));
+      phi += terms.back().phi;
+    }
+    // posture ◁ limits ◁ (hands): the arms stay near home where the task leaves them free.
+    terms.push_back(*limits.evaluate(robot.joint_feedback()));
+    terms.push_back(*posture.evaluate(robot.joint_feedback()));
+    robot.command(control::subject_to(terms), kControlPeriod);
+    tick(rig);
+    const ControllerState p = state.update(phi, rig.world.time());
+    trajectory += control::to_char(p);
+    if (stop && stop()) return MotionEnd::Stopped;
+    if (p == ControllerState::Converged && along >= 1.0) return MotionEnd::Converged;
+    if (rig.world.time() - start > timeout_s) return MotionEnd::TimedOut;
+  }
+}
+
+// Back to the home configuration under a configuration potential.
+void go_home(Rig& rig, std::string& trajectory, double timeout_s = 2.0) {
+  Robot& robot = rig.robot;
+  std::vector<int> all(robot.motors());
+  for (std::size_t i = 0; i < all.size(); ++i) all[i] = int(i);
+  const control::Controller home(control::configuration(robot.home()), "q", all, kHomeGain);
+  control::StateClassifier state(1e-3, 5);
+  const double start = rig.world.time();
+  while (rig.world.time() - start < timeout_s) {
+    const auto t = home.evaluate(robot.joint_feedback());
+    robot.command(t->du, kControlPeriod);
+    tick(rig);
+    const ControllerState p = state.update(t->phi, rig.world.time());
+    trajectory += control::to_char(p);
+    if (p == ControllerState::Converged && t->phi < 1e-3) break;
+  }
+  robot.hold();
+}
+
+// A waypoint in front of the box, outside its sides and above it: every approach starts here,
+// so no hand sweeps through the box on its way.
+MotionEnd go_ready(Rig& rig, std::string& trajectory) {
+  const Eigen::AlignedBox3d b = object_bounds(rig);
+  const double r = rig.robot.spec().arms.front().hand_radius;
+  const double y = b.min().y() - 0.08, z = b.max().z() + 0.15;
+  return move_hands(rig, {{b.min().x() - r - 0.08, y, z}, {b.max().x() + r + 0.08, y, z}}, 3.0, trajectory);
+}
+
+// Away from the box without sweeping through it: up, back in front of it, then home.
+void retreat(Rig& rig, std::string& trajectory) {
+  const Eigen::AlignedBox3d b = object_bounds(rig);
+  std::vector<Eigen::Vector3d> up;
+  for (std::size_t a = 0; a < rig.robot.arms(); ++a) {
+    up.push_back(rig.robot.hand(a));
+    up.back().z() = std::max(up.back().z(), b.max().z() + 0.15);
+  }
+  move_hands(rig, up, 1.0, trajectory);
+  go_ready(rig, trajectory);
+  go_home(rig, trajectory);
+}
+
+std::vector<Eigen::Vector3d> side_targets(const Rig& rig, double inset) {
+  const Eigen::AlignedBox3d b = object_bounds(rig);
+  const double r = rig.robot.spec().arms.front().hand_radius;
+  const Eigen::Vector3d c = b.center();
+  const double z = std::max(b.min().z() + 0.3 * b.sizes().z(), r + 0.01);  // low: the hands cradle the box
+  return {{b.min().x() - r - inset, c.y(), z}, {b.max().x() + r + inset, c.y(), z}};
+}
+
+// GRASP's approach and squeeze; the hands stay on the box. Returns the state it ended in.
+ControllerState grasp(Rig& rig, SkillResult& out) {
+  const std::vector<Eigen::Vector3d> squeeze = side_targets(rig, -0.03);
+  for (std::size_t a = 0; a < squeeze.size(); ++a)
+    if (!in_workspace(rig, a, squeeze[a])) {
+      out.reason = "the box's sides are outside the " + rig.robot.spec().arms[a].name + " arm's workspace";
+      return ControllerState::NoReference;
+    }
+  if (go_ready(rig, out.trajectory) == MotionEnd::TimedOut ||
+      move_hands(rig, side_targets(rig, 0.05), 3.0, out.trajectory) == MotionEnd::TimedOut) {
+    out.reason = "could not reach the pre-grasp";
+    return ControllerState::Transient;
+  }
+  move_hands(
+      rig, squeeze, 1.5, out.trajectory, [&] { return both_hands_loaded(rig); }, kDragSpeed);
+  for (int k = 0; k < 5; ++k) tick(rig);  // let the load build
+  if (!both_hands_loaded(rig)) {
+    out.reason = "no contact load on both hands (left " + std::to_string(hand_load(rig, 0)) + " N, right " +
+                 std::to_string(hand_load(rig, 1)) + " N)";
+    return ControllerState::NoReference;
+  }
+  out.reason = "both hands loaded (" + std::to_string(int(hand_load(rig, 0))) + " N, " +
+               std::to_string(int(hand_load(rig, 1))) + " N)";
+  return ControllerState::Converged;
+}
+
+void release_grasp(Rig& rig, SkillResult& out) {
+  move_hands(rig, side_targets(rig, 0.06), 1.0, out.trajectory);
+  retreat(rig, out.trajectory);
+}
+
+SkillResult run_grasp(Rig& rig) {
+  SkillResult out;
+  out.name = "GRASP";
+  out.state = grasp(rig, out);
+  if (out.state != ControllerState::NoReference || !out.trajectory.empty()) release_grasp(rig, out);
+  return out;
+}
+
+// Where PULL brings a box: the centre of the scene's "near" region, else 30 cm nearer.
+double pull_goal_y(const Rig& rig, const Eigen::AlignedBox3d& b) {
+  const auto near = rig.scene.placement.regions.find("near");
+  return near != rig.scene.placement.regions.end() ? 0.5 * (near->second.y[0] + near->second.y[1])
+                                                   : b.center().y() - 0.3;
+}
+
+SkillResult run_pull(Rig& rig) {
+  SkillResult out;
+  out.name = "PULL";
+  const Eigen::AlignedBox3d start = object_bounds(rig);
+  const double goal_y = pull_goal_y(rig, start);
+  const double asked = std::max(0.0, start.center().y() - goal_y);
+  bool touched = false, timed_out = false;
+  // Up to three strokes: press on the top behind the front edge (so the drag's torque never tips
+  // the box toward the robot), draw back while pressing (friction at the hands drags the box),
+  // lift off before a hand slides over the front edge, and press again for what remains.
+  for (int stroke = 0; stroke < 3; ++stroke) {
+    const Eigen::AlignedBox3d b = object_bounds(rig);
+    const double remaining = goal_y - b.center().y();
+    if (stroke > 0 && remaining > -0.03) break;
+    const double cx = b.center().x(), y_grip = b.center().y() - 0.04, top = b.max().z();
+    const std::vector<Eigen::Vector3d> over{{cx - 0.05, y_grip, top + 0.12}, {cx + 0.05, y_grip, top + 0.12}};
+    const std::vector<Eigen::Vector3d> press{{cx - 0.05, y_grip, top - 0.04}, {cx + 0.05, y_grip, top - 0.04}};
+    for (std::size_t a = 0; a < press.size(); ++a)
+      if (!in_workspace(rig, a, press[a])) {
+        if (stroke == 0) {
+          out.state = ControllerState::NoReference;
+          out.reason = "the box's top is outside the " + rig.robot.spec().arms[a].name + " arm's workspace";
+          return out;
+        }
+        timed_out = true;
+      }
+    if (timed_out) break;
+    if ((stroke == 0 && go_ready(rig, out.trajectory) == MotionEnd::TimedOut) ||
+        move_hands(rig, over, 3.0, out.trajectory) == MotionEnd::TimedOut) {
+      timed_out = true;
+      break;
+    }
+    move_hands(
+        rig, press, 1.5, out.trajectory, [&] { return both_hands_loaded(rig); }, kDragSpeed);
+    for (int k = 0; k < 5; ++k) tick(rig);  // let the load build
+    if (!both_hands_loaded(rig)) break;
+    touched = true;
+    std::vector<Eigen::Vector3d> drawn;
+    for (std::size_t a = 0; a < rig.robot.arms(); ++a)
+      drawn.push_back({press[a].x(), press[a].y() + std::min(0.0, remaining), press[a].z()});
+    const auto near_front_edge = [&] {
+      const double front = object_bounds(rig).min().y();
+      for (std::size_t a = 0; a < rig.robot.arms(); ++a)
+        if (rig.robot.hand(a).y() < front + 0.03) return true;
+      return false;
+    };
+    if (remaining < 0 &&
+        move_hands(rig, drawn, 4.0, out.trajectory, near_front_edge, kDragSpeed) == MotionEnd::TimedOut)
+      timed_out = true;
+    // Unload straight up first (a turning pad under load would drag the box along), then away.
+    std::vector<Eigen::Vector3d> lift, off;
+    for (std::size_t a = 0; a < rig.robot.arms(); ++a) {
+      lift.push_back(rig.robot.hand(a) + Eigen::Vector3d(0, 0, 0.04));
+      off.push_back(lift.back() + Eigen::Vector3d(0, -0.05, 0.1));
+    }
+    move_hands(rig, lift, 1.0, out.trajectory, {}, kDragSpeed);
+    move_hands(rig, off, 1.0, out.trajectory);
+    if (timed_out) break;
+  }
+  retreat(rig, out.trajectory);
+  settle(rig);
+  // The world decides: contact was made and the box came most of the way asked.
+  const double moved = start.center().y() - object_bounds(rig).center().y();
+  const double off_goal = std::abs(object_bounds(rig).center().y() - goal_y);
+  const bool came = asked < 0.03 || moved >= 0.6 * asked || off_goal < 0.05;
+  if (!touched) {
+    out.state = timed_out ? ControllerState::Transient : ControllerState::NoReference;
+    out.reason = timed_out ? "could not reach over the box" : "no contact on the box's top";
+  } else {
+    out.state = came && !timed_out ? ControllerState::Converged : ControllerState::Transient;
+    out.reason = "box drawn " + std::to_string(int(std::lround(moved * 100))) + " cm toward the robot (asked " +
+                 std::to_string(int(std::lround(asked * 100))) + " cm)";
+  }
+  return out;
+}
+
+// The angle of `R` about `axis` (R assumed to be a rotation about it).
+double angle_about(const Eigen::Matrix3d& R, const Eigen::Vector3d& axis) {
+  const Eigen::AngleAxisd aa(R);
+  return aa.angle() * (aa.axis().dot(axis) >= 0 ? 1.0 : -1.0);
+}
+
+SkillResult run_rotate(Rig& rig, const std::string& name, const Eigen::Vector3d& axis) {
+  SkillResult out;
+  out.name = name;
+  const ControllerState g = grasp(rig, out);
+  if (g != ControllerState::Converged) {
+    out.state = g;
+    out.reason = "no grasp: " + out.reason;
+    if (!out.trajectory.empty()) release_grasp(rig, out);
+    return out;
+  }
+  move_hands(rig, side_targets(rig, 0.05), 1.0, out.trajectory);  // clear of the box while it turns
+  const Eigen::Isometry3d start = rig.world.pose(rig.object);
+  const Eigen::Vector3d centre = object_bounds(rig).center();
+  Part tiny;
+  tiny.size = {0.02, 0.02, 0.02};
+  Eigen::Isometry3d at = Eigen::Isometry3d::Identity();
+  at.translation() = centre;
+  const int carrier = rig.world.add_body({tiny}, at, {0, false, false});
+  rig.world.set_kinematic(carrier, true);
+  const int grip = rig.world.add_fixed(carrier, rig.object);
+  const auto move_for = [&](const Eigen::Vector3d& v, const Eigen::Vector3d& w, double seconds) {
+    for (double t = 0; t < seconds; t += kControlPeriod) {
+      rig.world.set_velocity(carrier, v, w);
+      tick(rig);
+    }
+  };
+  move_for({0, 0, 0.15}, Eigen::Vector3d::Zero(), 0.3);  // lift clear of the table
+  // Turn under the angle potential φ = ½(θ - π/2)² (σ = θ, one motor: the carrier's rotation).
+  const control::Controller turn(control::configuration(Eigen::VectorXd::Constant(1, std::numbers::pi / 2)), "theta",
+                                 {0}, 0.08);
+  control::StateClassifier state(1e-3, 5);
+  const double turn_start = rig.world.time();
+  for (;;) {
+    const Eigen::Matrix3d R = rig.world.pose(carrier).linear();
+    const control::Feedback theta{Eigen::VectorXd::Constant(1, angle_about(R, axis)), Eigen::MatrixXd::Identity(1, 1)};
+    const auto t = turn.evaluate(theta);
+    const double rate = std::clamp(t->du(0) / kControlPeriod, -3.0, 3.0);
+    rig.world.set_velocity(carrier, Eigen::Vector3d::Zero(), axis * rate);
+    tick(rig);
+    const ControllerState p = state.update(t->phi, rig.world.time());
+    out.trajectory += control::to_char(p);
+    if ((p == ControllerState::Converged && t->phi < 1e-3) || rig.world.time() - turn_start > 3.0) break;
+  }
+  for (double t = 0; t < 1.0 && object_bounds(rig).min().z() > 0.004; t += kControlPeriod) {
+    rig.world.set_velocity(carrier, {0, 0, -0.15}, Eigen::Vector3d::Zero());
+    tick(rig);
+  }
+  rig.world.set_velocity(carrier, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero());
+  rig.world.remove_joint(grip);
+  Eigen::Isometry3d parked = Eigen::Isometry3d::Identity();
+  parked.translation() = Eigen::Vector3d(0, 0, -1.5);
+  rig.world.set_pose(carrier, parked);
+  retreat(rig, out.trajectory);
+  settle(rig);
+  // Did the box turn a quarter about the axis? The world's pose says, not the carrier's command.
+  const Eigen::Matrix3d expected = Eigen::AngleAxisd(std::numbers::pi / 2, axis) * start.linear();
+  const double error = Eigen::AngleAxisd(rig.world.pose(rig.object).linear() * expected.transpose()).angle();
+  out.state = error < 25 * std::numbers::pi / 180 ? ControllerState::Converged : ControllerState::Transient;
+  out.reason = "box turned; " + std::to_string(int(std::lround(error * 180 / std::numbers::pi))) +
+               " degrees from a quarter turn";
+  return out;
+}
+
+}  // namespace
+
+const std::vector<std::string>& ubot_manual_skills() {
+  static const std::vector<std::string> names{"PULL", "GRASP", "ROTATE-X", "ROTATE-Z"};
+  return names;
+}
+
+bool settle(Rig& rig, double max_s) {
+  const double start = rig.world.time();
+  int quiet = 0;
+  while (rig.world.time() - start < max_s) {
+    tick(rig);
+    quiet = rig.world.speed(rig.object) < 2e-3 && rig.world.angular_velocity(rig.object).norm() < 2e-2 ? quiet + 1 : 0;
+    if (quiet >= 5) return true;
+  }
+  return false;
+}
+
+SkillResult run_ubot_skill(const std::string& name, Rig& rig) {
+  const double start = rig.world.time();
+  SkillResult r;
+  if (name == "PULL")
+    r = run_pull(rig);
+  else if (name == "GRASP")
+    r = run_grasp(rig);
+  else if (name == "ROTATE-X")
+    r = run_rotate(rig, name, Eigen::Vector3d::UnitX());
+  else if (name == "ROTATE-Z")
+    r = run_rotate(rig, name, Eigen::Vector3d::UnitZ());
+  else
+    throw std::invalid_argument("no uBot skill '" + name + "'; known: PULL, GRASP, ROTATE-X, ROTATE-Z");
+  r.duration_s = rig.world.time() - start;
+  return r;
+}
+
+}  // namespace aspectlab::sim
