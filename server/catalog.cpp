@@ -26,7 +26,10 @@ Catalog Catalog::load(const std::filesystem::path& data_dir, db::Store& store) {
   for (const auto& f : files) {
     auto model = std::make_shared<ObjectModel>(load_model(f));
     const std::int64_t id = store.put_model(model->name, "file:" + f.filename().string(), model_to_json(*model));
-    c.scenarios_.push_back({model->name, f, std::move(model), id});
+    std::shared_ptr<const sim::Scene> scene;
+    const auto scene_file = data_dir / "scenes" / (model->name + ".json");
+    if (std::filesystem::exists(scene_file)) scene = std::make_shared<sim::Scene>(sim::load_scene(scene_file));
+    c.scenarios_.push_back({model->name, f, std::move(model), id, std::move(scene)});
   }
   return c;
 }

@@ -1,6 +1,7 @@
 // The scenarios this lab can run: every object model under DATA/models/*.json, loaded and
 // validated at start and stored as a model version (a changed file becomes a new version),
-// so each trial names the exact model it used. Shared by the server and the CLI.
+// so each trial names the exact model it used; a scene file of the same name (validated too)
+// lets its trials run in the simulated world. Shared by the server and the CLI.
 #pragma once
 #include <filesystem>
 #include <memory>
@@ -9,6 +10,7 @@
 
 #include "core/model/object_model.hpp"
 #include "db/store.hpp"
+#include "sim/scene.hpp"
 
 namespace aspectlab::server {
 
@@ -17,6 +19,7 @@ struct Scenario {
   std::filesystem::path file;
   std::shared_ptr<const ObjectModel> model;
   std::int64_t model_id = 0;
+  std::shared_ptr<const sim::Scene> scene;  // DATA/scenes/<name>.json when there is one: the sim world
 };
 
 class Catalog {

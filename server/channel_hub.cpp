@@ -1,5 +1,7 @@
 #include "server/channel_hub.hpp"
 
+#include "server/sim_stream.hpp"
+
 #include <algorithm>
 #include <chrono>
 
@@ -125,6 +127,8 @@ std::vector<ChannelSpec> lab_channels() {
         {"properties",
          {{"level", {{"enum", {"debug", "info", "warning", "error"}}}}, {"message", {{"type", "string"}}}}}},
        false},
+      {"/camera", "foxglove.CompressedImage", compressed_image_schema(), true},
+      {"/scene", "foxglove.SceneUpdate", scene_update_schema(), true},
   };
 }
 

@@ -9,10 +9,10 @@
 #include "core/plan/object_pomdp.hpp"
 #include "core/plan/pomdp_planner.hpp"
 #include "core/pomdp/pomdp_format.hpp"
-#include "core/world/model_world.hpp"
 #include "db/trial_recorder.hpp"
 #include "server/catalog.hpp"
 #include "server/policy_cache.hpp"
+#include "server/worlds.hpp"
 
 namespace aspectlab::server {
 
@@ -21,7 +21,8 @@ using nlohmann::json;
 const std::vector<NamedEntry>& experiment_names() {
   static const std::vector<NamedEntry> names = {
       {"box-recognition",
-       "uBot two-box recognition (Sec. 4.4.1, 5.2.2) on the model world: accuracy, mean actions, confusion matrix"},
+       "uBot two-box recognition (Sec. 4.4.1, 5.2.2) on the model or sim world: accuracy, mean actions, confusion "
+       "matrix"},
       {"box-goal", "uBot goal task (Sec. 5.2.1): act until a goal program state (e.g. tag 4 seen) holds; success rate"},
   };
   return names;
@@ -73,7 +74,7 @@ int run_box_recognition(const BoxRecognitionOptions& o) {
 
   const json parameters = {{"planner", o.planner}, {"filter", o.filter},           {"trials", o.trials},
                            {"seed", o.seed},       {"max_actions", o.max_actions}, {"threshold", o.threshold},
-                           {"world", "model"}};
+                           {"world", o.world}};
   std::optional<std::int64_t> experiment_id;
   if (store) experiment_id = store->begin_experiment("box-recognition", parameters);
 
@@ -102,12 +103,13 @@ int run_box_recognition(const BoxRecognitionOptions& o) {
   EpisodeConfig config;
   config.max_actions = o.max_actions;
   config.recognition_threshold = o.threshold;
-  ModelWorld world(*model);
+  const auto world = make_world(o.world, *model, o.data_dir, o.scene);
   RecognitionSummary s =
-      run_recognition_experiment(*model, world, o.planner, o.filter, o.trials, o.seed, config, hooks);
+      run_recognition_experiment(*model, *world, o.planner, o.filter, o.trials, o.seed, config, hooks);
   json out = s.to_json(*model);
   out["planner"] = o.planner;
   out["seed"] = o.seed;
+  out["world"] = o.world;
   if (experiment_id) {
     out["experiment_id"] = *experiment_id;
     store->finish_experiment(*experiment_id, db::RunStatus::Succeeded, out);
@@ -146,13 +148,16 @@ GoalSpec parse_goal(const ObjectModel& m, std::string goal) {
   GoalSpec g;
   if (auto eq = goal.find('='); eq != std::string::npos) {
     const std::string v = goal.substr(eq + 1);
-    if (v != "+" && v != "-") throw std::invalid_argument("--goal: expected PROGRAM, PROGRAM=+ or PROGRAM=-, got '" + goal + "'");
+    if (v != "+" && v != "-")
+      throw std::invalid_argument("--goal: expected PROGRAM, PROGRAM=+ or PROGRAM=-, got '" + goal + "'");
     g.gamma = v == "+" ? Gamma::Plus : Gamma::Minus;
     goal = goal.substr(0, eq);
   }
   auto p = m.find_program(goal);
   if (!p) p = m.find_program("TRACK-" + goal);
-  if (!p) throw std::invalid_argument("--goal: model '" + m.name + "' has no program '" + goal + "' (nor TRACK-" + goal + ")");
+  if (!p)
+    throw std::invalid_argument("--goal: model '" + m.name + "' has no program '" + goal + "' (nor TRACK-" + goal +
+                                ")");
   g.program = *p;
   return g;
 }
@@ -181,13 +186,14 @@ int run_box_goal(const BoxGoalOptions& o) {
     planner = make_planner(o.planner, *model);
   }
   auto filter = make_filter("bayes", *model);
-  ModelWorld world(*model);
+  const auto world_ptr = make_world(o.world, *model, o.data_dir, o.scene);
+  World& world = *world_ptr;
   EpisodeConfig config;
   config.max_actions = o.max_actions;
   config.goal = Reading{goal.program, goal.gamma};
   NullSink null_sink;
-  const json parameters = {{"goal", o.goal}, {"planner", o.planner}, {"object", o.object}, {"trials", o.trials},
-                           {"seed", o.seed}, {"max_actions", o.max_actions}, {"world", "model"}};
+  const json parameters = {{"goal", o.goal}, {"planner", o.planner},         {"object", o.object}, {"trials", o.trials},
+                           {"seed", o.seed}, {"max_actions", o.max_actions}, {"world", o.world}};
   std::optional<std::int64_t> experiment_id;
   if (store) experiment_id = store->begin_experiment("box-goal", parameters);
   int reached = 0;
@@ -215,24 +221,29 @@ int run_box_goal(const BoxGoalOptions& o) {
               {"goal", model->programs[goal.program].name + "=" + std::string(1, to_char(goal.gamma))},
               {"object", o.object},
               {"planner", o.planner},
+              {"world", o.world},
               {"seed", o.seed}};
   if (experiment_id) {
     out["experiment_id"] = *experiment_id;
     store->finish_experiment(*experiment_id, db::RunStatus::Succeeded, out);
   }
-  if (o.json) std::cout << out.dump() << '\n';
+  if (o.json)
+    std::cout << out.dump() << '\n';
   else
-    std::printf("box-goal  planner %s  goal %s  object %s  trials %d\nsuccess rate  %.3f\nmean steps    %.2f (successful trials)\n",
-                o.planner.c_str(), out["goal"].get<std::string>().c_str(), o.object.c_str(), o.trials,
-                out["success_rate"].get<double>(), out["mean_steps"].get<double>());
+    std::printf(
+        "box-goal  planner %s  goal %s  object %s  trials %d\nsuccess rate  %.3f\nmean steps    %.2f (successful "
+        "trials)\n",
+        o.planner.c_str(), out["goal"].get<std::string>().c_str(), o.object.c_str(), o.trials,
+        out["success_rate"].get<double>(), out["mean_steps"].get<double>());
   return 0;
 }
 
 int run_export_pomdp(const ExportPomdpOptions& o) {
   const auto model = load_named_model(o.model, o.data_dir);
   ObjectPomdp task = o.task == "recognize" ? ObjectPomdp::recognition(*model)
-                     : o.task == "goal"    ? ObjectPomdp::goal(*model, parse_goal(*model, o.goal))
-                                           : throw std::invalid_argument("--task: expected recognize or goal, got '" + o.task + "'");
+                     : o.task == "goal"
+                         ? ObjectPomdp::goal(*model, parse_goal(*model, o.goal))
+                         : throw std::invalid_argument("--task: expected recognize or goal, got '" + o.task + "'");
   std::cout << "# aspectlab export-pomdp --model " << o.model << " --task " << o.task
             << (o.task == "goal" ? " --goal " + o.goal : "") << "\n# task " << task.key() << '\n'
             << pomdp::format_pomdp(task.pomdp());

@@ -21,6 +21,8 @@ struct BoxRecognitionOptions {
   double threshold = 0.99;
   std::optional<std::string> db;     // store trials here
   std::optional<std::string> model;  // a model file instead of the scenario's
+  std::string world = "model";       // model | sim
+  std::string scene = "two-boxes";   // the sim world's scene (a name under data/scenes or a file)
   std::string data_dir;
   bool json = false;
 };
@@ -37,6 +39,8 @@ struct BoxGoalOptions {
   int max_actions = 30;
   std::optional<std::string> db;
   std::optional<std::string> model;
+  std::string world = "model";
+  std::string scene = "two-boxes";
   std::string data_dir;
   bool json = false;
 };

@@ -3,19 +3,22 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <sstream>
 
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 #include <CLI/CLI.hpp>
 
 #include "core/model/model_json.hpp"
+#include "core/pomdp/pomdp_format.hpp"
 #include "db/store.hpp"
 #include "server/api.hpp"
 #include "server/catalog.hpp"
 #include "server/experiments.hpp"
 #include "server/net.hpp"
 #include "server/pomdp_commands.hpp"
-#include "core/pomdp/pomdp_format.hpp"
+#include "server/sim_commands.hpp"
+#include "server/worlds.hpp"
 
 using namespace aspectlab;
 using namespace aspectlab::server;
@@ -87,7 +90,7 @@ int main(int argc, char** argv) {
   auto* exp_cmd = app.add_subcommand("experiment", "run a batch experiment");
   exp_cmd->add_flag("--list", list, "list the experiments");
   exp_cmd->require_subcommand(0, 1);
-  auto* box = exp_cmd->add_subcommand("box-recognition", "two-box recognition on the model world (Sec. 4.4.1)");
+  auto* box = exp_cmd->add_subcommand("box-recognition", "two-box recognition on the model or sim world (Sec. 4.4.1)");
   std::string planner_help = "planner:";
   for (const auto& p : planner_names()) planner_help += " " + p.name;
   box->add_option("--planner", bo.planner, planner_help)->capture_default_str();
@@ -103,27 +106,40 @@ int main(int argc, char** argv) {
   box->add_option("--db", bo.db, "store the experiment and its trials in this SQLite file");
   box->add_option("--model", bo.model, "an object model file instead of data/models/two-boxes.json");
   box->add_option("--data", bo.data_dir, "data directory")->capture_default_str();
+  box->add_option("--world", bo.world, "model (sample the object model) | sim (physics, robot, camera)")
+      ->check(CLI::IsMember(world_names()))
+      ->capture_default_str();
+  box->add_option("--scene", bo.scene, "the sim world's scene: a name under data/scenes or a file")
+      ->capture_default_str();
   box->add_flag("--json", bo.json, "print one JSON object instead of a table");
 
   BoxGoalOptions go;
   go.data_dir = default_data_dir().string();
   auto* goal_cmd = exp_cmd->add_subcommand("box-goal", "goal task on the model world (Sec. 5.2.1)");
-  goal_cmd->add_option("--goal", go.goal, "goal program state: PROGRAM[=+|-], tagK for TRACK-tagK")->capture_default_str();
+  goal_cmd->add_option("--goal", go.goal, "goal program state: PROGRAM[=+|-], tagK for TRACK-tagK")
+      ->capture_default_str();
   goal_cmd->add_option("--planner", go.planner, planner_help)->capture_default_str();
   goal_cmd->add_option("--object", go.object, "object presented")->capture_default_str();
   goal_cmd->add_option("--trials", go.trials, "number of trials")->check(CLI::Range(1, 1000000))->capture_default_str();
   goal_cmd->add_option("--seed", go.seed, "root seed")->capture_default_str();
-  goal_cmd->add_option("--max-actions", go.max_actions, "action budget per trial")->check(CLI::Range(1, 1000))->capture_default_str();
-  goal_cmd->add_option("--db", go.db, "store the experiment and its trials (and the solved policy) in this SQLite file");
+  goal_cmd->add_option("--max-actions", go.max_actions, "action budget per trial")
+      ->check(CLI::Range(1, 1000))
+      ->capture_default_str();
+  goal_cmd->add_option("--db", go.db,
+                       "store the experiment and its trials (and the solved policy) in this SQLite file");
   goal_cmd->add_option("--model", go.model, "a model file or name instead of two-boxes");
   goal_cmd->add_option("--data", go.data_dir, "data directory")->capture_default_str();
+  goal_cmd->add_option("--world", go.world, "model | sim")->check(CLI::IsMember(world_names()))->capture_default_str();
+  goal_cmd->add_option("--scene", go.scene, "the sim world's scene")->capture_default_str();
   goal_cmd->add_flag("--json", go.json, "print one JSON object");
 
   ExportPomdpOptions eo;
   eo.data_dir = default_data_dir().string();
   auto* export_cmd = app.add_subcommand("export-pomdp", "write a task's POMDP in Cassandra's .pomdp format on stdout");
   export_cmd->add_option("--model", eo.model, "a scenario name or a model file")->capture_default_str();
-  export_cmd->add_option("--task", eo.task, "recognize | goal")->check(CLI::IsMember({"recognize", "goal"}))->capture_default_str();
+  export_cmd->add_option("--task", eo.task, "recognize | goal")
+      ->check(CLI::IsMember({"recognize", "goal"}))
+      ->capture_default_str();
   export_cmd->add_option("--goal", eo.goal, "for --task goal: PROGRAM[=+|-]")->capture_default_str();
   export_cmd->add_option("--data", eo.data_dir, "data directory")->capture_default_str();
 
@@ -131,9 +147,13 @@ int main(int argc, char** argv) {
   auto* solve_cmd = app.add_subcommand("solve", "solve a .pomdp file with HSVI2, printing the bounds as it goes");
   solve_cmd->add_option("file", solve_o.file, "the .pomdp file")->required();
   solve_cmd->add_option("--timeout", solve_o.timeout_s, "seconds")->check(CLI::PositiveNumber)->capture_default_str();
-  solve_cmd->add_option("--precision", solve_o.precision, "target gap at the initial belief")->check(CLI::PositiveNumber)->capture_default_str();
-  solve_cmd->add_option("--algorithm", solve_o.algorithm,
-                        "hsvi2 (as Smith & Simmons), hsvi2-gap (trials aim at half the open gap) or hsvi2-mixed (both share the time)")
+  solve_cmd->add_option("--precision", solve_o.precision, "target gap at the initial belief")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  solve_cmd
+      ->add_option("--algorithm", solve_o.algorithm,
+                   "hsvi2 (as Smith & Simmons), hsvi2-gap (trials aim at half the open gap) or hsvi2-mixed (both share "
+                   "the time)")
       ->check(CLI::IsMember({"hsvi2", "hsvi2-gap", "hsvi2-mixed"}))
       ->capture_default_str();
   solve_cmd->add_option("--policy-out", solve_o.policy_out, "write the policy (.json, or APPL XML for .policy/.xml)");
@@ -146,6 +166,21 @@ int main(int argc, char** argv) {
   sim_cmd->add_option("--runs", sim_o.runs, "number of runs")->check(CLI::Range(1, 100000000))->capture_default_str();
   sim_cmd->add_option("--seed", sim_o.seed, "seed")->capture_default_str();
   sim_cmd->add_flag("--json", sim_o.json, "print one JSON object");
+
+  SimRunOptions run_o;
+  run_o.data_dir = default_data_dir().string();
+  std::string action_list;
+  auto* simworld_cmd = app.add_subcommand("sim", "the simulated world");
+  simworld_cmd->require_subcommand(1);
+  auto* run_cmd = simworld_cmd->add_subcommand("run", "run skills in the simulated world and report what it shows");
+  run_cmd->add_option("--scene", run_o.scene, "a scene name under data/scenes or a scene file")->capture_default_str();
+  run_cmd->add_option("--object", run_o.object, "the object presented (default: drawn from the seed)");
+  run_cmd->add_option("--seed", run_o.seed, "seed of the placement and the physics")->capture_default_str();
+  run_cmd->add_option("--actions", action_list, "skills to run, comma separated (e.g. PULL,ROTATE-X)");
+  run_cmd->add_option("--model", run_o.model, "model file naming the programs (default: the scene's)");
+  run_cmd->add_option("--out", run_o.out, "write every camera frame here as PNG, detections drawn");
+  run_cmd->add_option("--data", run_o.data_dir, "data directory")->capture_default_str();
+  run_cmd->add_flag("--json", run_o.json, "print one JSON object");
 
   try {
     app.parse(argc, argv);
@@ -161,6 +196,12 @@ int main(int argc, char** argv) {
     if (solve_cmd->parsed()) return run_solve(solve_o);
     if (export_cmd->parsed()) return run_export_pomdp(eo);
     if (sim_cmd->parsed()) return run_simulate(sim_o);
+    if (run_cmd->parsed()) {
+      std::stringstream list_in(action_list);
+      for (std::string a; std::getline(list_in, a, ',');)
+        if (!a.empty()) run_o.actions.push_back(a);
+      return run_sim(run_o);
+    }
     if (exp_cmd->parsed()) {
       if (goal_cmd->parsed()) return run_box_goal(go);
       if (list || !box->parsed()) {
@@ -179,6 +220,9 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "aspectlab: %s\n", e.what());
     return 2;
   } catch (const ModelError& e) {
+    std::fprintf(stderr, "aspectlab: %s\n", e.what());
+    return 2;
+  } catch (const sim::SceneError& e) {
     std::fprintf(stderr, "aspectlab: %s\n", e.what());
     return 2;
   } catch (const std::invalid_argument& e) {

@@ -240,10 +240,11 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
   }
   void drain() {
     drain_buffer_.resize(16 * 1024);
-    stream_.async_read_some(net::buffer(drain_buffer_), [self = shared_from_this()](beast::error_code ec, std::size_t n) {
-      self->drained_ += n;
-      if (!ec && self->drained_ < 16 * 1024 * 1024) self->drain();
-    });
+    stream_.async_read_some(net::buffer(drain_buffer_),
+                            [self = shared_from_this()](beast::error_code ec, std::size_t n) {
+                              self->drained_ += n;
+                              if (!ec && self->drained_ < 16 * 1024 * 1024) self->drain();
+                            });
   }
   std::vector<char> drain_buffer_;
   std::size_t drained_ = 0;

@@ -11,7 +11,8 @@ PolicyProvider stored_policies(db::Store& store, std::int64_t model_id, double s
                                std::function<void(const pomdp::SolverProgress&)> progress) {
   return [&store, model_id, solve_seconds, progress](const ObjectModel&, const ObjectPomdp& task) {
     const std::string solver =
-        nlohmann::json({{"algorithm", pomdp::kDefaultAlgorithm}, {"timeout_s", solve_seconds}, {"precision", 1e-3}}).dump();
+        nlohmann::json({{"algorithm", pomdp::kDefaultAlgorithm}, {"timeout_s", solve_seconds}, {"precision", 1e-3}})
+            .dump();
     if (auto cached = store.policy(model_id, task.key(), solver))
       return std::make_shared<const pomdp::Policy>(pomdp::Policy::from_json(cached->body));
     pomdp::SolverOptions o;

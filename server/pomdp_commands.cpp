@@ -19,9 +19,7 @@ using namespace aspectlab::pomdp;
 
 namespace {
 
-bool is_xml_path(const std::string& p) {
-  return p.size() > 4 && (p.ends_with(".xml") || p.ends_with(".policy"));
-}
+bool is_xml_path(const std::string& p) { return p.size() > 4 && (p.ends_with(".xml") || p.ends_with(".policy")); }
 
 Policy read_policy(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
@@ -33,9 +31,7 @@ Policy read_policy(const std::string& path) {
     return Policy::from_json(json::parse(s.str()));
   } catch (const json::exception& e) {
     throw std::invalid_argument(path + ": " + e.what());
-  } catch (const std::invalid_argument& e) {
-    throw std::invalid_argument(path + ": " + e.what());
-  }
+  } catch (const std::invalid_argument& e) { throw std::invalid_argument(path + ": " + e.what()); }
 }
 
 }  // namespace
@@ -47,7 +43,8 @@ int run_solve(const SolveOptions& o) {
   std::FILE* table = o.json ? stderr : stdout;
   std::fprintf(table, "%s: %d states, %d actions, %d observations, discount %g (loaded in %.3f s)\n", o.file.c_str(),
                m.num_states, m.num_actions, m.num_observations, m.discount, load_s);
-  std::fprintf(table, "%10s %14s %14s %12s %8s %8s %8s\n", "time_s", "lower", "upper", "gap", "|alpha|", "|upper|", "trials");
+  std::fprintf(table, "%10s %14s %14s %12s %8s %8s %8s\n", "time_s", "lower", "upper", "gap", "|alpha|", "|upper|",
+               "trials");
   SolverOptions so;
   so.timeout_s = o.timeout_s;
   so.precision = o.precision;
@@ -78,9 +75,11 @@ int run_solve(const SolveOptions& o) {
                        {"actions", m.num_actions},
                        {"observations", m.num_observations},
                        {"load_s", load_s}};
-  if (o.json) std::cout << result.dump() << '\n';
-  else std::printf("%s: [%.6f, %.6f] gap %.6f after %.2f s, %zu alpha vectors\n", std::string(to_string(r.status)).c_str(),
-                   r.final.lower, r.final.upper, r.final.upper - r.final.lower, r.final.time_s, r.policy.size());
+  if (o.json)
+    std::cout << result.dump() << '\n';
+  else
+    std::printf("%s: [%.6f, %.6f] gap %.6f after %.2f s, %zu alpha vectors\n", std::string(to_string(r.status)).c_str(),
+                r.final.lower, r.final.upper, r.final.upper - r.final.lower, r.final.time_s, r.policy.size());
   return 0;
 }
 
@@ -91,11 +90,15 @@ int run_simulate(const SimulateOptions& o) {
     throw std::invalid_argument(o.policy + ": the policy has " + std::to_string(p.num_states) + " states, the model " +
                                 std::to_string(m.num_states));
   for (int a : p.action)
-    if (a < 0 || a >= m.num_actions) throw std::invalid_argument(o.policy + ": action " + std::to_string(a) + " is not in the model");
+    if (a < 0 || a >= m.num_actions)
+      throw std::invalid_argument(o.policy + ": action " + std::to_string(a) + " is not in the model");
   const Evaluation e = evaluate_policy(m, p, o.runs, o.seed);
   const json out = {{"runs", e.runs}, {"mean_reward", e.mean_reward}, {"ci95", e.ci95}, {"mean_steps", e.mean_steps}};
-  if (o.json) std::cout << out.dump() << '\n';
-  else std::printf("%d runs: mean discounted reward %.4f ± %.4f (95%%), %.1f steps on average\n", e.runs, e.mean_reward, e.ci95, e.mean_steps);
+  if (o.json)
+    std::cout << out.dump() << '\n';
+  else
+    std::printf("%d runs: mean discounted reward %.4f ± %.4f (95%%), %.1f steps on average\n", e.runs, e.mean_reward,
+                e.ci95, e.mean_steps);
   return 0;
 }
 

@@ -10,17 +10,26 @@
 #include "db/trial_recorder.hpp"
 #include "server/json_fields.hpp"
 #include "server/policy_cache.hpp"
+#include "server/sim_stream.hpp"
+#include "server/worlds.hpp"
 
 namespace aspectlab::server {
 
 using nlohmann::json;
 
 json RecognizeRequest::to_json() const {
-  return {{"kind", "recognize"},    {"scenario", scenario},
-          {"planner", planner},     {"filter", filter},
-          {"world", world},         {"object", object ? json(*object) : json(nullptr)},
-          {"seed", seed},           {"max_actions", max_actions},
-          {"threshold", threshold}, {"step_delay_ms", step_delay_ms}};
+  return {{"kind", "recognize"},
+          {"scenario", scenario},
+          {"planner", planner},
+          {"filter", filter},
+          {"world", world},
+          {"object", object ? json(*object) : json(nullptr)},
+          {"seed", seed},
+          {"max_actions", max_actions},
+          {"threshold", threshold},
+          {"step_delay_ms", step_delay_ms},
+          {"frame_rate", frame_rate},
+          {"real_time_factor", real_time_factor}};
 }
 
 namespace {
@@ -53,6 +62,8 @@ RecognizeRequest parse_recognize_request(const json& body, const Catalog& catalo
   r.max_actions = int(f.integer("max_actions", 1, 1000).value_or(20));
   r.threshold = f.number("threshold", 0.5, 1.0).value_or(0.99);
   r.step_delay_ms = int(f.integer("step_delay_ms", 0, 10000).value_or(0));
+  r.frame_rate = f.number("frame_rate", 0, 30).value_or(10);
+  r.real_time_factor = f.number("real_time_factor", 0, 100).value_or(1);
   f.no_other_fields();
 
   const Scenario* s = catalog.find(r.scenario);
@@ -65,7 +76,12 @@ RecognizeRequest parse_recognize_request(const json& body, const Catalog& catalo
   if (!make_filter(r.filter, *s->model))
     throw ApiError(422, "unknown_filter",
                    "no filter '" + r.filter + "'; known: " + list_names(names_of(filter_names())), "/filter");
-  if (r.world != "model") throw ApiError(422, "unknown_world", "no world '" + r.world + "'; known: model", "/world");
+  if (!is_world(r.world))
+    throw ApiError(422, "unknown_world", "no world '" + r.world + "'; known: model, sim", "/world");
+  if (r.world == "sim" && !s->scene)
+    throw ApiError(422, "no_scene",
+                   "scenario '" + r.scenario + "' has no scene file (data/scenes/" + r.scenario + ".json) to simulate",
+                   "/world");
   if (r.object && !s->model->find_object(*r.object)) {
     std::vector<std::string> objs;
     for (const auto& o : s->model->objects) objs.push_back(o.name);
@@ -130,18 +146,38 @@ class LiveSink final : public EventSink {
 }  // namespace
 
 TaskBody make_recognize_task(RecognizeRequest req, const Scenario& scenario, db::Store& store, ChannelHub& hub) {
-  return [req = std::move(req), model = scenario.model, model_id = scenario.model_id, &store, &hub](TaskContext& ctx) {
-    if (req.planner == "pomdp") ctx.set_progress({{"step", 0}, {"max_actions", req.max_actions}, {"phase", "solving the POMDP"}});
+  return [req = std::move(req), model = scenario.model, model_id = scenario.model_id, scene = scenario.scene, &store,
+          &hub](TaskContext& ctx) {
+    if (req.planner == "pomdp")
+      ctx.set_progress({{"step", 0}, {"max_actions", req.max_actions}, {"phase", "solving the POMDP"}});
     // A first pomdp task solves the recognition POMDP: its bounds go out as task progress.
     auto solving = [&ctx, &req](const pomdp::SolverProgress& p) {
-      ctx.set_progress({{"step", 0},
-                        {"max_actions", req.max_actions},
-                        {"phase", "solving the POMDP"},
-                        {"solver", {{"time_s", p.time_s}, {"lower", p.lower}, {"upper", p.upper}, {"alpha_vectors", p.alpha_vectors}}}});
+      ctx.set_progress(
+          {{"step", 0},
+           {"max_actions", req.max_actions},
+           {"phase", "solving the POMDP"},
+           {"solver",
+            {{"time_s", p.time_s}, {"lower", p.lower}, {"upper", p.upper}, {"alpha_vectors", p.alpha_vectors}}}});
     };
     auto planner = make_planner(req.planner, *model, stored_policies(store, model_id, kPolicySolveSeconds, solving));
     auto filter = make_filter(req.filter, *model);
-    ModelWorld world(*model);
+    std::unique_ptr<World> world_ptr;
+    if (req.world == "sim") {
+      sim::SimOptions options;
+      options.frame_rate = req.frame_rate;
+      options.real_time_factor = req.real_time_factor;
+      options.cancel = &ctx.cancel_flag();
+      if (req.frame_rate > 0)
+        options.on_frame = [&hub, task = ctx.id()](const sim::SimFrame& f) {
+          const std::uint64_t t = now_ns();
+          hub.publish("/camera", compressed_image(f, task, t));
+          hub.publish("/scene", scene_update(f, t));
+        };
+      world_ptr = std::make_unique<sim::SimWorld>(*scene, *model, std::move(options));
+    } else {
+      world_ptr = std::make_unique<ModelWorld>(*model);
+    }
+    World& world = *world_ptr;
     Presentation presentation;
     if (req.object) presentation.object = model->find_object(*req.object);
 

@@ -23,7 +23,9 @@ struct RecognizeRequest {
   std::uint64_t seed = 0;
   int max_actions = 20;
   double threshold = 0.99;
-  int step_delay_ms = 0;  // pause after each step so a person can watch it live
+  int step_delay_ms = 0;        // pause after each step so a person can watch it live
+  double frame_rate = 10;       // sim world: camera and scene frames per simulated second (0: none)
+  double real_time_factor = 1;  // sim world: 1 paces physics to the wall clock, 0 runs flat out
   nlohmann::json to_json() const;
 };
 

@@ -1,0 +1,25 @@
+// `aspectlab sim run`: skills run one after another in the simulated world, reporting after
+// each the object's pose, the tags perception found and every program's state γ; frames can be
+// written as PNG files with the detections drawn on them.
+#pragma once
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace aspectlab::server {
+
+struct SimRunOptions {
+  std::string scene = "two-boxes";
+  std::optional<std::string> model;   // program and object names; default: the model named like the scene
+  std::optional<std::string> object;  // drawn from the seed when absent
+  std::uint64_t seed = 1;
+  std::vector<std::string> actions;
+  std::optional<std::string> out;  // directory for frame PNGs
+  std::string data_dir;
+  bool json = false;
+};
+
+int run_sim(const SimRunOptions& o);
+
+}  // namespace aspectlab::server

@@ -1,0 +1,94 @@
+#include "server/sim_stream.hpp"
+
+#include "sim/image_codec.hpp"
+
+namespace aspectlab::server {
+
+using nlohmann::json;
+
+std::string base64(const unsigned char* d, std::size_t n) {
+  static constexpr char kAlphabet[] = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::string out;
+  out.reserve((n + 2) / 3 * 4);
+  for (std::size_t i = 0; i < n; i += 3) {
+    const std::uint32_t v = std::uint32_t(d[i]) << 16 | (i + 1 < n ? std::uint32_t(d[i + 1]) << 8 : 0) |
+                            (i + 2 < n ? std::uint32_t(d[i + 2]) : 0);
+    out += kAlphabet[(v >> 18) & 63];
+    out += kAlphabet[(v >> 12) & 63];
+    out += i + 1 < n ? kAlphabet[(v >> 6) & 63] : '=';
+    out += i + 2 < n ? kAlphabet[v & 63] : '=';
+  }
+  return out;
+}
+
+namespace {
+
+json stamp(std::uint64_t ns) { return {{"sec", ns / 1000000000ULL}, {"nsec", ns % 1000000000ULL}}; }
+
+json pose_json(const Eigen::Isometry3d& T) {
+  const Eigen::Quaterniond q(T.linear());
+  return {{"position", {{"x", T.translation().x()}, {"y", T.translation().y()}, {"z", T.translation().z()}}},
+          {"orientation", {{"x", q.x()}, {"y", q.y()}, {"z", q.z()}, {"w", q.w()}}}};
+}
+
+}  // namespace
+
+json compressed_image(const sim::SimFrame& f, std::int64_t task_id, std::uint64_t stamp_ns) {
+  const auto jpeg = sim::encode_jpeg(f.image);
+  json tags = json::array();
+  for (const auto& t : f.percept.tags) tags.push_back(t.detection.id);
+  return {{"timestamp", stamp(stamp_ns)},
+          {"frame_id", "camera"},
+          {"format", "jpeg"},
+          {"data", base64(jpeg.data(), jpeg.size())},
+          {"task_id", task_id},
+          {"sim_time_s", f.time_s},
+          {"tags_detected", tags}};
+}
+
+json scene_update(const sim::SimFrame& f, std::uint64_t stamp_ns) {
+  json entities = json::array();
+  for (const auto& b : f.bodies) {
+    json cubes = json::array(), cylinders = json::array();
+    for (const auto& p : *b.parts) {
+      json prim = {
+          {"pose", pose_json(b.pose * p.offset)},
+          {"size", {{"x", p.size.x()}, {"y", p.size.y()}, {"z", p.size.z()}}},
+          {"color", {{"r", p.colour[0] / 255.0}, {"g", p.colour[1] / 255.0}, {"b", p.colour[2] / 255.0}, {"a", 1.0}}}};
+      if (p.shape == sim::Part::Shape::Box) {
+        cubes.push_back(std::move(prim));
+      } else {
+        prim["bottom_scale"] = 1.0;
+        prim["top_scale"] = 1.0;
+        cylinders.push_back(std::move(prim));
+      }
+    }
+    entities.push_back({{"timestamp", stamp(stamp_ns)},
+                        {"frame_id", "world"},
+                        {"id", b.name},
+                        {"lifetime", {{"sec", 0}, {"nsec", 0}}},
+                        {"frame_locked", false},
+                        {"metadata", json::array()},
+                        {"cubes", cubes},
+                        {"cylinders", cylinders}});
+  }
+  return {{"deletions", json::array()}, {"entities", entities}};
+}
+
+json compressed_image_schema() {
+  return {{"type", "object"},
+          {"required", {"timestamp", "frame_id", "format", "data"}},
+          {"properties",
+           {{"timestamp", {{"type", "object"}}},
+            {"frame_id", {{"type", "string"}}},
+            {"format", {{"type", "string"}}},
+            {"data", {{"type", "string"}, {"contentEncoding", "base64"}}}}}};
+}
+
+json scene_update_schema() {
+  return {{"type", "object"},
+          {"required", {"deletions", "entities"}},
+          {"properties", {{"deletions", {{"type", "array"}}}, {"entities", {{"type", "array"}}}}}};
+}
+
+}  // namespace aspectlab::server

@@ -1,0 +1,33 @@
+#include "server/worlds.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+
+#include "core/world/model_world.hpp"
+
+namespace aspectlab::server {
+
+const std::vector<std::string>& world_names() {
+  static const std::vector<std::string> names{"model", "sim"};
+  return names;
+}
+
+bool is_world(const std::string& name) {
+  return std::find(world_names().begin(), world_names().end(), name) != world_names().end();
+}
+
+std::filesystem::path scene_file(const std::string& data_dir, const std::string& scene) {
+  const std::filesystem::path direct(scene);
+  if (std::filesystem::exists(direct) && direct.extension() == ".json") return direct;
+  return std::filesystem::path(data_dir) / "scenes" / (scene + ".json");
+}
+
+std::unique_ptr<World> make_world(const std::string& name, const ObjectModel& model, const std::string& data_dir,
+                                  const std::string& scene, sim::SimOptions options) {
+  if (name == "model") return std::make_unique<ModelWorld>(model);
+  if (name == "sim")
+    return std::make_unique<sim::SimWorld>(sim::load_scene(scene_file(data_dir, scene)), model, std::move(options));
+  throw std::invalid_argument("no world '" + name + "'; known: model, sim");
+}
+
+}  // namespace aspectlab::server

@@ -1,0 +1,22 @@
+// The worlds a trial can run in, by name: "model" samples the object model (ModelWorld),
+// "sim" runs physics, the robot and the camera (sim::SimWorld) in the scene named like the
+// model's scenario (data/scenes/<name>.json).
+#pragma once
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/model/object_model.hpp"
+#include "core/world/world.hpp"
+#include "sim/sim_world.hpp"
+
+namespace aspectlab::server {
+
+const std::vector<std::string>& world_names();
+bool is_world(const std::string& name);
+std::filesystem::path scene_file(const std::string& data_dir, const std::string& scene);
+
+std::unique_ptr<World> make_world(const std::string& name, const ObjectModel& model, const std::string& data_dir,
+                                  const std::string& scene, sim::SimOptions options = {});
+
+}  // namespace aspectlab::server

@@ -1,0 +1,218 @@
+#include "sim/sim_world.hpp"
+
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+#include <thread>
+
+#include "sim/ubot_skills.hpp"
+#include "sim/visibility.hpp"
+
+namespace aspectlab::sim {
+namespace {
+
+constexpr int kRobotGroup = 1;
+constexpr std::string_view kTrackTag = "TRACK-tag";
+
+std::optional<int> tracked_tag(const std::string& program) {
+  if (program.rfind(kTrackTag, 0) != 0) return std::nullopt;
+  try {
+    return std::stoi(program.substr(kTrackTag.size()));
+  } catch (const std::exception&) { return std::nullopt; }
+}
+
+}  // namespace
+
+SimWorld::SimWorld(Scene scene, const ObjectModel& model, SimOptions options)
+    : scene_(std::move(scene)),
+      model_(model),
+      options_(std::move(options)),
+      renderer_(scene_, tags_),
+      perception_(scene_, tags_) {
+  if (!scene_.robot) throw SceneError("scene " + scene_.name + " has no robot to run skills with");
+  for (const auto& o : model_.objects) scene_.object(o.name);  // throws naming the missing object
+  const auto& manual = ubot_manual_skills();
+  for (const auto& p : model_.programs) {
+    const bool known = p.kind == ProgramKind::Visual ? tracked_tag(p.name).has_value()
+                                                     : std::find(manual.begin(), manual.end(), p.name) != manual.end();
+    if (!known)
+      throw SceneError("scene " + scene_.name + " cannot run program '" + p.name +
+                       "' (visual: TRACK-tag<k>; manual: PULL, GRASP, ROTATE-X, ROTATE-Z)");
+  }
+  Part table;
+  table.size = scene_.table.size;
+  table.offset.translation() =
+      Eigen::Vector3d(scene_.table.center.x(), scene_.table.center.y(), -scene_.table.size.z() / 2);
+  table.colour = scene_.table.colour;
+  table_parts_ = {table};
+}
+
+SimWorld::~SimWorld() = default;
+
+void SimWorld::build(std::uint64_t seed) {
+  robot_.reset();
+  world_ = std::make_unique<PhysicsWorld>(derive_seed(seed, 17), scene_.step_s, scene_.gravity);
+  world_->add_table(scene_.table);
+  robot_ = std::make_unique<Robot>(*world_, *scene_.robot, kRobotGroup);
+}
+
+void SimWorld::place(Rng& rng) {
+  const ObjectSpec& spec = scene_.object(model_.objects[object_].name);
+  const auto& regions = scene_.placement.regions;
+  auto it = regions.begin();
+  std::advance(it, std::uniform_int_distribution<std::size_t>(0, regions.size() - 1)(rng));
+  const Region& r = it->second;
+  std::uniform_real_distribution<double> ux(r.x[0], r.x[1]), uy(r.y[0], r.y[1]);
+  std::uniform_real_distribution<double> jitter(-scene_.placement.yaw_jitter_rad, scene_.placement.yaw_jitter_rad);
+  const auto& orientations = scene_.placement.orientations;
+  const Eigen::Quaterniond q =
+      orientations[std::uniform_int_distribution<std::size_t>(0, orientations.size() - 1)(rng)];
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  pose.linear() = (Eigen::AngleAxisd(jitter(rng), Eigen::Vector3d::UnitZ()) * q).toRotationMatrix();
+  const double x = ux(rng), y = uy(rng);
+  const Eigen::AlignedBox3d b = world_bounds(spec.parts, pose);
+  pose.translation() = Eigen::Vector3d(x, y, 0) - Eigen::Vector3d(b.center().x(), b.center().y(), b.min().z() - 0.002);
+  body_ = world_->add_body(spec.parts, pose);
+}
+
+void SimWorld::reset(const Presentation& p, std::uint64_t seed) {
+  Rng rng = make_rng(seed, Stream::World);
+  object_ = p.object ? *p.object : std::uniform_int_distribution<std::size_t>(0, model_.objects.size() - 1)(rng);
+  if (object_ >= model_.objects.size()) throw std::out_of_range("no object " + std::to_string(object_));
+  // A requested aspect: draw placements until one shows it.
+  for (int attempt = 0;; ++attempt) {
+    build(seed + std::uint64_t(attempt));
+    place(rng);
+    const ObjectSpec& spec = scene_.object(model_.objects[object_].name);
+    Rig rig{scene_, *world_, *robot_, body_, spec, {}};
+    settle(rig, 1.0);
+    if (!p.aspect || true_aspect() == model_.aspects.at(*p.aspect).name) break;
+    if (attempt > 2000)
+      throw std::runtime_error("no placement in scene " + scene_.name + " shows aspect " +
+                               model_.aspects[*p.aspect].name);
+  }
+  frame_counter_ = derive_seed(seed, 23);
+  next_frame_s_ = world_->time();
+  sim_start_s_ = world_->time();
+  wall_start_ = std::chrono::steady_clock::now();
+  skill_ = {};
+  percept_ = {};
+}
+
+Percept SimWorld::look() {
+  std::vector<Drawable> d{{&table_parts_, Eigen::Isometry3d::Identity(), nullptr}};
+  const ObjectSpec& spec = scene_.object(model_.objects[object_].name);
+  d.push_back({&spec.parts, world_->pose(body_), &spec.tags});
+  for (const auto& r : robot_->drawables()) d.push_back(r);
+  const cv::Mat img = renderer_.render(d, ++frame_counter_);
+  return perception_.perceive(img);
+}
+
+SimFrame SimWorld::frame() {
+  std::vector<Drawable> d{{&table_parts_, Eigen::Isometry3d::Identity(), nullptr}};
+  const ObjectSpec& spec = scene_.object(model_.objects[object_].name);
+  d.push_back({&spec.parts, world_->pose(body_), &spec.tags});
+  const auto links = robot_->drawables();
+  for (const auto& r : links) d.push_back(r);
+  SimFrame f;
+  f.time_s = world_->time() - sim_start_s_;
+  f.image = renderer_.render(d, ++frame_counter_);
+  f.percept = perception_.perceive(f.image);
+  Perception::draw(f.image, f.percept);
+  f.bodies.push_back({spec.name, world_->pose(body_), &spec.parts});
+  f.bodies.push_back({"table", Eigen::Isometry3d::Identity(), &table_parts_});
+  for (std::size_t i = 0; i < links.size(); ++i)
+    f.bodies.push_back({scene_.robot->name + ":link" + std::to_string(i), links[i].pose, links[i].parts});
+  return f;
+}
+
+cv::Mat SimWorld::render_frame() { return frame().image; }
+
+void SimWorld::tick() {
+  if (options_.on_frame && world_->time() >= next_frame_s_) {
+    options_.on_frame(frame());
+    next_frame_s_ += 1.0 / (options_.frame_rate > 0 ? options_.frame_rate : scene_.camera.frame_rate);
+  }
+  if (options_.real_time_factor > 0 && !(options_.cancel && options_.cancel->load())) {
+    const auto due =
+        wall_start_ + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                          std::chrono::duration<double>((world_->time() - sim_start_s_) / options_.real_time_factor));
+    std::this_thread::sleep_until(due);
+  }
+}
+
+Observation SimWorld::observe() {
+  percept_ = look();
+  if (options_.on_frame) options_.on_frame(frame());
+  Observation z;
+  for (std::size_t j = 0; j < model_.programs.size(); ++j)
+    if (const auto tag = tracked_tag(model_.programs[j].name); tag && model_.programs[j].kind == ProgramKind::Visual)
+      z.readings.push_back({j, percept_.sees_tag(*tag) ? Gamma::Plus : Gamma::Minus});
+  return z;
+}
+
+Observation SimWorld::execute(std::size_t action) {
+  const Program& program = model_.programs.at(action);
+  if (program.kind == ProgramKind::Visual) {
+    // A fixed camera: TRACK converges at once when the tag is in view, else its reference is missing.
+    Observation z = observe();
+    const int tag = *tracked_tag(program.name);
+    skill_ = {};
+    skill_.name = program.name;
+    skill_.state = percept_.sees_tag(tag) ? control::ControllerState::Converged : control::ControllerState::NoReference;
+    skill_.trajectory = std::string(1, control::to_char(skill_.state));
+    skill_.reason = percept_.sees_tag(tag) ? "tag detected" : "tag not detected";
+    return z;
+  }
+  const ObjectSpec& spec = scene_.object(model_.objects[object_].name);
+  Rig rig{scene_, *world_, *robot_, body_, spec, [this] { tick(); }};
+  skill_ = run_ubot_skill(program.name, rig);
+  Observation z = observe();
+  z.readings.push_back({action, skill_.gamma()});
+  return z;
+}
+
+Eigen::Isometry3d SimWorld::object_pose() const { return world_->pose(body_); }
+
+double SimWorld::time_s() const { return world_->time() - sim_start_s_; }
+
+std::string SimWorld::region() const {
+  const ObjectSpec& spec = scene_.object(model_.objects[object_].name);
+  const Eigen::Vector3d c = world_bounds(spec.parts, world_->pose(body_)).center();
+  for (const auto& [name, r] : scene_.placement.regions)
+    if (r.contains(c.x(), c.y())) return name;
+  // Between regions: the nearest one by its centre's distance.
+  std::string best = "outside";
+  double best_d = 1e9;
+  for (const auto& [name, r] : scene_.placement.regions) {
+    const double d = std::hypot(c.x() - 0.5 * (r.x[0] + r.x[1]), c.y() - 0.5 * (r.y[0] + r.y[1]));
+    if (d < best_d) {
+      best_d = d;
+      best = name;
+    }
+  }
+  return best;
+}
+
+std::string SimWorld::true_aspect() const {
+  const ObjectSpec& spec = scene_.object(model_.objects[object_].name);
+  std::vector<int> seen;
+  for (const auto& v : tag_visibility(renderer_.camera(), spec, world_->pose(body_)))
+    if (v.seen) seen.push_back(v.id);
+  std::sort(seen.begin(), seen.end());
+  seen.erase(std::unique(seen.begin(), seen.end()), seen.end());
+  std::string name = region() + ":";
+  for (std::size_t i = 0; i < seen.size(); ++i) name += (i ? "+tag" : "tag") + std::to_string(seen[i]);
+  return name;
+}
+
+std::optional<Gamma> SimWorld::true_state(std::size_t program) const {
+  const auto tag = tracked_tag(model_.programs.at(program).name);
+  if (!tag) return std::nullopt;
+  const ObjectSpec& spec = scene_.object(model_.objects[object_].name);
+  for (const auto& v : tag_visibility(renderer_.camera(), spec, world_->pose(body_)))
+    if (v.id == *tag && v.seen) return Gamma::Plus;
+  return Gamma::Minus;
+}
+
+}  // namespace aspectlab::sim

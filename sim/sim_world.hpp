@@ -1,0 +1,98 @@
+// The simulated world behind the World seam (DESIGN.md, "The one loop"): physics, the robot and
+// its skills, the rendered camera and perception. reset() places the object (a region and a
+// stable orientation drawn from the seed, or any pose showing a requested aspect) and lets it
+// settle; observe() renders the camera and reads the visual programs from what perception finds;
+// execute() runs a skill in physics. Ground truth (object, aspect, visible tags) is for scoring.
+#pragma once
+#include <Eigen/Geometry>
+#include <atomic>
+#include <chrono>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <opencv2/core.hpp>
+
+#include "core/model/object_model.hpp"
+#include "core/util/rng.hpp"
+#include "core/world/world.hpp"
+#include "sim/perception.hpp"
+#include "sim/physics_world.hpp"
+#include "sim/renderer.hpp"
+#include "sim/robot.hpp"
+#include "sim/scene.hpp"
+#include "sim/skill.hpp"
+
+namespace aspectlab::sim {
+
+struct BodyPose {
+  std::string name;
+  Eigen::Isometry3d pose;
+  const std::vector<Part>* parts = nullptr;
+};
+
+// One camera frame as a person would watch it: the image with the detections drawn on it.
+struct SimFrame {
+  double time_s = 0;
+  cv::Mat image;  // BGR, annotated
+  Percept percept;
+  std::vector<BodyPose> bodies;  // the object, the table and the robot's links
+};
+
+struct SimOptions {
+  std::function<void(const SimFrame&)> on_frame;  // frames while skills run, and at every observation
+  double frame_rate = 0;                          // frames per simulated second; 0: the scene camera's
+  double real_time_factor = 0;                    // 0: as fast as possible; 1: paced to the wall clock
+  const std::atomic<bool>* cancel = nullptr;      // once set, pacing stops so the skill ends at once
+};
+
+class SimWorld final : public World {
+ public:
+  SimWorld(Scene scene, const ObjectModel& model, SimOptions options = {});
+  ~SimWorld() override;
+
+  void reset(const Presentation& p, std::uint64_t seed) override;
+  Observation observe() override;
+  Observation execute(std::size_t action) override;
+  std::size_t true_object() const override { return object_; }
+  std::string true_aspect() const override;
+  std::optional<Gamma> true_state(std::size_t program) const override;
+
+  // What the last observe() or execute() saw and did, for traces, the CLI and the dashboard.
+  const Percept& last_percept() const { return percept_; }
+  const SkillResult& last_skill() const { return skill_; }
+  Eigen::Isometry3d object_pose() const;
+  std::string region() const;  // the placement region the object is in, or "outside"
+  cv::Mat render_frame();      // the camera now, annotated with what perception finds
+  const Scene& scene() const { return scene_; }
+  double time_s() const;
+
+ private:
+  void build(std::uint64_t seed);
+  void place(Rng& rng);
+  void tick();
+  SimFrame frame();
+  Percept look();
+
+  Scene scene_;
+  const ObjectModel& model_;
+  SimOptions options_;
+  TagFamily tags_;
+  Renderer renderer_;
+  Perception perception_;
+  std::vector<Part> table_parts_;
+  std::unique_ptr<PhysicsWorld> world_;
+  std::unique_ptr<Robot> robot_;
+  int body_ = -1;
+  std::size_t object_ = 0;
+  std::uint64_t frame_counter_ = 0;
+  double next_frame_s_ = 0;
+  std::chrono::steady_clock::time_point wall_start_;
+  double sim_start_s_ = 0;
+  Percept percept_;
+  SkillResult skill_;
+};
+
+}  // namespace aspectlab::sim
