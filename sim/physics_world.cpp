@@ -4,6 +4,7 @@
 #include <cmath>
 #include <map>
 #include <mutex>
+#include <optional>
 #include <stdexcept>
 
 #include <ode/ode.h>
@@ -32,6 +33,7 @@ struct BodyInfo {
 struct GeomInfo {
   int body = kStatic;
   double friction = 0.5;
+  std::optional<Eigen::AlignedBox2d> extent;  // a bounded plane (the table top): contacts inside only
 };
 
 }  // namespace
@@ -66,6 +68,11 @@ struct PhysicsWorld::Impl {
     dContact c[kMax];
     const int n = dCollide(ga, gb, kMax, &c[0].geom, sizeof(dContact));
     for (int i = 0; i < n; ++i) {
+      const dReal* at = c[i].geom.pos;
+      const auto outside = [&](const GeomInfo& g) {
+        return g.extent && !g.extent->contains(Eigen::Vector2d(at[0], at[1]));
+      };
+      if (outside(a) || outside(b)) continue;  // past the table's edge: nothing to stand on
       // Coulomb friction as a coefficient (dContactApprox1), soft to stop jitter (notes).
       c[i].surface.mode = dContactApprox1 | dContactSoftCFM | dContactSoftERP;
       c[i].surface.mu = std::min(a.friction, b.friction);
@@ -108,8 +115,8 @@ PhysicsWorld::PhysicsWorld(std::uint64_t seed, double step_s, Eigen::Vector3d gr
   impl_->world = dWorldCreate();
   dWorldSetGravity(impl_->world, gravity.x(), gravity.y(), gravity.z());
   dWorldSetContactSurfaceLayer(impl_->world, 0.001);
-  dWorldSetQuickStepNumIterations(impl_->world, 40);
-  impl_->space = dHashSpaceCreate(nullptr);
+  dWorldSetQuickStepNumIterations(impl_->world, 20);
+  impl_->space = dSimpleSpaceCreate(nullptr);  // a dozen geoms: brute force beats hashing
   impl_->contacts = dJointGroupCreate(0);
   impl_->feedback.reserve(512);
   impl_->new_geom(dCreatePlane(impl_->space, 0, 0, 1, -2.0), kStatic, 1.0);  // the floor, far below
@@ -122,8 +129,12 @@ PhysicsWorld::~PhysicsWorld() {
 }
 
 void PhysicsWorld::add_table(const TableSpec& t) {
-  dGeomID g = impl_->new_geom(dCreateBox(impl_->space, t.size.x(), t.size.y(), t.size.z()), kStatic, t.friction);
-  dGeomSetPosition(g, t.center.x(), t.center.y(), -t.size.z() / 2);
+  // The top as a plane bounded to the table's rectangle: ODE's box-box test misses contacts for
+  // some exactly axis-aligned poses (a cube turned 180 degrees fell through a box table), its
+  // plane test does not.
+  impl_->new_geom(dCreatePlane(impl_->space, 0, 0, 1, 0), kStatic, t.friction);
+  const Eigen::Vector2d half = t.size.head<2>() / 2;
+  impl_->geoms.back().extent = Eigen::AlignedBox2d(t.center - half, t.center + half);
 }
 
 int PhysicsWorld::add_body(const std::vector<Part>& parts, const Eigen::Isometry3d& pose, BodyOptions options) {

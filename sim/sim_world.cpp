@@ -56,11 +56,18 @@ void SimWorld::build(std::uint64_t seed) {
   robot_ = std::make_unique<Robot>(*world_, *scene_.robot, kRobotGroup);
 }
 
-void SimWorld::place(Rng& rng) {
+void SimWorld::place(Rng& rng, const SimPlacement& where) {
   const ObjectSpec& spec = scene_.object(model_.objects[object_].name);
   const auto& regions = scene_.placement.regions;
   auto it = regions.begin();
-  std::advance(it, std::uniform_int_distribution<std::size_t>(0, regions.size() - 1)(rng));
+  const std::size_t drawn_region = std::uniform_int_distribution<std::size_t>(0, regions.size() - 1)(rng);
+  if (where.region) {
+    it = regions.find(*where.region);
+    if (it == regions.end())
+      throw SceneError("scene " + scene_.name + " has no placement region '" + *where.region + "'");
+  } else {
+    std::advance(it, drawn_region);
+  }
   const Region& r = it->second;
   std::uniform_real_distribution<double> ux(r.x[0], r.x[1]), uy(r.y[0], r.y[1]);
   std::uniform_real_distribution<double> jitter(-scene_.placement.yaw_jitter_rad, scene_.placement.yaw_jitter_rad);
@@ -75,14 +82,14 @@ void SimWorld::place(Rng& rng) {
   body_ = world_->add_body(spec.parts, pose);
 }
 
-void SimWorld::reset(const Presentation& p, std::uint64_t seed) {
+void SimWorld::reset(const Presentation& p, std::uint64_t seed, const SimPlacement& where) {
   Rng rng = make_rng(seed, Stream::World);
   object_ = p.object ? *p.object : std::uniform_int_distribution<std::size_t>(0, model_.objects.size() - 1)(rng);
   if (object_ >= model_.objects.size()) throw std::out_of_range("no object " + std::to_string(object_));
   // A requested aspect: draw placements until one shows it.
   for (int attempt = 0;; ++attempt) {
     build(seed + std::uint64_t(attempt));
-    place(rng);
+    place(rng, where);
     const ObjectSpec& spec = scene_.object(model_.objects[object_].name);
     Rig rig{scene_, *world_, *robot_, body_, spec, {}};
     settle(rig, 1.0);

@@ -39,9 +39,22 @@ double hand_load(const Rig& rig, std::size_t arm) {
   return rig.world.contact_force(rig.robot.hand_body(arm), rig.object);
 }
 
-bool both_hands_loaded(const Rig& rig) {
+bool both_hands_loaded(const Rig& rig, double load = kContactLoad) {
   for (std::size_t a = 0; a < rig.robot.arms(); ++a)
-    if (hand_load(rig, a) < kContactLoad) return false;
+    if (hand_load(rig, a) < load) return false;
+  return true;
+}
+
+// Contact loads flicker as soft contacts make and break: a hand holds a load when it shows one
+// in most of the next control periods.
+bool both_hands_hold_load(Rig& rig, int periods = 10) {
+  std::vector<int> loaded(rig.robot.arms(), 0);
+  for (int k = 0; k < periods; ++k) {
+    tick(rig);
+    for (std::size_t a = 0; a < rig.robot.arms(); ++a) loaded[a] += hand_load(rig, a) >= kContactLoad;
+  }
+  for (const int n : loaded)
+    if (2 * n < periods) return false;
   return true;
 }
 
@@ -152,8 +165,7 @@ ControllerState grasp(Rig& rig, SkillResult& out) {
   }
   move_hands(
       rig, squeeze, 1.5, out.trajectory, [&] { return both_hands_loaded(rig); }, kDragSpeed);
-  for (int k = 0; k < 5; ++k) tick(rig);  // let the load build
-  if (!both_hands_loaded(rig)) {
+  if (!both_hands_hold_load(rig)) {
     out.reason = "no contact load on both hands (left " + std::to_string(hand_load(rig, 0)) + " N, right " +
                  std::to_string(hand_load(rig, 1)) + " N)";
     return ControllerState::NoReference;
@@ -216,9 +228,8 @@ SkillResult run_pull(Rig& rig) {
       break;
     }
     move_hands(
-        rig, press, 1.5, out.trajectory, [&] { return both_hands_loaded(rig); }, kDragSpeed);
-    for (int k = 0; k < 5; ++k) tick(rig);  // let the load build
-    if (!both_hands_loaded(rig)) break;
+        rig, press, 1.5, out.trajectory, [&] { return both_hands_loaded(rig, 3 * kContactLoad); }, kDragSpeed);
+    if (!both_hands_hold_load(rig)) break;
     touched = true;
     std::vector<Eigen::Vector3d> drawn;
     for (std::size_t a = 0; a < rig.robot.arms(); ++a)

@@ -6,7 +6,7 @@ PseudoInverse pseudo_inverse(const Eigen::MatrixXd& J, double singular_threshold
   const Eigen::Index n = J.cols();
   PseudoInverse out{Eigen::MatrixXd::Zero(n, J.rows()), Eigen::MatrixXd::Identity(n, n)};
   if (J.size() == 0) return out;
-  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(J, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(J, Eigen::ComputeThinU | Eigen::ComputeThinV);  // rank <= min(m, n)
   const Eigen::VectorXd& s = svd.singularValues();
   const double rank_tolerance = 1e-9 * (s.size() ? s(0) : 0.0);
   const Eigen::MatrixXd& U = svd.matrixU();

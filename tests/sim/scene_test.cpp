@@ -1,0 +1,64 @@
+#include "sim/scene.hpp"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include <nlohmann/json.hpp>
+
+namespace aspectlab::sim {
+namespace {
+
+const std::string kScene = std::string(ASPECTLAB_SOURCE_DIR) + "/data/scenes/two-boxes.json";
+
+std::string error_of(const std::string& text) {
+  try {
+    parse_scene(text, "test.json");
+  } catch (const SceneError& e) { return e.what(); }
+  return "";
+}
+
+nlohmann::json scene_json() { return nlohmann::json::parse(std::ifstream(kScene)); }
+
+TEST(Scene, TheTwoBoxesSceneLoads) {
+  const Scene s = load_scene(kScene);
+  EXPECT_EQ(s.name, "two-boxes");
+  ASSERT_EQ(s.objects.size(), 2u);
+  EXPECT_EQ(s.objects[0].tags.size(), 6u);
+  EXPECT_EQ(s.tag_ids(), (std::vector<int>{1, 2, 3, 4, 5}));
+  EXPECT_EQ(s.placement.orientations.size(), 24u);
+  ASSERT_TRUE(s.robot);
+  EXPECT_EQ(s.robot->arms.size(), 2u);
+  EXPECT_EQ(s.camera.width, 640);
+}
+
+TEST(Scene, ErrorsNameTheFileAndTheField) {
+  auto j = scene_json();
+  j["objects"][1]["tags"][2]["face"] = "+w";
+  EXPECT_EQ(error_of(j.dump()), "test.json: objects[1].tags[2].face: expected one of +x -x +y -y +z -z");
+  j = scene_json();
+  j["objects"][0]["tags"][0]["size"] = 0.5;
+  EXPECT_EQ(error_of(j.dump()), "test.json: objects[0].tags[0].size: the tag is larger than its face");
+  j = scene_json();
+  j["camera"].erase("fx");
+  EXPECT_EQ(error_of(j.dump()), "test.json: camera.fx: missing");
+  j = scene_json();
+  j["robot"]["arms"][0]["joints"][1]["home"] = 5;
+  EXPECT_EQ(error_of(j.dump()), "test.json: robot.arms[0].joints[1].home: home is outside the limits");
+  j = scene_json();
+  j["objects"][0]["parts"][0]["shape"] = "sphere";
+  EXPECT_EQ(error_of(j.dump()),
+            "test.json: objects[0].parts[0].shape: expected \"box\" or \"cylinder\", got \"sphere\"");
+  EXPECT_NE(error_of("{\"format\": 3").find("test.json: not JSON"), std::string::npos);
+}
+
+TEST(Scene, FaceFramesAreRightHandedAndOutward) {
+  for (const std::string& f : face_names()) {
+    const FaceFrame fr = face_frame({0.2, 0.3, 0.4}, f);
+    EXPECT_TRUE(fr.u.cross(fr.v).isApprox(fr.normal)) << f;
+  }
+  EXPECT_DOUBLE_EQ(face_frame({0.2, 0.3, 0.4}, "-z").offset, 0.2);
+}
+
+}  // namespace
+}  // namespace aspectlab::sim
