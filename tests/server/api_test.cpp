@@ -109,8 +109,12 @@ TEST_F(Api, ARecognitionTaskRunsToAStoredTrialWithItsResult) {
 }
 
 TEST_F(Api, APomdpTaskSolvesOncePerModelAndRecognisesByItsRecognizeAction) {
-  const json first = wait_task(port(), start({{"kind", "recognize"}, {"scenario", "two-boxes"}, {"planner", "pomdp"},
-                                             {"object", "box1"}, {"seed", 11}})["id"],
+  const json first = wait_task(port(),
+                               start({{"kind", "recognize"},
+                                      {"scenario", "two-boxes"},
+                                      {"planner", "pomdp"},
+                                      {"object", "box1"},
+                                      {"seed", 11}})["id"],
                                std::chrono::seconds(60));
   ASSERT_EQ(first["status"], "SUCCEEDED") << first.dump();
   const json trial = http(port(), "GET", "/api/v1/trials/" + std::to_string(first["trial_id"].get<int>())).json();
@@ -122,8 +126,11 @@ TEST_F(Api, APomdpTaskSolvesOncePerModelAndRecognisesByItsRecognizeAction) {
   EXPECT_TRUE(last["scores"].contains("PULL"));
 
   // The policy is stored with the model version; a second task reuses it.
-  const json second = wait_task(port(), start({{"kind", "recognize"}, {"scenario", "two-boxes"}, {"planner", "pomdp"},
-                                              {"object", "box2"}, {"seed", 12}})["id"]);
+  const json second = wait_task(port(), start({{"kind", "recognize"},
+                                               {"scenario", "two-boxes"},
+                                               {"planner", "pomdp"},
+                                               {"object", "box2"},
+                                               {"seed", 12}})["id"]);
   ASSERT_EQ(second["status"], "SUCCEEDED");
   aspectlab::db::Connection c(server_->db().string());
   aspectlab::db::Statement q(c, "SELECT count(*) FROM policies");
@@ -290,7 +297,10 @@ INSTANTIATE_TEST_SUITE_P(
         BadTask{"unknown_object", R"({"kind": "recognize", "scenario": "two-boxes", "object": "box9"})", 422,
                 "unknown_object", "/object"},
         BadTask{"unknown_world", R"({"kind": "recognize", "scenario": "two-boxes", "world": "moon"})", 422,
-                "unknown_world", "/world"}),
+                "unknown_world", "/world"},
+        BadTask{"frame_rate_range",
+                R"({"kind": "recognize", "scenario": "two-boxes", "world": "sim", "frame_rate": 500})", 422,
+                "invalid_value", "/frame_rate"}),
     [](const auto& info) { return info.param.name; });
 
 TEST_F(Api, ABodyThatIsNotJsonMediaTypeIsRefused) {

@@ -157,3 +157,59 @@ TEST(Cli, BoxGoalReachesTag4AndExportPomdpWritesAReadableFile) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(Cli, SimRunReportsEveryStepAndWritesAnnotatedFrames) {
+  const auto out = std::filesystem::temp_directory_path() / ("aspectlab-sim-run-" + std::to_string(getpid()));
+  std::filesystem::remove_all(out);
+  const CliRun r =
+      run("sim run --scene two-boxes --object box1 --seed 3 --actions PULL,ROTATE-X --json --out " + out.string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  const json j = json::parse(r.out);
+  ASSERT_EQ(j["steps"].size(), 3u);  // the initial observation, then one step per skill
+  EXPECT_TRUE(j["steps"][0]["action"].is_null());
+  EXPECT_EQ(j["steps"][1]["action"], "PULL");
+  EXPECT_EQ(j["steps"][2]["action"], "ROTATE-X");
+  for (const auto& s : j["steps"]) {
+    EXPECT_TRUE(s["tags_detected"].is_array());
+    EXPECT_EQ(s["object_pose"]["position"].size(), 3u);
+    EXPECT_TRUE(s["gamma"].contains("TRACK-tag1"));
+    for (const auto& [program, g] : s["gamma"].items()) EXPECT_TRUE(g == "+" || g == "-") << program;
+  }
+  for (int i = 1; i <= 2; ++i) {
+    const std::string st = j["steps"][i]["state"];
+    EXPECT_NE(std::string("-01").find(st), std::string::npos);
+    EXPECT_TRUE(j["steps"][i]["gamma"].contains(j["steps"][i]["action"].get<std::string>()));
+  }
+  // The tags reported are what TRACK reads: γ(TRACK-tagk) = + exactly for the detected k.
+  for (const auto& s : j["steps"])
+    for (int k = 1; k <= 5; ++k) {
+      const bool detected = std::find(s["tags_detected"].begin(), s["tags_detected"].end(), k) != s["tags_detected"].end();
+      EXPECT_EQ(s["gamma"]["TRACK-tag" + std::to_string(k)] == "+", detected);
+    }
+  int pngs = 0;
+  for (const auto& e : std::filesystem::directory_iterator(out)) pngs += e.path().extension() == ".png";
+  EXPECT_GT(pngs, 10);  // frames while the skills ran, not only one per step
+  std::filesystem::remove_all(out);
+}
+
+TEST(Cli, SimRunRefusesAnUnknownSkillWithStatusTwo) {
+  const CliRun r = run("sim run --scene two-boxes --actions PULL,JUMP");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("no skill 'JUMP'"), std::string::npos) << r.err;
+  const CliRun s = run("sim run --scene nowhere --actions PULL");
+  EXPECT_EQ(s.status, 2);
+  EXPECT_NE(s.err.find("nowhere.json: cannot read the scene file"), std::string::npos) << s.err;
+}
+
+TEST(Cli, BoxRecognitionRunsInTheSimWorld) {
+  const CliRun r = run("experiment box-recognition --world sim --planner mi --trials 6 --seed 2 --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const json j = json::parse(r.out);
+  EXPECT_EQ(j["world"], "sim");
+  EXPECT_EQ(j["trials"], 6);
+  EXPECT_GE(j["accuracy"].get<double>(), 0.5);  // a sanity floor; the 100-trial figure is in the note
+}
+
+}  // namespace

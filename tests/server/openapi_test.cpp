@@ -6,8 +6,8 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "server/api.hpp"
 #include "core/plan/planner_registry.hpp"
+#include "server/api.hpp"
 #include "server/problem.hpp"
 
 namespace aspectlab::server {
@@ -65,7 +65,8 @@ TEST(OpenApi, DocumentsEveryProblemCodeTheServerUses) {
 TEST(OpenApi, ListsThePlannersTheServerKnows) {
   std::set<std::string> documented, known;
   const nlohmann::json doc = repo_document();
-  for (const auto& p : doc["components"]["schemas"]["RecognizeRequest"]["properties"]["planner"]["enum"]) documented.insert(p);
+  for (const auto& p : doc["components"]["schemas"]["RecognizeRequest"]["properties"]["planner"]["enum"])
+    documented.insert(p);
   for (const auto& p : planner_names()) known.insert(p.name);
   EXPECT_EQ(documented, known);
 }

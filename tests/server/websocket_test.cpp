@@ -12,7 +12,6 @@ using nlohmann::json;
 
 class WebSocket : public SharedServerTest<WebSocket> {
  protected:
-
   // Handshake and the two opening messages; returns topic -> channel id.
   static std::map<std::string, std::uint32_t> open(WsTestClient& c) {
     const json info = c.read_json();
@@ -39,7 +38,7 @@ TEST_F(WebSocket, HandshakeEchoesTheOfferedSubprotocolAndAdvertisesTheChannels) 
     const json schema = json::parse(ch["schema"].get<std::string>());  // the schema is a JSON Schema string
     EXPECT_EQ(schema["type"], "object");
   }
-  EXPECT_EQ(topics, (std::set<std::string>{"/task/status", "/belief", "/plan/trace", "/log"}));
+  EXPECT_EQ(topics, (std::set<std::string>{"/task/status", "/belief", "/plan/trace", "/log", "/camera", "/scene"}));
 
   WsTestClient sdk(port(), {"some.other.protocol", "foxglove.sdk.v1"});
   EXPECT_EQ(sdk.subprotocol(), "foxglove.sdk.v1");
@@ -92,6 +91,55 @@ TEST_F(WebSocket, SubscribersReceiveEachStepOfATaskAsItHappens) {
   ASSERT_EQ(int(trace_steps.size()), result["actions"].get<int>() + 1);
   for (int i = 0; i < int(trace_steps.size()); ++i) EXPECT_EQ(trace_steps[std::size_t(i)], i);
   EXPECT_FALSE(belief_steps.empty());
+}
+
+TEST_F(WebSocket, ASimTaskStreamsCameraFramesAndTheSceneWhileItsSkillsRun) {
+  WsTestClient c(port(), {"foxglove.websocket.v1"});
+  auto ids = open(c);
+  c.send_text(json({{"op", "subscribe"},
+                    {"subscriptions",
+                     {{{"id", 21}, {"channelId", ids["/camera"]}},
+                      {{"id", 22}, {"channelId", ids["/scene"]}},
+                      {{"id", 23}, {"channelId", ids["/plan/trace"]}}}}})
+                  .dump());
+  std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  // Flat out (no pacing), a few frames a simulated second.
+  const json task = start({{"kind", "recognize"},
+                           {"scenario", "two-boxes"},
+                           {"world", "sim"},
+                           {"object", "box2"},
+                           {"seed", 4},
+                           {"frame_rate", 4},
+                           {"real_time_factor", 0}});
+  int images = 0, scenes = 0;
+  json result;
+  std::set<int> tags_seen_in_frames;
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (result.is_null() && std::chrono::steady_clock::now() < deadline) {
+    auto f = c.read(std::chrono::milliseconds(30000));
+    ASSERT_TRUE(f);
+    if (!f->binary) continue;
+    const DataFrame d = decode_data(f->data);
+    if (d.subscription == 21 && d.payload["task_id"] == task["id"]) {
+      EXPECT_EQ(d.payload["format"], "jpeg");
+      const std::string b64 = d.payload["data"];
+      EXPECT_EQ(b64.substr(0, 4), "/9j/");  // base64 of a JPEG's FF D8 FF
+      for (const int t : d.payload["tags_detected"]) tags_seen_in_frames.insert(t);
+      ++images;
+    } else if (d.subscription == 22) {
+      bool has_box = false;
+      for (const auto& e : d.payload["entities"]) has_box |= e["id"] == "box2" && !e["cubes"].empty();
+      EXPECT_TRUE(has_box);
+      ++scenes;
+    } else if (d.subscription == 23 && d.payload["task_id"] == task["id"] && !d.payload["result"].is_null()) {
+      result = d.payload["result"];
+    }
+  }
+  ASSERT_FALSE(result.is_null());
+  EXPECT_EQ(result["truth"], "box2");
+  EXPECT_GE(images, 2);  // the first observation's frame and at least one more
+  EXPECT_GE(scenes, 1);
+  EXPECT_FALSE(tags_seen_in_frames.empty());
 }
 
 TEST_F(WebSocket, APomdpTaskStreamsTheSolversBoundsWhileItSolves) {
