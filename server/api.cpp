@@ -172,7 +172,8 @@ HttpResponse list_scenarios(const ApiDeps& d, const Call& c) {
                     {"model_id", s.model_id},
                     {"objects", objects},
                     {"actions", actions},
-                    {"aspects", s.model->num_aspects()}});
+                    {"aspects", s.model->num_aspects()},
+                    {"worlds", s.scene ? json{"model", "sim"} : json{"model"}}});
   }
   return json_response(200, {{"scenarios", list}});
 }

@@ -1,7 +1,8 @@
 // Browser end-to-end test: a real `aspectlab serve` on a free loopback port with a
 // temporary database, driven through Debian's headless Chromium by playwright-core.
 // Starts a recognition task from the dashboard, waits for the trace to show the recognised
-// object, checks it against the trial's truth, opens the stored trial, saves screenshots.
+// object, checks it against the trial's truth, opens the stored trial, then runs a trial in
+// the simulated world and watches its camera; saves screenshots.
 import { spawn } from "node:child_process";
 import { mkdirSync, mkdtempSync, rmSync } from "node:fs";
 import net from "node:net";
@@ -104,6 +105,24 @@ test("dashboard runs a recognition task live and shows the stored trial", async 
     await page.waitForFunction(() => document.getElementById("view-label")?.textContent?.startsWith("stored trial"));
     assert.equal(await page.locator("#trace-body tr").count(), trial.steps);
     await page.screenshot({ path: path.join(outDir, "stored-trial.png"), fullPage: true });
+
+    // A trial in the simulated world: the camera view shows the rendered frames as they come.
+    await page.selectOption("#world", "sim");
+    await page.selectOption("#object", "box1");
+    await page.fill("#seed", "3");
+    await page.fill("#delay", "0");
+    await page.click("#start");
+    await page.waitForFunction(() => Number(document.getElementById("camera")?.dataset.frames ?? 0) >= 3, null,
+                               { timeout: 60000 });
+    const size = await page.$eval("#camera", (img) => [img.naturalWidth, img.naturalHeight]);
+    assert.deepEqual(size, [640, 480], "the camera frame is the scene camera's image");
+    assert.match(await page.textContent("#camera-info"), /perception sees/);
+    await page.screenshot({ path: path.join(outDir, "sim-camera.png"), fullPage: true });
+    const simResult = await page.waitForSelector("#result[data-recognized]", { timeout: 120000 });
+    const simTask = await (await fetch(`${base}/api/v1/tasks/2`)).json();
+    assert.equal(simTask.request.world, "sim");
+    assert.equal(await simResult.getAttribute("data-truth"), "box1");
+    await page.screenshot({ path: path.join(outDir, "sim-result.png"), fullPage: true });
     assert.deepEqual(errors, [], "no script errors in the page");
   } finally {
     await browser.close();

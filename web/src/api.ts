@@ -32,6 +32,7 @@ export interface Scenario {
   model_id: number;
   objects: string[];
   actions: { name: string; kind: string }[];
+  worlds: string[];
 }
 export interface NamedEntry {
   name: string;

@@ -1,5 +1,6 @@
-// The dashboard: start a recognition task, watch its belief, entropy and plan trace live
-// over the Foxglove WebSocket, and browse stored trials over REST.
+// The dashboard: start a recognition task in the model or the simulated world, watch its
+// camera, belief, entropy and plan trace live over the Foxglove WebSocket, and browse stored
+// trials over REST.
 import "./style.css";
 import { api, ApiError, type Scenario, type Step, type Task, type Trial, type TrialResult } from "./api";
 import { barChart, entropyChart } from "./charts";
@@ -78,7 +79,10 @@ interface TraceMessage {
 const liveTasks = new Map<number, { trial: number; steps: Step[]; result: TrialResult | null }>();
 
 function follow(taskId: number): void {
-  if (following !== taskId) liveBelief = null;
+  if (following !== taskId) {
+    liveBelief = null;
+    cameraFrames = 0;
+  }
   following = taskId;
   const t = liveTasks.get(taskId);
   view = {
@@ -90,7 +94,32 @@ function follow(taskId: number): void {
   renderView();
 }
 
+// The newest camera frame of the followed task (JPEG, detections drawn by the server).
+interface CameraMessage {
+  task_id: number;
+  format: string;
+  data: string;
+  sim_time_s: number;
+  tags_detected: number[];
+}
+let cameraFrames = 0;
+
+function showCamera(m: CameraMessage): void {
+  const img = $("camera") as HTMLImageElement;
+  img.src = `data:image/${m.format};base64,${m.data}`;
+  cameraFrames++;
+  img.dataset.frames = String(cameraFrames);
+  $("camera-panel").hidden = false;
+  const tags = m.tags_detected.length ? m.tags_detected.map((t) => `tag ${t}`).join(", ") : "no tags";
+  $("camera-info").textContent = `t = ${m.sim_time_s.toFixed(2)} s simulated — perception sees ${tags}`;
+}
+
 function onLive(topic: string, msg: unknown): void {
+  if (topic === "/camera") {
+    const m = msg as CameraMessage;
+    if (m.task_id === following) showCamera(m);
+    return;
+  }
   if (topic === "/task/status") {
     const t = msg as Task;
     if (following === t.id) showTaskStatus(t);
@@ -138,9 +167,16 @@ function fillSelect(id: string, values: string[], labels?: string[]): void {
   $(id).innerHTML = values.map((v, i) => `<option value="${esc(v)}">${esc(labels?.[i] ?? v)}</option>`).join("");
 }
 
+const worldLabels: Record<string, string> = {
+  model: "model — sample the object model",
+  sim: "sim — physics, robot and camera (paced to real time)",
+};
+
 function onScenarioChange(): void {
   const s = scenarios.find((x) => x.name === ($("scenario") as HTMLSelectElement).value);
   fillSelect("object", [""].concat(s?.objects ?? []), ["drawn from the seed"].concat(s?.objects ?? []));
+  const worlds = s?.worlds ?? ["model"];
+  fillSelect("world", worlds, worlds.map((w) => worldLabels[w] ?? w));
 }
 
 async function startTask(ev: Event): Promise<void> {
@@ -155,6 +191,8 @@ async function startTask(ev: Event): Promise<void> {
   };
   if (object) req.object = object;
   if (seedText) req.seed = Number(seedText);
+  const world = ($("world") as HTMLSelectElement).value;
+  if (world) req.world = world;
   $("form-error").textContent = "";
   try {
     const t = await api.startTask(req);
@@ -209,6 +247,7 @@ async function openTrial(id: number): Promise<void> {
   const [trial, steps] = await Promise.all([api.trial(id), api.steps(id)]);
   following = -1; // stop following live tasks until the user starts one
   liveBelief = null;
+  $("camera-panel").hidden = true; // no frames are stored with a trial
   view = {
     label: `stored trial ${trial.id}: ${trial.scenario}, ${trial.planner}, seed ${trial.root_seed}`,
     maxActions: Number(trial.parameters.max_actions ?? 20),
@@ -254,7 +293,7 @@ async function init(): Promise<void> {
   const wsUrl = `${location.protocol === "https:" ? "wss" : "ws"}://${location.host}/ws`;
   new FoxgloveClient(
     wsUrl,
-    ["/task/status", "/belief", "/plan/trace", "/log"],
+    ["/task/status", "/belief", "/plan/trace", "/log", "/camera"],
     onLive,
     (state) => {
       const el = $("ws-state");
