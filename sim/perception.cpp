@@ -18,6 +18,18 @@ const HueBlob* Percept::largest_blob(const std::string& hue) const {
   return nullptr;
 }
 
+std::optional<std::string> hue_of(const PerceptionSpec& spec, const Rgb& c) {
+  cv::Mat rgb(1, 1, CV_8UC3, cv::Scalar(c[2], c[1], c[0])), hsv;
+  cv::cvtColor(rgb, hsv, cv::COLOR_BGR2HSV);
+  const cv::Vec3b v = hsv.at<cv::Vec3b>(0, 0);
+  for (const HueClass& h : spec.hues) {
+    const bool hue_ok =
+        h.hue[0] <= h.hue[1] ? v[0] >= h.hue[0] && v[0] <= h.hue[1] : v[0] >= h.hue[0] || v[0] <= h.hue[1];
+    if (hue_ok && v[1] >= h.min_saturation && v[2] >= h.min_value) return h.name;
+  }
+  return std::nullopt;
+}
+
 Perception::Perception(const Scene& scene, const TagFamily& tags)
     : tags_(tags), camera_(scene.camera), spec_(scene.perception) {
   for (const auto& o : scene.objects)

@@ -5,6 +5,7 @@
 #pragma once
 #include <Eigen/Geometry>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -34,6 +35,9 @@ struct Percept {
   bool sees_tag(int id) const;
   const HueBlob* largest_blob(const std::string& hue) const;
 };
+
+// The hue class an RGB colour falls in, as the segmentation would label its pixels.
+std::optional<std::string> hue_of(const PerceptionSpec& spec, const Rgb& colour);
 
 class Perception {
  public:

@@ -6,6 +6,7 @@
 #include <mutex>
 #include <optional>
 #include <stdexcept>
+#include <tuple>
 
 #include <ode/ode.h>
 
@@ -32,6 +33,7 @@ struct BodyInfo {
 
 struct GeomInfo {
   int body = kStatic;
+  int part = 0;  // which part of its body
   double friction = 0.5;
   std::optional<Eigen::AlignedBox2d> extent;  // a bounded plane (the table top): contacts inside only
 };
@@ -46,8 +48,12 @@ struct PhysicsWorld::Impl {
   std::vector<GeomInfo> geoms;   // indexed by the geom's data
   std::vector<dJointID> joints;  // null once removed
   std::vector<dJointFeedback> feedback;
-  std::vector<std::pair<int, int>> feedback_pairs;
-  std::map<std::pair<int, int>, double> forces;
+  struct Touch {
+    int body_a, part_a, body_b, part_b;
+  };
+  std::vector<Touch> feedback_pairs;
+  std::map<std::pair<int, int>, double> forces;             // (body, body), body ids ordered
+  std::map<std::tuple<int, int, int>, double> part_forces;  // (body, other body, other's part)
 
   const GeomInfo& info(dGeomID g) const { return geoms[reinterpret_cast<std::size_t>(dGeomGetData(g))]; }
 
@@ -83,14 +89,14 @@ struct PhysicsWorld::Impl {
       if (self->feedback.size() < self->feedback.capacity()) {
         self->feedback.emplace_back();
         dJointSetFeedback(j, &self->feedback.back());
-        self->feedback_pairs.emplace_back(std::min(a.body, b.body), std::max(a.body, b.body));
+        self->feedback_pairs.push_back({a.body, a.part, b.body, b.part});
       }
     }
   }
 
-  dGeomID new_geom(dGeomID g, int body, double friction) {
+  dGeomID new_geom(dGeomID g, int body, double friction, int part = 0) {
     dGeomSetData(g, reinterpret_cast<void*>(geoms.size()));
-    geoms.push_back({body, friction});
+    geoms.push_back({body, part, friction, std::nullopt});
     return g;
   }
 
@@ -162,11 +168,11 @@ int PhysicsWorld::add_body(const std::vector<Part>& parts, const Eigen::Isometry
   const Eigen::Vector3d com(total.c[0], total.c[1], total.c[2]);
   dMassTranslate(&total, -com.x(), -com.y(), -com.z());  // ODE wants the centre of mass at the origin (notes)
   dBodySetMass(body, &total);
-  for (const Part& p : parts) {
-    if (!options.geometry) break;
+  for (std::size_t k = 0; k < parts.size() && options.geometry; ++k) {
+    const Part& p = parts[k];
     dGeomID g = p.shape == Part::Shape::Box ? dCreateBox(impl_->space, p.size.x(), p.size.y(), p.size.z())
                                             : dCreateCylinder(impl_->space, p.size.x() / 2, p.size.z());
-    impl_->new_geom(g, id, p.friction);
+    impl_->new_geom(g, id, p.friction, int(k));
     dGeomSetBody(g, body);
     const Eigen::Vector3d t = p.offset.translation() - com;
     dGeomSetOffsetPosition(g, t.x(), t.y(), t.z());
@@ -221,6 +227,11 @@ Eigen::Vector3d PhysicsWorld::linear_velocity(int b) const {
 Eigen::Vector3d PhysicsWorld::angular_velocity(int b) const {
   const dReal* v = dBodyGetAngularVel(impl_->bodies.at(std::size_t(b)).body);
   return {v[0], v[1], v[2]};
+}
+
+Eigen::Vector3d PhysicsWorld::centre_of_mass(int b) const {
+  const dReal* p = dBodyGetPosition(impl_->bodies.at(std::size_t(b)).body);
+  return {p[0], p[1], p[2]};
 }
 
 double PhysicsWorld::mass(int b) const {
@@ -278,6 +289,47 @@ int PhysicsWorld::add_angular_motor(int b, const Eigen::Vector3d& axis) {
   return impl_->keep(j);
 }
 
+int PhysicsWorld::add_slider(int a, int b, const Eigen::Vector3d& axis) {
+  dJointID j = dJointCreateSlider(impl_->world, nullptr);
+  dJointAttach(j, impl_->body_or_null(b), impl_->body_or_null(a));  // as hinges: b's motion relative to a
+  const Eigen::Vector3d n = axis.normalized();
+  dJointSetSliderAxis(j, n.x(), n.y(), n.z());
+  return impl_->keep(j);
+}
+
+double PhysicsWorld::slider_position(int j) const { return dJointGetSliderPosition(impl_->joint(j)); }
+
+void PhysicsWorld::set_limits(int j, double lo, double hi) {
+  dJointID joint = impl_->joint(j);
+  if (dJointGetType(joint) == dJointTypeSlider) {
+    dJointSetSliderParam(joint, dParamLoStop, lo);
+    dJointSetSliderParam(joint, dParamHiStop, hi);
+  } else {
+    dJointSetHingeParam(joint, dParamLoStop, lo);
+    dJointSetHingeParam(joint, dParamHiStop, hi);
+  }
+}
+
+int PhysicsWorld::add_orientation_motor(int b) {
+  dJointID j = dJointCreateAMotor(impl_->world, nullptr);
+  dJointAttach(j, impl_->body_or_null(b), nullptr);
+  dJointSetAMotorMode(j, dAMotorUser);
+  dJointSetAMotorNumAxes(j, 3);
+  dJointSetAMotorAxis(j, 0, 0, 1, 0, 0);
+  dJointSetAMotorAxis(j, 1, 0, 0, 1, 0);
+  dJointSetAMotorAxis(j, 2, 0, 0, 0, 1);
+  return impl_->keep(j);
+}
+
+void PhysicsWorld::set_orientation_motor(int j, const Eigen::Vector3d& w, double max_torque) {
+  dJointID joint = impl_->joint(j);
+  const int params[3][2] = {{dParamVel, dParamFMax}, {dParamVel2, dParamFMax2}, {dParamVel3, dParamFMax3}};
+  for (int i = 0; i < 3; ++i) {
+    dJointSetAMotorParam(joint, params[i][0], w(i));
+    dJointSetAMotorParam(joint, params[i][1], max_torque);
+  }
+}
+
 void PhysicsWorld::remove_joint(int j) {
   dJointDestroy(impl_->joint(j));
   impl_->joints[std::size_t(j)] = nullptr;
@@ -288,6 +340,9 @@ void PhysicsWorld::set_motor(int j, double velocity, double max_torque) {
   if (dJointGetType(joint) == dJointTypeHinge) {
     dJointSetHingeParam(joint, dParamVel, velocity);
     dJointSetHingeParam(joint, dParamFMax, max_torque);
+  } else if (dJointGetType(joint) == dJointTypeSlider) {
+    dJointSetSliderParam(joint, dParamVel, velocity);
+    dJointSetSliderParam(joint, dParamFMax, max_torque);
   } else if (dJointGetType(joint) == dJointTypeAMotor) {
     dJointSetAMotorParam(joint, dParamVel, velocity);
     dJointSetAMotorParam(joint, dParamFMax, max_torque);
@@ -310,6 +365,11 @@ Eigen::Vector3d PhysicsWorld::hinge_axis(int j) const {
   return {a[0], a[1], a[2]};
 }
 
+double PhysicsWorld::contact_force(int a, int b, std::size_t b_part) const {
+  const auto it = impl_->part_forces.find({a, b, int(b_part)});
+  return it == impl_->part_forces.end() ? 0.0 : it->second;
+}
+
 double PhysicsWorld::contact_force(int a, int b) const {
   const auto it = impl_->forces.find({std::min(a, b), std::max(a, b)});
   return it == impl_->forces.end() ? 0.0 : it->second;
@@ -322,9 +382,14 @@ void PhysicsWorld::step(int n) {
     dSpaceCollide(impl_->space, impl_.get(), &Impl::near_callback);
     dWorldQuickStep(impl_->world, step_s_);
     impl_->forces.clear();
+    impl_->part_forces.clear();
     for (std::size_t k = 0; k < impl_->feedback.size(); ++k) {
       const dReal* f = impl_->feedback[k].f1;
-      impl_->forces[impl_->feedback_pairs[k]] += std::sqrt(f[0] * f[0] + f[1] * f[1] + f[2] * f[2]);
+      const double load = std::sqrt(f[0] * f[0] + f[1] * f[1] + f[2] * f[2]);
+      const auto& t = impl_->feedback_pairs[k];
+      impl_->forces[{std::min(t.body_a, t.body_b), std::max(t.body_a, t.body_b)}] += load;
+      impl_->part_forces[{t.body_a, t.body_b, t.part_b}] += load;
+      impl_->part_forces[{t.body_b, t.body_a, t.part_a}] += load;
     }
     dJointGroupEmpty(impl_->contacts);
     time_ += step_s_;

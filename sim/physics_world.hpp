@@ -39,6 +39,7 @@ class PhysicsWorld {
   Eigen::Vector3d angular_velocity(int body) const;
   double speed(int body) const { return linear_velocity(body).norm(); }
   double mass(int body) const;
+  Eigen::Vector3d centre_of_mass(int body) const;  // world
   void set_kinematic(int body, bool kinematic);
   // A kinematic body moves at the velocity it is given, pushing dynamic bodies aside.
   void set_velocity(int body, const Eigen::Vector3d& linear, const Eigen::Vector3d& angular);
@@ -49,15 +50,25 @@ class PhysicsWorld {
   int add_ball(int a, int b, const Eigen::Vector3d& anchor);
   int add_fixed(int a, int b);
   int add_angular_motor(int body, const Eigen::Vector3d& world_axis);  // about a world axis
+  int add_slider(int a, int b, const Eigen::Vector3d& axis);           // b slides along axis relative to a
+  double slider_position(int joint) const;
+  void set_limits(int joint, double lo, double hi);  // hard stops of a hinge or slider
+  // A motor on all three world axes of a body's rotation (a motorised gimbal): angular velocity
+  // references with a torque limit.
+  int add_orientation_motor(int body);
+  void set_orientation_motor(int joint, const Eigen::Vector3d& angular_velocity, double max_torque);
   void remove_joint(int joint);
-  // Velocity motor on a hinge or angular motor: target speed (rad/s) with a torque limit.
+  // Velocity motor on a hinge, slider or angular motor: target speed (rad/s, m/s) with a torque
+  // (force) limit.
   void set_motor(int joint, double velocity, double max_torque);
   double hinge_angle(int joint) const;  // relative to the configuration it was attached in
   Eigen::Vector3d hinge_anchor(int joint) const;
   Eigen::Vector3d hinge_axis(int joint) const;
 
-  // Total normal force between two bodies over the last step (newtons); kStatic for the table.
+  // Total contact load between two bodies over the last step (newtons); kStatic for the table.
   double contact_force(int a, int b) const;
+  // The load between body a and one part of body b.
+  double contact_force(int a, int b, std::size_t b_part) const;
 
   void step(int n = 1);
   double time() const { return time_; }

@@ -94,7 +94,13 @@ cv::Scalar shade(const Rgb& c, double intensity) {
 }  // namespace
 
 PinholeCamera::PinholeCamera(const CameraSpec& spec)
-    : spec_(spec), world_from_camera_(spec.pose()), camera_from_world_(world_from_camera_.inverse()) {}
+    : spec_(spec), mount_(spec.pose()), world_from_camera_(mount_), camera_from_world_(mount_.inverse()) {}
+
+void PinholeCamera::set_pan_tilt(double pan, double tilt) {
+  world_from_camera_ =
+      mount_ * Eigen::AngleAxisd(pan, Eigen::Vector3d::UnitY()) * Eigen::AngleAxisd(tilt, Eigen::Vector3d::UnitX());
+  camera_from_world_ = world_from_camera_.inverse();
+}
 
 Eigen::Vector2d PinholeCamera::project(const Eigen::Vector3d& p) const {
   return {spec_.fx * p.x() / p.z() + spec_.cx, spec_.fy * p.y() / p.z() + spec_.cy};

@@ -31,10 +31,12 @@ class PinholeCamera {
   const Eigen::Isometry3d& camera_from_world() const { return camera_from_world_; }
   Eigen::Vector2d project(const Eigen::Vector3d& camera_point) const;
   cv::Matx33d intrinsics() const;
+  // A pan/tilt head turns the camera from its mounting pose (the scene's position and look_at).
+  void set_pan_tilt(double pan, double tilt);
 
  private:
   CameraSpec spec_;
-  Eigen::Isometry3d world_from_camera_, camera_from_world_;
+  Eigen::Isometry3d mount_, world_from_camera_, camera_from_world_;
 };
 
 class Renderer {
@@ -44,6 +46,7 @@ class Renderer {
   // A BGR frame; `noise_seed` picks the noise pattern, so a frame replays exactly.
   cv::Mat render(const std::vector<Drawable>& drawables, std::uint64_t noise_seed = 0) const;
   const PinholeCamera& camera() const { return camera_; }
+  PinholeCamera& camera() { return camera_; }
 
  private:
   PinholeCamera camera_;

@@ -41,7 +41,9 @@ Robot::Robot(PhysicsWorld& world, const RobotSpec& spec, int group) : world_(wor
       link.friction = 0.3;
       link.colour = spec_.colour;
       std::vector<Part> parts{link};
-      if (i + 1 == arm.links.size()) {  // the hand: a pad at the end of the last link
+      if (i + 1 == arm.links.size() && arm.gripper) {
+        hand_offset_.push_back(anchor + l.direction * l.length);  // the wrist
+      } else if (i + 1 == arm.links.size()) {                     // the hand: a pad at the end of the last link
         Part hand;
         const double s = 2 * arm.hand_radius;
         hand.size = {s, s, s};
@@ -62,9 +64,73 @@ Robot::Robot(PhysicsWorld& world, const RobotSpec& spec, int group) : world_(wor
       link_bodies_.push_back(body);
       anchor += l.direction * l.length;
     }
+    Gripper g;
+    if (arm.gripper) {
+      const GripperSpec& gs = *arm.gripper;
+      const Eigen::Vector3d wrist = G * anchor;
+      const auto box = [&](const Eigen::Vector3d& size, const Eigen::Vector3d& centre, double friction) {
+        Part p;
+        p.size = size;
+        p.mass = gs.mass;
+        p.friction = friction;
+        p.colour = {90, 90, 110};
+        Eigen::Isometry3d at = Eigen::Isometry3d::Identity();
+        at.translation() = centre;
+        link_parts_.push_back({p});
+        const int b = world_.add_body({p}, at, options);
+        link_bodies_.push_back(b);
+        return b;
+      };
+      const Eigen::Vector3d palm_centre = wrist - Eigen::Vector3d(0, 0, gs.palm.z() / 2);
+      g.palm = box(gs.palm, palm_centre, 0.3);
+      world_.add_ball(bodies.back(), g.palm, wrist);
+      g.orientation_motor = world_.add_orientation_motor(g.palm);
+      const double x = gs.opening / 2 + gs.finger.x() / 2, z = gs.palm.z() / 2 + gs.finger.z() / 2;
+      g.left = box(gs.finger, palm_centre + Eigen::Vector3d(-x, 0, -z), gs.friction);
+      g.right = box(gs.finger, palm_centre + Eigen::Vector3d(x, 0, -z), gs.friction);
+      g.slide_left = world_.add_slider(g.palm, g.left, Eigen::Vector3d::UnitX());
+      g.slide_right = world_.add_slider(g.palm, g.right, Eigen::Vector3d::UnitX());
+      world_.set_limits(g.slide_left, 0, gs.opening / 2);
+      world_.set_limits(g.slide_right, -gs.opening / 2, 0);
+    }
+    grippers_.push_back(g);
+    palm_targets_.push_back(Eigen::Matrix3d::Identity());
     arm_bodies_.push_back(std::move(bodies));
   }
   hold();
+  for (std::size_t a = 0; a < grippers_.size(); ++a)
+    if (has_gripper(a)) {
+      world_.set_orientation_motor(grippers_[a].orientation_motor, Eigen::Vector3d::Zero(), 20);
+      grip(a, false);
+    }
+}
+
+Eigen::Vector3d Robot::grasp_point(std::size_t arm) const {
+  const GripperSpec& gs = *spec_.arms[arm].gripper;
+  return world_.pose(grippers_[arm].palm) * Eigen::Vector3d(0, 0, -(gs.palm.z() / 2 + gs.finger.z() * 0.6));
+}
+
+double Robot::finger_gap(std::size_t arm) const {
+  const Gripper& g = grippers_[arm];
+  return spec_.arms[arm].gripper->opening - world_.slider_position(g.slide_left) +
+         world_.slider_position(g.slide_right);
+}
+
+void Robot::orient_palm(std::size_t arm, double dt) {
+  const Eigen::Matrix3d R = world_.pose(grippers_[arm].palm).linear();
+  const Eigen::AngleAxisd error(palm_targets_[arm] * R.transpose());
+  Eigen::Vector3d w = error.axis() * error.angle() * (0.3 / dt);
+  if (w.norm() > 4.0) w *= 4.0 / w.norm();
+  world_.set_orientation_motor(grippers_[arm].orientation_motor, w, 20);
+}
+
+void Robot::grip(std::size_t arm, bool close) {
+  const Gripper& g = grippers_[arm];
+  const double force = spec_.arms[arm].gripper->grip_force;
+  const double v = close ? 0.15 : -0.15;
+  // The left finger closes toward +x, the right toward -x; each squeezes with at most `force`.
+  world_.set_motor(g.slide_left, v, close ? force : 40);
+  world_.set_motor(g.slide_right, -v, close ? force : 40);
 }
 
 std::vector<int> Robot::motors_of(std::size_t arm) const {
@@ -132,10 +198,14 @@ void Robot::command(const Eigen::VectorXd& du, double dt) {
       v = 0;
     world_.set_motor(hinges_[i], v, spec_.max_torque);
   }
+  for (std::size_t a = 0; a < grippers_.size(); ++a)
+    if (has_gripper(a)) orient_palm(a, dt);
 }
 
 void Robot::hold() {
   for (const int h : hinges_) world_.set_motor(h, 0, spec_.max_torque);
+  for (const Gripper& g : grippers_)
+    if (g.palm >= 0) world_.set_orientation_motor(g.orientation_motor, Eigen::Vector3d::Zero(), 20);
 }
 
 std::vector<Drawable> Robot::drawables() const {

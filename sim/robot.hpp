@@ -4,6 +4,7 @@
 // every motor, the joint angles) and takes joint-velocity references from controllers.
 #pragma once
 #include <Eigen/Geometry>
+#include <array>
 #include <vector>
 
 #include "core/control/controller.hpp"
@@ -40,9 +41,26 @@ class Robot {
   void command(const Eigen::VectorXd& du, double dt);
   void hold();
 
+  // The gripper of an arm that has one (ArmSpec::gripper).
+  bool has_gripper(std::size_t arm) const { return grippers_[arm].palm >= 0; }
+  Eigen::Vector3d grasp_point(std::size_t arm) const;  // between the fingertips
+  std::array<int, 2> fingers(std::size_t arm) const { return {grippers_[arm].left, grippers_[arm].right}; }
+  int palm(std::size_t arm) const { return grippers_[arm].palm; }
+  double finger_gap(std::size_t arm) const;
+  // The palm's orientation (world from palm) that command() turns it toward every period.
+  void set_palm_target(std::size_t arm, const Eigen::Matrix3d& target) { palm_targets_[arm] = target; }
+  void grip(std::size_t arm, bool close);
+
   std::vector<Drawable> drawables() const;
 
  private:
+  struct Gripper {
+    int palm = -1, left = -1, right = -1;
+    int orientation_motor = -1, slide_left = -1, slide_right = -1;
+  };
+  void orient_palm(std::size_t arm, double dt);
+  std::vector<Gripper> grippers_;
+  std::vector<Eigen::Matrix3d> palm_targets_;
   PhysicsWorld& world_;
   RobotSpec spec_;
   std::vector<int> hinges_;                   // all arms' joints, in order

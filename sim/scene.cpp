@@ -185,6 +185,18 @@ ArmSpec read_arm(const Reader& r) {
   }
   a.hand_radius = r.positive("hand_radius", 0.03);
   a.hand_friction = r.positive("hand_friction", 1.0);
+  if (r.has("gripper")) {
+    const Reader g = r.child("gripper");
+    GripperSpec gs;
+    gs.palm = g.vec3("palm", gs.palm);
+    gs.finger = g.vec3("finger", gs.finger);
+    if ((gs.palm.array() <= 0).any() || (gs.finger.array() <= 0).any()) g.fail("sizes must be positive");
+    gs.opening = g.positive("opening", gs.opening);
+    gs.grip_force = g.positive("grip_force", gs.grip_force);
+    gs.friction = g.positive("friction", gs.friction);
+    gs.mass = g.positive("mass", gs.mass);
+    a.gripper = gs;
+  }
   return a;
 }
 
@@ -294,6 +306,12 @@ Scene parse_scene(const std::string& text, const std::string& source) {
     if ((s.camera.look_at - s.camera.position).norm() < 1e-6) c.fail("look_at must differ from position", "look_at");
     s.camera.noise_sigma = c.number("noise_sigma", 0);
     s.camera.frame_rate = c.positive("frame_rate", 15);
+    if (c.has("pan_tilt")) {
+      const Reader pt = c.child("pan_tilt");
+      s.camera.pan_tilt = true;
+      s.camera.pan_limits = pt.range("pan_limits");
+      s.camera.tilt_limits = pt.range("tilt_limits");
+    }
   }
   s.light_direction = r.vec3("light_direction", s.light_direction).normalized();
   for (std::size_t i = 0; i < r.count("objects"); ++i) {

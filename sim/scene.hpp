@@ -47,6 +47,9 @@ struct CameraSpec {
   Eigen::Vector3d position{0, 0, 1};
   Eigen::Vector3d look_at{0, 1, 0};
   double noise_sigma = 0;  // grey levels, Gaussian
+  // A pan/tilt head: pan turns about the camera's down axis, tilt about its right axis (radians).
+  bool pan_tilt = false;
+  std::array<double, 2> pan_limits{-1.2, 1.2}, tilt_limits{-0.8, 0.8};
   double frame_rate = 15;  // frames a second while a skill runs (for streaming and --out)
   // World-from-camera with the OpenCV convention: x right, y down, z along the line of sight.
   Eigen::Isometry3d pose() const;
@@ -77,7 +80,20 @@ struct LinkSpec {
   double mass = 0.3;
 };
 
-// A serial arm: joint i at the start of link i; the hand is a sphere at the end of the last link.
+// A parallel gripper at the wrist: a palm on a motorised gimbal (it keeps the orientation it is
+// given) and two fingers on force-limited sliders closing along the palm's x axis.
+struct GripperSpec {
+  Eigen::Vector3d palm{0.06, 0.04, 0.04};
+  Eigen::Vector3d finger{0.015, 0.03, 0.08};
+  double opening = 0.13;   // m between the fingers' inner faces, fully open
+  double grip_force = 12;  // N each finger squeezes with
+  double friction = 1.0;
+  double mass = 0.1;                                       // each of palm and fingers
+  double length() const { return palm.z() + finger.z(); }  // wrist to fingertips
+};
+
+// A serial arm: joint i at the start of link i; the hand is a pad at the end of the last link,
+// or a gripper.
 struct ArmSpec {
   std::string name;
   Eigen::Vector3d base{0, 0, 0};
@@ -85,6 +101,7 @@ struct ArmSpec {
   std::vector<LinkSpec> links;
   double hand_radius = 0.03;
   double hand_friction = 1.0;
+  std::optional<GripperSpec> gripper;
   double reach() const;  // the sum of link lengths
 };
 

@@ -14,6 +14,17 @@ namespace {
 constexpr int kRobotGroup = 1;
 constexpr std::string_view kTrackTag = "TRACK-tag";
 
+// TRACK-<hue>: a visual program on a colour feature.
+std::optional<std::string> tracked_hue(const Scene& scene, const std::string& program) {
+  if (program.rfind("TRACK-", 0) != 0) return std::nullopt;
+  const std::string hue = program.substr(6);
+  for (const auto& h : scene.perception.hues)
+    if (h.name == hue) return hue;
+  return std::nullopt;
+}
+
+bool is_dexter(const Scene& scene) { return scene.robot && scene.robot->name == "dexter"; }
+
 std::optional<int> tracked_tag(const std::string& program) {
   if (program.rfind(kTrackTag, 0) != 0) return std::nullopt;
   try {
@@ -31,13 +42,17 @@ SimWorld::SimWorld(Scene scene, const ObjectModel& model, SimOptions options)
       perception_(scene_, tags_) {
   if (!scene_.robot) throw SceneError("scene " + scene_.name + " has no robot to run skills with");
   for (const auto& o : model_.objects) scene_.object(o.name);  // throws naming the missing object
-  const auto& manual = ubot_manual_skills();
+  const auto& manual = is_dexter(scene_) ? dexter_manual_skills() : ubot_manual_skills();
   for (const auto& p : model_.programs) {
-    const bool known = p.kind == ProgramKind::Visual ? tracked_tag(p.name).has_value()
-                                                     : std::find(manual.begin(), manual.end(), p.name) != manual.end();
-    if (!known)
+    const bool known = p.kind == ProgramKind::Visual
+                           ? tracked_tag(p.name).has_value() || tracked_hue(scene_, p.name).has_value()
+                           : std::find(manual.begin(), manual.end(), p.name) != manual.end();
+    if (!known) {
+      std::string names;
+      for (const auto& m : manual) names += (names.empty() ? "" : ", ") + m;
       throw SceneError("scene " + scene_.name + " cannot run program '" + p.name +
-                       "' (visual: TRACK-tag<k>; manual: PULL, GRASP, ROTATE-X, ROTATE-Z)");
+                       "' (visual: TRACK-tag<k> or TRACK-<hue>; manual: " + names + ")");
+    }
   }
   Part table;
   table.size = scene_.table.size;
@@ -72,8 +87,9 @@ void SimWorld::place(Rng& rng, const SimPlacement& where) {
   std::uniform_real_distribution<double> ux(r.x[0], r.x[1]), uy(r.y[0], r.y[1]);
   std::uniform_real_distribution<double> jitter(-scene_.placement.yaw_jitter_rad, scene_.placement.yaw_jitter_rad);
   const auto& orientations = scene_.placement.orientations;
-  const Eigen::Quaterniond q =
-      orientations[std::uniform_int_distribution<std::size_t>(0, orientations.size() - 1)(rng)];
+  std::size_t o = std::uniform_int_distribution<std::size_t>(0, orientations.size() - 1)(rng);
+  if (where.orientation) o = *where.orientation % orientations.size();
+  const Eigen::Quaterniond q = orientations[o];
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
   pose.linear() = (Eigen::AngleAxisd(jitter(rng), Eigen::Vector3d::UnitZ()) * q).toRotationMatrix();
   const double x = ux(rng), y = uy(rng);
@@ -99,6 +115,8 @@ void SimWorld::reset(const Presentation& p, std::uint64_t seed, const SimPlaceme
                                model_.aspects[*p.aspect].name);
   }
   frame_counter_ = derive_seed(seed, 23);
+  dexter_ = {};
+  renderer_.camera().set_pan_tilt(0, 0);
   next_frame_s_ = world_->time();
   sim_start_s_ = world_->time();
   wall_start_ = std::chrono::steady_clock::now();
@@ -152,14 +170,28 @@ Observation SimWorld::observe() {
   percept_ = look();
   if (options_.on_frame) options_.on_frame(frame());
   Observation z;
-  for (std::size_t j = 0; j < model_.programs.size(); ++j)
-    if (const auto tag = tracked_tag(model_.programs[j].name); tag && model_.programs[j].kind == ProgramKind::Visual)
+  for (std::size_t j = 0; j < model_.programs.size(); ++j) {
+    const Program& p = model_.programs[j];
+    if (p.kind != ProgramKind::Visual) continue;
+    if (const auto tag = tracked_tag(p.name))
       z.readings.push_back({j, percept_.sees_tag(*tag) ? Gamma::Plus : Gamma::Minus});
+    else if (const auto hue = tracked_hue(scene_, p.name))
+      z.readings.push_back({j, percept_.largest_blob(*hue) ? Gamma::Plus : Gamma::Minus});
+  }
   return z;
 }
 
 Observation SimWorld::execute(std::size_t action) {
   const Program& program = model_.programs.at(action);
+  if (program.kind == ProgramKind::Visual && tracked_hue(scene_, program.name)) {
+    skill_ = run_track_hue(
+        *tracked_hue(scene_, program.name), renderer_.camera(), dexter_, [this] { return look(); },
+        [this] {
+          if (options_.on_frame) options_.on_frame(frame());
+        });
+    Observation z = observe();
+    return z;
+  }
   if (program.kind == ProgramKind::Visual) {
     // A fixed camera: TRACK converges at once when the tag is in view, else its reference is missing.
     Observation z = observe();
@@ -173,7 +205,7 @@ Observation SimWorld::execute(std::size_t action) {
   }
   const ObjectSpec& spec = scene_.object(model_.objects[object_].name);
   Rig rig{scene_, *world_, *robot_, body_, spec, [this] { tick(); }};
-  skill_ = run_ubot_skill(program.name, rig);
+  skill_ = is_dexter(scene_) ? run_dexter_skill(program.name, rig, dexter_) : run_ubot_skill(program.name, rig);
   Observation z = observe();
   z.readings.push_back({action, skill_.gamma()});
   return z;
@@ -214,6 +246,20 @@ std::string SimWorld::true_aspect() const {
 }
 
 std::optional<Gamma> SimWorld::true_state(std::size_t program) const {
+  if (const auto hue = tracked_hue(scene_, model_.programs.at(program).name)) {
+    // Some part of that hue faces the camera inside the image.
+    const ObjectSpec& spec = scene_.object(model_.objects[object_].name);
+    const Eigen::Isometry3d pose = world_->pose(body_);
+    for (const Part& p : spec.parts) {
+      if (hue_of(scene_.perception, p.colour) != *hue) continue;
+      const Eigen::Vector3d c = renderer_.camera().camera_from_world() * (pose * p.offset.translation());
+      if (c.z() <= 0.05) continue;
+      const Eigen::Vector2d px = renderer_.camera().project(c);
+      if (px.x() >= 0 && px.y() >= 0 && px.x() < scene_.camera.width && px.y() < scene_.camera.height)
+        return Gamma::Plus;
+    }
+    return Gamma::Minus;
+  }
   const auto tag = tracked_tag(model_.programs.at(program).name);
   if (!tag) return std::nullopt;
   const ObjectSpec& spec = scene_.object(model_.objects[object_].name);

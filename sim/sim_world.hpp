@@ -18,6 +18,7 @@
 #include "core/model/object_model.hpp"
 #include "core/util/rng.hpp"
 #include "core/world/world.hpp"
+#include "sim/dexter_skills.hpp"
 #include "sim/perception.hpp"
 #include "sim/physics_world.hpp"
 #include "sim/renderer.hpp"
@@ -100,6 +101,7 @@ class SimWorld final : public World {
   double sim_start_s_ = 0;
   Percept percept_;
   SkillResult skill_;
+  DexterState dexter_;
 };
 
 }  // namespace aspectlab::sim

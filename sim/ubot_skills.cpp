@@ -5,35 +5,15 @@
 #include <optional>
 
 #include "core/control/potential.hpp"
+#include "sim/arm_motion.hpp"
 
 namespace aspectlab::sim {
 namespace {
 
 using control::ControllerState;
 
-constexpr double kControlPeriod = 0.01;                // s
-constexpr double kWorkspace = 0.95;                    // the part of an arm's reach it can act in
-constexpr double kPhiRateEpsilon = 1e-3;               // |φ̇| below which a reach has converged (m²/s)
-constexpr double kContactLoad = 2.0;                   // N, a hand "feels" the box above this
-constexpr double kHandSpeed = 0.6, kDragSpeed = 0.15;  // m/s
-constexpr double kReachGain = 0.25, kLimitGain = 0.05, kPostureGain = 0.02, kHomeGain = 0.2;
-
-enum class MotionEnd { Converged, Stopped, TimedOut };
-
-int steps_per_period(const Rig& rig) { return std::max(1, int(std::lround(kControlPeriod / rig.world.step_s()))); }
-
-void tick(Rig& rig) {
-  rig.world.step(steps_per_period(rig));
-  if (rig.on_tick) rig.on_tick();
-}
-
-Eigen::AlignedBox3d object_bounds(const Rig& rig) {
-  return world_bounds(rig.object_spec.parts, rig.world.pose(rig.object));
-}
-
-bool in_workspace(const Rig& rig, std::size_t arm, const Eigen::Vector3d& target) {
-  return (target - rig.robot.shoulder(arm)).norm() <= kWorkspace * rig.robot.reach(arm);
-}
+constexpr double kContactLoad = 2.0;  // N, a hand "feels" the box above this
+constexpr double kDragSpeed = 0.15;   // m/s
 
 double hand_load(const Rig& rig, std::size_t arm) {
   return rig.world.contact_force(rig.robot.hand_body(arm), rig.object);
@@ -56,68 +36,6 @@ bool both_hands_hold_load(Rig& rig, int periods = 10) {
   for (const int n : loaded)
     if (2 * n < periods) return false;
   return true;
-}
-
-// Drives the hands to their targets: one Cartesian controller per hand (disjoint τ), joint
-// limits subject to both and a posture potential subject to all three (Eq. 2.3, n-fold). Ends when the summed φ is
-// quiescent, `stop` holds, or time runs out. The references move to the targets along straight lines at `speed` (m/s),
-// so the hands follow straight paths instead of the arcs a distant reference would give.
-MotionEnd move_hands(Rig& rig, const std::vector<Eigen::Vector3d>& targets, double timeout_s, std::string& trajectory,
-                     const std::function<bool()>& stop = {}, double speed = kHandSpeed) {
-  Robot& robot = rig.robot;
-  std::vector<int> all;
-  std::vector<Eigen::Vector3d> from;
-  double path = 0;
-  for (std::size_t a = 0; a < targets.size(); ++a) {
-    for (const int m : robot.motors_of(a)) all.push_back(m);
-    from.push_back(robot.hand(a));
-    path = std::max(path, (targets[a] - from.back()).norm());
-  }
-  const control::Controller limits(control::joint_limits(robot.lower_limits(), robot.upper_limits()), "q", all,
-                                   kLimitGain);
-  const control::Controller posture(control::configuration(robot.home()), "q", all, kPostureGain);
-  control::StateClassifier state(kPhiRateEpsilon, 5);
-  const double start = rig.world.time();
-  for (;;) {
-    const double along = path > 0 ? std::min(1.0, (rig.world.time() - start + kControlPeriod) * speed / path) : 1.0;
-    std::vector<control::ControlTerm> terms;
-    double phi = 0;
-    for (std::size_t a = 0; a < targets.size(); ++a) {
-      const control::Controller reach(control::cartesian_position(from[a] + along * (targets[a] - from[a])),
-                                      "hand:" + robot.spec().arms[a].name, robot.motors_of(a), kReachGain);
-      terms.push_back(*reach.evaluate(robot.hand_feedback(a)));
-      phi += terms.back().phi;
-    }
-    // posture ◁ limits ◁ (hands): the arms stay near home where the task leaves them free.
-    terms.push_back(*limits.evaluate(robot.joint_feedback()));
-    terms.push_back(*posture.evaluate(robot.joint_feedback()));
-    robot.command(control::subject_to(terms), kControlPeriod);
-    tick(rig);
-    const ControllerState p = state.update(phi, rig.world.time());
-    trajectory += control::to_char(p);
-    if (stop && stop()) return MotionEnd::Stopped;
-    if (p == ControllerState::Converged && along >= 1.0) return MotionEnd::Converged;
-    if (rig.world.time() - start > timeout_s) return MotionEnd::TimedOut;
-  }
-}
-
-// Back to the home configuration under a configuration potential.
-void go_home(Rig& rig, std::string& trajectory, double timeout_s = 2.0) {
-  Robot& robot = rig.robot;
-  std::vector<int> all(robot.motors());
-  for (std::size_t i = 0; i < all.size(); ++i) all[i] = int(i);
-  const control::Controller home(control::configuration(robot.home()), "q", all, kHomeGain);
-  control::StateClassifier state(1e-3, 5);
-  const double start = rig.world.time();
-  while (rig.world.time() - start < timeout_s) {
-    const auto t = home.evaluate(robot.joint_feedback());
-    robot.command(t->du, kControlPeriod);
-    tick(rig);
-    const ControllerState p = state.update(t->phi, rig.world.time());
-    trajectory += control::to_char(p);
-    if (p == ControllerState::Converged && t->phi < 1e-3) break;
-  }
-  robot.hold();
 }
 
 // A waypoint in front of the box, outside its sides and above it: every approach starts here,
@@ -344,17 +262,6 @@ SkillResult run_rotate(Rig& rig, const std::string& name, const Eigen::Vector3d&
 const std::vector<std::string>& ubot_manual_skills() {
   static const std::vector<std::string> names{"PULL", "GRASP", "ROTATE-X", "ROTATE-Z"};
   return names;
-}
-
-bool settle(Rig& rig, double max_s) {
-  const double start = rig.world.time();
-  int quiet = 0;
-  while (rig.world.time() - start < max_s) {
-    tick(rig);
-    quiet = rig.world.speed(rig.object) < 2e-3 && rig.world.angular_velocity(rig.object).norm() < 2e-2 ? quiet + 1 : 0;
-    if (quiet >= 5) return true;
-  }
-  return false;
 }
 
 SkillResult run_ubot_skill(const std::string& name, Rig& rig) {

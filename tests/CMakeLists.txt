@@ -28,7 +28,8 @@ aspectlab_test(db_tests db/store_test.cpp)
 
 set(ASPECTLAB_TEST_LIBS aspectlab::sim)
 aspectlab_test(sim_tests sim/tag_family_test.cpp sim/physics_world_test.cpp sim/scene_test.cpp sim/perception_test.cpp
-  sim/ubot_skills_test.cpp sim/sim_world_test.cpp)
+  sim/ubot_skills_test.cpp sim/sim_world_test.cpp
+  sim/dexter_skills_test.cpp)
 
 set(ASPECTLAB_TEST_LIBS aspectlab::server Boost::headers Threads::Threads)
 aspectlab_test(server_tests

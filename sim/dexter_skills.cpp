@@ -1,0 +1,260 @@
+#include "sim/dexter_skills.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "core/control/potential.hpp"
+
+namespace aspectlab::sim {
+namespace {
+
+using control::ControllerState;
+
+constexpr double kFingerLoad = 1.0;  // N on the feature, each finger
+constexpr double kLiftHeight = 0.15, kPullDistance = 0.15;
+constexpr double kSlowSpeed = 0.1;  // m/s, lifting and pulling
+
+// The object's part of a hue: the largest whose colour segmentation would label so.
+std::optional<std::size_t> feature_part(const Rig& rig, const std::string& hue) {
+  std::optional<std::size_t> best;
+  double best_volume = 0;
+  for (std::size_t k = 0; k < rig.object_spec.parts.size(); ++k) {
+    const Part& p = rig.object_spec.parts[k];
+    if (hue_of(rig.scene.perception, p.colour) != hue) continue;
+    const double v = p.size.prod();
+    if (v > best_volume) {
+      best_volume = v;
+      best = k;
+    }
+  }
+  return best;
+}
+
+struct GraspPose {
+  Eigen::Vector3d point;  // where the fingertips close
+  Eigen::Matrix3d palm;   // world from palm: z up, x the closing direction
+};
+
+// A top grasp on a part: close across a long part, along a short one (its ends fit the hand).
+GraspPose grasp_pose(const Rig& rig, std::size_t part_index) {
+  const Part& part = rig.object_spec.parts[part_index];
+  const Eigen::Isometry3d T = rig.world.pose(rig.object) * part.offset;
+  const GripperSpec& g = *rig.robot.spec().arms[0].gripper;
+  // The part's long axis (a cylinder's is its z) and whether it fits between the fingers.
+  Eigen::Index longest;
+  part.size.maxCoeff(&longest);
+  const Eigen::Index axis_index = part.shape == Part::Shape::Cylinder ? 2 : longest;
+  Eigen::Vector3d axis = T.linear().col(axis_index);
+  axis.z() = 0;
+  if (axis.norm() < 1e-6) axis = Eigen::Vector3d::UnitX();
+  axis.normalize();
+  const bool fits_along = part.size(axis_index) < g.opening - 0.02;
+  Eigen::Vector3d close = fits_along ? axis : Eigen::Vector3d(-axis.y(), axis.x(), 0);
+  if (close.x() < 0) close = -close;  // of the two, the one nearer the wrist's rest: less turning
+  GraspPose p;
+  p.point = T.translation();
+  if (!fits_along) {
+    // Across a long part, as near the object's centre of mass as the fingers fit on it: the grip
+    // then carries the weight without having to stop the object turning about the fingers.
+    const Eigen::Vector3d along = T.linear().col(axis_index);
+    const double half = part.size(axis_index) / 2 - g.finger.y() / 2 - 0.01;
+    const double s = std::clamp((rig.world.centre_of_mass(rig.object) - p.point).dot(along), -half, half);
+    p.point += s * along;
+  }
+  p.point.z() = std::max(p.point.z(), 0.03);
+  p.palm.col(0) = close;
+  p.palm.col(2) = Eigen::Vector3d::UnitZ();
+  p.palm.col(1) = p.palm.col(2).cross(close);
+  return p;
+}
+
+Eigen::Vector3d wrist_for(const Rig& rig, const Eigen::Vector3d& grasp_point) {
+  const GripperSpec& g = *rig.robot.spec().arms[0].gripper;
+  return grasp_point + Eigen::Vector3d(0, 0, g.palm.z() + 0.6 * g.finger.z());
+}
+
+double finger_load(const Rig& rig, int finger, std::size_t part) {
+  return rig.world.contact_force(finger, rig.object, part);
+}
+
+bool holds(const Rig& rig, std::size_t part) {
+  const auto f = rig.robot.fingers(0);
+  return finger_load(rig, f[0], part) >= kFingerLoad && finger_load(rig, f[1], part) >= kFingerLoad;
+}
+
+bool holds_over(Rig& rig, std::size_t part, int periods = 10) {
+  int n = 0;
+  for (int k = 0; k < periods; ++k) {
+    tick(rig);
+    n += holds(rig, part);
+  }
+  return 2 * n >= periods;
+}
+
+void open_and_retreat(Rig& rig, DexterState& state, std::string& trajectory) {
+  rig.robot.grip(0, false);
+  for (int k = 0; k < 30; ++k) tick(rig);
+  state.holding.reset();
+  move_hands(rig, {rig.robot.hand(0) + Eigen::Vector3d(0, 0, 0.12)}, 1.5, trajectory);
+  go_home(rig, trajectory, 2.5);
+}
+
+SkillResult run_grasp(Rig& rig, DexterState& state, const std::string& hue) {
+  SkillResult out;
+  out.name = "GRASP-" + hue;
+  if (state.holding) open_and_retreat(rig, state, out.trajectory);
+  const auto part = feature_part(rig, hue);
+  if (!part) {
+    out.state = ControllerState::NoReference;
+    out.reason = "the object has no " + hue + " feature";
+    return out;
+  }
+  const GraspPose g = grasp_pose(rig, *part);
+  const Eigen::Vector3d at = wrist_for(rig, g.point), above = at + Eigen::Vector3d(0, 0, 0.12);
+  if (!in_workspace(rig, 0, at)) {
+    out.state = ControllerState::NoReference;
+    out.reason = "the " + hue + " feature is outside the arm's workspace";
+    return out;
+  }
+  rig.robot.grip(0, false);
+  rig.robot.set_palm_target(0, g.palm);
+  if (move_hands(rig, {above}, 4.0, out.trajectory) == MotionEnd::TimedOut ||
+      move_hands(rig, {at}, 2.0, out.trajectory, {}, kSlowSpeed) == MotionEnd::TimedOut) {
+    out.state = ControllerState::Transient;
+    out.reason = "could not reach above the " + hue + " feature";
+    open_and_retreat(rig, state, out.trajectory);
+    return out;
+  }
+  rig.robot.grip(0, true);
+  for (int k = 0; k < 60; ++k) tick(rig);  // the fingers close and the load builds
+  if (!holds_over(rig, *part)) {
+    out.state = ControllerState::NoReference;
+    out.reason = "the fingers closed without a load on the " + hue + " feature";
+    open_and_retreat(rig, state, out.trajectory);
+    return out;
+  }
+  state.holding = hue;
+  out.state = ControllerState::Converged;
+  out.reason = "holding the " + hue + " feature (" +
+               std::to_string(int(finger_load(rig, rig.robot.fingers(0)[0], *part))) + " N, " +
+               std::to_string(int(finger_load(rig, rig.robot.fingers(0)[1], *part))) + " N)";
+  return out;
+}
+
+SkillResult run_pull(Rig& rig, DexterState& state) {
+  SkillResult out;
+  out.name = "PULL";
+  if (!state.holding) {
+    out.state = ControllerState::NoReference;
+    out.reason = "nothing grasped to pull";
+    return out;
+  }
+  const Eigen::Vector3d start = rig.world.pose(rig.object).translation();
+  const Eigen::Vector3d toward = Eigen::Vector3d(0, -kPullDistance, 0);
+  const MotionEnd m = move_hands(rig, {rig.robot.hand(0) + toward}, 4.0, out.trajectory, {}, kSlowSpeed);
+  const double moved = start.y() - rig.world.pose(rig.object).translation().y();
+  open_and_retreat(rig, state, out.trajectory);
+  settle(rig, 1.0);
+  out.state =
+      m != MotionEnd::TimedOut && moved > 0.6 * kPullDistance ? ControllerState::Converged : ControllerState::Transient;
+  out.reason = "the object came " + std::to_string(int(std::lround(moved * 100))) + " cm nearer";
+  return out;
+}
+
+SkillResult run_lift(Rig& rig, DexterState& state) {
+  SkillResult out;
+  out.name = "LIFT";
+  if (!state.holding) {
+    out.state = ControllerState::NoReference;
+    out.reason = "nothing grasped to lift";
+    return out;
+  }
+  const Eigen::Vector3d up = rig.robot.hand(0) + Eigen::Vector3d(0, 0, kLiftHeight);
+  move_hands(rig, {up}, 4.0, out.trajectory, {}, kSlowSpeed);
+  for (int k = 0; k < 50; ++k) tick(rig);  // hold it up for half a second
+  // The world decides: the object's lowest point is well above the table.
+  const double clearance = object_bounds(rig).min().z();
+  const bool lifted = clearance > 0.05;
+  const double tilt_deg =
+      std::acos(std::clamp(rig.world.pose(rig.object).linear()(2, 2), -1.0, 1.0)) * 180 / std::numbers::pi;
+
+  move_hands(rig, {up - Eigen::Vector3d(0, 0, kLiftHeight - 0.01)}, 4.0, out.trajectory, {}, kSlowSpeed);
+  open_and_retreat(rig, state, out.trajectory);
+  settle(rig, 1.5);
+  out.state = lifted ? ControllerState::Converged : ControllerState::Transient;
+  out.reason = lifted ? "the object rose " + std::to_string(int(std::lround(clearance * 100))) + " cm off the table"
+                      : "the object stayed on the table: it slipped from the fingers (tilted " +
+                            std::to_string(int(tilt_deg)) + " degrees)";
+  return out;
+}
+
+}  // namespace
+
+const std::vector<std::string>& dexter_manual_skills() {
+  static const std::vector<std::string> names{"GRASP-red", "GRASP-wood", "PULL", "LIFT"};
+  return names;
+}
+
+bool is_dexter_skill(const std::string& name) {
+  const auto& n = dexter_manual_skills();
+  return std::find(n.begin(), n.end(), name) != n.end() || name.rfind("GRASP-", 0) == 0;
+}
+
+SkillResult run_dexter_skill(const std::string& name, Rig& rig, DexterState& state) {
+  const double start = rig.world.time();
+  SkillResult r;
+  if (name.rfind("GRASP-", 0) == 0)
+    r = run_grasp(rig, state, name.substr(6));
+  else if (name == "PULL")
+    r = run_pull(rig, state);
+  else if (name == "LIFT")
+    r = run_lift(rig, state);
+  else
+    throw std::invalid_argument("no Dexter skill '" + name + "'; known: GRASP-<hue>, PULL, LIFT, TRACK-<hue>");
+  r.duration_s = rig.world.time() - start;
+  return r;
+}
+
+SkillResult run_track_hue(const std::string& hue, PinholeCamera& camera, DexterState& state,
+                          const std::function<Percept()>& look, const std::function<void()>& on_frame) {
+  SkillResult out;
+  out.name = "TRACK-" + hue;
+  const CameraSpec& c = camera.spec();
+  // φ = ½|(centroid - centre)/scale|² over (pan, tilt); at small angles ∂(u,v)/∂(pan,tilt) = diag(-fx, fy).
+  const control::Controller track(control::image_centroid({c.cx, c.cy}, 0.25 * c.width), "blob:" + hue, {0, 1}, 0.5);
+  control::StateClassifier p(0.02, 3);
+  const double period = 1.0 / 15;  // the head servos at the camera's rate
+  for (int k = 0; k < 40; ++k) {
+    const Percept seen = look();
+    const HueBlob* blob = seen.largest_blob(hue);
+    std::optional<control::Feedback> sigma;
+    if (blob) {
+      Eigen::MatrixXd J(2, 2);
+      J << -c.fx, 0, 0, c.fy;
+      sigma = control::Feedback{Eigen::Vector2d(blob->centroid.x, blob->centroid.y), J};
+    }
+    const auto term = track.evaluate(sigma);
+    const ControllerState s = p.update(term ? std::optional<double>(term->phi) : std::nullopt, k * period);
+    out.trajectory += control::to_char(s);
+    if (!term) {
+      out.state = s;
+      out.reason = "no " + hue + " blob in view";
+      return out;
+    }
+    state.pan = std::clamp(state.pan + term->du(0), c.pan_limits[0], c.pan_limits[1]);
+    state.tilt = std::clamp(state.tilt + term->du(1), c.tilt_limits[0], c.tilt_limits[1]);
+    camera.set_pan_tilt(state.pan, state.tilt);
+    if (on_frame) on_frame();
+    if (s == ControllerState::Converged && term->phi < 1e-3) {
+      out.state = s;
+      out.reason = "the " + hue + " blob is centred";
+      return out;
+    }
+  }
+  out.state = ControllerState::Transient;
+  out.reason = "the " + hue + " blob is still moving in the image";
+  return out;
+}
+
+}  // namespace aspectlab::sim

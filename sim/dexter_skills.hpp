@@ -1,0 +1,41 @@
+// The Dexter scenario's skills (Sec. 3.2): a pan/tilt camera head and an arm with a parallel
+// gripper, acting on objects with hue features (the mallet's red handle and wooden head).
+//   TRACK-<hue>  servo the head so the hue's largest blob sits at the image centre: an image
+//                centroid potential over (pan, tilt) with J from the intrinsics (Eqs. 2.1-2.2);
+//                '-' when no blob of the hue is in view.
+//   GRASP-<hue>  a top grasp on the object's part of that hue: reach above it with the palm
+//                turned to straddle it (across a long part, as near the object's centre of mass
+//                as the fingers fit; along a short one), descend, close the fingers with their
+//                force limit; '1' when both fingers carry a load on that part.
+//   PULL         draw the grasped feature 15 cm toward the robot along the table, then let go.
+//   LIFT         raise the grasped feature 15 cm; '1' only if the object left the table. A head
+//                grasp slips: the fingers' friction on varnished wood cannot carry the mallet.
+// A reference outside the arm's workspace, or no grasp to pull or lift, ends in '-'.
+#pragma once
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "sim/arm_motion.hpp"
+#include "sim/perception.hpp"
+#include "sim/renderer.hpp"
+#include "sim/skill.hpp"
+
+namespace aspectlab::sim {
+
+// What the robot holds and where its head looks, across skills of one trial.
+struct DexterState {
+  std::optional<std::string> holding;  // the hue of the grasped feature
+  double pan = 0, tilt = 0;
+};
+
+const std::vector<std::string>& dexter_manual_skills();  // GRASP-red, GRASP-wood, PULL, LIFT
+bool is_dexter_skill(const std::string& name);
+SkillResult run_dexter_skill(const std::string& name, Rig& rig, DexterState& state);
+
+// TRACK-<hue> with the head: `look` renders and perceives with the camera where it points now.
+SkillResult run_track_hue(const std::string& hue, PinholeCamera& camera, DexterState& state,
+                          const std::function<Percept()>& look, const std::function<void()>& on_frame);
+
+}  // namespace aspectlab::sim

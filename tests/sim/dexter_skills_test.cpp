@@ -1,0 +1,102 @@
+// The Dexter skills in physics (Sec. 3.2): the mallet lifts from a handle grasp and slips from a
+// head grasp, for the physical reason the dissertation gives (too little friction on the wood);
+// the handle-out-of-reach presentation needs GRASP-wood, PULL, then GRASP-red.
+#include "sim/dexter_skills.hpp"
+
+#include <gtest/gtest.h>
+
+#include <map>
+#include <set>
+
+#include "core/model/model_json.hpp"
+#include "sim/sim_world.hpp"
+
+namespace aspectlab::sim {
+namespace {
+
+const std::string kData = std::string(ASPECTLAB_SOURCE_DIR) + "/data";
+
+struct Mallet {
+  Scene scene = load_scene(kData + "/scenes/mallet.json");
+  ObjectModel model = load_model(kData + "/models/mallet.json");
+  SimWorld world{scene, model};
+  char run(const std::string& skill) {
+    world.execute(*model.find_program(skill));
+    return control::to_char(world.last_skill().state);
+  }
+  void present(const std::string& region, std::size_t orientation, std::uint64_t seed) {
+    world.reset({}, seed, {region, orientation});
+  }
+};
+
+Mallet& mallet() {
+  static Mallet m;
+  return m;
+}
+
+TEST(DexterSkills, LiftAfterAHandleGraspRaisesTheMallet) {
+  Mallet& m = mallet();
+  for (std::uint64_t seed = 1; seed <= 10; ++seed) {
+    m.present("in-reach", 0, seed);
+    ASSERT_EQ(m.run("GRASP-red"), '1') << "seed " << seed << ": " << m.world.last_skill().reason;
+    EXPECT_EQ(m.run("LIFT"), '1') << "seed " << seed << ": " << m.world.last_skill().reason;
+  }
+}
+
+TEST(DexterSkills, LiftAfterAHeadGraspSlips) {
+  Mallet& m = mallet();
+  for (std::uint64_t seed = 1; seed <= 10; ++seed) {
+    m.present("in-reach", 0, seed);
+    ASSERT_EQ(m.run("GRASP-wood"), '1') << "seed " << seed << ": the head can be grasped";
+    EXPECT_NE(m.run("LIFT"), '1') << "seed " << seed;
+    EXPECT_NE(m.world.last_skill().reason.find("slipped"), std::string::npos) << m.world.last_skill().reason;
+  }
+}
+
+TEST(DexterSkills, AHandleOutOfReachIsReachedByPullingTheHead) {
+  Mallet& m = mallet();
+  for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+    m.present("handle-out-of-reach", 1, seed);
+    EXPECT_EQ(m.run("GRASP-red"), '-') << "seed " << seed;
+    EXPECT_EQ(m.run("LIFT"), '-') << "nothing is held";
+    const double y0 = m.world.object_pose().translation().y();
+    EXPECT_EQ(m.run("GRASP-wood"), '1') << "seed " << seed;
+    EXPECT_EQ(m.run("PULL"), '1') << "seed " << seed << ": " << m.world.last_skill().reason;
+    EXPECT_LT(m.world.object_pose().translation().y(), y0 - 0.09);
+    EXPECT_EQ(m.run("GRASP-red"), '1') << "seed " << seed << ": in reach after the pull";
+    EXPECT_EQ(m.run("LIFT"), '1') << "seed " << seed << ": " << m.world.last_skill().reason;
+  }
+}
+
+TEST(DexterSkills, TrackCentresTheHuesBlobWithThePanTiltHead) {
+  Mallet& m = mallet();
+  m.present("in-reach", 0, 3);
+  for (const std::string hue : {"red", "wood"}) {
+    EXPECT_EQ(m.run("TRACK-" + hue), '1') << m.world.last_skill().reason;
+    const HueBlob* b = m.world.last_percept().largest_blob(hue);
+    ASSERT_NE(b, nullptr);
+    EXPECT_NEAR(b->centroid.x, m.scene.camera.cx, 25) << hue;
+    EXPECT_NEAR(b->centroid.y, m.scene.camera.cy, 25) << hue;
+    EXPECT_EQ(m.world.true_state(*m.model.find_program("TRACK-" + hue)), Gamma::Plus);
+  }
+}
+
+TEST(DexterSkills, TheFourObjectsShowTheirHueFeatures) {
+  const Scene s = load_scene(kData + "/scenes/four-objects.json");
+  TagFamily family;
+  Renderer renderer(s, family);
+  Perception perception(s, family);
+  const std::map<std::string, std::set<std::string>> expected{
+      {"crimper", {"red"}}, {"mallet", {"red", "wood"}}, {"hammer", {"wood"}}, {"toy", {"red", "yellow", "blue"}}};
+  for (const ObjectSpec& o : s.objects) {
+    Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+    const Eigen::AlignedBox3d b = world_bounds(o.parts, T);
+    T.translation() = Eigen::Vector3d(0, 0.36, 0) - Eigen::Vector3d(b.center().x(), b.center().y(), b.min().z());
+    std::set<std::string> seen;
+    for (const auto& blob : perception.perceive(renderer.render({{&o.parts, T, nullptr}})).blobs) seen.insert(blob.hue);
+    EXPECT_EQ(seen, expected.at(o.name)) << o.name;
+  }
+}
+
+}  // namespace
+}  // namespace aspectlab::sim
