@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <map>
+
 #include "db/migrations.hpp"
 #include "db/sqlite.hpp"
 #include "test_client.hpp"
@@ -44,7 +46,7 @@ TEST_F(Api, HealthzReportsTheSchemaAndScenarios) {
   const json j = r.json();
   EXPECT_EQ(j["status"], "ok");
   EXPECT_EQ(j["schema_version"], int(aspectlab::db::migrations().size()));
-  EXPECT_EQ(j["scenarios"], json::array({"two-boxes"}));
+  EXPECT_EQ(j["scenarios"], json::array({"mallet", "two-boxes"}));
 }
 
 TEST_F(Api, ServesTheOpenApiDocument) {
@@ -55,10 +57,14 @@ TEST_F(Api, ServesTheOpenApiDocument) {
 
 TEST_F(Api, ListsScenariosAndPlanners) {
   const json s = http(port(), "GET", "/api/v1/scenarios").json();
-  ASSERT_EQ(s["scenarios"].size(), 1u);
-  EXPECT_EQ(s["scenarios"][0]["name"], "two-boxes");
-  EXPECT_EQ(s["scenarios"][0]["objects"], json::array({"box1", "box2"}));
-  EXPECT_GT(s["scenarios"][0]["model_id"].get<int>(), 0);
+  std::map<std::string, json> by_name;
+  for (const auto& e : s["scenarios"]) by_name[e["name"]] = e;
+  ASSERT_EQ(by_name.size(), 2u);  // every model under data/models
+  const json& boxes = by_name.at("two-boxes");
+  EXPECT_EQ(boxes["objects"], json::array({"box1", "box2"}));
+  EXPECT_GT(boxes["model_id"].get<int>(), 0);
+  EXPECT_EQ(boxes["worlds"], json::array({"model", "sim"}));  // data/scenes/two-boxes.json
+  EXPECT_EQ(by_name.at("mallet")["worlds"], json::array({"model", "sim"}));
   const json p = http(port(), "GET", "/api/v1/planners").json();
   std::set<std::string> names;
   for (const auto& e : p["planners"]) names.insert(e["name"]);
@@ -220,9 +226,11 @@ TEST_F(Api, TrialsArePagedAndFiltered) {
 
 TEST_F(Api, ModelsAreServedByVersion) {
   const json list = http(port(), "GET", "/api/v1/models").json();
-  ASSERT_GE(list["models"].size(), 1u);
-  const json m0 = list["models"][0];
-  EXPECT_EQ(m0["name"], "two-boxes");
+  ASSERT_GE(list["models"].size(), 2u);
+  json m0;
+  for (const auto& e : list["models"])
+    if (e["name"] == "two-boxes") m0 = e;
+  ASSERT_FALSE(m0.is_null());
   EXPECT_EQ(m0["version"], 1);
   const json m = http(port(), "GET", "/api/v1/models/" + std::to_string(m0["id"].get<int>())).json();
   EXPECT_EQ(m["model"]["format"], "aspectlab.model/1");

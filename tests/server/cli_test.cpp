@@ -185,7 +185,8 @@ TEST(Cli, SimRunReportsEveryStepAndWritesAnnotatedFrames) {
   // The tags reported are what TRACK reads: γ(TRACK-tagk) = + exactly for the detected k.
   for (const auto& s : j["steps"])
     for (int k = 1; k <= 5; ++k) {
-      const bool detected = std::find(s["tags_detected"].begin(), s["tags_detected"].end(), k) != s["tags_detected"].end();
+      const bool detected =
+          std::find(s["tags_detected"].begin(), s["tags_detected"].end(), k) != s["tags_detected"].end();
       EXPECT_EQ(s["gamma"]["TRACK-tag" + std::to_string(k)] == "+", detected);
     }
   int pngs = 0;
