@@ -6,6 +6,7 @@ add_library(aspectlab_core
   control/controller.cpp
   control/controller_state.cpp
   belief/bayes_filter.cpp
+  belief/particle_filter.cpp
   plan/information.cpp
   plan/mi_planner.cpp
   plan/planner_registry.cpp

@@ -94,7 +94,7 @@ int main(int argc, char** argv) {
   std::string planner_help = "planner:";
   for (const auto& p : planner_names()) planner_help += " " + p.name;
   box->add_option("--planner", bo.planner, planner_help)->capture_default_str();
-  box->add_option("--filter", bo.filter, "belief filter: bayes")->capture_default_str();
+  box->add_option("--filter", bo.filter, "belief filter: bayes (exact) | particles")->capture_default_str();
   box->add_option("--trials", bo.trials, "number of trials")->check(CLI::Range(1, 1000000))->capture_default_str();
   box->add_option("--seed", bo.seed, "root seed; trial i uses a seed derived from it")->capture_default_str();
   box->add_option("--max-actions", bo.max_actions, "action budget per trial")

@@ -56,6 +56,11 @@ RecognizeRequest parse_recognize_request(const json& body, const Catalog& catalo
   r.scenario = f.required_string("scenario");
   r.planner = f.string("planner").value_or("mi");
   r.filter = f.string("filter").value_or("bayes");
+  if (const auto belief = f.string("belief")) {  // "exact" | "particles": the same choice by its other name
+    if (*belief != "exact" && *belief != "particles")
+      throw ApiError(422, "unknown_filter", "no belief '" + *belief + "'; known: exact, particles", "/belief");
+    r.filter = *belief == "exact" ? "bayes" : "particles";
+  }
   r.world = f.string("world").value_or("model");
   r.object = f.string("object");
   const auto seed = f.integer("seed", 0, INT64_MAX);

@@ -1,6 +1,7 @@
 // The BeliefFilter seam (DESIGN.md, "The one loop"): a recursive state estimator that
 // predicts through an action (Eq. 4.1) and corrects with an observation (Eq. 4.2).
 #pragma once
+#include <cstdint>
 #include <string>
 
 #include "core/belief/belief.hpp"
@@ -12,6 +13,7 @@ class BeliefFilter {
  public:
   virtual ~BeliefFilter() = default;
   virtual std::string name() const = 0;
+  virtual void seed(std::uint64_t) {}            // a sampling filter's draws come from the trial's seed
   virtual void reset() = 0;                      // back to the model's prior
   virtual void predict(std::size_t action) = 0;  // Eq. 4.1
   // Eq. 4.2. Returns false, leaving the belief as predicted, when the model gives the

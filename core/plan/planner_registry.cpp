@@ -1,6 +1,7 @@
 #include "core/plan/planner_registry.hpp"
 
 #include "core/belief/bayes_filter.hpp"
+#include "core/belief/particle_filter.hpp"
 #include "core/plan/mi_planner.hpp"
 #include "core/plan/pomdp_planner.hpp"
 #include "core/plan/random_planner.hpp"
@@ -19,7 +20,9 @@ const std::vector<NamedEntry>& planner_names() {
 }
 
 const std::vector<NamedEntry>& filter_names() {
-  static const std::vector<NamedEntry> names = {{"bayes", "exact discrete Bayes filter (Eqs. 4.1-4.2)"}};
+  static const std::vector<NamedEntry> names = {
+      {"bayes", "exact discrete Bayes filter (Eqs. 4.1-4.2); also called exact"},
+      {"particles", "particle filter: sequential importance resampling over (object, aspect), 2000 particles"}};
   return names;
 }
 
@@ -50,7 +53,8 @@ std::unique_ptr<Planner> make_planner(const std::string& name, const ObjectModel
 }
 
 std::unique_ptr<BeliefFilter> make_filter(const std::string& name, const ObjectModel& m) {
-  if (name == "bayes") return std::make_unique<BayesFilter>(m);
+  if (name == "bayes" || name == "exact") return std::make_unique<BayesFilter>(m);
+  if (name == "particles") return std::make_unique<ParticleFilter>(m);
   return nullptr;
 }
 

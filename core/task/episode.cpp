@@ -32,6 +32,7 @@ EpisodeResult run_episode(World& world, BeliefFilter& filter, Planner& planner, 
                           const Presentation& presentation, std::uint64_t seed, const EpisodeConfig& config) {
   Rng planner_rng = make_rng(seed, Stream::Planner);
   world.reset(presentation, seed);
+  filter.seed(derive_seed(seed, static_cast<std::uint64_t>(Stream::Filter)));
   filter.reset();
 
   Observation z = world.observe();

@@ -27,7 +27,7 @@ constexpr std::uint64_t trial_seed(std::uint64_t batch_root, std::uint64_t i) {
 }
 
 // Named streams, so adding a consumer never shifts another's draws.
-enum class Stream : std::uint64_t { Presentation = 1, World = 2, Planner = 3 };
+enum class Stream : std::uint64_t { Presentation = 1, World = 2, Planner = 3, Filter = 4 };
 
 inline Rng make_rng(std::uint64_t root, Stream s) { return Rng(derive_seed(root, static_cast<std::uint64_t>(s))); }
 

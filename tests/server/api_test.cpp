@@ -306,6 +306,8 @@ INSTANTIATE_TEST_SUITE_P(
                 "unknown_object", "/object"},
         BadTask{"unknown_world", R"({"kind": "recognize", "scenario": "two-boxes", "world": "moon"})", 422,
                 "unknown_world", "/world"},
+        BadTask{"unknown_belief", R"({"kind": "recognize", "scenario": "two-boxes", "belief": "kalman"})", 422,
+                "unknown_filter", "/belief"},
         BadTask{"frame_rate_range",
                 R"({"kind": "recognize", "scenario": "two-boxes", "world": "sim", "frame_rate": 500})", 422,
                 "invalid_value", "/frame_rate"}),

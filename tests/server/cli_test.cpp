@@ -204,6 +204,15 @@ TEST(Cli, SimRunRefusesAnUnknownSkillWithStatusTwo) {
   EXPECT_NE(s.err.find("nowhere.json: cannot read the scene file"), std::string::npos) << s.err;
 }
 
+TEST(Cli, BoxRecognitionRunsWithTheParticleFilter) {
+  const CliRun r = run("experiment box-recognition --filter particles --planner mi --trials 50 --seed 1 --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const CliRun e = run("experiment box-recognition --filter bayes --planner mi --trials 50 --seed 1 --json");
+  const json p = json::parse(r.out), x = json::parse(e.out);
+  // The same planner on the same seeds: accuracy within sampling error of the exact filter's.
+  EXPECT_NEAR(p["accuracy"].get<double>(), x["accuracy"].get<double>(), 0.12);
+}
+
 TEST(Cli, BoxRecognitionRunsInTheSimWorld) {
   const CliRun r = run("experiment box-recognition --world sim --planner mi --trials 6 --seed 2 --json");
   ASSERT_EQ(r.status, 0) << r.err;
