@@ -1,6 +1,8 @@
 # aspectlab::core — the engine: pure C++ on Eigen; no I/O but model files.
 add_library(aspectlab_core
   model/model_json.cpp
+  model/atg.cpp
+  plan/atg_planner.cpp
   control/pseudo_inverse.cpp
   control/potential.cpp
   control/controller.cpp

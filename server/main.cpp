@@ -17,6 +17,7 @@
 #include "server/experiments.hpp"
 #include "server/net.hpp"
 #include "server/pomdp_commands.hpp"
+#include "server/model_commands.hpp"
 #include "server/sim_commands.hpp"
 #include "server/worlds.hpp"
 
@@ -182,6 +183,23 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--data", run_o.data_dir, "data directory")->capture_default_str();
   run_cmd->add_flag("--json", run_o.json, "print one JSON object");
 
+  ModelShowOptions mo;
+  mo.data_dir = default_data_dir().string();
+  auto* model_cmd = app.add_subcommand("model", "object models: show one, export its Aspect Transition Graph");
+  model_cmd->require_subcommand(1);
+  auto* show_cmd = model_cmd->add_subcommand("show", "print a model's programs, aspects and transitions");
+  auto* atg_cmd = model_cmd->add_subcommand("atg", "write an object's Aspect Transition Graph (DOT or JSON) on stdout");
+  for (auto* c : {show_cmd, atg_cmd}) {
+    c->add_option("model", mo.model, "a model file, a name under data/models, or a stored model id (with --db)")->required();
+    c->add_option("--db", mo.db, "the store to read a model id from");
+    c->add_option("--data", mo.data_dir, "data directory")->capture_default_str();
+  }
+  atg_cmd->add_option("--object", mo.object, "the object (default: the model's first)");
+  atg_cmd->add_option("--format", mo.format, "dot | json")->check(CLI::IsMember({"dot", "json"}))->capture_default_str();
+  atg_cmd->add_option("--min-p", mo.min_probability, "drop edges less likely than this")
+      ->check(CLI::Range(0.0, 1.0))
+      ->capture_default_str();
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) { return app.exit(e); } catch (const CLI::CallForVersion& e) {
@@ -196,6 +214,8 @@ int main(int argc, char** argv) {
     if (solve_cmd->parsed()) return run_solve(solve_o);
     if (export_cmd->parsed()) return run_export_pomdp(eo);
     if (sim_cmd->parsed()) return run_simulate(sim_o);
+    if (show_cmd->parsed()) return run_model_show(mo);
+    if (atg_cmd->parsed()) return run_model_atg(mo);
     if (run_cmd->parsed()) {
       std::stringstream list_in(action_list);
       for (std::string a; std::getline(list_in, a, ',');)

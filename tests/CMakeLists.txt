@@ -11,6 +11,7 @@ endfunction()
 set(ASPECTLAB_TEST_LIBS aspectlab::core)
 aspectlab_test(core_tests
   core/model/model_json_test.cpp
+  core/model/atg_test.cpp
   core/control/controller_test.cpp
   core/belief/bayes_filter_test.cpp
   core/belief/particle_filter_test.cpp

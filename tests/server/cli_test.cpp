@@ -223,3 +223,24 @@ TEST(Cli, BoxRecognitionRunsInTheSimWorld) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(Cli, ModelShowAndAtgPrintAModelAndItsGraph) {
+  const CliRun show = run("model show two-boxes");
+  ASSERT_EQ(show.status, 0) << show.err;
+  EXPECT_NE(show.out.find("near:tag1+tag4"), std::string::npos);
+  EXPECT_NE(show.out.find("-ROTATE-X->"), std::string::npos);
+  const CliRun dot = run("model atg mallet --format dot");
+  ASSERT_EQ(dot.status, 0) << dot.err;
+  EXPECT_EQ(dot.out.rfind("digraph", 0), 0u);
+  const CliRun j = run("model atg two-boxes --object box2 --format json --min-p 0.2");
+  ASSERT_EQ(j.status, 0) << j.err;
+  const json g = json::parse(j.out);
+  EXPECT_EQ(g["object"], "box2");
+  for (const auto& e : g["edges"]) EXPECT_GE(e["p"].get<double>(), 0.2);
+  EXPECT_EQ(run("model atg two-boxes --object box9").status, 2);
+  EXPECT_EQ(run("model show 3").status, 2);  // an id needs --db
+}
+
+}  // namespace
