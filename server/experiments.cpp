@@ -5,14 +5,17 @@
 #include <memory>
 
 #include "core/experiment/recognition_experiment.hpp"
+#include "core/model/atg.hpp"
 #include "core/model/model_json.hpp"
 #include "core/plan/object_pomdp.hpp"
 #include "core/plan/pomdp_planner.hpp"
 #include "core/pomdp/pomdp_format.hpp"
+#include "core/task/atg_task.hpp"
 #include "db/trial_recorder.hpp"
 #include "server/catalog.hpp"
 #include "server/policy_cache.hpp"
 #include "server/worlds.hpp"
+#include "sim/sim_world.hpp"
 
 namespace aspectlab::server {
 
@@ -24,6 +27,8 @@ const std::vector<NamedEntry>& experiment_names() {
        "uBot two-box recognition (Sec. 4.4.1, 5.2.2) on the model or sim world: accuracy, mean actions, confusion "
        "matrix"},
       {"box-goal", "uBot goal task (Sec. 5.2.1): act until a goal program state (e.g. tag 4 seen) holds; success rate"},
+      {"mallet-lift",
+       "Dexter lifts the mallet from both presentations by planning on its ATG in the sim world (Figs. 3.4-3.5)"},
   };
   return names;
 }
@@ -235,6 +240,87 @@ int run_box_goal(const BoxGoalOptions& o) {
         "trials)\n",
         o.planner.c_str(), out["goal"].get<std::string>().c_str(), o.object.c_str(), o.trials,
         out["success_rate"].get<double>(), out["mean_steps"].get<double>());
+  return 0;
+}
+
+int run_mallet_lift(const MalletLiftOptions& o) {
+  const auto model = load_named_model(o.model, o.data_dir);
+  const auto lift = model->find_program("LIFT");
+  if (!lift) throw std::invalid_argument("--model: '" + model->name + "' has no LIFT program");
+  const Atg atg = build_atg(*model, 0);
+  sim::SimWorld world(sim::load_scene(scene_file(o.data_dir, o.scene)), *model);
+  auto filter = make_filter(o.filter, *model);
+  if (!filter) throw std::invalid_argument("unknown filter '" + o.filter + "'");
+  std::unique_ptr<db::Store> store;
+  std::optional<std::int64_t> model_id, experiment_id;
+  const json parameters = {
+      {"seed", o.seed}, {"model", model->name}, {"scene", o.scene}, {"filter", o.filter}, {"world", "sim"}};
+  if (o.db) {
+    store = std::make_unique<db::Store>(*o.db);
+    model_id = store->put_model(model->name, "file:" + o.model, model_to_json(*model));
+    experiment_id = store->begin_experiment("mallet-lift", parameters);
+  }
+  struct Presentation_ {
+    std::string name, region;
+    std::size_t orientation;
+  };
+  const std::vector<Presentation_> presentations{{"in-reach", "in-reach", 0},
+                                                 {"handle-out-of-reach", "handle-out-of-reach", 1}};
+  json runs = json::array();
+  int index = 0;
+  for (const auto& p : presentations) {
+    const std::uint64_t seed = trial_seed(o.seed, std::uint64_t(index++));
+    world.reset({std::size_t(0), std::nullopt}, seed, {p.region, p.orientation});
+    NullSink null_sink;
+    std::unique_ptr<db::TrialRecorder> recorder;
+    json trial_parameters = parameters;
+    trial_parameters["presentation"] = p.name;
+    if (store)
+      recorder = std::make_unique<db::TrialRecorder>(
+          *store, *model, batch_trial(experiment_id, model_id, model->name, "atg", trial_parameters, seed));
+    EventSink& sink = recorder ? static_cast<EventSink&>(*recorder) : null_sink;
+    filter->seed(derive_seed(seed, static_cast<std::uint64_t>(Stream::Filter)));
+    const AtgTaskResult r = run_atg_task(world, *filter, *model, atg, *lift, sink);
+    json plan = json::array(), believed = json::array();
+    for (const std::size_t a : r.executed) plan.push_back(model->programs[a].name);
+    for (const auto& b : r.believed) believed.push_back(b);
+    const bool lifted = r.goal_observed && world.last_skill().name == "LIFT" &&
+                        world.last_skill().state == control::ControllerState::Converged;
+    runs.push_back({{"presentation", p.name},
+                    {"plan", plan},
+                    {"lifted", lifted},
+                    {"replans", r.replans},
+                    {"believed_aspects", believed},
+                    {"seed", seed},
+                    {"last_skill", world.last_skill().reason}});
+    if (recorder) {
+      EpisodeResult er;
+      er.truth = er.recognized = 0;
+      er.correct = true;
+      er.confidence = 1;
+      er.actions = int(r.executed.size());
+      er.reason = lifted ? StopReason::GoalReached : StopReason::BudgetSpent;
+      er.goal_reached = r.goal_observed;
+      er.goal_true = lifted;
+      recorder->finish(er);
+    }
+    std::fprintf(stderr, "mallet-lift: %s: %s -> %s\n", p.name.c_str(), plan.dump().c_str(),
+                 lifted ? "lifted" : "not lifted");
+  }
+  json out = {{"experiment", "mallet-lift"}, {"seed", o.seed}, {"runs", runs}};
+  if (experiment_id) {
+    out["experiment_id"] = *experiment_id;
+    store->finish_experiment(*experiment_id, db::RunStatus::Succeeded, out);
+  }
+  if (o.json) {
+    std::cout << out.dump() << '\n';
+  } else {
+    for (const auto& r : runs) {
+      std::printf("%-20s plan:", r["presentation"].get<std::string>().c_str());
+      for (const auto& a : r["plan"]) std::printf(" %s", a.get<std::string>().c_str());
+      std::printf("  -> %s (replans %d)\n", r["lifted"].get<bool>() ? "lifted" : "NOT lifted", r["replans"].get<int>());
+    }
+  }
   return 0;
 }
 

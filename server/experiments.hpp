@@ -47,6 +47,18 @@ struct BoxGoalOptions {
 // The goal task of Sec. 5.2.1: act until the goal program state is observed.
 int run_box_goal(const BoxGoalOptions& o);
 
+struct MalletLiftOptions {
+  std::uint64_t seed = 1;
+  std::string model = "mallet";  // a model file or a name under data/models
+  std::string scene = "mallet";
+  std::string filter = "bayes";
+  std::optional<std::string> db;
+  std::string data_dir;
+  bool json = false;
+};
+// Figs. 3.4-3.5: lift the mallet from both presentations by planning on its ATG in the sim world.
+int run_mallet_lift(const MalletLiftOptions& o);
+
 struct ExportPomdpOptions {
   std::string model = "two-boxes";  // a scenario name or a model file
   std::string task = "recognize";   // recognize | goal

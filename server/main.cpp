@@ -15,9 +15,9 @@
 #include "server/api.hpp"
 #include "server/catalog.hpp"
 #include "server/experiments.hpp"
+#include "server/model_commands.hpp"
 #include "server/net.hpp"
 #include "server/pomdp_commands.hpp"
-#include "server/model_commands.hpp"
 #include "server/sim_commands.hpp"
 #include "server/worlds.hpp"
 
@@ -134,6 +134,19 @@ int main(int argc, char** argv) {
   goal_cmd->add_option("--scene", go.scene, "the sim world's scene")->capture_default_str();
   goal_cmd->add_flag("--json", go.json, "print one JSON object");
 
+  MalletLiftOptions lo;
+  lo.data_dir = default_data_dir().string();
+  auto* lift_cmd =
+      exp_cmd->add_subcommand("mallet-lift", "Dexter lifts the mallet, planning on its ATG (Figs. 3.4-3.5)");
+  lift_cmd->add_option("--seed", lo.seed, "root seed")->capture_default_str();
+  lift_cmd->add_option("--model", lo.model, "a model file or name with the mallet's six programs")
+      ->capture_default_str();
+  lift_cmd->add_option("--scene", lo.scene, "the sim world's scene")->capture_default_str();
+  lift_cmd->add_option("--filter", lo.filter, "belief filter: bayes | particles")->capture_default_str();
+  lift_cmd->add_option("--db", lo.db, "store the experiment and its trials in this SQLite file");
+  lift_cmd->add_option("--data", lo.data_dir, "data directory")->capture_default_str();
+  lift_cmd->add_flag("--json", lo.json, "print one JSON object");
+
   ExportPomdpOptions eo;
   eo.data_dir = default_data_dir().string();
   auto* export_cmd = app.add_subcommand("export-pomdp", "write a task's POMDP in Cassandra's .pomdp format on stdout");
@@ -190,12 +203,15 @@ int main(int argc, char** argv) {
   auto* show_cmd = model_cmd->add_subcommand("show", "print a model's programs, aspects and transitions");
   auto* atg_cmd = model_cmd->add_subcommand("atg", "write an object's Aspect Transition Graph (DOT or JSON) on stdout");
   for (auto* c : {show_cmd, atg_cmd}) {
-    c->add_option("model", mo.model, "a model file, a name under data/models, or a stored model id (with --db)")->required();
+    c->add_option("model", mo.model, "a model file, a name under data/models, or a stored model id (with --db)")
+        ->required();
     c->add_option("--db", mo.db, "the store to read a model id from");
     c->add_option("--data", mo.data_dir, "data directory")->capture_default_str();
   }
   atg_cmd->add_option("--object", mo.object, "the object (default: the model's first)");
-  atg_cmd->add_option("--format", mo.format, "dot | json")->check(CLI::IsMember({"dot", "json"}))->capture_default_str();
+  atg_cmd->add_option("--format", mo.format, "dot | json")
+      ->check(CLI::IsMember({"dot", "json"}))
+      ->capture_default_str();
   atg_cmd->add_option("--min-p", mo.min_probability, "drop edges less likely than this")
       ->check(CLI::Range(0.0, 1.0))
       ->capture_default_str();
@@ -224,6 +240,7 @@ int main(int argc, char** argv) {
     }
     if (exp_cmd->parsed()) {
       if (goal_cmd->parsed()) return run_box_goal(go);
+      if (lift_cmd->parsed()) return run_mallet_lift(lo);
       if (list || !box->parsed()) {
         for (const auto& e : experiment_names()) std::printf("%-18s %s\n", e.name.c_str(), e.description.c_str());
         return list ? 0 : 2;

@@ -6,15 +6,17 @@ namespace aspectlab {
 
 std::string_view to_string(StopReason r) {
   switch (r) {
-    case StopReason::Recognized: return "recognized";
-    case StopReason::GoalReached: return "goal_reached";
-    case StopReason::BudgetSpent: return "budget_spent";
-    case StopReason::Cancelled: return "cancelled";
+    case StopReason::Recognized:
+      return "recognized";
+    case StopReason::GoalReached:
+      return "goal_reached";
+    case StopReason::BudgetSpent:
+      return "budget_spent";
+    case StopReason::Cancelled:
+      return "cancelled";
   }
   return "?";
 }
-
-namespace {
 
 Step make_step(int index, const BeliefFilter& filter, const World& world) {
   Step s;
@@ -25,8 +27,6 @@ Step make_step(int index, const BeliefFilter& filter, const World& world) {
   s.true_aspect = world.true_aspect();
   return s;
 }
-
-}  // namespace
 
 EpisodeResult run_episode(World& world, BeliefFilter& filter, Planner& planner, EventSink& sink,
                           const Presentation& presentation, std::uint64_t seed, const EpisodeConfig& config) {

@@ -38,4 +38,7 @@ struct EpisodeResult {
 EpisodeResult run_episode(World& world, BeliefFilter& filter, Planner& planner, EventSink& sink,
                           const Presentation& presentation, std::uint64_t seed, const EpisodeConfig& config);
 
+// The step record of the filter's belief now (index, belief, entropies, the world's true aspect).
+Step make_step(int index, const BeliefFilter& filter, const World& world);
+
 }  // namespace aspectlab

@@ -15,8 +15,8 @@ struct Step {
   std::optional<std::size_t> action;  // the action taken to reach this step
   std::vector<double> scores;         // the planner's score of every candidate when it chose `action`
   std::vector<std::pair<std::string, double>> extra_scores;  // pseudo-actions (RECOGNIZE-<object>)
-  std::optional<std::size_t> recognized;  // set on the closing step of a planner that recognises
-  Observation observation;            // z read after the action
+  std::optional<std::size_t> recognized;                     // set on the closing step of a planner that recognises
+  Observation observation;                                   // z read after the action
   bool observation_explained = true;  // false if the model gave z probability 0 (belief kept as predicted)
   Belief belief;                      // after the correction
   double object_entropy_bits = 0;     // H(o)

@@ -244,3 +244,27 @@ TEST(Cli, ModelShowAndAtgPrintAModelAndItsGraph) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(Cli, MalletLiftPlansOnTheAtgFromBothPresentations) {
+  const auto db = std::filesystem::temp_directory_path() / ("aspectlab-mallet-" + std::to_string(getpid()) + ".db");
+  std::filesystem::remove(db);
+  const CliRun r = run("experiment mallet-lift --seed 1 --json --db " + db.string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  const json j = json::parse(r.out);
+  ASSERT_EQ(j["runs"].size(), 2u);
+  EXPECT_EQ(j["runs"][0]["presentation"], "in-reach");
+  EXPECT_EQ(j["runs"][0]["plan"], json::array({"GRASP-red", "LIFT"}));
+  EXPECT_EQ(j["runs"][0]["lifted"], true);
+  // Handle out of reach: the first GRASP-red reveals it, and the plan goes round by the head.
+  EXPECT_EQ(j["runs"][1]["presentation"], "handle-out-of-reach");
+  EXPECT_EQ(j["runs"][1]["plan"], json::array({"GRASP-red", "GRASP-wood", "PULL", "GRASP-red", "LIFT"}));
+  EXPECT_EQ(j["runs"][1]["replans"], 1);
+  EXPECT_EQ(j["runs"][1]["lifted"], true);  // seed 1; over seeds 1-8 it lifts in 6 of 8 (see the note)
+  aspectlab::db::Store store(db);
+  EXPECT_EQ(store.trials(aspectlab::db::TrialFilter{}, 10, std::nullopt).trials.size(), 2u);
+  std::filesystem::remove(db);
+}
+
+}  // namespace
