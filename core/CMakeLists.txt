@@ -7,6 +7,9 @@ add_library(aspectlab_core
   control/potential.cpp
   control/controller.cpp
   control/controller_state.cpp
+  skills/q_learning.cpp
+  skills/search_distribution.cpp
+  skills/searchtrack.cpp
   belief/bayes_filter.cpp
   belief/particle_filter.cpp
   plan/information.cpp

@@ -10,11 +10,13 @@
 #include "core/plan/object_pomdp.hpp"
 #include "core/plan/pomdp_planner.hpp"
 #include "core/pomdp/pomdp_format.hpp"
+#include "core/skills/searchtrack.hpp"
 #include "core/task/atg_task.hpp"
 #include "db/trial_recorder.hpp"
 #include "server/catalog.hpp"
 #include "server/policy_cache.hpp"
 #include "server/worlds.hpp"
+#include "sim/searchtrack_world.hpp"
 #include "sim/sim_world.hpp"
 
 namespace aspectlab::server {
@@ -27,6 +29,9 @@ const std::vector<NamedEntry>& experiment_names() {
        "uBot two-box recognition (Sec. 4.4.1, 5.2.2) on the model or sim world: accuracy, mean actions, confusion "
        "matrix"},
       {"box-goal", "uBot goal task (Sec. 5.2.1): act until a goal program state (e.g. tag 4 seen) holds; success rate"},
+      {"searchtrack",
+       "the SEARCHTRACK schema learned on Dexter's pan/tilt head: policy, learning curve, search distribution (Fig. "
+       "2.1)"},
       {"mallet-lift",
        "Dexter lifts the mallet from both presentations by planning on its ATG in the sim world (Figs. 3.4-3.5)"},
   };
@@ -320,6 +325,59 @@ int run_mallet_lift(const MalletLiftOptions& o) {
       for (const auto& a : r["plan"]) std::printf(" %s", a.get<std::string>().c_str());
       std::printf("  -> %s (replans %d)\n", r["lifted"].get<bool>() ? "lifted" : "NOT lifted", r["replans"].get<int>());
     }
+  }
+  return 0;
+}
+
+int run_searchtrack(const SearchTrackOptions_& o) {
+  const sim::Scene scene = sim::load_scene(scene_file(o.data_dir, o.scene));
+  sim::SearchTrackWorld world(scene);
+  const auto& c = scene.camera;
+  skills::SearchTrackSchema schema(skills::SearchDistribution(c.pan_limits, c.tilt_limits, 20, 12));
+  Rng rng(derive_seed(o.seed, 31));
+  json curve = json::array(), tracked = json::array();
+  json policy;
+  const int total = std::max(o.trials, o.presentations);
+  for (int i = 0; i < total; ++i) {
+    const skills::SearchTrackTrial t = schema.run_trial(world, rng, true);
+    curve.push_back(t.steps);
+    tracked.push_back(t.tracked);
+    if (i + 1 == o.trials) policy = schema.policy_json();
+    if ((i + 1) % 5 == 0 || i + 1 == total)
+      std::fprintf(stderr, "searchtrack: presentation %d/%d  steps %d  %s\n", i + 1, total, t.steps,
+                   t.tracked ? "tracked" : "not tracked");
+  }
+  // Where the cues appear, seen as head angles, and how much of what M learned lies near each.
+  json cues = json::array();
+  double near_total = 0;
+  for (const auto& k : scene.motion_cues->mixture) {
+    const auto angles = world.angles_toward(k.mean);
+    const double mass = schema.distribution().mass_within(angles, 0.15, true);
+    near_total += mass;
+    cues.push_back(
+        {{"weight", k.weight}, {"table_xy", k.mean}, {"pan_tilt", angles}, {"learned_mass_within_0.15_rad", mass}});
+  }
+  const json out = {{"experiment", "searchtrack"},
+                    {"seed", o.seed},
+                    {"trials", o.trials},
+                    {"policy", policy},
+                    {"learning_curve", curve},
+                    {"tracked", tracked},
+                    {"cues", cues},
+                    {"learned_mass_near_cues", near_total},
+                    {"search_distribution", schema.distribution().to_json()}};
+  if (o.json) {
+    std::cout << out.dump() << '\n';
+  } else {
+    std::printf("SEARCHTRACK policy after %d trials:\n", o.trials);
+    for (const auto& [state, action] : policy.items())
+      std::printf("  %s -> %s\n", state.c_str(), action.get<std::string>().c_str());
+    std::printf("steps to track per presentation:");
+    for (const auto& s : curve) std::printf(" %d", s.get<int>());
+    std::printf(
+        "\nsearch distribution after %d presentations: %.0f%% of the learned mass within 0.15 rad of the cue "
+        "positions\n",
+        total, 100 * near_total);
   }
   return 0;
 }

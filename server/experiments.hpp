@@ -59,6 +59,17 @@ struct MalletLiftOptions {
 // Figs. 3.4-3.5: lift the mallet from both presentations by planning on its ATG in the sim world.
 int run_mallet_lift(const MalletLiftOptions& o);
 
+struct SearchTrackOptions_ {
+  int trials = 25;         // learning trials behind the policy
+  int presentations = 50;  // the search distribution is reported after this many
+  std::uint64_t seed = 1;
+  std::string scene = "mallet";
+  std::string data_dir;
+  bool json = false;
+};
+// Fig. 2.1: SEARCHTRACK learned on the pan/tilt head.
+int run_searchtrack(const SearchTrackOptions_& o);
+
 struct ExportPomdpOptions {
   std::string model = "two-boxes";  // a scenario name or a model file
   std::string task = "recognize";   // recognize | goal

@@ -147,6 +147,20 @@ int main(int argc, char** argv) {
   lift_cmd->add_option("--data", lo.data_dir, "data directory")->capture_default_str();
   lift_cmd->add_flag("--json", lo.json, "print one JSON object");
 
+  SearchTrackOptions_ sto;
+  sto.data_dir = default_data_dir().string();
+  auto* st_cmd = exp_cmd->add_subcommand("searchtrack", "learn the SEARCHTRACK schema on the pan/tilt head (Fig. 2.1)");
+  st_cmd->add_option("--trials", sto.trials, "learning trials behind the reported policy")
+      ->check(CLI::Range(1, 10000))
+      ->capture_default_str();
+  st_cmd->add_option("--presentations", sto.presentations, "presentations behind the reported search distribution")
+      ->check(CLI::Range(1, 10000))
+      ->capture_default_str();
+  st_cmd->add_option("--seed", sto.seed, "root seed")->capture_default_str();
+  st_cmd->add_option("--scene", sto.scene, "a scene with a pan/tilt head and motion_cues")->capture_default_str();
+  st_cmd->add_option("--data", sto.data_dir, "data directory")->capture_default_str();
+  st_cmd->add_flag("--json", sto.json, "print one JSON object");
+
   ExportPomdpOptions eo;
   eo.data_dir = default_data_dir().string();
   auto* export_cmd = app.add_subcommand("export-pomdp", "write a task's POMDP in Cassandra's .pomdp format on stdout");
@@ -241,6 +255,7 @@ int main(int argc, char** argv) {
     if (exp_cmd->parsed()) {
       if (goal_cmd->parsed()) return run_box_goal(go);
       if (lift_cmd->parsed()) return run_mallet_lift(lo);
+      if (st_cmd->parsed()) return run_searchtrack(sto);
       if (list || !box->parsed()) {
         for (const auto& e : experiment_names()) std::printf("%-18s %s\n", e.name.c_str(), e.description.c_str());
         return list ? 0 : 2;

@@ -362,6 +362,24 @@ Scene parse_scene(const std::string& text, const std::string& source) {
     s.perception.min_blob_area_px = pc.positive("min_blob_area_px", s.perception.min_blob_area_px);
     s.perception.min_tag_margin = pc.positive("min_tag_margin", s.perception.min_tag_margin);
   }
+  if (r.has("motion_cues")) {
+    const Reader mc = r.child("motion_cues");
+    MotionCue cue;
+    cue.colour = mc.colour("colour", cue.colour);
+    cue.size = mc.positive("size", cue.size);
+    for (std::size_t i = 0; i < mc.count("mixture"); ++i) {
+      const Reader c = mc.element("mixture", i);
+      MotionCue::Component k;
+      k.weight = c.positive("weight");
+      const auto mean = c.numbers("mean", 2), sigma = c.numbers("sigma", 2);
+      if ((sigma.array() <= 0).any()) c.fail("sigmas must be positive", "sigma");
+      k.mean = {mean(0), mean(1)};
+      k.sigma = {sigma(0), sigma(1)};
+      cue.mixture.push_back(k);
+    }
+    if (cue.mixture.empty()) mc.fail("at least one mixture component", "mixture");
+    s.motion_cues = cue;
+  }
   if (r.has("robot")) {
     const Reader rb = r.child("robot");
     RobotSpec robot;

@@ -134,6 +134,18 @@ struct PerceptionSpec {
   double min_tag_margin = 30;  // AprilTag decision margin below which a detection is dropped
 };
 
+// Motion cues for the head to find (Sec. 2.3.3.1): a coloured marker appearing on the table at a
+// position drawn from a mixture of Gaussians, so some places are likelier than others.
+struct MotionCue {
+  struct Component {
+    double weight = 1;
+    std::array<double, 2> mean{0, 0.5}, sigma{0.03, 0.03};
+  };
+  Rgb colour{220, 30, 30};
+  double size = 0.05;
+  std::vector<Component> mixture;
+};
+
 struct Scene {
   std::string name;
   std::string description;
@@ -146,6 +158,7 @@ struct Scene {
   Placement placement;
   std::optional<RobotSpec> robot;
   PerceptionSpec perception;
+  std::optional<MotionCue> motion_cues;
 
   const ObjectSpec& object(const std::string& name) const;
   std::vector<int> tag_ids() const;  // every tag on every object, sorted, unique

@@ -13,6 +13,7 @@ aspectlab_test(core_tests
   core/model/model_json_test.cpp
   core/model/atg_test.cpp
   core/control/controller_test.cpp
+  core/skills/searchtrack_test.cpp
   core/belief/bayes_filter_test.cpp
   core/belief/particle_filter_test.cpp
   core/plan/information_test.cpp

@@ -1,6 +1,7 @@
 // The aspectlab command line, run as a user runs it.
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -265,6 +266,32 @@ TEST(Cli, MalletLiftPlansOnTheAtgFromBothPresentations) {
   aspectlab::db::Store store(db);
   EXPECT_EQ(store.trials(aspectlab::db::TrialFilter{}, 10, std::nullopt).trials.size(), 2u);
   std::filesystem::remove(db);
+}
+
+}  // namespace
+
+namespace {
+
+TEST(Cli, SearchTrackLearnsToFindAndTrackTheCueWhereItAppears) {
+  const CliRun r = run("experiment searchtrack --trials 25 --seed 1 --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const json j = json::parse(r.out);
+  ASSERT_TRUE(j["policy"].contains("[X X]"));
+  const auto& curve = j["learning_curve"];
+  ASSERT_EQ(curve.size(), 50u);
+  // It gets faster at tracking: medians, since ε-greedy exploration keeps an occasional long trial.
+  const auto median = [&](int from, int to) {
+    std::vector<int> v;
+    for (int i = from; i < to; ++i) v.push_back(curve[std::size_t(i)].get<int>());
+    std::sort(v.begin(), v.end());
+    return v[v.size() / 2];
+  };
+  EXPECT_LT(median(40, 50), median(0, 5));
+  int tracked = 0;
+  for (int i = 25; i < 50; ++i) tracked += j["tracked"][std::size_t(i)].get<bool>();
+  EXPECT_GE(tracked, 22);
+  // M puts most of what it learned where the cues appear.
+  EXPECT_GE(j["learned_mass_near_cues"].get<double>(), 0.8);
 }
 
 }  // namespace

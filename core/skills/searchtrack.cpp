@@ -1,0 +1,96 @@
+#include "core/skills/searchtrack.hpp"
+
+namespace aspectlab::skills {
+
+using control::ControllerState;
+
+std::string to_string(StAction a) {
+  switch (a) {
+    case StAction::Search:
+      return "S";
+    case StAction::Track:
+      return "T";
+    case StAction::SearchSubjectToTrack:
+      return "S◁T";
+    case StAction::TrackSubjectToSearch:
+      return "T◁S";
+  }
+  return "?";
+}
+
+namespace {
+
+std::size_t code(ControllerState p) {
+  switch (p) {
+    case ControllerState::Unknown:
+      return 0;
+    case ControllerState::NoReference:
+      return 1;
+    case ControllerState::Transient:
+      return 2;
+    case ControllerState::Converged:
+      return 3;
+  }
+  return 0;
+}
+
+bool runs_search(StAction a) { return a != StAction::Track; }
+
+}  // namespace
+
+std::size_t StState::index() const { return 4 * code(search) + code(track); }
+std::string StState::name() const {
+  return std::string("[") + control::to_char(search) + " " + control::to_char(track) + "]";
+}
+
+SearchTrackSchema::SearchTrackSchema(SearchDistribution search, SearchTrackOptions options)
+    : m_(std::move(search)), options_(options), q_(16, kStActions, options.alpha, options.gamma, options.epsilon) {}
+
+SearchTrackTrial SearchTrackSchema::run_trial(SearchTrackEnvironment& env, Rng& rng, bool learn) {
+  env.present(rng());
+  SearchTrackTrial out;
+  StState s;
+  std::array<double, 2> reference = env.effector();
+  bool have_reference = false;
+  for (; out.steps < options_.max_steps; ++out.steps) {
+    const StAction a = learn ? StAction(q_.choose(s.index(), rng)) : greedy(s);
+    if (runs_search(a) &&
+        (!have_reference || s.search == ControllerState::Unknown || s.search == ControllerState::Converged)) {
+      if (out.samples == options_.max_samples) {  // nothing found after N samples: absorbing
+        if (learn) q_.update(s.index(), std::size_t(a), 0.0, s.index(), true);
+        out.end = ControllerState::NoReference;
+        return out;
+      }
+      reference = m_.sample(rng);
+      have_reference = true;
+      ++out.samples;
+    }
+    const StState next = env.step(a, reference);
+    const bool rewarded = s.track == ControllerState::Transient && next.track == ControllerState::Converged;
+    if (learn) q_.update(s.index(), std::size_t(a), rewarded ? 1.0 : 0.0, next.index(), rewarded);
+    s = next;
+    if (rewarded) {
+      if (learn) m_.add(env.effector());  // where TRACK converged: M learns it
+      out.tracked = true;
+      out.end = ControllerState::Converged;
+      ++out.steps;
+      return out;
+    }
+  }
+  out.end = ControllerState::Transient;
+  return out;
+}
+
+nlohmann::json SearchTrackSchema::policy_json() const {
+  nlohmann::json p = nlohmann::json::object();
+  const ControllerState all[] = {ControllerState::Unknown, ControllerState::NoReference, ControllerState::Transient,
+                                 ControllerState::Converged};
+  for (const auto a : all)
+    for (const auto b : all) {
+      const StState s{a, b};
+      if (q_.visited(s.index())) p[s.name()] = to_string(greedy(s));
+    }
+  return p;
+}
+
+}  // namespace aspectlab::skills

@@ -1,0 +1,69 @@
+// The SEARCHTRACK schema ST = (π, M) (Sec. 2.3.3.1, Definition 3): a policy π over the state
+// [p_search p_track] (each in {X, -, 0, 1}) choosing among SEARCH, TRACK, SEARCH ◁ TRACK and
+// TRACK ◁ SEARCH, learned by Q-learning with the reward on TRACK's 0 -> 1 transition; and a search
+// distribution M = Pr(u | p(TRACK) = 1) that SEARCH samples its reference from (a new sample
+// whenever SEARCH runs from p_search ∈ {X, 1}) and that learns where TRACK converged. After N
+// samples without a trackable signal the schema enters its absorbing state '-' (Definition 4).
+#pragma once
+#include <array>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "core/control/controller_state.hpp"
+#include "core/skills/q_learning.hpp"
+#include "core/skills/search_distribution.hpp"
+
+namespace aspectlab::skills {
+
+enum class StAction { Search, Track, SearchSubjectToTrack, TrackSubjectToSearch };
+constexpr std::size_t kStActions = 4;
+std::string to_string(StAction a);  // "S", "T", "S◁T", "T◁S"
+
+struct StState {
+  control::ControllerState search = control::ControllerState::Unknown;
+  control::ControllerState track = control::ControllerState::Unknown;
+  std::size_t index() const;  // 0..15
+  std::string name() const;   // "[X X]", as Fig. 2.1 writes it
+};
+
+// Where the schema runs: the effector (e.g. a pan/tilt head) and the signal (a motion cue).
+class SearchTrackEnvironment {
+ public:
+  virtual ~SearchTrackEnvironment() = default;
+  virtual void present(std::uint64_t seed) = 0;        // a new cue appears
+  virtual std::array<double, 2> effector() const = 0;  // u now
+  // One decision period of the action; SEARCH's reference is `search_reference`.
+  virtual StState step(StAction a, const std::array<double, 2>& search_reference) = 0;
+};
+
+struct SearchTrackOptions {
+  int max_samples = 8;  // N: SEARCH references drawn without tracking before the absorbing state
+  int max_steps = 80;   // decision periods per trial
+  double alpha = 0.3, gamma = 0.9, epsilon = 0.2;
+};
+
+struct SearchTrackTrial {
+  int steps = 0;
+  int samples = 0;
+  bool tracked = false;
+  control::ControllerState end = control::ControllerState::Unknown;  // '1' tracked, '-' absorbed, '0' out of time
+};
+
+class SearchTrackSchema {
+ public:
+  SearchTrackSchema(SearchDistribution search, SearchTrackOptions options = {});
+  SearchTrackTrial run_trial(SearchTrackEnvironment& env, Rng& rng, bool learn = true);
+  StAction greedy(const StState& s) const { return StAction(q_.greedy(s.index())); }
+  nlohmann::json policy_json() const;  // the greedy action of every state the schema has visited
+  const SearchDistribution& distribution() const { return m_; }
+  SearchDistribution& distribution() { return m_; }
+
+ private:
+  SearchDistribution m_;
+  SearchTrackOptions options_;
+  QLearner q_;
+};
+
+}  // namespace aspectlab::skills

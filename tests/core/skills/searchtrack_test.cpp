@@ -1,0 +1,61 @@
+#include "core/skills/searchtrack.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace aspectlab::skills {
+namespace {
+
+// A deterministic chain of controller states: from state k, action 1 moves to k+1, action 0
+// stays; reaching the last state pays 1 and ends. The known optimal policy is action 1 everywhere.
+TEST(QLearning, ConvergesToTheKnownPolicyOfADeterministicMdp) {
+  const std::size_t n = 6;
+  QLearner q(n, 2, 0.5, 0.9, 0.2);
+  Rng rng(1);
+  for (int episode = 0; episode < 300; ++episode) {
+    std::size_t s = 0;
+    for (int t = 0; t < 50 && s + 1 < n; ++t) {
+      const std::size_t a = q.choose(s, rng);
+      const std::size_t next = a == 1 ? s + 1 : s;
+      const bool done = next + 1 == n;
+      q.update(s, a, done ? 1.0 : 0.0, next, done);
+      s = next;
+    }
+  }
+  for (std::size_t s = 0; s + 1 < n; ++s) {
+    EXPECT_EQ(q.greedy(s), 1u) << "state " << s;
+    // Q*(s, 1) = γ^(n-2-s): one step closer to the reward per state.
+    EXPECT_NEAR(q.q(s, 1), std::pow(0.9, double(n - 2 - s)), 0.05) << "state " << s;
+  }
+}
+
+TEST(SearchDistribution, StartsUniformAndLearnsWhereTrackConverged) {
+  SearchDistribution m({-1, 1}, {-0.5, 0.5}, 20, 10);
+  EXPECT_NEAR(m.mass_within({0, 0}, 0.2, false), m.mass_within({0.6, 0.2}, 0.2, false), 1e-9);  // uniform
+  for (int i = 0; i < 50; ++i) m.add({0.55, 0.2});
+  EXPECT_EQ(m.presentations(), 50);
+  EXPECT_DOUBLE_EQ(m.mass_within({0.55, 0.2}, 0.1, true), 1.0);  // all that was learned sits there
+  Rng rng(2);
+  int near = 0;
+  for (int i = 0; i < 2000; ++i) {
+    const auto u = m.sample(rng);
+    EXPECT_GE(u[0], -1);
+    EXPECT_LE(u[0], 1);
+    near += std::hypot(u[0] - 0.55, u[1] - 0.2) < 0.1;
+  }
+  // 50 counts in one bin against 200 pseudo-counts: about a fifth of the samples land there.
+  EXPECT_NEAR(near / 2000.0, 51.0 / 250.0, 0.04);
+  EXPECT_EQ(m.to_json()["counts"].size(), 10u);
+}
+
+TEST(SearchTrack, StatesAreWrittenAsInFigure2_1) {
+  const StState s{control::ControllerState::Transient, control::ControllerState::NoReference};
+  EXPECT_EQ(s.name(), "[0 -]");
+  EXPECT_EQ(StState{}.name(), "[X X]");
+  EXPECT_EQ(to_string(StAction::SearchSubjectToTrack), "S◁T");
+  EXPECT_NE(s.index(), StState{}.index());
+}
+
+}  // namespace
+}  // namespace aspectlab::skills
