@@ -2,6 +2,7 @@
 add_library(aspectlab_core
   model/model_json.cpp
   model/atg.cpp
+  model/aspect_learning.cpp
   plan/atg_planner.cpp
   control/pseudo_inverse.cpp
   control/potential.cpp

@@ -15,6 +15,7 @@
 #include "server/api.hpp"
 #include "server/catalog.hpp"
 #include "server/experiments.hpp"
+#include "server/learn_command.hpp"
 #include "server/model_commands.hpp"
 #include "server/net.hpp"
 #include "server/pomdp_commands.hpp"
@@ -210,6 +211,24 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--data", run_o.data_dir, "data directory")->capture_default_str();
   run_cmd->add_flag("--json", run_o.json, "print one JSON object");
 
+  LearnOptions learn_o;
+  learn_o.data_dir = default_data_dir().string();
+  auto* learn_cmd =
+      app.add_subcommand("learn", "explore in the sim world and learn an object model from what was seen");
+  learn_cmd->add_option("--scene", learn_o.scene, "the scene (its model file names the programs and objects)")
+      ->capture_default_str();
+  learn_cmd->add_option("--episodes", learn_o.episodes, "presentations")
+      ->check(CLI::Range(1, 100000))
+      ->capture_default_str();
+  learn_cmd->add_option("--steps", learn_o.steps, "skills per episode")
+      ->check(CLI::Range(1, 100))
+      ->capture_default_str();
+  learn_cmd->add_option("--seed", learn_o.seed, "root seed")->capture_default_str();
+  learn_cmd->add_option("--out", learn_o.out, "write the learned model file here");
+  learn_cmd->add_option("--db", learn_o.db, "store it as a new model version");
+  learn_cmd->add_option("--data", learn_o.data_dir, "data directory")->capture_default_str();
+  learn_cmd->add_flag("--json", learn_o.json, "print one JSON object");
+
   ModelShowOptions mo;
   mo.data_dir = default_data_dir().string();
   auto* model_cmd = app.add_subcommand("model", "object models: show one, export its Aspect Transition Graph");
@@ -244,6 +263,7 @@ int main(int argc, char** argv) {
     if (solve_cmd->parsed()) return run_solve(solve_o);
     if (export_cmd->parsed()) return run_export_pomdp(eo);
     if (sim_cmd->parsed()) return run_simulate(sim_o);
+    if (learn_cmd->parsed()) return run_learn(learn_o);
     if (show_cmd->parsed()) return run_model_show(mo);
     if (atg_cmd->parsed()) return run_model_atg(mo);
     if (run_cmd->parsed()) {

@@ -12,6 +12,7 @@ set(ASPECTLAB_TEST_LIBS aspectlab::core)
 aspectlab_test(core_tests
   core/model/model_json_test.cpp
   core/model/atg_test.cpp
+  core/model/aspect_learning_test.cpp
   core/control/controller_test.cpp
   core/skills/searchtrack_test.cpp
   core/belief/bayes_filter_test.cpp

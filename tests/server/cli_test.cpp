@@ -295,3 +295,26 @@ TEST(Cli, SearchTrackLearnsToFindAndTrackTheCueWhereItAppears) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(Cli, LearnStoresAModelEveryPlannerCanUse) {
+  const auto dir = std::filesystem::temp_directory_path() / ("aspectlab-learn-" + std::to_string(getpid()));
+  std::filesystem::create_directories(dir);
+  const std::string out = (dir / "learned.json").string(), db = (dir / "learn.db").string();
+  const CliRun r = run("learn --scene two-boxes --episodes 16 --steps 4 --seed 2 --json --out " + out + " --db " + db);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const json j = json::parse(r.out);
+  EXPECT_GE(j["aspects"].get<int>(), 2);
+  EXPECT_EQ(j["observations"], 16 * 5);
+  EXPECT_NE(r.err.find("learn: episode 16/16"), std::string::npos);  // progress
+  // The same format as hand-written models: the planners run on it unchanged.
+  const CliRun e = run("experiment box-recognition --model " + out + " --planner mi --trials 5 --json");
+  ASSERT_EQ(e.status, 0) << e.err;
+  const CliRun show = run("model show " + std::to_string(j["model_id"].get<int>()) + " --db " + db);
+  ASSERT_EQ(show.status, 0) << show.err;
+  EXPECT_NE(show.out.find("learned from 80 observations"), std::string::npos);
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
