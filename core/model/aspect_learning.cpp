@@ -102,10 +102,129 @@ std::string aspect_name(const std::vector<Program>& programs, const std::vector<
   return first ? n + "nothing" : n;
 }
 
+std::size_t programs_count(const std::vector<Program>& p) { return p.size(); }
+
+struct Hmm {
+  std::vector<std::vector<double>> theta;                        // X × J
+  std::vector<std::vector<double>> pi;                           // O × X
+  std::vector<std::vector<std::vector<std::vector<double>>>> T;  // O × A × X × X
+  double log_likelihood = -std::numeric_limits<double>::infinity();
+};
+
+Hmm init_hmm(const std::vector<std::vector<double>>& theta, std::size_t O, std::size_t A) {
+  const std::size_t X = theta.size();
+  Hmm h;
+  h.theta = theta;
+  h.pi.assign(O, std::vector<double>(X, 1.0 / double(X)));
+  std::vector<std::vector<double>> row(X, std::vector<double>(X, 0.5 / double(X)));
+  for (std::size_t x = 0; x < X; ++x) row[x][x] += 0.5;
+  h.T.assign(O, std::vector<std::vector<std::vector<double>>>(A, row));
+  return h;
+}
+
+double emission(const std::vector<double>& theta, const std::vector<int>& g) {
+  double l = 1;
+  for (std::size_t j = 0; j < g.size(); ++j)
+    if (g[j] >= 0) l *= g[j] ? theta[j] : 1 - theta[j];
+  return l;
+}
+
+// Baum-Welch over the episodes (object known, actions given), scaled forward-backward.
+Hmm baum_welch(const std::vector<std::vector<const InteractionRecord*>>& episodes, Hmm h,
+               const AspectLearningOptions& o) {
+  const std::size_t X = h.theta.size(), J = h.theta.front().size(), O = h.pi.size(), A = h.T.front().size();
+  for (int it = 0; it < 60; ++it) {
+    std::vector<std::vector<double>> plus(X, std::vector<double>(J, 0)), seen(X, std::vector<double>(J, 0));
+    std::vector<std::vector<double>> pi(O, std::vector<double>(X, o.dirichlet));
+    auto T = std::vector<std::vector<std::vector<std::vector<double>>>>(
+        O, std::vector<std::vector<std::vector<double>>>(
+               A, std::vector<std::vector<double>>(X, std::vector<double>(X, 0))));
+    for (std::size_t ob = 0; ob < O; ++ob)
+      for (std::size_t a = 0; a < A; ++a)
+        for (std::size_t x = 0; x < X; ++x) T[ob][a][x][x] = o.dirichlet;  // smoothed toward "nothing changes"
+    double ll = 0;
+    for (const auto& ep : episodes) {
+      const std::size_t n = ep.size(), ob = ep.front()->object;
+      std::vector<std::vector<double>> alpha(n, std::vector<double>(X)), beta(n, std::vector<double>(X, 1.0)),
+          e(n, std::vector<double>(X));
+      std::vector<double> scale(n);
+      for (std::size_t t = 0; t < n; ++t)
+        for (std::size_t x = 0; x < X; ++x) e[t][x] = emission(h.theta[x], ep[t]->gamma);
+      for (std::size_t t = 0; t < n; ++t) {
+        double s = 0;
+        for (std::size_t y = 0; y < X; ++y) {
+          double v = 0;
+          if (t == 0 || !ep[t]->action) {
+            v = h.pi[ob][y];
+          } else {
+            for (std::size_t x = 0; x < X; ++x) v += alpha[t - 1][x] * h.T[ob][*ep[t]->action][x][y];
+          }
+          s += alpha[t][y] = v * e[t][y];
+        }
+        scale[t] = s > 0 ? s : 1e-300;
+        for (double& v : alpha[t]) v /= scale[t];
+        ll += std::log(scale[t]);
+      }
+      for (std::size_t t = n - 1; t-- > 0;) {
+        if (!ep[t + 1]->action) continue;
+        const auto& Ta = h.T[ob][*ep[t + 1]->action];
+        for (std::size_t x = 0; x < X; ++x) {
+          double v = 0;
+          for (std::size_t y = 0; y < X; ++y) v += Ta[x][y] * e[t + 1][y] * beta[t + 1][y];
+          beta[t][x] = v / scale[t + 1];
+        }
+      }
+      for (std::size_t t = 0; t < n; ++t) {
+        double z = 0;
+        std::vector<double> g(X);
+        for (std::size_t x = 0; x < X; ++x) z += g[x] = alpha[t][x] * beta[t][x];
+        for (std::size_t x = 0; x < X; ++x) {
+          g[x] /= z;
+          for (std::size_t j = 0; j < J; ++j)
+            if (ep[t]->gamma[j] >= 0) {
+              seen[x][j] += g[x];
+              plus[x][j] += g[x] * ep[t]->gamma[j];
+            }
+          if (t == 0) pi[ob][x] += g[x];
+        }
+        if (t + 1 < n && ep[t + 1]->action) {
+          const std::size_t a = *ep[t + 1]->action;
+          double zx = 0;
+          std::vector<std::vector<double>> xi(X, std::vector<double>(X));
+          for (std::size_t x = 0; x < X; ++x)
+            for (std::size_t y = 0; y < X; ++y)
+              zx += xi[x][y] = alpha[t][x] * h.T[ob][a][x][y] * e[t + 1][y] * beta[t + 1][y];
+          for (std::size_t x = 0; x < X; ++x)
+            for (std::size_t y = 0; y < X; ++y) T[ob][a][x][y] += xi[x][y] / zx;
+        }
+      }
+    }
+    for (std::size_t x = 0; x < X; ++x)
+      for (std::size_t j = 0; j < J; ++j)
+        h.theta[x][j] = std::clamp((plus[x][j] + 1) / (seen[x][j] + 2), kFloor, 1 - kFloor);
+    for (std::size_t ob = 0; ob < O; ++ob) {
+      double s = 0;
+      for (double v : pi[ob]) s += v;
+      for (std::size_t x = 0; x < X; ++x) h.pi[ob][x] = pi[ob][x] / s;
+      for (std::size_t a = 0; a < A; ++a)
+        for (std::size_t x = 0; x < X; ++x) {
+          double r = 0;
+          for (double v : T[ob][a][x]) r += v;
+          for (std::size_t y = 0; y < X; ++y) h.T[ob][a][x][y] = T[ob][a][x][y] / r;
+        }
+    }
+    const bool converged = std::abs(ll - h.log_likelihood) < 1e-7 * std::abs(ll);
+    h.log_likelihood = ll;
+    if (converged) break;
+  }
+  return h;
+}
+
 }  // namespace
 
-LearnedModel learn_object_model(std::string name, std::vector<Program> programs, std::vector<std::string> objects,
+LearnedModel learn_object_model(std::string name, std::vector<Program> programs_, std::vector<std::string> objects,
                                 const std::vector<InteractionRecord>& records, const AspectLearningOptions& o) {
+  const std::vector<Program>& programs = programs_;
   if (records.empty()) throw std::invalid_argument("no interaction records to learn from");
   const std::size_t J = programs.size();
   std::vector<std::vector<int>> data;
@@ -132,62 +251,69 @@ LearnedModel learn_object_model(std::string name, std::vector<Program> programs,
       best = std::move(kbest);
     }
   }
-  // Keep the components that explain some records; their order is the aspects'.
-  std::vector<std::size_t> keep;
+  // An HMM over each episode refines the mixture: a manual program's reading tells apart aspects
+  // that look alike (a near and a far box), and the episode carries that evidence from step to
+  // step. Each component whose manual readings are mixed is split in two (one succeeding, one
+  // failing), Baum-Welch fits emissions, P(x | o) and P(x' | x, a, o) together, and the split is
+  // kept when the emission part of BIC says so.
+  const std::size_t A = programs_count(programs_), O = objects.size();
+  std::vector<std::vector<const InteractionRecord*>> episodes;
+  for (const auto& r : records) {
+    if (r.object >= O) throw std::invalid_argument("a record names object " + std::to_string(r.object));
+    if (episodes.empty() || episodes.back().front()->episode != r.episode) episodes.emplace_back();
+    episodes.back().push_back(&r);
+  }
+  std::vector<std::vector<double>> theta;
   for (std::size_t k = 0; k < best.weight.size(); ++k)
-    if (best.weight[k] * double(data.size()) >= 1.0) keep.push_back(k);
-  const std::size_t X = keep.size();
+    if (best.weight[k] * double(data.size()) >= 1.0) theta.push_back(best.theta[k]);
+  const Hmm plain = baum_welch(episodes, init_hmm(theta, O, A), o);
+  std::vector<std::vector<double>> split;
+  for (const auto& t : theta) {
+    bool mixed = false;
+    std::vector<double> hi = t, lo = t;
+    for (std::size_t j = 0; j < J; ++j)
+      if (programs_[j].kind == ProgramKind::Manual && t[j] > 0.2 && t[j] < 0.8) {
+        mixed = true;
+        hi[j] = 0.9;
+        lo[j] = 0.1;
+      }
+    split.push_back(hi);
+    if (mixed) split.push_back(lo);
+  }
+  Hmm chosen = plain;
+  if (split.size() > theta.size()) {
+    Hmm refined = baum_welch(episodes, init_hmm(split, O, A), o);
+    const double penalty = 0.5 * double((split.size() - theta.size()) * J) * std::log(double(data.size()));
+    if (o.progress)
+      o.progress("split " + std::to_string(theta.size()) + " -> " + std::to_string(split.size()) +
+                 " aspects: log likelihood " + std::to_string(plain.log_likelihood) + " -> " +
+                 std::to_string(refined.log_likelihood));
+    if (refined.log_likelihood - plain.log_likelihood > penalty) chosen = std::move(refined);
+  }
+  const std::size_t X = chosen.theta.size();
 
   ObjectModel m;
   m.name = std::move(name);
-  m.description = "learned from " + std::to_string(records.size()) + " observations by EM over a Bernoulli mixture (" +
-                  std::to_string(X) + " aspects by BIC)";
-  m.programs = std::move(programs);
+  m.description = "learned from " + std::to_string(records.size()) + " observations: a Bernoulli mixture by EM (" +
+                  std::to_string(theta.size()) + " components by BIC), refined by Baum-Welch over the episodes to " +
+                  std::to_string(X) + " aspects";
+  m.programs = std::move(programs_);
   for (std::size_t i = 0; i < X; ++i)
-    m.aspects.push_back({aspect_name(m.programs, best.theta[keep[i]], int(i)), best.theta[keep[i]]});
-  Mixture kept;
-  for (const std::size_t k : keep) {
-    kept.weight.push_back(best.weight[k]);
-    kept.theta.push_back(best.theta[k]);
-  }
-  // Expected counts of P(x | o) (first records of episodes) and P(x' | x, a, o) (consecutive ones).
-  const std::size_t A = m.programs.size(), O = objects.size();
-  std::vector<std::vector<double>> prior(O, std::vector<double>(X, o.dirichlet));
-  std::vector<std::vector<std::vector<std::vector<double>>>> trans(
-      O, std::vector<std::vector<std::vector<double>>>(
-             A, std::vector<std::vector<double>>(X, std::vector<double>(X, 0.0))));
-  std::vector<double> r, previous;
-  for (std::size_t n = 0; n < records.size(); ++n) {
-    const auto& rec = records[n];
-    if (rec.object >= O) throw std::invalid_argument("a record names object " + std::to_string(rec.object));
-    responsibilities(kept, rec.gamma, r);
-    if (!rec.action) {
-      for (std::size_t x = 0; x < X; ++x) prior[rec.object][x] += r[x];
-    } else if (n > 0 && records[n - 1].episode == rec.episode) {
-      for (std::size_t x = 0; x < X; ++x)
-        for (std::size_t y = 0; y < X; ++y) trans[rec.object][*rec.action][x][y] += previous[x] * r[y];
-    }
-    previous = r;
-  }
+    m.aspects.push_back({aspect_name(m.programs, chosen.theta[i], int(i)), chosen.theta[i]});
   for (std::size_t ob = 0; ob < O; ++ob) {
     ObjectClass c;
     c.name = objects[ob];
-    double total = 0;
-    for (double v : prior[ob]) total += v;
-    for (double v : prior[ob]) c.prior.push_back(v / total);
+    c.prior = chosen.pi[ob];
     c.transition.assign(A, std::vector<TransitionRow>(X));
-    for (std::size_t a = 0; a < A; ++a)
+    for (std::size_t a2 = 0; a2 < A; ++a2)
       for (std::size_t x = 0; x < X; ++x) {
-        // Smoothed toward "nothing changes" where the data are thin: the pseudo-count sits on x.
-        std::vector<double> row = trans[ob][a][x];
-        row[x] += o.dirichlet;
         double sum = 0;
-        for (double v : row) sum += v;
         for (std::size_t y = 0; y < X; ++y)
-          if (row[y] / sum > 1e-4) c.transition[a][x].push_back({y, row[y] / sum});
-        double kept_sum = 0;
-        for (const auto& s : c.transition[a][x]) kept_sum += s.p;
-        for (auto& s : c.transition[a][x]) s.p /= kept_sum;
+          if (chosen.T[ob][a2][x][y] > 1e-4) {
+            c.transition[a2][x].push_back({y, chosen.T[ob][a2][x][y]});
+            sum += chosen.T[ob][a2][x][y];
+          }
+        for (auto& succ : c.transition[a2][x]) succ.p /= sum;
       }
     m.objects.push_back(std::move(c));
   }
