@@ -11,7 +11,7 @@ namespace aspectlab::server {
 
 struct LearnOptions {
   std::string scene = "two-boxes";
-  int episodes = 120;
+  int episodes = 240;
   int steps = 6;  // skills per episode
   std::uint64_t seed = 1;
   std::optional<std::string> out;

@@ -1,9 +1,12 @@
 // Object models learned from interaction (Sec. 3.1): aspects are not declared but found as the
 // distinct, reliable patterns of program states in what the robot observed — a Bernoulli
 // mixture fitted by EM, with entries never observed (a manual program not run) left out of
-// both steps, its number of components chosen by BIC — giving p(γ_j | x) (Eq. 3.3); then
-// P(x | o) and P(x' | x, a, o) from the expected counts of each object's records, Dirichlet-
-// smoothed. The result is an ordinary ObjectModel: every planner runs on it unchanged.
+// both steps, its number of components chosen by BIC — giving p(γ_j | x) (Eq. 3.3). Baum-Welch
+// over each exploration episode then refines it (the DBN of Fig. 3.2 as an HMM with known
+// object and actions): components whose manual readings are mixed are split when the emission
+// BIC allows, and P(x | o) and P(x' | x, a, o) come out Dirichlet-smoothed (the pseudo-count of a
+// transition row on "nothing changes"). The result is an ordinary ObjectModel: every planner
+// runs on it unchanged.
 #pragma once
 #include <cstdint>
 #include <functional>
