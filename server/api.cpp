@@ -1,5 +1,7 @@
 #include "server/api.hpp"
 
+#include "server/experiment_task.hpp"
+
 #include <fstream>
 #include <map>
 #include <set>
@@ -208,8 +210,19 @@ HttpResponse create_task(const ApiDeps& d, const Call& c) {
   auto kind = body.find("kind");
   if (kind == body.end()) throw ApiError(422, "missing_field", "field 'kind' is required", "/kind");
   if (!kind->is_string()) throw ApiError(422, "wrong_type", "field 'kind' must be a string", "/kind");
+  if (*kind == "experiment") {
+    ExperimentRequest er = parse_experiment_request(body);
+    std::int64_t id;
+    try {
+      json request = er.to_json();
+      id = d.tasks.submit("experiment", request, make_experiment_task(std::move(er), d.store, d.data_dir));
+    } catch (const QueueFull& e) { throw ApiError(503, "queue_full", e.what()); }
+    HttpResponse r = json_response(202, task_json(*d.tasks.get(id)));
+    r.headers.emplace_back("Location", "/api/v1/tasks/" + std::to_string(id));
+    return r;
+  }
   if (*kind != "recognize")
-    throw ApiError(422, "unknown_kind", "no task kind " + kind->dump() + "; known: recognize", "/kind");
+    throw ApiError(422, "unknown_kind", "no task kind " + kind->dump() + "; known: recognize, experiment", "/kind");
   RecognizeRequest rr = parse_recognize_request(body, d.catalog);
   const Scenario& scenario = *d.catalog.find(rr.scenario);
   std::int64_t id;

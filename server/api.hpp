@@ -24,6 +24,7 @@ struct ApiDeps {
   TaskQueue& tasks;
   ChannelHub& hub;
   std::filesystem::path web_root;
+  std::filesystem::path data_dir;  // scenes and models, for the experiments the server runs
 };
 
 class Api {

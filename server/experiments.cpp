@@ -248,7 +248,8 @@ int run_box_goal(const BoxGoalOptions& o) {
   return 0;
 }
 
-int run_mallet_lift(const MalletLiftOptions& o) {
+json mallet_lift_experiment(const MalletLiftOptions& o, db::Store* store,
+                            const std::function<void(const json&)>& progress) {
   const auto model = load_named_model(o.model, o.data_dir);
   const auto lift = model->find_program("LIFT");
   if (!lift) throw std::invalid_argument("--model: '" + model->name + "' has no LIFT program");
@@ -256,12 +257,10 @@ int run_mallet_lift(const MalletLiftOptions& o) {
   sim::SimWorld world(sim::load_scene(scene_file(o.data_dir, o.scene)), *model);
   auto filter = make_filter(o.filter, *model);
   if (!filter) throw std::invalid_argument("unknown filter '" + o.filter + "'");
-  std::unique_ptr<db::Store> store;
   std::optional<std::int64_t> model_id, experiment_id;
   const json parameters = {
       {"seed", o.seed}, {"model", model->name}, {"scene", o.scene}, {"filter", o.filter}, {"world", "sim"}};
-  if (o.db) {
-    store = std::make_unique<db::Store>(*o.db);
+  if (store) {
     model_id = store->put_model(model->name, "file:" + o.model, model_to_json(*model));
     experiment_id = store->begin_experiment("mallet-lift", parameters);
   }
@@ -309,14 +308,24 @@ int run_mallet_lift(const MalletLiftOptions& o) {
       er.goal_true = lifted;
       recorder->finish(er);
     }
-    std::fprintf(stderr, "mallet-lift: %s: %s -> %s\n", p.name.c_str(), plan.dump().c_str(),
-                 lifted ? "lifted" : "not lifted");
+    if (progress) progress(runs.back());
   }
   json out = {{"experiment", "mallet-lift"}, {"seed", o.seed}, {"runs", runs}};
   if (experiment_id) {
     out["experiment_id"] = *experiment_id;
     store->finish_experiment(*experiment_id, db::RunStatus::Succeeded, out);
   }
+  return out;
+}
+
+int run_mallet_lift(const MalletLiftOptions& o) {
+  std::unique_ptr<db::Store> store;
+  if (o.db) store = std::make_unique<db::Store>(*o.db);
+  const json out = mallet_lift_experiment(o, store.get(), [](const json& run) {
+    std::fprintf(stderr, "mallet-lift: %s: %s -> %s\n", run["presentation"].get<std::string>().c_str(),
+                 run["plan"].dump().c_str(), run["lifted"].get<bool>() ? "lifted" : "not lifted");
+  });
+  const json& runs = out["runs"];
   if (o.json) {
     std::cout << out.dump() << '\n';
   } else {
@@ -329,7 +338,7 @@ int run_mallet_lift(const MalletLiftOptions& o) {
   return 0;
 }
 
-int run_searchtrack(const SearchTrackOptions_& o) {
+json searchtrack_experiment(const SearchTrackOptions_& o, const std::function<void(const json&)>& progress) {
   const sim::Scene scene = sim::load_scene(scene_file(o.data_dir, o.scene));
   sim::SearchTrackWorld world(scene);
   const auto& c = scene.camera;
@@ -343,9 +352,8 @@ int run_searchtrack(const SearchTrackOptions_& o) {
     curve.push_back(t.steps);
     tracked.push_back(t.tracked);
     if (i + 1 == o.trials) policy = schema.policy_json();
-    if ((i + 1) % 5 == 0 || i + 1 == total)
-      std::fprintf(stderr, "searchtrack: presentation %d/%d  steps %d  %s\n", i + 1, total, t.steps,
-                   t.tracked ? "tracked" : "not tracked");
+    if (progress && ((i + 1) % 5 == 0 || i + 1 == total))
+      progress({{"presentation", i + 1}, {"presentations", total}, {"steps", t.steps}, {"tracked", t.tracked}});
   }
   // Where the cues appear, seen as head angles, and how much of what M learned lies near each.
   json cues = json::array();
@@ -366,6 +374,19 @@ int run_searchtrack(const SearchTrackOptions_& o) {
                     {"cues", cues},
                     {"learned_mass_near_cues", near_total},
                     {"search_distribution", schema.distribution().to_json()}};
+  return out;
+}
+
+int run_searchtrack(const SearchTrackOptions_& o) {
+  const json out = searchtrack_experiment(o, [](const json& p) {
+    std::fprintf(stderr, "searchtrack: presentation %d/%d  steps %d  %s\n", p["presentation"].get<int>(),
+                 p["presentations"].get<int>(), p["steps"].get<int>(),
+                 p["tracked"].get<bool>() ? "tracked" : "not tracked");
+  });
+  const json& policy = out["policy"];
+  const json& curve = out["learning_curve"];
+  const int total = int(curve.size());
+  const double near_total = out["learned_mass_near_cues"];
   if (o.json) {
     std::cout << out.dump() << '\n';
   } else {

@@ -6,7 +6,12 @@
 #include <string>
 #include <vector>
 
+#include <functional>
+
+#include <nlohmann/json.hpp>
+
 #include "core/plan/planner_registry.hpp"
+#include "db/store.hpp"
 
 namespace aspectlab::server {
 
@@ -58,6 +63,9 @@ struct MalletLiftOptions {
 };
 // Figs. 3.4-3.5: lift the mallet from both presentations by planning on its ATG in the sim world.
 int run_mallet_lift(const MalletLiftOptions& o);
+// The same, as a result object; trials go to `store` when given. `progress` hears each run.
+nlohmann::json mallet_lift_experiment(const MalletLiftOptions& o, db::Store* store,
+                                      const std::function<void(const nlohmann::json&)>& progress = {});
 
 struct SearchTrackOptions_ {
   int trials = 25;         // learning trials behind the policy
@@ -69,6 +77,8 @@ struct SearchTrackOptions_ {
 };
 // Fig. 2.1: SEARCHTRACK learned on the pan/tilt head.
 int run_searchtrack(const SearchTrackOptions_& o);
+nlohmann::json searchtrack_experiment(const SearchTrackOptions_& o,
+                                      const std::function<void(const nlohmann::json&)>& progress = {});
 
 struct ExportPomdpOptions {
   std::string model = "two-boxes";  // a scenario name or a model file

@@ -47,7 +47,7 @@ int serve(const ServeOptions& o) {
   const Catalog catalog = Catalog::load(o.data, store);
   ChannelHub hub(lab_channels());
   TaskQueue tasks(o.workers, 64, [&hub](const TaskInfo& t) { hub.publish("/task/status", t.to_json()); });
-  Api api({store, catalog, tasks, hub, o.web});
+  Api api({store, catalog, tasks, hub, o.web, o.data});
 
   NetConfig cfg;
   cfg.host = o.host;

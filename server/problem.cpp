@@ -17,6 +17,7 @@ const std::map<std::string, std::string>& problem_titles() {
       {"unknown_object", "Unknown object"},
       {"unknown_world", "Unknown world"},
       {"no_scene", "The scenario has no scene to simulate"},
+      {"unknown_experiment", "Unknown experiment"},
       {"unknown_parameter", "Unknown query parameter"},
       {"invalid_parameter", "Invalid query parameter"},
       {"invalid_page_token", "Invalid page token"},

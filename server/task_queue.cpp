@@ -32,6 +32,7 @@ json TaskInfo::to_json() const {
           {"request", request},
           {"progress", progress},
           {"error", error},
+          {"result", result},
           {"created_at", created_at},
           {"started_at", opt(started_at)},
           {"ended_at", opt(ended_at)}};
@@ -179,12 +180,13 @@ void TaskQueue::work() {
     try {
       out = e->body(ctx);
     } catch (const std::exception& ex) {  // a task never takes a worker down
-      out = {TaskStatus::Failed, problem_json(500, "internal_error", ex.what())};
+      out = {TaskStatus::Failed, problem_json(500, "internal_error", ex.what()), nullptr};
     }
     {
       std::lock_guard lock(mutex_);
       e->info.status = out.status;
       e->info.error = out.error;
+      e->info.result = out.result;
       e->info.ended_at = db::utc_now_iso8601();
       e->body = nullptr;
     }

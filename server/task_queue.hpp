@@ -30,7 +30,8 @@ struct TaskInfo {
   TaskStatus status = TaskStatus::Queued;
   std::optional<std::int64_t> trial_id;
   nlohmann::json progress = nlohmann::json::object();
-  nlohmann::json error;  // problem details once FAILED
+  nlohmann::json error;   // problem details once FAILED
+  nlohmann::json result;  // what a task kind returns beyond its trial (an experiment's findings)
   std::string created_at, started_at, ended_at;
   nlohmann::json to_json() const;
 };
@@ -38,6 +39,7 @@ struct TaskInfo {
 struct TaskOutcome {
   TaskStatus status = TaskStatus::Succeeded;  // Succeeded, Failed or Cancelled
   nlohmann::json error;
+  nlohmann::json result;
 };
 
 class TaskContext {

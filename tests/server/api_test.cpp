@@ -144,6 +144,21 @@ TEST_F(Api, APomdpTaskSolvesOncePerModelAndRecognisesByItsRecognizeAction) {
   EXPECT_EQ(q.int64(0), 1);
 }
 
+TEST_F(Api, AnExperimentTaskRunsAndReturnsItsFindings) {
+  const HttpResult r =
+      http(port(), "POST", "/api/v1/tasks", R"({"kind": "experiment", "name": "mallet-lift", "seed": 1})");
+  ASSERT_EQ(r.status, 202) << r.body;
+  const json t = wait_task(port(), r.json()["id"]);
+  ASSERT_EQ(t["status"], "SUCCEEDED") << t.dump();
+  ASSERT_EQ(t["result"]["runs"].size(), 2u);
+  EXPECT_EQ(t["result"]["runs"][0]["plan"], json::array({"GRASP-red", "LIFT"}));
+  // Its trials are in the server's store, like any other.
+  const json trials = http(port(), "GET", "/api/v1/trials?planner=atg").json();
+  EXPECT_EQ(trials["trials"].size(), 2u);
+  expect_problem(http(port(), "POST", "/api/v1/tasks", R"({"kind": "experiment", "name": "dance"})"), 422,
+                 "unknown_experiment", "/name");
+}
+
 TEST_F(Api, ASeedIsDrawnWhenNoneIsGivenAndRecorded) {
   const json t = wait_task(port(), start({{"kind", "recognize"}, {"scenario", "two-boxes"}})["id"]);
   ASSERT_EQ(t["status"], "SUCCEEDED");
