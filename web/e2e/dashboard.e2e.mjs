@@ -123,6 +123,19 @@ test("dashboard runs a recognition task live and shows the stored trial", async 
     assert.equal(simTask.request.world, "sim");
     assert.equal(await simResult.getAttribute("data-truth"), "box1");
     await page.screenshot({ path: path.join(outDir, "sim-result.png"), fullPage: true });
+
+    // The experiments run from the dashboard too, and their findings are drawn.
+    await page.selectOption("#exp-name", "mallet-lift");
+    await page.fill("#exp-seed", "1");
+    await page.click("#exp-run");
+    await page.waitForSelector("#exp-result[data-status=SUCCEEDED]", { timeout: 60000 });
+    assert.match(await page.textContent("#exp-result"), /in-reach: GRASP-red → LIFT — lifted ✓/);
+    assert.match(await page.textContent("#exp-result"), /GRASP-wood → PULL → GRASP-red → LIFT/);
+    await page.selectOption("#exp-name", "searchtrack");
+    await page.click("#exp-run");
+    await page.waitForSelector("#exp-result[data-status=SUCCEEDED] svg.heatmap", { timeout: 60000 });
+    assert.match(await page.textContent("#exp-result"), /\[X X\]/);
+    await page.screenshot({ path: path.join(outDir, "experiments.png"), fullPage: true });
     assert.deepEqual(errors, [], "no script errors in the page");
   } finally {
     await browser.close();

@@ -5,6 +5,7 @@ import "./style.css";
 import { api, ApiError, type Scenario, type Step, type Task, type Trial, type TrialResult } from "./api";
 import { barChart, entropyChart } from "./charts";
 import { FoxgloveClient } from "./foxglove";
+import { malletLiftHtml, searchTrackHtml, type MalletRun, type SearchTrackResult } from "./experiments";
 import { bestObject, formatScores, observedPlus } from "./trace";
 
 const $ = <T extends HTMLElement>(id: string) => document.getElementById(id) as T;
@@ -114,7 +115,53 @@ function showCamera(m: CameraMessage): void {
   $("camera-info").textContent = `t = ${m.sim_time_s.toFixed(2)} s simulated — perception sees ${tags}`;
 }
 
+// ------------------------------------------------------------------ experiments
+let experimentTask: number | null = null;
+
+async function runExperiment(ev: Event): Promise<void> {
+  ev.preventDefault();
+  const name = ($("exp-name") as HTMLSelectElement).value;
+  const seed = Number(($("exp-seed") as HTMLInputElement).value || 1);
+  $("exp-result").innerHTML = "";
+  delete $("exp-result").dataset.status;
+  try {
+    const t = await api.startTask({ kind: "experiment", name, seed });
+    experimentTask = t.id;
+    showExperimentStatus(t);
+  } catch (e) {
+    $("exp-status").textContent = e instanceof ApiError ? `${e.problem.detail} (${e.problem.code})` : String(e);
+  }
+}
+
+function showExperimentStatus(t: Task): void {
+  const p = t.progress as Record<string, unknown>;
+  const detail = p.presentation ? `, presentation ${p.presentation}/${p.presentations}` : p.runs_done ? `, run ${p.runs_done}/${p.runs}` : "";
+  $("exp-status").textContent = `experiment task ${t.id}: ${t.status}${detail}`;
+  if (t.status === "SUCCEEDED" || t.status === "FAILED") void showExperimentResult(t.id);
+}
+
+async function showExperimentResult(id: number): Promise<void> {
+  const t = await api.task(id);
+  const el = $("exp-result");
+  el.dataset.status = t.status;
+  if (t.status !== "SUCCEEDED") {
+    el.textContent = t.error ? t.error.detail : t.status;
+    return;
+  }
+  const result = (t as Task & { result: unknown }).result;
+  el.innerHTML =
+    t.request.name === "mallet-lift"
+      ? malletLiftHtml(result as { runs: MalletRun[] })
+      : searchTrackHtml(result as SearchTrackResult);
+}
+
 function onLive(topic: string, msg: unknown): void {
+  if (topic === "/task/status" && (msg as Task).id === experimentTask) {
+    const t = msg as Task;
+    showExperimentStatus(t);
+    if (["SUCCEEDED", "FAILED", "CANCELLED"].includes(t.status)) void loadTrials(); // mallet-lift stores trials
+    return;
+  }
   if (topic === "/camera") {
     const m = msg as CameraMessage;
     if (m.task_id === following) showCamera(m);
@@ -260,6 +307,7 @@ async function openTrial(id: number): Promise<void> {
 // ------------------------------------------------------------------ start-up
 async function init(): Promise<void> {
   $("task-form").addEventListener("submit", (e) => void startTask(e));
+  $("exp-form").addEventListener("submit", (e) => void runExperiment(e));
   $("cancel").addEventListener("click", () => void cancelTask());
   $("scenario").addEventListener("change", onScenarioChange);
   $("trials-older").addEventListener("click", () => {

@@ -1,0 +1,79 @@
+// Pictures of an experiment's findings: the mallet's plans as chains of skills, SEARCHTRACK's
+// learned policy, its learning curve and its search distribution as a heat map over pan/tilt.
+const esc = (s: string) => s.replace(/[&<>"]/g, (c) => ({ "&": "&amp;", "<": "&lt;", ">": "&gt;", '"': "&quot;" })[c]!);
+
+export interface MalletRun {
+  presentation: string;
+  plan: string[];
+  lifted: boolean;
+  replans: number;
+}
+
+export function malletLiftHtml(result: { runs: MalletRun[] }): string {
+  return (
+    `<ul class="exp-runs">` +
+    result.runs
+      .map(
+        (r) =>
+          `<li data-presentation="${esc(r.presentation)}" data-lifted="${r.lifted}"><b>${esc(r.presentation)}</b>: ` +
+          `${r.plan.map(esc).join(" → ")} — ${r.lifted ? "lifted ✓" : "not lifted ✗"}` +
+          `${r.replans ? ` (replanned ${r.replans}×)` : ""}</li>`,
+      )
+      .join("") +
+    `</ul>`
+  );
+}
+
+// A polyline of steps per presentation, y from 0 to the largest.
+export function curveSvg(values: number[], width = 300, height = 100): string {
+  const top = Math.max(1, ...values);
+  const dx = values.length > 1 ? width / (values.length - 1) : 0;
+  const points = values.map((v, i) => `${(i * dx).toFixed(1)},${(height - (v / top) * height).toFixed(1)}`).join(" ");
+  return (
+    `<svg class="curve" viewBox="0 0 ${width} ${height}" width="${width}" height="${height}" role="img" ` +
+    `aria-label="steps to track per presentation"><polyline fill="none" stroke="#2b6cb0" stroke-width="1.5" ` +
+    `points="${points}"/></svg>`
+  );
+}
+
+// counts[v][u]: darker where more of the learned mass lies (the prior count is taken off).
+export function heatmapSvg(counts: number[][], prior = 1, cell = 12): string {
+  const rows = counts.length, cols = counts[0]?.length ?? 0;
+  const learned = counts.map((r) => r.map((c) => Math.max(0, c - prior)));
+  const top = Math.max(1, ...learned.flat());
+  const rects = learned
+    .map((r, v) =>
+      r
+        .map((c, u) => {
+          const shade = Math.round(255 - (c / top) * 200);
+          // tilt grows downward in the image, so row 0 (lowest tilt) is drawn at the bottom
+          return `<rect x="${u * cell}" y="${(rows - 1 - v) * cell}" width="${cell}" height="${cell}" fill="rgb(${shade},${shade},255)"/>`;
+        })
+        .join(""),
+    )
+    .join("");
+  return `<svg class="heatmap" viewBox="0 0 ${cols * cell} ${rows * cell}" width="${cols * cell}" height="${rows * cell}" role="img" aria-label="search distribution over pan and tilt">${rects}</svg>`;
+}
+
+export interface SearchTrackResult {
+  policy: Record<string, string>;
+  learning_curve: number[];
+  tracked: boolean[];
+  learned_mass_near_cues: number;
+  search_distribution: { counts: number[][]; prior_count_per_bin: number; presentations: number };
+}
+
+export function searchTrackHtml(r: SearchTrackResult): string {
+  const policy = Object.entries(r.policy)
+    .map(([s, a]) => `<tr><td>${esc(s)}</td><td>${esc(a)}</td></tr>`)
+    .join("");
+  const tracked = r.tracked.filter(Boolean).length;
+  return (
+    `<div class="exp-searchtrack"><table class="policy"><thead><tr><th>[p_search p_track]</th><th>action</th></tr></thead>` +
+    `<tbody>${policy}</tbody></table>` +
+    `<figure><figcaption>Steps to track per presentation (${tracked}/${r.tracked.length} tracked)</figcaption>${curveSvg(r.learning_curve)}</figure>` +
+    `<figure><figcaption>Search distribution from ${r.search_distribution.presentations} convergences of TRACK ` +
+    `(pan across, tilt up): ${(100 * r.learned_mass_near_cues).toFixed(0)}% of the learned mass near the cues</figcaption>` +
+    `${heatmapSvg(r.search_distribution.counts, r.search_distribution.prior_count_per_bin)}</figure></div>`
+  );
+}

@@ -1,0 +1,37 @@
+import { describe, expect, it } from "vitest";
+import { curveSvg, heatmapSvg, malletLiftHtml, searchTrackHtml } from "../src/experiments";
+
+describe("experiment pictures", () => {
+  it("writes each mallet plan as a chain of skills", () => {
+    const html = malletLiftHtml({
+      runs: [
+        { presentation: "in-reach", plan: ["GRASP-red", "LIFT"], lifted: true, replans: 0 },
+        { presentation: "handle-out-of-reach", plan: ["GRASP-red", "GRASP-wood", "PULL", "GRASP-red", "LIFT"], lifted: false, replans: 1 },
+      ],
+    });
+    expect(html).toContain("GRASP-red → LIFT — lifted ✓");
+    expect(html).toContain('data-lifted="false"');
+    expect(html).toContain("replanned 1×");
+  });
+
+  it("draws the learning curve and the heat map to scale", () => {
+    expect(curveSvg([10, 5, 0], 100, 50)).toContain('points="0.0,0.0 50.0,25.0 100.0,50.0"');
+    const svg = heatmapSvg([[1, 1], [1, 11]], 1, 10);
+    expect(svg.match(/<rect/g)?.length).toBe(4);
+    expect(svg).toContain('fill="rgb(55,55,255)"'); // the one cell with learned mass is the darkest
+    expect(svg).toContain('fill="rgb(255,255,255)"');
+  });
+
+  it("shows the SEARCHTRACK policy states as Fig. 2.1 writes them", () => {
+    const html = searchTrackHtml({
+      policy: { "[X X]": "S◁T", "[0 -]": "S" },
+      learning_curve: [3, 2],
+      tracked: [true, false],
+      learned_mass_near_cues: 0.97,
+      search_distribution: { counts: [[1, 2]], prior_count_per_bin: 1, presentations: 2 },
+    });
+    expect(html).toContain("<td>[X X]</td><td>S◁T</td>");
+    expect(html).toContain("1/2 tracked");
+    expect(html).toContain("97% of the learned mass");
+  });
+});
