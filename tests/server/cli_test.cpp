@@ -318,3 +318,23 @@ TEST(Cli, LearnStoresAModelEveryPlannerCanUse) {
 }
 
 }  // namespace
+
+namespace {
+
+// The learned model in use: 120 exploration episodes, then recognition in the sim world by the
+// MI planner on nothing but what was learned (measured 0.925 over these 40 trials; with 240
+// episodes 0.97 over 100, MI and POMDP alike — see the README's learn command).
+TEST(Cli, ALearnedTwoBoxModelRecognisesTheBoxesInTheSimWorld) {
+  const auto file =
+      std::filesystem::temp_directory_path() / ("aspectlab-learned-" + std::to_string(getpid()) + ".json");
+  const CliRun l = run("learn --scene two-boxes --episodes 120 --seed 1 --json --out " + file.string());
+  ASSERT_EQ(l.status, 0) << l.err;
+  EXPECT_GT(json::parse(l.out)["aspects"].get<int>(), 7);  // more than the visual patterns: near and far split
+  const CliRun r = run("experiment box-recognition --world sim --model " + file.string() +
+                       " --planner mi --trials 40 --seed 1 --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_GE(json::parse(r.out)["accuracy"].get<double>(), 0.9);
+  std::filesystem::remove(file);
+}
+
+}  // namespace
