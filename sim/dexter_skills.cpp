@@ -105,34 +105,23 @@ SkillResult run_grasp(Rig& rig, DexterState& state, const std::string& hue) {
   out.name = "GRASP-" + hue;
   if (state.holding) open_and_retreat(rig, state, out.trajectory);
   const auto part = feature_part(rig, hue);
-  if (!part) {
-    out.state = ControllerState::NoReference;
-    out.reason = "the object has no " + hue + " feature";
-    return out;
-  }
+  if (!part) return out.ended(ControllerState::NoReference, "the object has no " + hue + " feature");
   const GraspPose g = grasp_pose(rig, *part);
   const Eigen::Vector3d at = wrist_for(rig, g.point), above = at + Eigen::Vector3d(0, 0, 0.12);
-  if (!in_workspace(rig, 0, at)) {
-    out.state = ControllerState::NoReference;
-    out.reason = "the " + hue + " feature is outside the arm's workspace";
-    return out;
-  }
+  if (!in_workspace(rig, 0, at))
+    return out.ended(ControllerState::NoReference, "the " + hue + " feature is outside the arm's workspace");
   rig.robot.grip(0, false);
   rig.robot.set_palm_target(0, g.palm);
   if (move_hands(rig, {above}, 4.0, out.trajectory) == MotionEnd::TimedOut ||
       move_hands(rig, {at}, 2.0, out.trajectory, {}, kSlowSpeed) == MotionEnd::TimedOut) {
-    out.state = ControllerState::Transient;
-    out.reason = "could not reach above the " + hue + " feature";
     open_and_retreat(rig, state, out.trajectory);
-    return out;
+    return out.ended(ControllerState::Transient, "could not reach above the " + hue + " feature");
   }
   rig.robot.grip(0, true);
   for (int k = 0; k < 60; ++k) tick(rig);  // the fingers close and the load builds
   if (!holds_over(rig, *part)) {
-    out.state = ControllerState::NoReference;
-    out.reason = "the fingers closed without a load on the " + hue + " feature";
     open_and_retreat(rig, state, out.trajectory);
-    return out;
+    return out.ended(ControllerState::NoReference, "the fingers closed without a load on the " + hue + " feature");
   }
   state.holding = hue;
   out.state = ControllerState::Converged;
@@ -145,11 +134,7 @@ SkillResult run_grasp(Rig& rig, DexterState& state, const std::string& hue) {
 SkillResult run_pull(Rig& rig, DexterState& state) {
   SkillResult out;
   out.name = "PULL";
-  if (!state.holding) {
-    out.state = ControllerState::NoReference;
-    out.reason = "nothing grasped to pull";
-    return out;
-  }
+  if (!state.holding) return out.ended(ControllerState::NoReference, "nothing grasped to pull");
   const Eigen::Vector3d start = rig.world.pose(rig.object).translation();
   const Eigen::Vector3d toward = Eigen::Vector3d(0, -kPullDistance, 0);
   const MotionEnd m = move_hands(rig, {rig.robot.hand(0) + toward}, 4.0, out.trajectory, {}, kSlowSpeed);
@@ -165,11 +150,7 @@ SkillResult run_pull(Rig& rig, DexterState& state) {
 SkillResult run_lift(Rig& rig, DexterState& state) {
   SkillResult out;
   out.name = "LIFT";
-  if (!state.holding) {
-    out.state = ControllerState::NoReference;
-    out.reason = "nothing grasped to lift";
-    return out;
-  }
+  if (!state.holding) return out.ended(ControllerState::NoReference, "nothing grasped to lift");
   const Eigen::Vector3d up = rig.robot.hand(0) + Eigen::Vector3d(0, 0, kLiftHeight);
   move_hands(rig, {up}, 4.0, out.trajectory, {}, kSlowSpeed);
   for (int k = 0; k < 50; ++k) tick(rig);  // hold it up for half a second
@@ -194,11 +175,6 @@ SkillResult run_lift(Rig& rig, DexterState& state) {
 const std::vector<std::string>& dexter_manual_skills() {
   static const std::vector<std::string> names{"GRASP-red", "GRASP-wood", "PULL", "LIFT"};
   return names;
-}
-
-bool is_dexter_skill(const std::string& name) {
-  const auto& n = dexter_manual_skills();
-  return std::find(n.begin(), n.end(), name) != n.end() || name.rfind("GRASP-", 0) == 0;
 }
 
 SkillResult run_dexter_skill(const std::string& name, Rig& rig, DexterState& state) {

@@ -31,7 +31,6 @@ struct DexterState {
 };
 
 const std::vector<std::string>& dexter_manual_skills();  // GRASP-red, GRASP-wood, PULL, LIFT
-bool is_dexter_skill(const std::string& name);
 SkillResult run_dexter_skill(const std::string& name, Rig& rig, DexterState& state);
 
 // TRACK-<hue> with the head: `look` renders and perceives with the camera where it points now.

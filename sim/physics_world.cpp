@@ -279,16 +279,6 @@ int PhysicsWorld::add_fixed(int a, int b) {
   return impl_->keep(j);
 }
 
-int PhysicsWorld::add_angular_motor(int b, const Eigen::Vector3d& axis) {
-  dJointID j = dJointCreateAMotor(impl_->world, nullptr);
-  dJointAttach(j, impl_->body_or_null(b), nullptr);
-  dJointSetAMotorMode(j, dAMotorUser);
-  dJointSetAMotorNumAxes(j, 1);
-  const Eigen::Vector3d n = axis.normalized();
-  dJointSetAMotorAxis(j, 0, 0, n.x(), n.y(), n.z());  // rel 0: a world axis
-  return impl_->keep(j);
-}
-
 int PhysicsWorld::add_slider(int a, int b, const Eigen::Vector3d& axis) {
   dJointID j = dJointCreateSlider(impl_->world, nullptr);
   dJointAttach(j, impl_->body_or_null(b), impl_->body_or_null(a));  // as hinges: b's motion relative to a

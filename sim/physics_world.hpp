@@ -49,8 +49,7 @@ class PhysicsWorld {
   int add_hinge(int a, int b, const Eigen::Vector3d& anchor, const Eigen::Vector3d& axis);
   int add_ball(int a, int b, const Eigen::Vector3d& anchor);
   int add_fixed(int a, int b);
-  int add_angular_motor(int body, const Eigen::Vector3d& world_axis);  // about a world axis
-  int add_slider(int a, int b, const Eigen::Vector3d& axis);           // b slides along axis relative to a
+  int add_slider(int a, int b, const Eigen::Vector3d& axis);  // b slides along axis relative to a
   double slider_position(int joint) const;
   void set_limits(int joint, double lo, double hi);  // hard stops of a hinge or slider
   // A motor on all three world axes of a body's rotation (a motorised gimbal): angular velocity

@@ -21,6 +21,16 @@ Eigen::Matrix3d y_onto(const Eigen::Vector3d& d) {
 }  // namespace
 
 Robot::Robot(PhysicsWorld& world, const RobotSpec& spec, int group) : world_(world), spec_(spec) {
+  std::vector<double> lo, hi, home;
+  for (const auto& a : spec_.arms)
+    for (const auto& j : a.joints) {
+      lo.push_back(j.limits[0]);
+      hi.push_back(j.limits[1]);
+      home.push_back(j.home);
+    }
+  lower_ = Eigen::Map<Eigen::VectorXd>(lo.data(), Eigen::Index(lo.size()));
+  upper_ = Eigen::Map<Eigen::VectorXd>(hi.data(), Eigen::Index(hi.size()));
+  home_ = Eigen::Map<Eigen::VectorXd>(home.data(), Eigen::Index(home.size()));
   const BodyOptions options{group, false};
   for (const ArmSpec& arm : spec_.arms) {
     // Place the links at the home configuration by forward kinematics over the zero configuration.
@@ -58,7 +68,6 @@ Robot::Robot(PhysicsWorld& world, const RobotSpec& spec, int group) : world_(wor
       const int body = world_.add_body(parts, G, options);
       // Parts were given in world coordinates of the zero configuration; the body frame is G.
       hinges_.push_back(world_.add_hinge(bodies.empty() ? kStatic : bodies.back(), body, world_anchor, world_axis));
-      hinge_offset_.push_back(j.home);
       bodies.push_back(body);
       link_parts_.push_back(std::move(parts));
       link_bodies_.push_back(body);
@@ -144,29 +153,8 @@ std::vector<int> Robot::motors_of(std::size_t arm) const {
 Eigen::VectorXd Robot::joint_angles() const {
   Eigen::VectorXd q(Eigen::Index(hinges_.size()));
   for (std::size_t i = 0; i < hinges_.size(); ++i)
-    q(Eigen::Index(i)) = hinge_offset_[i] + world_.hinge_angle(hinges_[i]);
+    q(Eigen::Index(i)) = home_(Eigen::Index(i)) + world_.hinge_angle(hinges_[i]);
   return q;
-}
-
-Eigen::VectorXd Robot::lower_limits() const {
-  std::vector<double> v;
-  for (const auto& a : spec_.arms)
-    for (const auto& j : a.joints) v.push_back(j.limits[0]);
-  return Eigen::Map<Eigen::VectorXd>(v.data(), Eigen::Index(v.size()));
-}
-
-Eigen::VectorXd Robot::upper_limits() const {
-  std::vector<double> v;
-  for (const auto& a : spec_.arms)
-    for (const auto& j : a.joints) v.push_back(j.limits[1]);
-  return Eigen::Map<Eigen::VectorXd>(v.data(), Eigen::Index(v.size()));
-}
-
-Eigen::VectorXd Robot::home() const {
-  std::vector<double> v;
-  for (const auto& a : spec_.arms)
-    for (const auto& j : a.joints) v.push_back(j.home);
-  return Eigen::Map<Eigen::VectorXd>(v.data(), Eigen::Index(v.size()));
 }
 
 Eigen::Vector3d Robot::hand(std::size_t arm) const { return world_.pose(arm_bodies_[arm].back()) * hand_offset_[arm]; }
@@ -187,7 +175,7 @@ control::Feedback Robot::joint_feedback() const {
 
 void Robot::command(const Eigen::VectorXd& du, double dt) {
   const Eigen::VectorXd q = joint_angles();
-  const Eigen::VectorXd lo = lower_limits(), hi = upper_limits();
+  const Eigen::VectorXd &lo = lower_, &hi = upper_;
   // Scale the whole vector, not each joint: the hands keep the direction the controllers chose.
   const double fastest = du.cwiseAbs().maxCoeff() / dt;
   const double scale = fastest > spec_.max_joint_speed ? spec_.max_joint_speed / fastest : 1.0;

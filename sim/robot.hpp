@@ -24,9 +24,9 @@ class Robot {
   std::vector<int> motors_of(std::size_t arm) const;  // τ of one arm
 
   Eigen::VectorXd joint_angles() const;
-  Eigen::VectorXd lower_limits() const;
-  Eigen::VectorXd upper_limits() const;
-  Eigen::VectorXd home() const;
+  const Eigen::VectorXd& lower_limits() const { return lower_; }
+  const Eigen::VectorXd& upper_limits() const { return upper_; }
+  const Eigen::VectorXd& home() const { return home_; }  // also ODE's zero of every hinge
   Eigen::Vector3d hand(std::size_t arm) const;
   int hand_body(std::size_t arm) const { return arm_bodies_[arm].back(); }
   double reach(std::size_t arm) const { return spec_.arms[arm].reach(); }
@@ -45,7 +45,6 @@ class Robot {
   bool has_gripper(std::size_t arm) const { return grippers_[arm].palm >= 0; }
   Eigen::Vector3d grasp_point(std::size_t arm) const;  // between the fingertips
   std::array<int, 2> fingers(std::size_t arm) const { return {grippers_[arm].left, grippers_[arm].right}; }
-  int palm(std::size_t arm) const { return grippers_[arm].palm; }
   double finger_gap(std::size_t arm) const;
   // The palm's orientation (world from palm) that command() turns it toward every period.
   void set_palm_target(std::size_t arm, const Eigen::Matrix3d& target) { palm_targets_[arm] = target; }
@@ -64,7 +63,7 @@ class Robot {
   PhysicsWorld& world_;
   RobotSpec spec_;
   std::vector<int> hinges_;                   // all arms' joints, in order
-  std::vector<double> hinge_offset_;          // q = offset + ODE angle (ODE's zero is where it was attached)
+  Eigen::VectorXd lower_, upper_, home_;      // q = home + ODE angle: each hinge was attached at home
   std::vector<std::vector<int>> arm_bodies_;  // links per arm; the last carries the hand
   std::vector<std::vector<Part>> link_parts_;
   std::vector<int> link_bodies_;

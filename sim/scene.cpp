@@ -260,6 +260,14 @@ FaceFrame face_frame(const Eigen::Vector3d& s, const std::string& face) {
   return f;
 }
 
+Part table_part(const TableSpec& t) {
+  Part p;
+  p.size = t.size;
+  p.offset.translation() = Eigen::Vector3d(t.center.x(), t.center.y(), -t.size.z() / 2);
+  p.colour = t.colour;
+  return p;
+}
+
 Eigen::AlignedBox3d world_bounds(const std::vector<Part>& parts, const Eigen::Isometry3d& pose) {
   Eigen::AlignedBox3d box;
   for (const Part& p : parts)

@@ -180,6 +180,9 @@ struct FaceFrame {
 };
 FaceFrame face_frame(const Eigen::Vector3d& box_size, const std::string& face);
 
+// The table top as a part to draw: its box, top face at z = 0.
+Part table_part(const TableSpec& table);
+
 // The axis-aligned bounds of parts placed at `pose` (a cylinder by its enclosing box).
 Eigen::AlignedBox3d world_bounds(const std::vector<Part>& parts, const Eigen::Isometry3d& pose);
 const std::array<std::string, 6>& face_names();

@@ -24,11 +24,7 @@ SearchTrackWorld::SearchTrackWorld(const Scene& scene, std::string hue)
     : scene_(scene), hue_(std::move(hue)), renderer_(scene_, tags_), perception_(scene_, tags_) {
   if (!scene_.motion_cues) throw SceneError("scene " + scene_.name + " has no motion_cues to search for");
   if (!scene_.camera.pan_tilt) throw SceneError("scene " + scene_.name + " has no pan/tilt head");
-  Part t;
-  t.size = scene_.table.size;
-  t.offset.translation() = Eigen::Vector3d(scene_.table.center.x(), scene_.table.center.y(), -t.size.z() / 2);
-  t.colour = scene_.table.colour;
-  table_ = {t};
+  table_ = {table_part(scene_.table)};
   Part m;
   const double s = scene_.motion_cues->size;
   m.size = {s, s, s};

@@ -22,10 +22,8 @@ class SearchTrackWorld final : public skills::SearchTrackEnvironment {
   std::array<double, 2> effector() const override { return {pan_, tilt_}; }
   skills::StState step(skills::StAction a, const std::array<double, 2>& search_reference) override;
 
-  std::array<double, 2> cue_position() const { return cue_; }
   // The head angles that centre a table point in the image (for checking what M learned).
   std::array<double, 2> angles_toward(std::array<double, 2> table_xy) const;
-  const Scene& scene() const { return scene_; }
 
  private:
   Percept look();

@@ -54,12 +54,7 @@ SimWorld::SimWorld(Scene scene, const ObjectModel& model, SimOptions options)
                        "' (visual: TRACK-tag<k> or TRACK-<hue>; manual: " + names + ")");
     }
   }
-  Part table;
-  table.size = scene_.table.size;
-  table.offset.translation() =
-      Eigen::Vector3d(scene_.table.center.x(), scene_.table.center.y(), -scene_.table.size.z() / 2);
-  table.colour = scene_.table.colour;
-  table_parts_ = {table};
+  table_parts_ = {table_part(scene_.table)};
 }
 
 SimWorld::~SimWorld() = default;
@@ -115,6 +110,7 @@ void SimWorld::reset(const Presentation& p, std::uint64_t seed, const SimPlaceme
                                model_.aspects[*p.aspect].name);
   }
   frame_counter_ = derive_seed(seed, 23);
+  stream_counter_ = derive_seed(seed, 29);
   dexter_ = {};
   renderer_.camera().set_pan_tilt(0, 0);
   next_frame_s_ = world_->time();
@@ -124,38 +120,38 @@ void SimWorld::reset(const Presentation& p, std::uint64_t seed, const SimPlaceme
   percept_ = {};
 }
 
-Percept SimWorld::look() {
-  std::vector<Drawable> d{{&table_parts_, Eigen::Isometry3d::Identity(), nullptr}};
+std::vector<Drawable> SimWorld::drawables() const {
   const ObjectSpec& spec = scene_.object(model_.objects[object_].name);
-  d.push_back({&spec.parts, world_->pose(body_), &spec.tags});
+  std::vector<Drawable> d{{&table_parts_, Eigen::Isometry3d::Identity(), nullptr},
+                          {&spec.parts, world_->pose(body_), &spec.tags}};
   for (const auto& r : robot_->drawables()) d.push_back(r);
-  const cv::Mat img = renderer_.render(d, ++frame_counter_);
-  return perception_.perceive(img);
+  return d;
 }
 
-SimFrame SimWorld::frame() {
-  std::vector<Drawable> d{{&table_parts_, Eigen::Isometry3d::Identity(), nullptr}};
-  const ObjectSpec& spec = scene_.object(model_.objects[object_].name);
-  d.push_back({&spec.parts, world_->pose(body_), &spec.tags});
-  const auto links = robot_->drawables();
-  for (const auto& r : links) d.push_back(r);
+Percept SimWorld::look() { return perception_.perceive(renderer_.render(drawables(), ++frame_counter_)); }
+
+SimFrame SimWorld::frame(cv::Mat image) {
   SimFrame f;
   f.time_s = world_->time() - sim_start_s_;
-  f.image = renderer_.render(d, ++frame_counter_);
+  f.image = std::move(image);
   f.percept = perception_.perceive(f.image);
   Perception::draw(f.image, f.percept);
+  const ObjectSpec& spec = scene_.object(model_.objects[object_].name);
   f.bodies.push_back({spec.name, world_->pose(body_), &spec.parts});
   f.bodies.push_back({"table", Eigen::Isometry3d::Identity(), &table_parts_});
+  const auto links = robot_->drawables();
   for (std::size_t i = 0; i < links.size(); ++i)
     f.bodies.push_back({scene_.robot->name + ":link" + std::to_string(i), links[i].pose, links[i].parts});
   return f;
 }
 
-cv::Mat SimWorld::render_frame() { return frame().image; }
+// Frames shown while a skill runs draw their noise from a stream of their own, so watching a
+// trial never changes what its observations see.
+void SimWorld::stream_frame() { options_.on_frame(frame(renderer_.render(drawables(), ++stream_counter_))); }
 
 void SimWorld::tick() {
   if (options_.on_frame && world_->time() >= next_frame_s_) {
-    options_.on_frame(frame());
+    stream_frame();
     next_frame_s_ += 1.0 / (options_.frame_rate > 0 ? options_.frame_rate : scene_.camera.frame_rate);
   }
   if (options_.real_time_factor > 0 && !(options_.cancel && options_.cancel->load())) {
@@ -167,8 +163,13 @@ void SimWorld::tick() {
 }
 
 Observation SimWorld::observe() {
-  percept_ = look();
-  if (options_.on_frame) options_.on_frame(frame());
+  if (options_.on_frame) {  // one rendering serves the observation and the frame shown
+    SimFrame f = frame(renderer_.render(drawables(), ++frame_counter_));
+    percept_ = f.percept;
+    options_.on_frame(f);
+  } else {
+    percept_ = look();
+  }
   Observation z;
   for (std::size_t j = 0; j < model_.programs.size(); ++j) {
     const Program& p = model_.programs[j];
@@ -187,7 +188,7 @@ Observation SimWorld::execute(std::size_t action) {
     skill_ = run_track_hue(
         *tracked_hue(scene_, program.name), renderer_.camera(), dexter_, [this] { return look(); },
         [this] {
-          if (options_.on_frame) options_.on_frame(frame());
+          if (options_.on_frame) stream_frame();
         });
     Observation z = observe();
     return z;

@@ -73,7 +73,6 @@ class SimWorld final : public World {
   const SkillResult& last_skill() const { return skill_; }
   Eigen::Isometry3d object_pose() const;
   std::string region() const;  // the placement region the object is in, or "outside"
-  cv::Mat render_frame();      // the camera now, annotated with what perception finds
   const Scene& scene() const { return scene_; }
   double time_s() const;
 
@@ -81,7 +80,9 @@ class SimWorld final : public World {
   void build(std::uint64_t seed);
   void place(Rng& rng, const SimPlacement& where);
   void tick();
-  SimFrame frame();
+  std::vector<Drawable> drawables() const;
+  SimFrame frame(cv::Mat image);  // perceive the rendered image, annotate it, list the bodies
+  void stream_frame();
   Percept look();
 
   Scene scene_;
@@ -95,7 +96,7 @@ class SimWorld final : public World {
   std::unique_ptr<Robot> robot_;
   int body_ = -1;
   std::size_t object_ = 0;
-  std::uint64_t frame_counter_ = 0;
+  std::uint64_t frame_counter_ = 0, stream_counter_ = 0;
   double next_frame_s_ = 0;
   std::chrono::steady_clock::time_point wall_start_;
   double sim_start_s_ = 0;

@@ -16,6 +16,12 @@ struct SkillResult {
   double duration_s = 0;   // simulated time
   std::string reason;      // one line for traces: what the world showed
   Gamma gamma() const { return control::gamma_of(state); }
+  // The state it ended in and why, in one place for every way a skill can end.
+  SkillResult& ended(control::ControllerState p, std::string why) {
+    state = p;
+    reason = std::move(why);
+    return *this;
+  }
 };
 
 }  // namespace aspectlab::sim

@@ -27,7 +27,6 @@ class StateClassifier {
   // One sample: φ at time t (s), or nullopt when σ lacks the reference.
   ControllerState update(std::optional<double> phi, double t);
   ControllerState state() const { return state_; }
-  void reset() { *this = StateClassifier(epsilon_, window_); }
 
  private:
   double epsilon_;

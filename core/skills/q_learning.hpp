@@ -17,7 +17,6 @@ class QLearner {
   void update(std::size_t state, std::size_t action, double reward, std::size_t next, bool absorbing);
   double q(std::size_t state, std::size_t action) const { return q_[state * actions_ + action]; }
   bool visited(std::size_t state) const { return visits_[state] > 0; }
-  void set_epsilon(double e) { epsilon_ = e; }
 
  private:
   std::size_t states_, actions_;
