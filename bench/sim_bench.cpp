@@ -29,11 +29,6 @@ double median(std::vector<double> v) {
   return v.empty() ? 0 : v[v.size() / 2];
 }
 
-class NullSink final : public EventSink {
- public:
-  void on_step(const Step&) override {}
-};
-
 }  // namespace
 
 int main(int argc, char** argv) {

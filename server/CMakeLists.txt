@@ -12,7 +12,7 @@ configure_file(${CMAKE_CURRENT_BINARY_DIR}/openapi_document.cpp.in ${CMAKE_CURRE
 add_library(aspectlab_server
   http_types.cpp problem.cpp foxglove.cpp channel_hub.cpp task_queue.cpp catalog.cpp
   recognize_task.cpp api.cpp experiments.cpp pomdp_commands.cpp policy_cache.cpp net.cpp
-  worlds.cpp sim_stream.cpp sim_commands.cpp model_commands.cpp learn_command.cpp experiment_task.cpp
+  worlds.cpp sim_stream.cpp sim_commands.cpp model_commands.cpp model_source.cpp visual_recognition.cpp learn_command.cpp experiment_task.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/openapi_document.cpp)
 add_library(aspectlab::server ALIAS aspectlab_server)
 target_include_directories(aspectlab_server PUBLIC ${PROJECT_SOURCE_DIR})

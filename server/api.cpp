@@ -1,14 +1,14 @@
 #include "server/api.hpp"
 
-#include "server/experiment_task.hpp"
-
 #include <fstream>
 #include <map>
 #include <set>
 #include <sstream>
 
+#include "core/model/atg.hpp"
 #include "core/model/model_json.hpp"
 #include "core/plan/planner_registry.hpp"
+#include "server/experiment_task.hpp"
 #include "server/problem.hpp"
 #include "server/recognize_task.hpp"
 
@@ -73,6 +73,7 @@ json trial_json(const db::TrialRecord& t) {
           {"planner", t.planner},
           {"parameters", t.parameters},
           {"root_seed", t.root_seed},
+          {"root_seed_text", std::to_string(t.root_seed)},  // exact where JSON numbers are doubles (JS)
           {"git_version", t.git_version},
           {"host", t.host},
           {"status", db::to_string(t.status)},
@@ -311,6 +312,22 @@ HttpResponse get_model(const ApiDeps& d, const Call& c) {
   return json_response(200, j);
 }
 
+// The model's Aspect Transition Graph for one object (Sec. 3.2), edges below min_percent pruned.
+HttpResponse get_model_atg(const ApiDeps& d, const Call& c) {
+  QueryParams q(c.target.query, {"object", "min_percent"});
+  auto m = d.store.model(parse_id(c.params.at("id"), "model"));
+  if (!m) throw ApiError(404, "not_found", "no model '" + c.params.at("id") + "'");
+  const ObjectModel model = model_from_json(m->body, "model " + c.params.at("id"));
+  std::size_t object = 0;
+  if (const auto name = q.get("object")) {
+    const auto found = model.find_object(*name);
+    if (!found) throw ApiError(400, "invalid_parameter", "model '" + model.name + "' has no object '" + *name + "'");
+    object = *found;
+  }
+  const double min_p = q.integer("min_percent", 0, 100, 5) / 100.0;
+  return json_response(200, atg_to_json(model, build_atg(model, object, min_p)));
+}
+
 using Handler = HttpResponse (*)(const ApiDeps&, const Call&);
 struct Route {
   RouteSpec spec;
@@ -332,6 +349,7 @@ const std::vector<Route>& route_table() {
       {{"GET", "/api/v1/trials/{id}/steps"}, &get_trial_steps},
       {{"GET", "/api/v1/models"}, &list_models},
       {{"GET", "/api/v1/models/{id}"}, &get_model},
+      {{"GET", "/api/v1/models/{id}/atg"}, &get_model_atg},
   };
   return table;
 }

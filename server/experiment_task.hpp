@@ -1,8 +1,10 @@
-// POST /api/v1/tasks {"kind": "experiment", "name": "mallet-lift" | "searchtrack", ...}: the
-// CLI's experiments run by the server's workers, their progress on /task/status and their
-// findings as the task's result; mallet-lift stores its trials in the server's store.
+// POST /api/v1/tasks {"kind": "experiment", "name": "mallet-lift" | "searchtrack" |
+// "visual-recognition", ...}: the CLI's experiments run by the server's workers, their progress
+// on /task/status, their findings as the task's result and their trials in the server's store.
 #pragma once
 #include <filesystem>
+#include <optional>
+#include <string>
 
 #include <nlohmann/json.hpp>
 
@@ -14,7 +16,9 @@ namespace aspectlab::server {
 struct ExperimentRequest {
   std::string name;
   std::uint64_t seed = 1;
-  int trials = 25, presentations = 50;  // searchtrack
+  std::optional<int> trials;         // searchtrack: 25; visual-recognition: 140
+  int presentations = 50;            // searchtrack
+  std::optional<std::string> model;  // a model name under data/models or a stored model id
   nlohmann::json to_json() const;
 };
 

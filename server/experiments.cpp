@@ -14,6 +14,7 @@
 #include "core/task/atg_task.hpp"
 #include "db/trial_recorder.hpp"
 #include "server/catalog.hpp"
+#include "server/model_source.hpp"
 #include "server/policy_cache.hpp"
 #include "server/worlds.hpp"
 #include "sim/searchtrack_world.hpp"
@@ -34,18 +35,13 @@ const std::vector<NamedEntry>& experiment_names() {
        "2.1)"},
       {"mallet-lift",
        "Dexter lifts the mallet from both presentations by planning on its ATG in the sim world (Figs. 3.4-3.5)"},
+      {"visual-recognition",
+       "Dexter recognises four objects with a learned model, by looking only and with manual actions allowed (Table "
+       "3.1)"},
   };
   return names;
 }
 
-namespace {
-
-class NullSink final : public EventSink {
- public:
-  void on_step(const Step&) override {}
-};
-
-// The row of one trial of a batch experiment.
 db::NewTrial batch_trial(std::optional<std::int64_t> experiment_id, std::optional<std::int64_t> model_id,
                          const std::string& scenario, const std::string& planner, const json& parameters,
                          std::uint64_t seed) {
@@ -61,30 +57,17 @@ db::NewTrial batch_trial(std::optional<std::int64_t> experiment_id, std::optiona
   return t;
 }
 
-}  // namespace
-
 int run_box_recognition(const BoxRecognitionOptions& o) {
   std::unique_ptr<db::Store> store;
-  std::shared_ptr<const ObjectModel> model;
-  std::optional<std::int64_t> model_id;
   if (o.db) store = std::make_unique<db::Store>(*o.db);
-  if (o.model) {
-    model = std::make_shared<ObjectModel>(load_model(*o.model));
-    if (store) model_id = store->put_model(model->name, "file:" + *o.model, model_to_json(*model));
-  } else if (store) {
-    Catalog catalog = Catalog::load(o.data_dir, *store);
-    const Scenario* s = catalog.find("two-boxes");
-    if (!s) throw std::runtime_error("no two-boxes model in " + o.data_dir + "/models");
-    model = s->model;
-    model_id = s->model_id;
-  } else {
-    model = std::make_shared<ObjectModel>(load_model(std::filesystem::path(o.data_dir) / "models" / "two-boxes.json"));
-  }
+  const ResolvedModel resolved = resolve_model(o.model, o.data_dir, store.get());
+  const auto& model = resolved.model;
+  const auto model_id = resolved.id;
   if (!is_planner(o.planner)) throw std::invalid_argument("unknown planner '" + o.planner + "'");
 
-  const json parameters = {{"planner", o.planner}, {"filter", o.filter},           {"trials", o.trials},
-                           {"seed", o.seed},       {"max_actions", o.max_actions}, {"threshold", o.threshold},
-                           {"world", o.world}};
+  const json parameters = {
+      {"planner", o.planner},         {"filter", o.filter},       {"trials", o.trials}, {"seed", o.seed},
+      {"max_actions", o.max_actions}, {"threshold", o.threshold}, {"world", o.world},   {"model", o.model}};
   std::optional<std::int64_t> experiment_id;
   if (store) experiment_id = store->begin_experiment("box-recognition", parameters);
 
@@ -147,13 +130,6 @@ int run_box_recognition(const BoxRecognitionOptions& o) {
 
 namespace {
 
-std::shared_ptr<const ObjectModel> load_named_model(const std::string& name_or_file, const std::string& data_dir) {
-  const std::filesystem::path file = std::filesystem::exists(name_or_file)
-                                         ? std::filesystem::path(name_or_file)
-                                         : std::filesystem::path(data_dir) / "models" / (name_or_file + ".json");
-  return std::make_shared<ObjectModel>(load_model(file));
-}
-
 GoalSpec parse_goal(const ObjectModel& m, std::string goal) {
   GoalSpec g;
   if (auto eq = goal.find('='); eq != std::string::npos) {
@@ -176,12 +152,10 @@ GoalSpec parse_goal(const ObjectModel& m, std::string goal) {
 
 int run_box_goal(const BoxGoalOptions& o) {
   std::unique_ptr<db::Store> store;
-  std::optional<std::int64_t> model_id;
-  std::shared_ptr<const ObjectModel> model = load_named_model(o.model.value_or("two-boxes"), o.data_dir);
-  if (o.db) {
-    store = std::make_unique<db::Store>(*o.db);
-    model_id = store->put_model(model->name, "file:" + o.model.value_or("two-boxes.json"), model_to_json(*model));
-  }
+  if (o.db) store = std::make_unique<db::Store>(*o.db);
+  const ResolvedModel resolved = resolve_model(o.model, o.data_dir, store.get());
+  const auto& model = resolved.model;
+  const auto model_id = resolved.id;
   const GoalSpec goal = parse_goal(*model, o.goal);
   const auto object = model->find_object(o.object);
   if (!object) throw std::invalid_argument("--object: model '" + model->name + "' has no object '" + o.object + "'");
@@ -203,7 +177,7 @@ int run_box_goal(const BoxGoalOptions& o) {
   config.goal = Reading{goal.program, goal.gamma};
   NullSink null_sink;
   const json parameters = {{"goal", o.goal}, {"planner", o.planner},         {"object", o.object}, {"trials", o.trials},
-                           {"seed", o.seed}, {"max_actions", o.max_actions}, {"world", o.world}};
+                           {"seed", o.seed}, {"max_actions", o.max_actions}, {"world", o.world},   {"model", o.model}};
   std::optional<std::int64_t> experiment_id;
   if (store) experiment_id = store->begin_experiment("box-goal", parameters);
   int reached = 0;
@@ -250,20 +224,19 @@ int run_box_goal(const BoxGoalOptions& o) {
 
 json mallet_lift_experiment(const MalletLiftOptions& o, db::Store* store,
                             const std::function<void(const json&)>& progress) {
-  const auto model = load_named_model(o.model, o.data_dir);
+  const ResolvedModel resolved = resolve_model(o.model, o.data_dir, store);
+  const auto& model = resolved.model;
   const auto lift = model->find_program("LIFT");
   if (!lift) throw std::invalid_argument("--model: '" + model->name + "' has no LIFT program");
   const Atg atg = build_atg(*model, 0);
   sim::SimWorld world(sim::load_scene(scene_file(o.data_dir, o.scene)), *model);
   auto filter = make_filter(o.filter, *model);
   if (!filter) throw std::invalid_argument("unknown filter '" + o.filter + "'");
-  std::optional<std::int64_t> model_id, experiment_id;
+  const auto model_id = resolved.id;
+  std::optional<std::int64_t> experiment_id;
   const json parameters = {
-      {"seed", o.seed}, {"model", model->name}, {"scene", o.scene}, {"filter", o.filter}, {"world", "sim"}};
-  if (store) {
-    model_id = store->put_model(model->name, "file:" + o.model, model_to_json(*model));
-    experiment_id = store->begin_experiment("mallet-lift", parameters);
-  }
+      {"seed", o.seed}, {"model", o.model}, {"scene", o.scene}, {"filter", o.filter}, {"world", "sim"}};
+  if (store) experiment_id = store->begin_experiment("mallet-lift", parameters);
   struct Presentation_ {
     std::string name, region;
     std::size_t orientation;
@@ -338,7 +311,8 @@ int run_mallet_lift(const MalletLiftOptions& o) {
   return 0;
 }
 
-json searchtrack_experiment(const SearchTrackOptions_& o, const std::function<void(const json&)>& progress) {
+json searchtrack_experiment(const SearchTrackOptions_& o, db::Store* store,
+                            const std::function<void(const json&)>& progress) {
   const sim::Scene scene = sim::load_scene(scene_file(o.data_dir, o.scene));
   sim::SearchTrackWorld world(scene);
   const auto& c = scene.camera;
@@ -347,10 +321,28 @@ json searchtrack_experiment(const SearchTrackOptions_& o, const std::function<vo
   json curve = json::array(), tracked = json::array();
   json policy;
   const int total = std::max(o.trials, o.presentations);
+  const json parameters = {
+      {"trials", o.trials}, {"presentations", o.presentations}, {"seed", o.seed}, {"scene", o.scene}};
+  std::optional<std::int64_t> experiment_id;
+  if (store) experiment_id = store->begin_experiment("searchtrack", parameters);
   for (int i = 0; i < total; ++i) {
+    std::optional<std::int64_t> trial_id;
+    if (store) {
+      json trial_parameters = parameters;
+      trial_parameters["presentation"] = i + 1;
+      // One learner runs through every presentation: the root seed and the index reproduce it.
+      trial_id = store->begin_trial(
+          batch_trial(experiment_id, std::nullopt, o.scene, "searchtrack", trial_parameters, o.seed));
+    }
     const skills::SearchTrackTrial t = schema.run_trial(world, rng, true);
     curve.push_back(t.steps);
     tracked.push_back(t.tracked);
+    if (trial_id)
+      store->finish_trial(*trial_id, db::RunStatus::Succeeded, std::nullopt,
+                          {{"steps", t.steps},
+                           {"samples", t.samples},
+                           {"tracked", t.tracked},
+                           {"end", std::string(1, control::to_char(t.end))}});
     if (i + 1 == o.trials) policy = schema.policy_json();
     if (progress && ((i + 1) % 5 == 0 || i + 1 == total))
       progress({{"presentation", i + 1}, {"presentations", total}, {"steps", t.steps}, {"tracked", t.tracked}});
@@ -365,20 +357,26 @@ json searchtrack_experiment(const SearchTrackOptions_& o, const std::function<vo
     cues.push_back(
         {{"weight", k.weight}, {"table_xy", k.mean}, {"pan_tilt", angles}, {"learned_mass_within_0.15_rad", mass}});
   }
-  const json out = {{"experiment", "searchtrack"},
-                    {"seed", o.seed},
-                    {"trials", o.trials},
-                    {"policy", policy},
-                    {"learning_curve", curve},
-                    {"tracked", tracked},
-                    {"cues", cues},
-                    {"learned_mass_near_cues", near_total},
-                    {"search_distribution", schema.distribution().to_json()}};
+  json out = {{"experiment", "searchtrack"},
+              {"seed", o.seed},
+              {"trials", o.trials},
+              {"policy", policy},
+              {"learning_curve", curve},
+              {"tracked", tracked},
+              {"cues", cues},
+              {"learned_mass_near_cues", near_total},
+              {"search_distribution", schema.distribution().to_json()}};
+  if (experiment_id) {
+    out["experiment_id"] = *experiment_id;
+    store->finish_experiment(*experiment_id, db::RunStatus::Succeeded, out);
+  }
   return out;
 }
 
 int run_searchtrack(const SearchTrackOptions_& o) {
-  const json out = searchtrack_experiment(o, [](const json& p) {
+  std::unique_ptr<db::Store> store;
+  if (o.db) store = std::make_unique<db::Store>(*o.db);
+  const json out = searchtrack_experiment(o, store.get(), [](const json& p) {
     std::fprintf(stderr, "searchtrack: presentation %d/%d  steps %d  %s\n", p["presentation"].get<int>(),
                  p["presentations"].get<int>(), p["steps"].get<int>(),
                  p["tracked"].get<bool>() ? "tracked" : "not tracked");
@@ -404,7 +402,7 @@ int run_searchtrack(const SearchTrackOptions_& o) {
 }
 
 int run_export_pomdp(const ExportPomdpOptions& o) {
-  const auto model = load_named_model(o.model, o.data_dir);
+  const auto model = resolve_model(o.model, o.data_dir, nullptr).model;
   ObjectPomdp task = o.task == "recognize" ? ObjectPomdp::recognition(*model)
                      : o.task == "goal"
                          ? ObjectPomdp::goal(*model, parse_goal(*model, o.goal))

@@ -17,6 +17,11 @@ namespace aspectlab::server {
 
 const std::vector<NamedEntry>& experiment_names();
 
+// The row of one trial of a batch experiment (its git version and host filled in).
+db::NewTrial batch_trial(std::optional<std::int64_t> experiment_id, std::optional<std::int64_t> model_id,
+                         const std::string& scenario, const std::string& planner, const nlohmann::json& parameters,
+                         std::uint64_t seed);
+
 struct BoxRecognitionOptions {
   std::string planner = "mi";
   std::string filter = "bayes";
@@ -24,10 +29,10 @@ struct BoxRecognitionOptions {
   std::uint64_t seed = 1;
   int max_actions = 20;
   double threshold = 0.99;
-  std::optional<std::string> db;     // store trials here
-  std::optional<std::string> model;  // a model file instead of the scenario's
-  std::string world = "model";       // model | sim
-  std::string scene = "two-boxes";   // the sim world's scene (a name under data/scenes or a file)
+  std::optional<std::string> db;    // store trials here
+  std::string model = "two-boxes";  // --model FILE|NAME|ID (server/model_source.hpp)
+  std::string world = "model";      // model | sim
+  std::string scene = "two-boxes";  // the sim world's scene (a name under data/scenes or a file)
   std::string data_dir;
   bool json = false;
 };
@@ -43,7 +48,7 @@ struct BoxGoalOptions {
   std::uint64_t seed = 1;
   int max_actions = 30;
   std::optional<std::string> db;
-  std::optional<std::string> model;
+  std::string model = "two-boxes";
   std::string world = "model";
   std::string scene = "two-boxes";
   std::string data_dir;
@@ -54,7 +59,7 @@ int run_box_goal(const BoxGoalOptions& o);
 
 struct MalletLiftOptions {
   std::uint64_t seed = 1;
-  std::string model = "mallet";  // a model file or a name under data/models
+  std::string model = "mallet";  // --model FILE|NAME|ID
   std::string scene = "mallet";
   std::string filter = "bayes";
   std::optional<std::string> db;
@@ -72,12 +77,13 @@ struct SearchTrackOptions_ {
   int presentations = 50;  // the search distribution is reported after this many
   std::uint64_t seed = 1;
   std::string scene = "mallet";
+  std::optional<std::string> db;
   std::string data_dir;
   bool json = false;
 };
-// Fig. 2.1: SEARCHTRACK learned on the pan/tilt head.
+// Fig. 2.1: SEARCHTRACK learned on the pan/tilt head; each presentation is a trial in `store`.
 int run_searchtrack(const SearchTrackOptions_& o);
-nlohmann::json searchtrack_experiment(const SearchTrackOptions_& o,
+nlohmann::json searchtrack_experiment(const SearchTrackOptions_& o, db::Store* store,
                                       const std::function<void(const nlohmann::json&)>& progress = {});
 
 struct ExportPomdpOptions {

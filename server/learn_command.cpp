@@ -19,11 +19,7 @@ using nlohmann::json;
 int run_learn(const LearnOptions& o) {
   const sim::Scene scene = sim::load_scene(scene_file(o.data_dir, o.scene));
   // The programs the robot has and the objects it is shown: names only, nothing of any model.
-  const ObjectModel named = load_model(std::filesystem::path(o.data_dir) / "models" / (scene.name + ".json"));
-  ObjectModel skeleton;
-  skeleton.name = scene.name;
-  skeleton.programs = named.programs;
-  for (const auto& obj : named.objects) skeleton.objects.push_back({obj.name, {}, {}});
+  const ObjectModel skeleton = scene_repertoire(scene, o.data_dir);
   sim::SimWorld world(scene, skeleton);
   std::vector<std::size_t> manual;
   for (std::size_t j = 0; j < skeleton.programs.size(); ++j)
@@ -55,7 +51,8 @@ int run_learn(const LearnOptions& o) {
   lo.progress = [](const std::string& s) { std::fprintf(stderr, "learn: %s\n", s.c_str()); };
   std::vector<std::string> objects;
   for (const auto& obj : skeleton.objects) objects.push_back(obj.name);
-  LearnedModel learned = learn_object_model(scene.name + "-learned", skeleton.programs, objects, records, lo);
+  LearnedModel learned =
+      learn_object_model(o.name.value_or(scene.name + "-learned"), skeleton.programs, objects, records, lo);
   const json body = model_to_json(learned.model);
   std::optional<std::int64_t> id;
   if (o.db) {

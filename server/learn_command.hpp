@@ -14,6 +14,7 @@ struct LearnOptions {
   int episodes = 240;
   int steps = 6;  // skills per episode
   std::uint64_t seed = 1;
+  std::optional<std::string> name;  // the learned model's name; default <scene>-learned
   std::optional<std::string> out;
   std::optional<std::string> db;
   std::string data_dir;

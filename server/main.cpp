@@ -20,6 +20,7 @@
 #include "server/net.hpp"
 #include "server/pomdp_commands.hpp"
 #include "server/sim_commands.hpp"
+#include "server/visual_recognition.hpp"
 #include "server/worlds.hpp"
 
 using namespace aspectlab;
@@ -68,6 +69,8 @@ int serve(const ServeOptions& o) {
 
 int main(int argc, char** argv) {
   spdlog::set_default_logger(spdlog::stderr_color_mt("aspectlab"));  // stdout is for results
+  constexpr const char* kModelHelp =
+      "the object model: a file, a name under data/models, or a stored model id (with --db)";
   CLI::App app{"aspectlab: a robot lab that learns skills, models objects and plans with them"};
   app.require_subcommand(1);
   app.set_version_flag("--version", git_version());
@@ -106,7 +109,7 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(0.5, 1.0))
       ->capture_default_str();
   box->add_option("--db", bo.db, "store the experiment and its trials in this SQLite file");
-  box->add_option("--model", bo.model, "an object model file instead of data/models/two-boxes.json");
+  box->add_option("--model", bo.model, kModelHelp)->capture_default_str();
   box->add_option("--data", bo.data_dir, "data directory")->capture_default_str();
   box->add_option("--world", bo.world, "model (sample the object model) | sim (physics, robot, camera)")
       ->check(CLI::IsMember(world_names()))
@@ -129,7 +132,7 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   goal_cmd->add_option("--db", go.db,
                        "store the experiment and its trials (and the solved policy) in this SQLite file");
-  goal_cmd->add_option("--model", go.model, "a model file or name instead of two-boxes");
+  goal_cmd->add_option("--model", go.model, kModelHelp)->capture_default_str();
   goal_cmd->add_option("--data", go.data_dir, "data directory")->capture_default_str();
   goal_cmd->add_option("--world", go.world, "model | sim")->check(CLI::IsMember(world_names()))->capture_default_str();
   goal_cmd->add_option("--scene", go.scene, "the sim world's scene")->capture_default_str();
@@ -140,7 +143,7 @@ int main(int argc, char** argv) {
   auto* lift_cmd =
       exp_cmd->add_subcommand("mallet-lift", "Dexter lifts the mallet, planning on its ATG (Figs. 3.4-3.5)");
   lift_cmd->add_option("--seed", lo.seed, "root seed")->capture_default_str();
-  lift_cmd->add_option("--model", lo.model, "a model file or name with the mallet's six programs")
+  lift_cmd->add_option("--model", lo.model, std::string(kModelHelp) + "; it needs a LIFT program")
       ->capture_default_str();
   lift_cmd->add_option("--scene", lo.scene, "the sim world's scene")->capture_default_str();
   lift_cmd->add_option("--filter", lo.filter, "belief filter: bayes | particles")->capture_default_str();
@@ -159,8 +162,30 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   st_cmd->add_option("--seed", sto.seed, "root seed")->capture_default_str();
   st_cmd->add_option("--scene", sto.scene, "a scene with a pan/tilt head and motion_cues")->capture_default_str();
+  st_cmd->add_option("--db", sto.db, "store the experiment and each presentation as a trial in this SQLite file");
   st_cmd->add_option("--data", sto.data_dir, "data directory")->capture_default_str();
   st_cmd->add_flag("--json", sto.json, "print one JSON object");
+
+  VisualRecognitionOptions vro;
+  vro.data_dir = default_data_dir().string();
+  auto* vr_cmd = exp_cmd->add_subcommand(
+      "visual-recognition", "four objects recognised by looking only, and with manual actions allowed (Table 3.1)");
+  vr_cmd->add_option("--trials", vro.trials, "presentations per condition (balanced over the objects)")
+      ->check(CLI::Range(1, 100000))
+      ->capture_default_str();
+  vr_cmd->add_option("--seed", vro.seed, "root seed")->capture_default_str();
+  vr_cmd->add_option("--model", vro.model, kModelHelp)->capture_default_str();
+  vr_cmd->add_option("--scene", vro.scene, "the sim world's scene")->capture_default_str();
+  vr_cmd->add_option("--visual-actions", vro.visual_actions, "action budget with visual programs only")
+      ->check(CLI::Range(0, 100))
+      ->capture_default_str();
+  vr_cmd->add_option("--manual-actions", vro.manual_actions, "action budget with manual programs allowed")
+      ->check(CLI::Range(0, 100))
+      ->capture_default_str();
+  vr_cmd->add_option("--filter", vro.filter, "belief filter: bayes | particles")->capture_default_str();
+  vr_cmd->add_option("--db", vro.db, "store the experiment and its trials in this SQLite file");
+  vr_cmd->add_option("--data", vro.data_dir, "data directory")->capture_default_str();
+  vr_cmd->add_flag("--json", vro.json, "print one JSON object");
 
   ExportPomdpOptions eo;
   eo.data_dir = default_data_dir().string();
@@ -224,6 +249,7 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(1, 100))
       ->capture_default_str();
   learn_cmd->add_option("--seed", learn_o.seed, "root seed")->capture_default_str();
+  learn_cmd->add_option("--name", learn_o.name, "the learned model's name (default: SCENE-learned)");
   learn_cmd->add_option("--out", learn_o.out, "write the learned model file here");
   learn_cmd->add_option("--db", learn_o.db, "store it as a new model version");
   learn_cmd->add_option("--data", learn_o.data_dir, "data directory")->capture_default_str();
@@ -276,6 +302,7 @@ int main(int argc, char** argv) {
       if (goal_cmd->parsed()) return run_box_goal(go);
       if (lift_cmd->parsed()) return run_mallet_lift(lo);
       if (st_cmd->parsed()) return run_searchtrack(sto);
+      if (vr_cmd->parsed()) return run_visual_recognition(vro);
       if (list || !box->parsed()) {
         for (const auto& e : experiment_names()) std::printf("%-18s %s\n", e.name.c_str(), e.description.c_str());
         return list ? 0 : 2;

@@ -3,28 +3,20 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <memory>
 
 #include "core/model/atg.hpp"
 #include "core/model/model_json.hpp"
 #include "db/store.hpp"
+#include "server/model_source.hpp"
 
 namespace aspectlab::server {
 namespace {
 
 ObjectModel resolve(const ModelShowOptions& o) {
-  if (std::filesystem::exists(o.model)) return load_model(o.model);
-  const bool is_id = !o.model.empty() && o.model.find_first_not_of("0123456789") == std::string::npos;
-  if (is_id) {
-    if (!o.db) throw std::invalid_argument("model " + o.model + ": a stored model id needs --db");
-    db::Store store(*o.db);
-    const auto row = store.model(std::stoll(o.model));
-    if (!row) throw std::invalid_argument("no model " + o.model + " in " + *o.db);
-    return model_from_json(row->body, "model " + o.model);
-  }
-  const auto file = std::filesystem::path(o.data_dir) / "models" / (o.model + ".json");
-  if (!std::filesystem::exists(file))
-    throw std::invalid_argument("no model '" + o.model + "' (a file, a name under data/models, or an id with --db)");
-  return load_model(file);
+  std::unique_ptr<db::Store> store;
+  if (o.db) store = std::make_unique<db::Store>(*o.db);
+  return *resolve_model(o.model, o.data_dir, store.get()).model;
 }
 
 }  // namespace

@@ -222,7 +222,8 @@ TaskBody make_recognize_task(RecognizeRequest req, const Scenario& scenario, db:
                                          ", recognized " + result["recognized"].get<std::string>() + " (truth " +
                                          result["truth"].get<std::string>() + ") after " + std::to_string(r.actions) +
                                          " actions"}});
-    return TaskOutcome{r.reason == StopReason::Cancelled ? TaskStatus::Cancelled : TaskStatus::Succeeded, nullptr};
+    return TaskOutcome{r.reason == StopReason::Cancelled ? TaskStatus::Cancelled : TaskStatus::Succeeded, nullptr,
+                       nullptr};
   };
 }
 

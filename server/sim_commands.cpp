@@ -31,9 +31,7 @@ json pose_json(const Eigen::Isometry3d& T) {
 
 int run_sim(const SimRunOptions& o) {
   const sim::Scene scene = sim::load_scene(scene_file(o.data_dir, o.scene));
-  const std::filesystem::path model_file =
-      o.model ? std::filesystem::path(*o.model) : std::filesystem::path(o.data_dir) / "models" / (scene.name + ".json");
-  const ObjectModel model = load_model(model_file);
+  const ObjectModel model = o.model ? load_model(*o.model) : scene_repertoire(scene, o.data_dir);
   std::vector<std::size_t> actions;
   for (const auto& a : o.actions) {
     const auto p = model.find_program(a);

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "core/model/model_json.hpp"
 #include "core/world/model_world.hpp"
 
 namespace aspectlab::server {
@@ -20,6 +21,16 @@ std::filesystem::path scene_file(const std::string& data_dir, const std::string&
   const std::filesystem::path direct(scene);
   if (std::filesystem::exists(direct) && direct.extension() == ".json") return direct;
   return std::filesystem::path(data_dir) / "scenes" / (scene + ".json");
+}
+
+ObjectModel scene_repertoire(const sim::Scene& scene, const std::string& data_dir) {
+  ObjectModel m;
+  m.name = scene.name;
+  m.programs = scene.programs.empty()
+                   ? load_model(std::filesystem::path(data_dir) / "models" / (scene.name + ".json")).programs
+                   : scene.programs;
+  for (const auto& obj : scene.objects) m.objects.push_back({obj.name, {}, {}});
+  return m;
 }
 
 std::unique_ptr<World> make_world(const std::string& name, const ObjectModel& model, const std::string& data_dir,

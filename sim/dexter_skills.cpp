@@ -74,20 +74,25 @@ Eigen::Vector3d wrist_for(const Rig& rig, const Eigen::Vector3d& grasp_point) {
   return grasp_point + Eigen::Vector3d(0, 0, g.palm.z() + 0.6 * g.finger.z());
 }
 
-double finger_load(const Rig& rig, int finger, std::size_t part) {
-  return rig.world.contact_force(finger, rig.object, part);
+// A finger's load on the feature: every part of that hue (the crimper's two red handles are one).
+double finger_load(const Rig& rig, int finger, const std::string& hue) {
+  double load = 0;
+  for (std::size_t k = 0; k < rig.object_spec.parts.size(); ++k)
+    if (hue_of(rig.scene.perception, rig.object_spec.parts[k].colour) == hue)
+      load += rig.world.contact_force(finger, rig.object, k);
+  return load;
 }
 
-bool holds(const Rig& rig, std::size_t part) {
+bool holds(const Rig& rig, const std::string& hue) {
   const auto f = rig.robot.fingers(0);
-  return finger_load(rig, f[0], part) >= kFingerLoad && finger_load(rig, f[1], part) >= kFingerLoad;
+  return finger_load(rig, f[0], hue) >= kFingerLoad && finger_load(rig, f[1], hue) >= kFingerLoad;
 }
 
-bool holds_over(Rig& rig, std::size_t part, int periods = 10) {
+bool holds_over(Rig& rig, const std::string& hue, int periods = 10) {
   int n = 0;
   for (int k = 0; k < periods; ++k) {
     tick(rig);
-    n += holds(rig, part);
+    n += holds(rig, hue);
   }
   return 2 * n >= periods;
 }
@@ -119,15 +124,15 @@ SkillResult run_grasp(Rig& rig, DexterState& state, const std::string& hue) {
   }
   rig.robot.grip(0, true);
   for (int k = 0; k < 60; ++k) tick(rig);  // the fingers close and the load builds
-  if (!holds_over(rig, *part)) {
+  if (!holds_over(rig, hue)) {
     open_and_retreat(rig, state, out.trajectory);
     return out.ended(ControllerState::NoReference, "the fingers closed without a load on the " + hue + " feature");
   }
   state.holding = hue;
   out.state = ControllerState::Converged;
   out.reason = "holding the " + hue + " feature (" +
-               std::to_string(int(finger_load(rig, rig.robot.fingers(0)[0], *part))) + " N, " +
-               std::to_string(int(finger_load(rig, rig.robot.fingers(0)[1], *part))) + " N)";
+               std::to_string(int(finger_load(rig, rig.robot.fingers(0)[0], hue))) + " N, " +
+               std::to_string(int(finger_load(rig, rig.robot.fingers(0)[1], hue))) + " N)";
   return out;
 }
 

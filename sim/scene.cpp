@@ -398,6 +398,13 @@ Scene parse_scene(const std::string& text, const std::string& source) {
     robot.colour = rb.colour("colour", robot.colour);
     s.robot = std::move(robot);
   }
+  if (r.has("programs"))
+    for (std::size_t i = 0; i < r.count("programs"); ++i) {
+      const Reader e = r.element("programs", i);
+      const std::string kind = e.string("kind");
+      if (kind != "visual" && kind != "manual") e.fail("expected \"visual\" or \"manual\", got '" + kind + "'", "kind");
+      s.programs.push_back({e.string("name"), kind == "visual" ? ProgramKind::Visual : ProgramKind::Manual});
+    }
   return s;
 }
 

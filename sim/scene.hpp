@@ -13,6 +13,8 @@
 #include <string>
 #include <vector>
 
+#include "core/model/program.hpp"
+
 namespace aspectlab::sim {
 
 using Rgb = std::array<unsigned char, 3>;
@@ -159,6 +161,8 @@ struct Scene {
   std::optional<RobotSpec> robot;
   PerceptionSpec perception;
   std::optional<MotionCue> motion_cues;
+  // The robot's programs, when the scene names them (else a model under data/models does).
+  std::vector<Program> programs;
 
   const ObjectSpec& object(const std::string& name) const;
   std::vector<int> tag_ids() const;  // every tag on every object, sorted, unique

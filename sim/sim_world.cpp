@@ -46,7 +46,9 @@ SimWorld::SimWorld(Scene scene, const ObjectModel& model, SimOptions options)
   for (const auto& p : model_.programs) {
     const bool known = p.kind == ProgramKind::Visual
                            ? tracked_tag(p.name).has_value() || tracked_hue(scene_, p.name).has_value()
-                           : std::find(manual.begin(), manual.end(), p.name) != manual.end();
+                           : std::find(manual.begin(), manual.end(), p.name) != manual.end() ||
+                                 (is_dexter(scene_) && p.name.rfind("GRASP-", 0) == 0 &&
+                                  tracked_hue(scene_, "TRACK-" + p.name.substr(6)).has_value());
     if (!known) {
       std::string names;
       for (const auto& m : manual) names += (names.empty() ? "" : ", ") + m;

@@ -29,13 +29,19 @@ RecognitionSummary run_recognition_experiment(const ObjectModel& model, World& w
   if (!planner) throw std::invalid_argument("unknown planner '" + planner_name + "'");
   auto filter = make_filter(filter_name, model);
   if (!filter) throw std::invalid_argument("unknown filter '" + filter_name + "'");
+  return run_recognition_trials(model, world, *planner, *filter, trials, root_seed, config, hooks);
+}
 
+RecognitionSummary run_recognition_trials(const ObjectModel& model, World& world, Planner& planner,
+                                          BeliefFilter& filter, int trials, std::uint64_t root_seed,
+                                          const EpisodeConfig& config, const TrialHooks& hooks) {
   RecognitionSummary summary;
   summary.confusion.assign(model.num_objects(), std::vector<int>(model.num_objects(), 0));
   for (int i = 0; i < trials; ++i) {
     const std::uint64_t seed = trial_seed(root_seed, std::uint64_t(i));
     EventSink& sink = hooks.begin(i, seed);
-    EpisodeResult r = run_episode(world, *filter, *planner, sink, Presentation{}, seed, config);
+    const Presentation presentation = hooks.present ? hooks.present(i) : Presentation{};
+    EpisodeResult r = run_episode(world, filter, planner, sink, presentation, seed, config);
     summary.add(r);
     if (hooks.end) hooks.end(i, r);
     if (r.reason == StopReason::Cancelled) break;

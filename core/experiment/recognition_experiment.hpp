@@ -32,7 +32,13 @@ struct RecognitionSummary {
 struct TrialHooks {
   std::function<EventSink&(int index, std::uint64_t seed)> begin;
   std::function<void(int index, const EpisodeResult&)> end;
+  std::function<Presentation(int index)> present;  // unset: the object is drawn from the trial's seed
 };
+
+// The trials themselves, with a planner and a filter the caller made.
+RecognitionSummary run_recognition_trials(const ObjectModel& model, World& world, Planner& planner,
+                                          BeliefFilter& filter, int trials, std::uint64_t root_seed,
+                                          const EpisodeConfig& config, const TrialHooks& hooks);
 
 RecognitionSummary run_recognition_experiment(const ObjectModel& model, World& world, const std::string& planner,
                                               const std::string& filter, int trials, std::uint64_t root_seed,

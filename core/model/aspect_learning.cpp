@@ -255,7 +255,7 @@ LearnedModel learn_object_model(std::string name, std::vector<Program> programs_
   // that look alike (a near and a far box), and the episode carries that evidence from step to
   // step. Each component whose manual readings are mixed is split in two (one succeeding, one
   // failing), Baum-Welch fits emissions, P(x | o) and P(x' | x, a, o) together, and the split is
-  // kept when the emission part of BIC says so.
+  // kept when the emission part of BIC says so; splitting repeats while it is kept.
   const std::size_t A = programs_count(programs_), O = objects.size();
   std::vector<std::vector<const InteractionRecord*>> episodes;
   for (const auto& r : records) {
@@ -266,29 +266,31 @@ LearnedModel learn_object_model(std::string name, std::vector<Program> programs_
   std::vector<std::vector<double>> theta;
   for (std::size_t k = 0; k < best.weight.size(); ++k)
     if (best.weight[k] * double(data.size()) >= 1.0) theta.push_back(best.theta[k]);
-  const Hmm plain = baum_welch(episodes, init_hmm(theta, O, A), o);
-  std::vector<std::vector<double>> split;
-  for (const auto& t : theta) {
-    bool mixed = false;
-    std::vector<double> hi = t, lo = t;
-    for (std::size_t j = 0; j < J; ++j)
-      if (programs_[j].kind == ProgramKind::Manual && t[j] > 0.2 && t[j] < 0.8) {
-        mixed = true;
-        hi[j] = 0.9;
-        lo[j] = 0.1;
-      }
-    split.push_back(hi);
-    if (mixed) split.push_back(lo);
-  }
-  Hmm chosen = plain;
-  if (split.size() > theta.size()) {
+  Hmm chosen = baum_welch(episodes, init_hmm(theta, O, A), o);
+  // Split again while it pays: an aspect split once may still hide another manual distinction.
+  while (chosen.theta.size() < std::size_t(o.max_aspects)) {
+    std::vector<std::vector<double>> split;
+    for (const auto& t : chosen.theta) {
+      bool mixed = false;
+      std::vector<double> hi = t, lo = t;
+      for (std::size_t j = 0; j < J; ++j)
+        if (programs_[j].kind == ProgramKind::Manual && t[j] > 0.2 && t[j] < 0.8) {
+          mixed = true;
+          hi[j] = 0.9;
+          lo[j] = 0.1;
+        }
+      split.push_back(hi);
+      if (mixed && split.size() < std::size_t(o.max_aspects)) split.push_back(lo);
+    }
+    if (split.size() == chosen.theta.size()) break;
     Hmm refined = baum_welch(episodes, init_hmm(split, O, A), o);
-    const double penalty = 0.5 * double((split.size() - theta.size()) * J) * std::log(double(data.size()));
+    const double penalty = 0.5 * double((split.size() - chosen.theta.size()) * J) * std::log(double(data.size()));
     if (o.progress)
-      o.progress("split " + std::to_string(theta.size()) + " -> " + std::to_string(split.size()) +
-                 " aspects: log likelihood " + std::to_string(plain.log_likelihood) + " -> " +
+      o.progress("split " + std::to_string(chosen.theta.size()) + " -> " + std::to_string(split.size()) +
+                 " aspects: log likelihood " + std::to_string(chosen.log_likelihood) + " -> " +
                  std::to_string(refined.log_likelihood));
-    if (refined.log_likelihood - plain.log_likelihood > penalty) chosen = std::move(refined);
+    if (refined.log_likelihood - chosen.log_likelihood <= penalty) break;
+    chosen = std::move(refined);
   }
   const std::size_t X = chosen.theta.size();
 

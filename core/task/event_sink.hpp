@@ -30,6 +30,12 @@ class EventSink {
   virtual void on_step(const Step& step) = 0;
 };
 
+// Drops every step: a trial nobody records or watches.
+class NullSink final : public EventSink {
+ public:
+  void on_step(const Step&) override {}
+};
+
 // Hands each step to several sinks in order (e.g. the store, then the live channels).
 class FanoutSink final : public EventSink {
  public:

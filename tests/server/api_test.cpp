@@ -46,7 +46,7 @@ TEST_F(Api, HealthzReportsTheSchemaAndScenarios) {
   const json j = r.json();
   EXPECT_EQ(j["status"], "ok");
   EXPECT_EQ(j["schema_version"], int(aspectlab::db::migrations().size()));
-  EXPECT_EQ(j["scenarios"], json::array({"mallet", "two-boxes"}));
+  EXPECT_EQ(j["scenarios"], json::array({"four-objects", "mallet", "two-boxes"}));
 }
 
 TEST_F(Api, ServesTheOpenApiDocument) {
@@ -59,12 +59,13 @@ TEST_F(Api, ListsScenariosAndPlanners) {
   const json s = http(port(), "GET", "/api/v1/scenarios").json();
   std::map<std::string, json> by_name;
   for (const auto& e : s["scenarios"]) by_name[e["name"]] = e;
-  ASSERT_EQ(by_name.size(), 2u);  // every model under data/models
+  ASSERT_EQ(by_name.size(), 3u);  // every model under data/models
   const json& boxes = by_name.at("two-boxes");
   EXPECT_EQ(boxes["objects"], json::array({"box1", "box2"}));
   EXPECT_GT(boxes["model_id"].get<int>(), 0);
   EXPECT_EQ(boxes["worlds"], json::array({"model", "sim"}));  // data/scenes/two-boxes.json
   EXPECT_EQ(by_name.at("mallet")["worlds"], json::array({"model", "sim"}));
+  EXPECT_EQ(by_name.at("four-objects")["objects"], json::array({"crimper", "mallet", "hammer", "toy"}));
   const json p = http(port(), "GET", "/api/v1/planners").json();
   std::set<std::string> names;
   for (const auto& e : p["planners"]) names.insert(e["name"]);

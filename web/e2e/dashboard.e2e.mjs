@@ -136,6 +136,26 @@ test("dashboard runs a recognition task live and shows the stored trial", async 
     await page.waitForSelector("#exp-result[data-status=SUCCEEDED] svg.heatmap", { timeout: 60000 });
     assert.match(await page.textContent("#exp-result"), /\[X X\]/);
     await page.screenshot({ path: path.join(outDir, "experiments.png"), fullPage: true });
+    await page.selectOption("#exp-name", "visual-recognition");
+    await page.fill("#exp-trials", "4");
+    await page.click("#exp-run");
+    await page.waitForSelector("#exp-result[data-status=SUCCEEDED] .exp-visual-recognition", { timeout: 120000 });
+    for (const condition of ["visual", "manual"]) {
+      const rows = page.locator(`#exp-result [data-condition=${condition}] table.confusion tbody tr`);
+      assert.equal(await rows.count(), 4, `${condition}: one row per object`);
+    }
+    await page.screenshot({ path: path.join(outDir, "visual-recognition.png"), fullPage: true });
+
+    // The ATG of a stored model, drawn: the mallet's, stored by mallet-lift.
+    await page.waitForFunction(() =>
+      [...document.querySelectorAll("#atg-model option")].some((o) => / mallet v/.test(o.textContent ?? "")));
+    const malletId = await page.$eval("#atg-model", (s) =>
+      [...s.options].find((o) => / mallet v/.test(o.textContent ?? ""))?.value);
+    await page.selectOption("#atg-model", malletId);
+    await page.waitForSelector(`#atg[data-model='${malletId}'] svg.atg`, { timeout: 10000 });
+    assert.equal(await page.locator("#atg svg .atg-node").count(), 5, "the mallet's five aspects");
+    assert.ok((await page.locator("#atg svg .atg-edge").count()) >= 5, "and its transitions");
+    await page.screenshot({ path: path.join(outDir, "atg.png"), fullPage: true });
     assert.deepEqual(errors, [], "no script errors in the page");
   } finally {
     await browser.close();

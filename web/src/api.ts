@@ -1,4 +1,5 @@
 // REST calls to /api/v1. Errors arrive as RFC 9457 problem details; ApiError keeps them.
+import type { Atg } from "./atg";
 
 export interface Problem {
   status: number;
@@ -64,6 +65,7 @@ export interface Trial {
   scenario: string;
   planner: string;
   root_seed: number;
+  root_seed_text?: string; // exact: a 64-bit seed does not fit a JS number
   status: string;
   status_detail: string | null;
   started_at: string;
@@ -83,6 +85,13 @@ export interface Step {
   true_aspect: string;
 }
 
+export interface ModelSummary {
+  id: number;
+  name: string;
+  version: number;
+  source: string;
+}
+
 export const api = {
   scenarios: () => call<{ scenarios: Scenario[] }>("GET", "/api/v1/scenarios"),
   planners: () => call<{ planners: NamedEntry[]; filters: NamedEntry[] }>("GET", "/api/v1/planners"),
@@ -92,5 +101,8 @@ export const api = {
   trials: (query: Record<string, string>) =>
     call<{ trials: Trial[]; next_page_token: string | null }>("GET", `/api/v1/trials?${new URLSearchParams(query)}`),
   trial: (id: number) => call<Trial>("GET", `/api/v1/trials/${id}`),
+  models: () => call<{ models: ModelSummary[] }>("GET", "/api/v1/models"),
+  model: (id: number) => call<ModelSummary & { model: { objects: { name: string }[] } }>("GET", `/api/v1/models/${id}`),
+  atg: (id: number, object: string) => call<Atg>("GET", `/api/v1/models/${id}/atg?${new URLSearchParams({ object })}`),
   steps: (id: number) => call<{ trial_id: number; steps: Step[] }>("GET", `/api/v1/trials/${id}/steps`),
 };

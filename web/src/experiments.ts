@@ -1,5 +1,6 @@
 // Pictures of an experiment's findings: the mallet's plans as chains of skills, SEARCHTRACK's
-// learned policy, its learning curve and its search distribution as a heat map over pan/tilt.
+// learned policy, its learning curve and its search distribution as a heat map over pan/tilt;
+// the visual recognition experiment as two confusion matrices (looking only, touching allowed).
 const esc = (s: string) => s.replace(/[&<>"]/g, (c) => ({ "&": "&amp;", "<": "&lt;", ">": "&gt;", '"': "&quot;" })[c]!);
 
 export interface MalletRun {
@@ -76,4 +77,35 @@ export function searchTrackHtml(r: SearchTrackResult): string {
     `(pan across, tilt up): ${(100 * r.learned_mass_near_cues).toFixed(0)}% of the learned mass near the cues</figcaption>` +
     `${heatmapSvg(r.search_distribution.counts, r.search_distribution.prior_count_per_bin)}</figure></div>`
   );
+}
+
+// One confusion matrix, rows the object shown, columns the object recognised; the diagonal shaded.
+export function confusionHtml(confusion: Record<string, Record<string, number>>): string {
+  const names = Object.keys(confusion);
+  const head = names.map((n) => `<th>${esc(n)}</th>`).join("");
+  const rows = names
+    .map(
+      (t) =>
+        `<tr data-truth="${esc(t)}"><th>${esc(t)}</th>` +
+        names.map((r) => `<td class="${r === t ? "diag" : ""}" data-recognised="${esc(r)}">${confusion[t]?.[r] ?? 0}</td>`).join("") +
+        `</tr>`,
+    )
+    .join("");
+  return `<table class="confusion"><thead><tr><th>shown \\ recognised</th>${head}</tr></thead><tbody>${rows}</tbody></table>`;
+}
+
+export interface RecognitionCondition {
+  trials: number;
+  accuracy: number;
+  mean_actions: number;
+  actions_allowed: string;
+  confusion: Record<string, Record<string, number>>;
+}
+
+export function visualRecognitionHtml(r: { model: string; visual: RecognitionCondition; manual: RecognitionCondition }): string {
+  const part = (name: string, c: RecognitionCondition) =>
+    `<figure class="exp-condition" data-condition="${name}" data-accuracy="${c.accuracy}">` +
+    `<figcaption>${esc(c.actions_allowed)}: accuracy ${c.accuracy.toFixed(3)} over ${c.trials} trials, ` +
+    `${c.mean_actions.toFixed(2)} actions on average</figcaption>${confusionHtml(c.confusion)}</figure>`;
+  return `<div class="exp-visual-recognition">${part("visual", r.visual)}${part("manual", r.manual)}<p>model ${esc(r.model)}</p></div>`;
 }

@@ -5,7 +5,15 @@ import "./style.css";
 import { api, ApiError, type Scenario, type Step, type Task, type Trial, type TrialResult } from "./api";
 import { barChart, entropyChart } from "./charts";
 import { FoxgloveClient } from "./foxglove";
-import { malletLiftHtml, searchTrackHtml, type MalletRun, type SearchTrackResult } from "./experiments";
+import { atgSvg } from "./atg";
+import {
+  malletLiftHtml,
+  searchTrackHtml,
+  visualRecognitionHtml,
+  type MalletRun,
+  type RecognitionCondition,
+  type SearchTrackResult,
+} from "./experiments";
 import { bestObject, formatScores, observedPlus } from "./trace";
 
 const $ = <T extends HTMLElement>(id: string) => document.getElementById(id) as T;
@@ -122,10 +130,11 @@ async function runExperiment(ev: Event): Promise<void> {
   ev.preventDefault();
   const name = ($("exp-name") as HTMLSelectElement).value;
   const seed = Number(($("exp-seed") as HTMLInputElement).value || 1);
+  const trials = ($("exp-trials") as HTMLInputElement).value;
   $("exp-result").innerHTML = "";
   delete $("exp-result").dataset.status;
   try {
-    const t = await api.startTask({ kind: "experiment", name, seed });
+    const t = await api.startTask({ kind: "experiment", name, seed, ...(trials ? { trials: Number(trials) } : {}) });
     experimentTask = t.id;
     showExperimentStatus(t);
   } catch (e) {
@@ -135,7 +144,13 @@ async function runExperiment(ev: Event): Promise<void> {
 
 function showExperimentStatus(t: Task): void {
   const p = t.progress as Record<string, unknown>;
-  const detail = p.presentation ? `, presentation ${p.presentation}/${p.presentations}` : p.runs_done ? `, run ${p.runs_done}/${p.runs}` : "";
+  const detail = p.presentation
+    ? `, presentation ${p.presentation}/${p.presentations}`
+    : p.runs_done
+      ? `, run ${p.runs_done}/${p.runs}`
+      : p.trials_done
+        ? `, ${p.condition}: trial ${p.trials_done}/${p.trials}`
+        : "";
   $("exp-status").textContent = `experiment task ${t.id}: ${t.status}${detail}`;
   if (t.status === "SUCCEEDED" || t.status === "FAILED") void showExperimentResult(t.id);
 }
@@ -152,14 +167,53 @@ async function showExperimentResult(id: number): Promise<void> {
   el.innerHTML =
     t.request.name === "mallet-lift"
       ? malletLiftHtml(result as { runs: MalletRun[] })
-      : searchTrackHtml(result as SearchTrackResult);
+      : t.request.name === "visual-recognition"
+        ? visualRecognitionHtml(result as { model: string; visual: RecognitionCondition; manual: RecognitionCondition })
+        : searchTrackHtml(result as SearchTrackResult);
+}
+
+// ------------------------------------------------------------------ the ATG of a stored model
+async function loadModels(): Promise<void> {
+  const { models } = await api.models();
+  const select = $("atg-model") as HTMLSelectElement;
+  const current = select.value;
+  select.innerHTML = models
+    .map((m) => `<option value="${m.id}">${m.id}: ${esc(m.name)} v${m.version} (${esc(m.source)})</option>`)
+    .join("");
+  if (current && models.some((m) => String(m.id) === current)) select.value = current;
+  if (!current && models.length) await onAtgModelChange();
+}
+
+async function onAtgModelChange(): Promise<void> {
+  const id = Number(($("atg-model") as HTMLSelectElement).value);
+  if (!id) return;
+  const m = await api.model(id);
+  fillSelect("atg-object", m.model.objects.map((o) => o.name));
+  await showAtg();
+}
+
+async function showAtg(): Promise<void> {
+  const id = Number(($("atg-model") as HTMLSelectElement).value);
+  const object = ($("atg-object") as HTMLSelectElement).value;
+  if (!id || !object) return;
+  try {
+    const g = await api.atg(id, object);
+    $("atg").innerHTML = atgSvg(g);
+    $("atg").dataset.model = String(id);
+    $("atg-info").textContent = `${g.nodes.length} aspects, ${g.edges.length} transitions with P ≥ 0.05 for ${object}`;
+  } catch (e) {
+    $("atg-info").textContent = e instanceof ApiError ? `${e.problem.detail} (${e.problem.code})` : String(e);
+  }
 }
 
 function onLive(topic: string, msg: unknown): void {
   if (topic === "/task/status" && (msg as Task).id === experimentTask) {
     const t = msg as Task;
     showExperimentStatus(t);
-    if (["SUCCEEDED", "FAILED", "CANCELLED"].includes(t.status)) void loadTrials(); // mallet-lift stores trials
+    if (["SUCCEEDED", "FAILED", "CANCELLED"].includes(t.status)) {
+      void loadTrials(); // experiments store trials
+      void loadModels(); // and the models they ran on
+    }
     return;
   }
   if (topic === "/camera") {
@@ -281,12 +335,19 @@ async function loadTrials(): Promise<void> {
 }
 
 function trialRow(t: Trial): string {
+  // A recognition trial's result names what was recognised; others (a SEARCHTRACK
+  // presentation) are shown as their fields.
   const r = t.result;
-  const verdict = r ? (r.correct ? "✓" : "✗") : "";
+  const recognition = r !== null && typeof r.recognized === "string";
+  const outcome = !r
+    ? ""
+    : recognition
+      ? `${esc(r.recognized)} ${r.correct ? "✓" : "✗"}`
+      : esc(Object.entries(r).map(([k, v]) => `${k} ${v}`).join(", "));
   return (
     `<tr class="trial" data-trial="${t.id}"><td>${t.id}</td><td>${esc(t.scenario)}</td><td>${esc(t.planner)}</td>` +
-    `<td>${t.root_seed}</td><td>${esc(t.status)}${t.status_detail ? ` (${esc(t.status_detail)})` : ""}</td>` +
-    `<td>${r ? `${esc(r.recognized)} ${verdict}` : ""}</td><td>${r ? esc(r.truth) : ""}</td><td>${r ? r.actions : ""}</td></tr>`
+    `<td>${esc(t.root_seed_text ?? String(t.root_seed))}</td><td>${esc(t.status)}${t.status_detail ? ` (${esc(t.status_detail)})` : ""}</td>` +
+    `<td>${outcome}</td><td>${recognition ? esc(r.truth) : ""}</td><td>${recognition ? r.actions : ""}</td></tr>`
   );
 }
 
@@ -296,7 +357,7 @@ async function openTrial(id: number): Promise<void> {
   liveBelief = null;
   $("camera-panel").hidden = true; // no frames are stored with a trial
   view = {
-    label: `stored trial ${trial.id}: ${trial.scenario}, ${trial.planner}, seed ${trial.root_seed}`,
+    label: `stored trial ${trial.id}: ${trial.scenario}, ${trial.planner}, seed ${trial.root_seed_text ?? trial.root_seed}`,
     maxActions: Number(trial.parameters.max_actions ?? 20),
     steps: steps.steps,
     result: trial.result,
@@ -310,6 +371,8 @@ async function init(): Promise<void> {
   $("exp-form").addEventListener("submit", (e) => void runExperiment(e));
   $("cancel").addEventListener("click", () => void cancelTask());
   $("scenario").addEventListener("change", onScenarioChange);
+  $("atg-model").addEventListener("change", () => void onAtgModelChange());
+  $("atg-object").addEventListener("change", () => void showAtg());
   $("trials-older").addEventListener("click", () => {
     if (!nextToken) return;
     pageTokens[++pageIndex] = nextToken;
@@ -336,7 +399,7 @@ async function init(): Promise<void> {
   fillSelect("filter-planner", [""].concat(pl.planners.map((p) => p.name)), ["any planner"].concat(pl.planners.map((p) => p.name)));
   onScenarioChange();
   renderView();
-  await loadTrials();
+  await Promise.all([loadTrials(), loadModels()]);
 
   const wsUrl = `${location.protocol === "https:" ? "wss" : "ws"}://${location.host}/ws`;
   new FoxgloveClient(

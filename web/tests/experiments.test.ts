@@ -1,5 +1,5 @@
 import { describe, expect, it } from "vitest";
-import { curveSvg, heatmapSvg, malletLiftHtml, searchTrackHtml } from "../src/experiments";
+import { confusionHtml, curveSvg, heatmapSvg, malletLiftHtml, searchTrackHtml, visualRecognitionHtml } from "../src/experiments";
 
 describe("experiment pictures", () => {
   it("writes each mallet plan as a chain of skills", () => {
@@ -33,5 +33,25 @@ describe("experiment pictures", () => {
     expect(html).toContain("<td>[X X]</td><td>S◁T</td>");
     expect(html).toContain("1/2 tracked");
     expect(html).toContain("97% of the learned mass");
+  });
+
+  it("lays out a confusion matrix with the object shown in rows and the diagonal marked", () => {
+    const html = confusionHtml({ crimper: { crimper: 19, toy: 16 }, toy: { crimper: 14, toy: 21 } });
+    expect(html.match(/<tr data-truth=/g)?.length).toBe(2);
+    expect(html).toContain('<td class="diag" data-recognised="crimper">19</td>');
+    expect(html).toContain('<td class="" data-recognised="toy">16</td>');
+  });
+
+  it("shows both recognition conditions with their accuracy", () => {
+    const c = (accuracy: number, allowed: string) => ({
+      trials: 4,
+      accuracy,
+      mean_actions: 2,
+      actions_allowed: allowed,
+      confusion: { a: { a: 2, b: 0 }, b: { a: 1, b: 1 } },
+    });
+    const html = visualRecognitionHtml({ model: "four-objects", visual: c(0.75, "visual programs only"), manual: c(1, "visual and manual programs") });
+    expect(html).toContain('data-condition="visual" data-accuracy="0.75"');
+    expect(html).toContain("visual and manual programs: accuracy 1.000 over 4 trials");
   });
 });
