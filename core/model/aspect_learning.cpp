@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <numeric>
 #include <stdexcept>
 
 #include "core/util/rng.hpp"
@@ -120,6 +121,66 @@ Hmm init_hmm(const std::vector<std::vector<double>>& theta, std::size_t O, std::
   for (std::size_t x = 0; x < X; ++x) row[x][x] += 0.5;
   h.T.assign(O, std::vector<std::vector<std::vector<double>>>(A, row));
   return h;
+}
+
+// An aspect from which one action leads to two different aspects, each often (the crimper's
+// "red seen": GRASP-red holds it in reach and fails when far), is really two aspects that look
+// alike: split it so each copy has one outcome. The copies share the aspect's emissions, its
+// other transitions and, halved, its prior and the transitions into it; Baum-Welch refines them.
+Hmm split_by_outcome(const Hmm& h, double min_share, std::size_t max_aspects) {
+  const std::size_t X = h.theta.size(), O = h.pi.size(), A = h.T.front().size();
+  struct Split {
+    std::size_t aspect, object, action, first, second;
+  };
+  // The most mixed aspect only: one split at a time, each judged on its own.
+  std::vector<Split> splits;
+  std::optional<Split> best;
+  double best_share = min_share;
+  for (std::size_t x = 0; x < X && X < max_aspects; ++x) {
+    for (std::size_t ob = 0; ob < O; ++ob)
+      for (std::size_t a = 0; a < A; ++a) {
+        const auto& row = h.T[ob][a][x];
+        std::vector<std::size_t> order(X);
+        std::iota(order.begin(), order.end(), 0);
+        std::partial_sort(order.begin(), order.begin() + 2, order.end(),
+                          [&](std::size_t u, std::size_t v) { return row[u] > row[v]; });
+        // weighted by how much of the object's start lies here, so rarely visited rows do not count
+        const double share = std::min(row[order[0]], row[order[1]]) * std::min(1.0, 4 * h.pi[ob][x]);
+        if (share > best_share) {
+          best_share = share;
+          best = Split{x, ob, a, order[0], order[1]};
+        }
+      }
+  }
+  if (best) splits.push_back(*best);
+  if (splits.empty()) return h;
+  Hmm g = h;
+  for (const Split& sp : splits) {
+    const std::size_t x = sp.aspect, copy = g.theta.size();
+    g.theta.push_back(g.theta[x]);
+    for (auto& p : g.pi) {
+      p.push_back(p[x] / 2);
+      p[x] /= 2;
+    }
+    for (auto& per_object : g.T)
+      for (auto& per_action : per_object) {
+        for (auto& row : per_action) {
+          row.push_back(row[x] / 2);
+          row[x] /= 2;
+        }
+        per_action.push_back(per_action[x]);
+      }
+    // each copy gets one of the two outcomes
+    const auto one_outcome = [&](std::vector<double>& row, std::size_t to) {
+      std::fill(row.begin(), row.end(), 0.05 / double(row.size()));
+      row[to] += 0.95;
+    };
+    auto& rows = g.T[sp.object][sp.action];
+    one_outcome(rows[x], sp.first);  // a self-loop of the copy stays on the copy
+    one_outcome(rows[copy], sp.second == x ? copy : sp.second);
+  }
+  g.log_likelihood = -std::numeric_limits<double>::infinity();
+  return g;
 }
 
 double emission(const std::vector<double>& theta, const std::vector<int>& g) {
@@ -267,7 +328,24 @@ LearnedModel learn_object_model(std::string name, std::vector<Program> programs_
   for (std::size_t k = 0; k < best.weight.size(); ++k)
     if (best.weight[k] * double(data.size()) >= 1.0) theta.push_back(best.theta[k]);
   Hmm chosen = baum_welch(episodes, init_hmm(theta, O, A), o);
-  // Split again while it pays: an aspect split once may still hide another manual distinction.
+  // Split again while it pays: an aspect split once may still hide another manual distinction,
+  // in what its programs read (emissions) or in what an action does from it (outcomes).
+  // BIC's penalty: a split by readings adds an aspect's J emission parameters; a split by
+  // outcomes copies the emissions and makes the mixed row deterministic on each copy, so what is
+  // free is where the aspect's mass goes — one parameter.
+  const double log_n = std::log(double(data.size()));
+  const auto accept = [&](Hmm candidate, const char* why, double penalty) {
+    const std::size_t before = chosen.theta.size(), after = candidate.theta.size();
+    if (after == before) return false;
+    Hmm refined = baum_welch(episodes, std::move(candidate), o);
+    if (o.progress)
+      o.progress("split by " + std::string(why) + " " + std::to_string(before) + " -> " + std::to_string(after) +
+                 " aspects: log likelihood " + std::to_string(chosen.log_likelihood) + " -> " +
+                 std::to_string(refined.log_likelihood));
+    if (refined.log_likelihood - chosen.log_likelihood <= penalty * double(after - before)) return false;
+    chosen = std::move(refined);
+    return true;
+  };
   while (chosen.theta.size() < std::size_t(o.max_aspects)) {
     std::vector<std::vector<double>> split;
     for (const auto& t : chosen.theta) {
@@ -282,15 +360,8 @@ LearnedModel learn_object_model(std::string name, std::vector<Program> programs_
       split.push_back(hi);
       if (mixed && split.size() < std::size_t(o.max_aspects)) split.push_back(lo);
     }
-    if (split.size() == chosen.theta.size()) break;
-    Hmm refined = baum_welch(episodes, init_hmm(split, O, A), o);
-    const double penalty = 0.5 * double((split.size() - chosen.theta.size()) * J) * std::log(double(data.size()));
-    if (o.progress)
-      o.progress("split " + std::to_string(chosen.theta.size()) + " -> " + std::to_string(split.size()) +
-                 " aspects: log likelihood " + std::to_string(chosen.log_likelihood) + " -> " +
-                 std::to_string(refined.log_likelihood));
-    if (refined.log_likelihood - chosen.log_likelihood <= penalty) break;
-    chosen = std::move(refined);
+    if (accept(init_hmm(split, O, A), "readings", 0.5 * double(J) * log_n)) continue;
+    if (!accept(split_by_outcome(chosen, 0.15, std::size_t(o.max_aspects)), "outcomes", 0.5 * log_n)) break;
   }
   const std::size_t X = chosen.theta.size();
 

@@ -158,6 +158,53 @@ TEST_F(Api, AnExperimentTaskRunsAndReturnsItsFindings) {
   EXPECT_EQ(trials["trials"].size(), 2u);
   expect_problem(http(port(), "POST", "/api/v1/tasks", R"({"kind": "experiment", "name": "dance"})"), 422,
                  "unknown_experiment", "/name");
+  // A model over HTTP is a name or an id, never a path on the server.
+  expect_problem(http(port(), "POST", "/api/v1/tasks",
+                      R"({"kind": "experiment", "name": "mallet-lift", "model": "../../etc/passwd"})"),
+                 422, "invalid_field", "/model");
+  expect_problem(
+      http(port(), "POST", "/api/v1/tasks", R"({"kind": "experiment", "name": "searchtrack", "model": "mallet"})"), 422,
+      "invalid_field", "/model");
+  // A model that is not there fails the task with the reason, and the server carries on.
+  const json missing = wait_task(
+      port(),
+      start({{"kind", "experiment"}, {"name", "visual-recognition"}, {"model", "no-such-model"}, {"trials", 1}})["id"]);
+  EXPECT_EQ(missing["status"], "FAILED");
+  EXPECT_NE(missing["error"]["detail"].get<std::string>().find("no-such-model"), std::string::npos) << missing.dump();
+}
+
+TEST_F(Api, VisualRecognitionRunsAsATaskWithBothConfusionMatrices) {
+  const json t =
+      wait_task(port(), start({{"kind", "experiment"}, {"name", "visual-recognition"}, {"trials", 4}})["id"]);
+  ASSERT_EQ(t["status"], "SUCCEEDED") << t.dump();
+  for (const char* c : {"visual", "manual"}) {
+    EXPECT_EQ(t["result"][c]["trials"], 4);
+    EXPECT_EQ(t["result"][c]["confusion"].size(), 4u);
+  }
+  EXPECT_EQ(http(port(), "GET", "/api/v1/trials?scenario=four-objects").json()["trials"].size(), 8u);
+}
+
+TEST_F(Api, ServesTheAtgOfAStoredModel) {
+  const json scenarios = http(port(), "GET", "/api/v1/scenarios").json();
+  int mallet = 0;
+  for (const auto& s : scenarios["scenarios"])
+    if (s["name"] == "mallet") mallet = s["model_id"];
+  ASSERT_GT(mallet, 0);
+  const HttpResult r = http(port(), "GET", "/api/v1/models/" + std::to_string(mallet) + "/atg?object=mallet");
+  ASSERT_EQ(r.status, 200) << r.body;
+  const json g = r.json();
+  EXPECT_EQ(g["format"], "aspectlab.atg/1");
+  EXPECT_EQ(g["nodes"].size(), 5u);
+  bool grasp_then_lift = false;
+  for (const auto& e : g["edges"])
+    grasp_then_lift |= e["from"] == "in-reach" && e["action"] == "GRASP-red" && e["to"] == "held-by-handle";
+  EXPECT_TRUE(grasp_then_lift) << g.dump();
+  // A higher threshold prunes more edges.
+  const json pruned = http(port(), "GET", "/api/v1/models/" + std::to_string(mallet) + "/atg?min_percent=99").json();
+  EXPECT_LT(pruned["edges"].size(), g["edges"].size());
+  expect_problem(http(port(), "GET", "/api/v1/models/" + std::to_string(mallet) + "/atg?object=anvil"), 400,
+                 "invalid_parameter");
+  expect_problem(http(port(), "GET", "/api/v1/models/9999/atg"), 404, "not_found");
 }
 
 TEST_F(Api, ASeedIsDrawnWhenNoneIsGivenAndRecorded) {

@@ -338,3 +338,92 @@ TEST(Cli, ALearnedTwoBoxModelRecognisesTheBoxesInTheSimWorld) {
 }
 
 }  // namespace
+
+namespace {
+
+struct TempDir {
+  std::filesystem::path path;
+  explicit TempDir(const std::string& tag)
+      : path(std::filesystem::temp_directory_path() / ("aspectlab-" + tag + "-" + std::to_string(getpid()))) {
+    std::filesystem::create_directories(path);
+  }
+  ~TempDir() { std::filesystem::remove_all(path); }
+};
+
+// Table 3.1 in the sim world with the learned four-object model (data/models/four-objects.json):
+// looking alone cannot tell the crimper from the toy (both show only red to Dexter's trackers);
+// the mallet and the hammer look like nothing else. Every trial of both conditions is stored.
+TEST(Cli, VisualRecognitionLeavesTheCrimperAndTheToyConfusedByLooking) {
+  const TempDir dir("visual");
+  const std::string db = (dir.path / "vr.db").string();
+  const CliRun r = run("experiment visual-recognition --trials 16 --seed 1 --json --db " + db);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const json j = json::parse(r.out);
+  const json& seen = j["visual"]["confusion"];
+  EXPECT_EQ(seen["mallet"]["mallet"], 4);
+  EXPECT_EQ(seen["hammer"]["hammer"], 4);
+  const int crimper_toy = seen["crimper"]["toy"].get<int>() + seen["toy"]["crimper"].get<int>();
+  EXPECT_GE(crimper_toy, 3) << seen.dump();  // of 8: near a coin toss, not recognition
+  EXPECT_EQ(j["manual"]["trials"], 16);
+  EXPECT_NE(r.err.find("visual-recognition: manual: trial 16/16"), std::string::npos);  // progress
+
+  aspectlab::db::Store store(db);
+  aspectlab::db::TrialFilter f;
+  f.experiment_id = j["experiment_id"].get<std::int64_t>();
+  const auto page = store.trials(f, 100, std::nullopt);
+  ASSERT_EQ(page.trials.size(), 32u);
+  int visual = 0;
+  for (const auto& t : page.trials) {
+    visual += t.parameters["condition"] == "visual";
+    EXPECT_EQ(t.model_id, j["model_id"].get<std::int64_t>());
+    EXPECT_FALSE(store.steps(t.id).empty());
+  }
+  EXPECT_EQ(visual, 16);
+}
+
+// --model takes a file, a name under data/models or a stored model id.
+TEST(Cli, ExperimentsTakeAStoredModelById) {
+  const TempDir dir("model-id");
+  const std::string db = (dir.path / "m.db").string();
+  const CliRun l = run("learn --scene two-boxes --episodes 8 --steps 3 --seed 2 --json --db " + db);
+  ASSERT_EQ(l.status, 0) << l.err;
+  const std::string id = std::to_string(json::parse(l.out)["model_id"].get<int>());
+  const CliRun r = run("experiment box-recognition --model " + id + " --db " + db + " --trials 3 --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  aspectlab::db::Store store(db);
+  aspectlab::db::TrialFilter f;
+  f.experiment_id = json::parse(r.out)["experiment_id"].get<std::int64_t>();
+  const auto page = store.trials(f, 10, std::nullopt);
+  ASSERT_EQ(page.trials.size(), 3u);
+  EXPECT_EQ(page.trials[0].model_id, std::stoll(id));  // the trials name the stored version they ran on
+
+  const CliRun goal = run("experiment box-goal --planner mi --model " + id + " --db " + db + " --trials 2 --json");
+  EXPECT_EQ(goal.status, 0) << goal.err;
+  const CliRun no_db = run("experiment box-recognition --model " + id + " --trials 1");
+  EXPECT_EQ(no_db.status, 2);
+  EXPECT_NE(no_db.err.find("needs --db"), std::string::npos) << no_db.err;
+  const CliRun missing = run("experiment mallet-lift --model 999 --db " + db);
+  EXPECT_EQ(missing.status, 2);
+  EXPECT_NE(missing.err.find("--model 999: no such model"), std::string::npos) << missing.err;
+}
+
+TEST(Cli, SearchTrackStoresEachPresentationAsATrial) {
+  const TempDir dir("searchtrack");
+  const std::string db = (dir.path / "st.db").string();
+  const CliRun r = run("experiment searchtrack --trials 3 --presentations 4 --seed 1 --json --db " + db);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const json j = json::parse(r.out);
+  aspectlab::db::Store store(db);
+  aspectlab::db::TrialFilter f;
+  f.experiment_id = j["experiment_id"].get<std::int64_t>();
+  const auto page = store.trials(f, 10, std::nullopt);
+  ASSERT_EQ(page.trials.size(), 4u);
+  for (const auto& t : page.trials) {
+    EXPECT_EQ(t.planner, "searchtrack");
+    const int i = t.parameters["presentation"].get<int>() - 1;
+    EXPECT_EQ(t.result["steps"], j["learning_curve"][std::size_t(i)]);
+    EXPECT_EQ(t.result["tracked"], j["tracked"][std::size_t(i)]);
+  }
+}
+
+}  // namespace

@@ -81,6 +81,29 @@ TEST(DexterSkills, TrackCentresTheHuesBlobWithThePanTiltHead) {
   }
 }
 
+// What tells the crimper from the toy when both show only red: the crimper's two handles, held
+// together, carry the load as one red feature; the toy's red peg stands against its blocks, and
+// the fingers close on it only where the toy's turn leaves them room.
+TEST(DexterSkills, TheCrimperIsHeldByItsHandlesTheToysPegMostlyNot) {
+  const Scene s = load_scene(kData + "/scenes/four-objects.json");
+  ObjectModel m;
+  m.programs = s.programs;
+  for (const auto& o : s.objects) m.objects.push_back({o.name, {}, {}});
+  SimWorld world(s, m);
+  const std::size_t grasp = *m.find_program("GRASP-red");
+  int crimper = 0, toy = 0;
+  for (std::uint64_t seed = 1; seed <= 12; ++seed) {
+    world.reset({m.find_object("crimper"), std::nullopt}, seed, {"in-reach", std::nullopt});
+    world.execute(grasp);
+    crimper += world.last_skill().state == control::ControllerState::Converged;
+    world.reset({m.find_object("toy"), std::nullopt}, seed, {"in-reach", std::nullopt});
+    world.execute(grasp);
+    toy += world.last_skill().state == control::ControllerState::Converged;
+  }
+  EXPECT_GE(crimper, 11);  // measured 12 of 12
+  EXPECT_LE(toy, 3);       // measured 1 of 12
+}
+
 TEST(DexterSkills, TheFourObjectsShowTheirHueFeatures) {
   const Scene s = load_scene(kData + "/scenes/four-objects.json");
   TagFamily family;

@@ -49,6 +49,9 @@ TEST(Scene, ErrorsNameTheFileAndTheField) {
   j["objects"][0]["parts"][0]["shape"] = "sphere";
   EXPECT_EQ(error_of(j.dump()),
             "test.json: objects[0].parts[0].shape: expected \"box\" or \"cylinder\", got \"sphere\"");
+  j = scene_json();
+  j["programs"] = nlohmann::json::array({{{"name", "TRACK-red"}, {"kind", "tactile"}}});
+  EXPECT_EQ(error_of(j.dump()), "test.json: programs[0].kind: expected \"visual\" or \"manual\", got 'tactile'");
   EXPECT_NE(error_of("{\"format\": 3").find("test.json: not JSON"), std::string::npos);
 }
 

@@ -7,6 +7,7 @@
 
 #include <cmath>
 
+#include "core/belief/bayes_filter.hpp"
 #include "core/world/model_world.hpp"
 
 namespace aspectlab {
@@ -73,6 +74,61 @@ TEST(AspectLearning, RecoversTheAspectsOfAModelItSampledFrom) {
     EXPECT_LT(stay, 0.3);
   }
   EXPECT_EQ(learned.bic_by_k.size(), 7u);
+}
+
+// Two objects that look alike; A lies in reach half the time, where GRASP holds it, B never does;
+// held, the hand hides the object (LOOK reads '-'). "In reach" and "far" read the same before a
+// grasp, so no emission tells them apart: only what GRASP does from them. A learner that keeps
+// them one aspect must believe a grasp that failed may yet succeed, and every further failure
+// then counts against A; split by outcome, a second failure says nothing new, as it should.
+ObjectModel reach_model() {
+  ObjectModel m;
+  m.name = "reach";
+  m.programs = {{"LOOK", ProgramKind::Visual}, {"GRASP", ProgramKind::Manual}};
+  m.aspects = {{"reach", {0.95, 0.95}}, {"far", {0.95, 0.05}}, {"held", {0.05, 0.95}}};
+  const auto object = [](std::string name, std::vector<double> prior) {
+    ObjectClass o{std::move(name), std::move(prior), {}};
+    o.transition.assign(2, std::vector<TransitionRow>(3));
+    for (std::size_t x = 0; x < 3; ++x) o.transition[0][x] = {{x, 1.0}};
+    o.transition[1][0] = {{2, 0.95}, {0, 0.05}};
+    o.transition[1][1] = {{1, 1.0}};
+    o.transition[1][2] = {{2, 1.0}};
+    return o;
+  };
+  m.objects = {object("A", {0.5, 0.5, 0}), object("B", {0, 1, 0})};
+  return m;
+}
+
+TEST(AspectLearning, SplitsAnAspectWhoseActionHasTwoOutcomes) {
+  const ObjectModel truth = reach_model();
+  ModelWorld world(truth);
+  std::vector<InteractionRecord> records;
+  for (int e = 0; e < 300; ++e) {
+    world.reset({std::size_t(e % 2), std::nullopt}, std::uint64_t(e + 1));
+    const auto add = [&](const Observation& z, std::optional<std::size_t> action) {
+      InteractionRecord r{std::size_t(e % 2), e, action, std::vector<int>(2, -1)};
+      for (const Reading& reading : z.readings) r.gamma[reading.program] = reading.gamma == Gamma::Plus;
+      records.push_back(r);
+    };
+    add(world.observe(), std::nullopt);
+    for (int k = 0; k < 3; ++k) add(world.execute(1), 1);
+  }
+  const LearnedModel learned = learn_object_model("reach-learned", truth.programs, {"A", "B"}, records, {});
+  EXPECT_GE(learned.aspects, 3);
+
+  BayesFilter filter(learned.model);
+  const Observation look{{{0, Gamma::Plus}}}, failed{{{0, Gamma::Plus}, {1, Gamma::Minus}}};
+  filter.correct(look);
+  const double before = filter.belief().objects()(0);
+  filter.predict(1);
+  filter.correct(failed);
+  const double after_one = filter.belief().objects()(0);
+  filter.predict(1);
+  filter.correct(failed);
+  const double after_two = filter.belief().objects()(0);
+  EXPECT_NEAR(before, 0.5, 0.05);
+  EXPECT_NEAR(after_one, 1.0 / 3.0, 0.06);  // the truth: P(A far) / P(far) = 0.25 / 0.75
+  EXPECT_NEAR(after_two, after_one, 0.03);  // a far object stays far
 }
 
 }  // namespace

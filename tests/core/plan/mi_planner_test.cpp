@@ -33,6 +33,20 @@ TEST(MiPlanner, ScoresEveryActionAndChoosesTheMostInformative) {
   EXPECT_NEAR(d.scores[2], 0.0, 1e-12);  // WAVE: same in both aspects
 }
 
+TEST(MiPlanner, AnActionMaskRestrictsTheChoiceButEveryScoreIsReported) {
+  const ObjectModel m = probe_model();
+  MiPlanner looking_only(m, InformationTarget::State, {true, false, true});
+  Rng rng(1);
+  for (int i = 0; i < 20; ++i) {
+    const Decision d = looking_only.select(Belief::prior(m), rng);
+    EXPECT_NE(m.programs[d.action].name, "PROBE");
+    ASSERT_EQ(d.scores.size(), 3u);
+    EXPECT_GT(d.scores[1], 0.5);  // still scored: the trace shows what touching would have told
+  }
+  EXPECT_THROW(MiPlanner(m, InformationTarget::State, {false, false, false}), std::invalid_argument);
+  EXPECT_THROW(MiPlanner(m, InformationTarget::State, {true}), std::invalid_argument);
+}
+
 TEST(MiPlanner, ScoresUseTheBeliefPredictedThroughTheAction) {
   // In the tiny model PUSH moves A from x0 to x1; MI must be computed after that move.
   const ObjectModel m = testing::tiny_model();

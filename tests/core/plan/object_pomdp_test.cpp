@@ -89,7 +89,8 @@ TEST(PomdpPlanner, TheGoalPolicyMakesTag4Visible) {
   c.goal = Reading{tag4, Gamma::Plus};
   int reached = 0, shown = 0;
   for (int i = 0; i < 50; ++i) {
-    const EpisodeResult r = run_episode(world, filter, planner, sink, {m.find_object("box1"), std::nullopt}, trial_seed(9, i), c);
+    const EpisodeResult r =
+        run_episode(world, filter, planner, sink, {m.find_object("box1"), std::nullopt}, trial_seed(9, i), c);
     reached += r.goal_reached;
     shown += r.goal_true;
     EXPECT_EQ(r.goal_true, r.goal_reached && world.true_aspect().find("tag4") != std::string::npos);
