@@ -11,6 +11,7 @@ add_library(aspectlab_core
   skills/q_learning.cpp
   skills/search_distribution.cpp
   skills/searchtrack.cpp
+  skills/hierarchical_program.cpp
   belief/bayes_filter.cpp
   belief/particle_filter.cpp
   plan/information.cpp

@@ -5,6 +5,8 @@
 #include <numbers>
 
 #include "core/control/potential.hpp"
+#include "core/skills/hierarchical_program.hpp"
+#include "sim/searchtrack_world.hpp"
 
 namespace aspectlab::sim {
 namespace {
@@ -175,6 +177,129 @@ SkillResult run_lift(Rig& rig, DexterState& state) {
   return out;
 }
 
+// REACHGRASP's force schema at the fingertips. Its effector reference u = (s, yaw): where along
+// the feature the fingers close (s in [-1, 1] of the reachable half-length, around the point the
+// head looks at) and how far the hand turns from the grasp's natural closing direction. SEARCH
+// brings the open hand above that reference; TRACK descends ('0') and closes, '1' when both
+// fingers carry a load on the feature, '-' when they close on nothing (then the hand opens and
+// rises again, so SEARCH can sample anew); S◁T tracks when the hand is above a reference.
+class FingertipSearchTrack final : public skills::SearchTrackEnvironment {
+ public:
+  // `looked_at`: the point the head looks at, asked when the schema starts (after the visual one).
+  FingertipSearchTrack(Rig& rig, DexterState& state, std::string hue, std::size_t part,
+                       std::function<Eigen::Vector3d()> looked_at, std::string& trajectory)
+      : rig_(rig),
+        state_(state),
+        hue_(std::move(hue)),
+        part_(part),
+        looked_at_(std::move(looked_at)),
+        trajectory_(trajectory) {}
+
+  void present(std::uint64_t) override {
+    rig_.robot.grip(0, false);
+    seen_at_ = looked_at_();
+    phase_ = Phase::Away;
+  }
+  std::array<double, 2> effector() const override { return u_; }
+
+  skills::StState step(skills::StAction a, const std::array<double, 2>& reference) override {
+    using skills::StAction;
+    skills::StState out;
+    const bool above = phase_ == Phase::Above || phase_ == Phase::Descended;
+    const bool search =
+        a == StAction::Search || a == StAction::TrackSubjectToSearch || (a == StAction::SearchSubjectToTrack && !above);
+    const bool track = a == StAction::Track || (a == StAction::SearchSubjectToTrack && above) ||
+                       (a == StAction::TrackSubjectToSearch && above);
+    if (search) out.search = move_above(reference);
+    if (track) out.track = close();
+    // SEARCH in TRACK's null space while the fingers descend or close: it cannot act, so it is
+    // left in progress rather than converged (which would draw it a new reference).
+    if (a == StAction::SearchSubjectToTrack && track) out.search = ControllerState::Transient;
+    return out;
+  }
+
+ private:
+  enum class Phase { Away, Above, Descended };
+
+  GraspPose pose_for(const std::array<double, 2>& u) const {
+    GraspPose g = grasp_pose(rig_, part_);
+    const Part& part = rig_.object_spec.parts[part_];
+    const Eigen::Isometry3d T = rig_.world.pose(rig_.object) * part.offset;
+    Eigen::Index longest;
+    part.size.maxCoeff(&longest);
+    const Eigen::Index axis = part.shape == Part::Shape::Cylinder ? 2 : longest;
+    Eigen::Vector3d along = T.linear().col(axis);
+    along.z() = 0;
+    if (along.norm() > 1e-6) along.normalize();
+    // Where the head looks, moved along the feature by s, at the grasp's height.
+    const GripperSpec& gs = *rig_.robot.spec().arms[0].gripper;
+    const double half = std::max(0.0, part.size(axis) / 2 - gs.finger.y() / 2 - 0.01);
+    Eigen::Vector3d point = seen_at_ + u[0] * half * along;
+    point.z() = g.point.z();
+    g.point = point;
+    g.palm = Eigen::AngleAxisd(u[1], Eigen::Vector3d::UnitZ()).toRotationMatrix() * g.palm;
+    return g;
+  }
+
+  control::ControllerState move_above(const std::array<double, 2>& reference) {
+    if (phase_ == Phase::Descended) release();
+    u_ = reference;
+    grasp_ = pose_for(reference);
+    const Eigen::Vector3d at = wrist_for(rig_, grasp_.point);
+    if (!in_workspace(rig_, 0, at)) {
+      phase_ = Phase::Away;
+      return ControllerState::NoReference;
+    }
+    rig_.robot.set_palm_target(0, grasp_.palm);
+    const MotionEnd m = move_hands(rig_, {at + Eigen::Vector3d(0, 0, 0.12)}, 4.0, trajectory_);
+    phase_ = m == MotionEnd::TimedOut ? Phase::Away : Phase::Above;
+    return m == MotionEnd::TimedOut ? ControllerState::Transient : ControllerState::Converged;
+  }
+
+  control::ControllerState close() {
+    if (phase_ == Phase::Away) return ControllerState::NoReference;  // no fingertip reference yet
+    if (phase_ == Phase::Above) {
+      const MotionEnd m = move_hands(rig_, {wrist_for(rig_, grasp_.point)}, 2.0, trajectory_, {}, kSlowSpeed);
+      phase_ = Phase::Descended;
+      return m == MotionEnd::TimedOut ? ControllerState::NoReference : ControllerState::Transient;
+    }
+    rig_.robot.grip(0, true);
+    for (int k = 0; k < 60; ++k) tick(rig_);  // the fingers close and the load builds
+    if (holds_over(rig_, hue_)) {
+      state_.holding = hue_;
+      return ControllerState::Converged;
+    }
+    release();
+    return ControllerState::NoReference;
+  }
+
+  void release() {
+    rig_.robot.grip(0, false);
+    for (int k = 0; k < 30; ++k) tick(rig_);
+    move_hands(rig_, {rig_.robot.hand(0) + Eigen::Vector3d(0, 0, 0.12)}, 1.5, trajectory_);
+    phase_ = Phase::Above;
+  }
+
+  Rig& rig_;
+  DexterState& state_;
+  std::string hue_;
+  std::size_t part_;
+  std::function<Eigen::Vector3d()> looked_at_;
+  Eigen::Vector3d seen_at_ = Eigen::Vector3d::Zero();
+  std::string& trajectory_;
+  Phase phase_ = Phase::Away;
+  GraspPose grasp_;
+  std::array<double, 2> u_{0, 0};
+};
+
+// The table point at the image centre, at height z: where the head looks after TRACK centred a blob.
+Eigen::Vector3d point_at_image_centre(const PinholeCamera& camera, double z) {
+  const Eigen::Isometry3d& T = camera.world_from_camera();
+  const Eigen::Vector3d o = T.translation(), d = T.linear().col(2);
+  const double t = std::abs(d.z()) > 1e-9 ? (z - o.z()) / d.z() : 0.0;
+  return o + t * d;
+}
+
 }  // namespace
 
 const std::vector<std::string>& dexter_manual_skills() {
@@ -192,7 +317,8 @@ SkillResult run_dexter_skill(const std::string& name, Rig& rig, DexterState& sta
   else if (name == "LIFT")
     r = run_lift(rig, state);
   else
-    throw std::invalid_argument("no Dexter skill '" + name + "'; known: GRASP-<hue>, PULL, LIFT, TRACK-<hue>");
+    throw std::invalid_argument("no Dexter skill '" + name +
+                                "'; known: GRASP-<hue>, REACHGRASP-<hue>, PULL, LIFT, TRACK-<hue>");
   r.duration_s = rig.world.time() - start;
   return r;
 }
@@ -235,6 +361,62 @@ SkillResult run_track_hue(const std::string& hue, PinholeCamera& camera, DexterS
   }
   out.state = ControllerState::Transient;
   out.reason = "the " + hue + " blob is still moving in the image";
+  return out;
+}
+
+ReachGraspSchemas::ReachGraspSchemas(const CameraSpec& camera)
+    : visual(skills::SearchDistribution(camera.pan_limits, camera.tilt_limits, 20, 12), visual_options()),
+      force(skills::SearchDistribution({-1, 1}, {-0.5, 0.5}, 10, 5), force_options()) {}
+
+skills::SearchTrackOptions ReachGraspSchemas::visual_options() {
+  skills::SearchTrackOptions o;
+  o.epsilon = 0.1;
+  return o;
+}
+
+skills::SearchTrackOptions ReachGraspSchemas::force_options() {
+  skills::SearchTrackOptions o;
+  o.max_samples = 4;  // grasp references tried before the feature is judged ungraspable
+  o.max_steps = 16;   // each period is a motion of the arm
+  o.epsilon = 0.1;
+  return o;
+}
+
+SkillResult run_reach_grasp(const std::string& hue, Rig& rig, DexterState& state, PinholeCamera& camera,
+                            const std::function<Percept()>& look, ReachGraspSchemas& schemas, Rng& rng) {
+  const double start = rig.world.time();
+  SkillResult out;
+  out.name = "REACHGRASP-" + hue;
+  if (state.holding) open_and_retreat(rig, state, out.trajectory);
+  HeadSearchTrack head(camera.spec(), hue, [&](double pan, double tilt) {
+    camera.set_pan_tilt(pan, tilt);
+    return look();
+  });
+  head.point(state.pan, state.tilt);
+  const auto part = feature_part(rig, hue);
+  if (!part) return out.ended(ControllerState::NoReference, "the object has no " + hue + " feature");
+  const double feature_z = (rig.world.pose(rig.object) * rig.object_spec.parts[*part].offset).translation().z();
+  FingertipSearchTrack fingers(
+      rig, state, hue, *part,
+      [&] {
+        const auto [pan, tilt] = head.effector();
+        camera.set_pan_tilt(pan, tilt);
+        return point_at_image_centre(camera, feature_z);
+      },
+      out.trajectory);
+  const skills::ProgramOutcome r =
+      skills::run_program({{"visual", &schemas.visual, &head}, {"force", &schemas.force, &fingers}}, rng, true);
+  state.pan = head.effector()[0];
+  state.tilt = head.effector()[1];
+  camera.set_pan_tilt(state.pan, state.tilt);
+  out.state = r.state;
+  out.reason = "schemas " + r.trajectory() + ":";
+  for (const auto& st : r.stages)
+    out.reason += " " + st.name + " " + std::string(1, control::to_char(st.trial.end)) + " after " +
+                  std::to_string(st.trial.steps) + " periods, " + std::to_string(st.trial.samples) + " samples;";
+  if (r.state != ControllerState::Converged && state.holding) open_and_retreat(rig, state, out.trajectory);
+  if (r.state != ControllerState::Converged) go_home(rig, out.trajectory, 2.5);
+  out.duration_s = rig.world.time() - start;
   return out;
 }
 

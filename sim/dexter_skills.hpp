@@ -10,6 +10,12 @@
 //   PULL         draw the grasped feature 15 cm toward the robot along the table, then let go.
 //   LIFT         raise the grasped feature 15 cm; '1' only if the object left the table. A head
 //                grasp slips: the fingers' friction on varnished wood cannot carry the mallet.
+//   REACHGRASP-<hue>  the hierarchical program of Sec. 2.3.3.2 (Fig. 2.2): a visual SEARCHTRACK
+//                schema on the head (find the hue's blob, centre it), then a force SEARCHTRACK
+//                schema at the fingertips around the point the head looks at (sample where along
+//                the feature and how turned, close until both fingers carry a load). Its state
+//                reads like a controller's, so planners use it as one skill; its schemas learn as
+//                it runs (Q-learning on the reward of TRACK's 0 -> 1, M from each convergence).
 // A reference outside the arm's workspace, or no grasp to pull or lift, ends in '-'.
 #pragma once
 #include <functional>
@@ -17,6 +23,8 @@
 #include <string>
 #include <vector>
 
+#include "core/skills/searchtrack.hpp"
+#include "core/util/rng.hpp"
 #include "sim/arm_motion.hpp"
 #include "sim/perception.hpp"
 #include "sim/renderer.hpp"
@@ -32,6 +40,16 @@ struct DexterState {
 
 const std::vector<std::string>& dexter_manual_skills();  // GRASP-red, GRASP-wood, PULL, LIFT
 SkillResult run_dexter_skill(const std::string& name, Rig& rig, DexterState& state);
+
+// REACHGRASP's two schemas, kept by the world across trials so what they learn persists.
+struct ReachGraspSchemas {
+  explicit ReachGraspSchemas(const CameraSpec& camera);
+  skills::SearchTrackSchema visual, force;
+  static skills::SearchTrackOptions visual_options();
+  static skills::SearchTrackOptions force_options();
+};
+SkillResult run_reach_grasp(const std::string& hue, Rig& rig, DexterState& state, PinholeCamera& camera,
+                            const std::function<Percept()>& look, ReachGraspSchemas& schemas, Rng& rng);
 
 // TRACK-<hue> with the head: `look` renders and perceives with the camera where it points now.
 SkillResult run_track_hue(const std::string& hue, PinholeCamera& camera, DexterState& state,

@@ -20,8 +20,14 @@ constexpr double kMaxStep = 0.12;          // rad per decision period
 
 }  // namespace
 
+HeadSearchTrack::HeadSearchTrack(CameraSpec camera, std::string hue, Look look)
+    : camera_(std::move(camera)), hue_(std::move(hue)), look_(std::move(look)) {}
+
 SearchTrackWorld::SearchTrackWorld(const Scene& scene, std::string hue)
-    : scene_(scene), hue_(std::move(hue)), renderer_(scene_, tags_), perception_(scene_, tags_) {
+    : HeadSearchTrack(scene.camera, std::move(hue), [this](double pan, double tilt) { return render(pan, tilt); }),
+      scene_(scene),
+      renderer_(scene_, tags_),
+      perception_(scene_, tags_) {
   if (!scene_.motion_cues) throw SceneError("scene " + scene_.name + " has no motion_cues to search for");
   if (!scene_.camera.pan_tilt) throw SceneError("scene " + scene_.name + " has no pan/tilt head");
   table_ = {table_part(scene_.table)};
@@ -43,8 +49,8 @@ void SearchTrackWorld::present(std::uint64_t seed) {
   frame_ = seed;
 }
 
-Percept SearchTrackWorld::look() {
-  renderer_.camera().set_pan_tilt(pan_, tilt_);
+Percept SearchTrackWorld::render(double pan, double tilt) {
+  renderer_.camera().set_pan_tilt(pan, tilt);
   Eigen::Isometry3d at = Eigen::Isometry3d::Identity();
   at.translation() = Eigen::Vector3d(cue_[0], cue_[1], scene_.motion_cues->size / 2);
   return perception_.perceive(
@@ -66,9 +72,9 @@ std::array<double, 2> SearchTrackWorld::angles_toward(std::array<double, 2> xy) 
   return {pan, tilt};
 }
 
-skills::StState SearchTrackWorld::step(StAction a, const std::array<double, 2>& reference) {
-  const CameraSpec& c = scene_.camera;
-  const Percept seen = look();
+skills::StState HeadSearchTrack::step(StAction a, const std::array<double, 2>& reference) {
+  const CameraSpec& c = camera_;
+  const Percept seen = look_(pan_, tilt_);
   const HueBlob* blob = seen.largest_blob(hue_);
   const control::Controller search(control::configuration(Eigen::Vector2d(reference[0], reference[1])), "pan-tilt-ref",
                                    {0, 1}, 0.6);
@@ -113,7 +119,8 @@ skills::StState SearchTrackWorld::step(StAction a, const std::array<double, 2>& 
     out.search = std::hypot(pan_ - reference[0], tilt_ - reference[1]) < kSearchTolerance ? ControllerState::Converged
                                                                                           : ControllerState::Transient;
   if (track_runs) {
-    const HueBlob* after = look().largest_blob(hue_);
+    const Percept now = look_(pan_, tilt_);  // kept: the blob points into it
+    const HueBlob* after = now.largest_blob(hue_);
     if (!after)
       out.track = ControllerState::NoReference;
     else

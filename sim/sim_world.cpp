@@ -25,6 +25,13 @@ std::optional<std::string> tracked_hue(const Scene& scene, const std::string& pr
 
 bool is_dexter(const Scene& scene) { return scene.robot && scene.robot->name == "dexter"; }
 
+// GRASP-<hue> or REACHGRASP-<hue>: a grasp of a colour feature.
+std::optional<std::string> grasped_hue(const Scene& scene, const std::string& program) {
+  for (const std::string prefix : {"GRASP-", "REACHGRASP-"})
+    if (program.rfind(prefix, 0) == 0) return tracked_hue(scene, "TRACK-" + program.substr(prefix.size()));
+  return std::nullopt;
+}
+
 std::optional<int> tracked_tag(const std::string& program) {
   if (program.rfind(kTrackTag, 0) != 0) return std::nullopt;
   try {
@@ -47,11 +54,11 @@ SimWorld::SimWorld(Scene scene, const ObjectModel& model, SimOptions options)
     const bool known = p.kind == ProgramKind::Visual
                            ? tracked_tag(p.name).has_value() || tracked_hue(scene_, p.name).has_value()
                            : std::find(manual.begin(), manual.end(), p.name) != manual.end() ||
-                                 (is_dexter(scene_) && p.name.rfind("GRASP-", 0) == 0 &&
-                                  tracked_hue(scene_, "TRACK-" + p.name.substr(6)).has_value());
+                                 (is_dexter(scene_) && grasped_hue(scene_, p.name).has_value());
     if (!known) {
       std::string names;
       for (const auto& m : manual) names += (names.empty() ? "" : ", ") + m;
+      if (is_dexter(scene_)) names += ", GRASP-<hue>, REACHGRASP-<hue>";
       throw SceneError("scene " + scene_.name + " cannot run program '" + p.name +
                        "' (visual: TRACK-tag<k> or TRACK-<hue>; manual: " + names + ")");
     }
@@ -113,6 +120,7 @@ void SimWorld::reset(const Presentation& p, std::uint64_t seed, const SimPlaceme
   }
   frame_counter_ = derive_seed(seed, 23);
   stream_counter_ = derive_seed(seed, 29);
+  program_rng_ = Rng(derive_seed(seed, 37));
   dexter_ = {};
   renderer_.camera().set_pan_tilt(0, 0);
   next_frame_s_ = world_->time();
@@ -208,7 +216,14 @@ Observation SimWorld::execute(std::size_t action) {
   }
   const ObjectSpec& spec = scene_.object(model_.objects[object_].name);
   Rig rig{scene_, *world_, *robot_, body_, spec, [this] { tick(); }};
-  skill_ = is_dexter(scene_) ? run_dexter_skill(program.name, rig, dexter_) : run_ubot_skill(program.name, rig);
+  if (is_dexter(scene_) && program.name.rfind("REACHGRASP-", 0) == 0) {
+    const std::string hue = *grasped_hue(scene_, program.name);
+    auto it = reach_grasp_.try_emplace(hue, scene_.camera).first;
+    skill_ = run_reach_grasp(
+        hue, rig, dexter_, renderer_.camera(), [this] { return look(); }, it->second, program_rng_);
+  } else {
+    skill_ = is_dexter(scene_) ? run_dexter_skill(program.name, rig, dexter_) : run_ubot_skill(program.name, rig);
+  }
   Observation z = observe();
   z.readings.push_back({action, skill_.gamma()});
   return z;

@@ -8,6 +8,7 @@
 #include <atomic>
 #include <chrono>
 #include <functional>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -103,6 +104,9 @@ class SimWorld final : public World {
   Percept percept_;
   SkillResult skill_;
   DexterState dexter_;
+  // REACHGRASP's schemas by hue: they keep what they learned from trial to trial.
+  std::map<std::string, ReachGraspSchemas> reach_grasp_;
+  Rng program_rng_{1};
 };
 
 }  // namespace aspectlab::sim

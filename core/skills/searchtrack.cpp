@@ -55,8 +55,9 @@ SearchTrackTrial SearchTrackSchema::run_trial(SearchTrackEnvironment& env, Rng& 
   for (; out.steps < options_.max_steps; ++out.steps) {
     const StAction a = learn ? StAction(q_.choose(s.index(), rng)) : greedy(s);
     if (runs_search(a) &&
-        (!have_reference || s.search == ControllerState::Unknown || s.search == ControllerState::Converged)) {
-      if (out.samples == options_.max_samples) {  // nothing found after N samples: absorbing
+        (!have_reference || s.search == ControllerState::Unknown || s.search == ControllerState::Converged ||
+         s.search == ControllerState::NoReference)) {  // a reference found unreachable is drawn anew
+      if (out.samples == options_.max_samples) {       // nothing found after N samples: absorbing
         if (learn) q_.update(s.index(), std::size_t(a), 0.0, s.index(), true);
         out.end = ControllerState::NoReference;
         return out;

@@ -2,7 +2,8 @@
 // [p_search p_track] (each in {X, -, 0, 1}) choosing among SEARCH, TRACK, SEARCH ◁ TRACK and
 // TRACK ◁ SEARCH, learned by Q-learning with the reward on TRACK's 0 -> 1 transition; and a search
 // distribution M = Pr(u | p(TRACK) = 1) that SEARCH samples its reference from (a new sample
-// whenever SEARCH runs from p_search ∈ {X, 1}) and that learns where TRACK converged. After N
+// whenever SEARCH runs from p_search ∈ {X, -, 1}: not yet run, its reference out of reach, or
+// reached) and that learns where TRACK converged. After N
 // samples without a trackable signal the schema enters its absorbing state '-' (Definition 4).
 #pragma once
 #include <array>

@@ -104,6 +104,40 @@ TEST(DexterSkills, TheCrimperIsHeldByItsHandlesTheToysPegMostlyNot) {
   EXPECT_LE(toy, 3);       // measured 1 of 12
 }
 
+// REACHGRASP as one skill: a visual schema finds and centres the red handle, a force schema
+// closes on it around where the head looks. Its schemas learn across trials in one world.
+TEST(DexterSkills, ReachGraspIsOneSkillWhoseSchemasLearnToHoldTheHandle) {
+  Mallet m;
+  ObjectModel rg;
+  rg.programs = {
+      {"TRACK-red", ProgramKind::Visual}, {"REACHGRASP-red", ProgramKind::Manual}, {"LIFT", ProgramKind::Manual}};
+  rg.objects = {{"mallet", {}, {}}};
+  SimWorld world(m.scene, rg);
+  int held = 0, lifted = 0;
+  const int trials = 16;
+  for (int i = 0; i < trials; ++i) {
+    world.reset({}, std::uint64_t(i + 1), {"in-reach", 0});
+    const Observation z = world.execute(1);
+    ASSERT_EQ(z.readings.back().program, 1u);
+    const bool ok = world.last_skill().state == control::ControllerState::Converged;
+    if (i >= trials / 2) {
+      held += ok;
+      if (ok) {
+        world.execute(2);
+        lifted += world.last_skill().state == control::ControllerState::Converged;
+      }
+    }
+  }
+  EXPECT_GE(held, 7);  // of the last 8; measured 8
+  // M learns where the fingers hold, not where a lift carries: far out on the handle the grip
+  // holds and the mallet's head turns it out of the fingers when lifted.
+  EXPECT_GE(lifted, held / 2);  // measured 6 of 8
+  // Out of reach the force schema finds no reference it can reach: the program is absorbed.
+  world.reset({}, 99, {"handle-out-of-reach", 1});
+  world.execute(1);
+  EXPECT_EQ(world.last_skill().state, control::ControllerState::NoReference) << world.last_skill().reason;
+}
+
 TEST(DexterSkills, TheFourObjectsShowTheirHueFeatures) {
   const Scene s = load_scene(kData + "/scenes/four-objects.json");
   TagFamily family;

@@ -1,5 +1,7 @@
 #include "core/skills/searchtrack.hpp"
 
+#include "core/skills/hierarchical_program.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -55,6 +57,73 @@ TEST(SearchTrack, StatesAreWrittenAsInFigure2_1) {
   EXPECT_EQ(StState{}.name(), "[X X]");
   EXPECT_EQ(to_string(StAction::SearchSubjectToTrack), "S◁T");
   EXPECT_NE(s.index(), StState{}.index());
+}
+
+// A one-dimensional effector and a signal at `where` (none when `where` is empty): SEARCH reaches
+// its reference in a period; TRACK converges, in two periods, when the signal is within 0.15.
+class LineWorld final : public SearchTrackEnvironment {
+ public:
+  std::optional<double> where;
+  int presented = 0;
+  void present(std::uint64_t) override {
+    ++presented;
+    u_ = 0;
+    tracking_ = 0;
+  }
+  std::array<double, 2> effector() const override { return {u_, 0}; }
+  StState step(StAction a, const std::array<double, 2>& reference) override {
+    StState s;
+    if (a != StAction::Track) {
+      u_ = reference[0];
+      s.search = control::ControllerState::Converged;
+    }
+    if (a != StAction::Search) {
+      if (!where || std::abs(*where - u_) > 0.15) {
+        tracking_ = 0;
+        s.track = control::ControllerState::NoReference;
+      } else {
+        s.track = ++tracking_ >= 2 ? control::ControllerState::Converged : control::ControllerState::Transient;
+      }
+    }
+    return s;
+  }
+
+ private:
+  double u_ = 0;
+  int tracking_ = 0;
+};
+
+TEST(HierarchicalProgram, ReportsItsStateLikeAController) {
+  LineWorld first, second;
+  first.where = 0.5;
+  second.where = -0.3;
+  SearchTrackOptions o;
+  o.max_samples = 30;
+  SearchTrackSchema a(SearchDistribution({-1, 1}, {0, 1}, 10, 1), o), b(SearchDistribution({-1, 1}, {0, 1}, 10, 1), o);
+  const std::vector<ProgramStage> program{{"find", &a, &first}, {"grip", &b, &second}};
+  Rng rng(3);
+  int tracked = 0;
+  for (int i = 0; i < 40; ++i) {
+    const ProgramOutcome r = run_program(program, rng, true);
+    if (i >= 30) tracked += r.state == control::ControllerState::Converged;
+  }
+  EXPECT_GE(tracked, 9);  // learned: the program converges
+  const ProgramOutcome done = run_program(program, rng, false);
+  EXPECT_EQ(done.state, control::ControllerState::Converged);
+  EXPECT_EQ(done.trajectory(), "11");
+
+  // Nothing to grip: the second schema is absorbed after its N samples, and so is the program.
+  second.where.reset();
+  const ProgramOutcome absorbed = run_program(program, rng, false);
+  EXPECT_EQ(absorbed.state, control::ControllerState::NoReference);
+  EXPECT_EQ(absorbed.trajectory(), "1-");
+  EXPECT_EQ(absorbed.stages[1].trial.samples, o.max_samples);
+
+  // Nothing to find: the program stops at the first stage; the second never starts.
+  first.where.reset();
+  const int before = second.presented;
+  EXPECT_EQ(run_program(program, rng, false).trajectory(), "-");
+  EXPECT_EQ(second.presented, before);
 }
 
 }  // namespace
