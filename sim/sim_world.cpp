@@ -172,6 +172,32 @@ void SimWorld::tick() {
   }
 }
 
+// Each detected tag's PnP pose, stepped into the part along the tag's z (PnP's z points away
+// from the camera, into the face) by the depth of the face it is on
+// (the tag layout is the scene's), gives the centre of the part carrying it; the mean of those is
+// the measurement. Without a tag in view there is none.
+std::optional<std::array<double, 2>> SimWorld::measure_position(const Percept& seen) const {
+  Eigen::Vector2d sum = Eigen::Vector2d::Zero();
+  int n = 0;
+  const Eigen::Isometry3d& world_from_camera = renderer_.camera().world_from_camera();
+  for (const TagObservation& t : seen.tags)
+    for (const ObjectSpec& o : scene_.objects) {
+      const auto spec =
+          std::find_if(o.tags.begin(), o.tags.end(), [&](const TagSpec& s) { return s.id == t.detection.id; });
+      if (spec == o.tags.end()) continue;
+      const Part& part = o.parts.at(spec->part);
+      const Eigen::Isometry3d world_from_tag = world_from_camera * t.camera_from_tag;
+      const Eigen::Vector3d centre =
+          world_from_tag.translation() + face_frame(part.size, spec->face).offset * world_from_tag.linear().col(2);
+      sum += centre.head<2>();
+      ++n;
+      break;
+    }
+  if (n == 0) return std::nullopt;
+  sum /= n;
+  return std::array<double, 2>{sum.x(), sum.y()};
+}
+
 Observation SimWorld::observe() {
   if (options_.on_frame) {  // one rendering serves the observation and the frame shown
     SimFrame f = frame(renderer_.render(drawables(), ++frame_counter_));
@@ -181,6 +207,7 @@ Observation SimWorld::observe() {
     percept_ = look();
   }
   Observation z;
+  z.object_xy = measure_position(percept_);
   for (std::size_t j = 0; j < model_.programs.size(); ++j) {
     const Program& p = model_.programs[j];
     if (p.kind != ProgramKind::Visual) continue;

@@ -85,6 +85,7 @@ class SimWorld final : public World {
   SimFrame frame(cv::Mat image);  // perceive the rendered image, annotate it, list the bodies
   void stream_frame();
   Percept look();
+  std::optional<std::array<double, 2>> measure_position(const Percept& seen) const;
 
   Scene scene_;
   const ObjectModel& model_;

@@ -1,7 +1,9 @@
 // The observation z (Eq. 3.2): the program states γ read after an action, one reading
-// for each program the robot ran.
+// for each program the robot ran; and, where the world measures it, where the object is.
 #pragma once
+#include <array>
 #include <cstddef>
+#include <optional>
 #include <vector>
 
 #include "core/model/program.hpp"
@@ -16,6 +18,9 @@ struct Reading {
 
 struct Observation {
   std::vector<Reading> readings;
+  // Where perception puts the object on the table (m, world x and y); the sim world measures it
+  // from the fiducials it detects, the model world has no pose.
+  std::optional<std::array<double, 2>> object_xy;
   bool operator==(const Observation&) const = default;
 };
 

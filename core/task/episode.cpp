@@ -22,6 +22,7 @@ Step make_step(int index, const BeliefFilter& filter, const World& world) {
   Step s;
   s.index = index;
   s.belief = filter.belief();
+  s.pose = filter.pose();
   s.object_entropy_bits = entropy_bits(s.belief.objects());
   s.state_entropy_bits = entropy_bits(Eigen::Map<const Eigen::VectorXd>(s.belief.p().data(), s.belief.p().size()));
   s.true_aspect = world.true_aspect();

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "core/belief/belief.hpp"
+#include "core/belief/belief_filter.hpp"
 #include "core/model/observation.hpp"
 
 namespace aspectlab {
@@ -19,6 +20,7 @@ struct Step {
   Observation observation;                                   // z read after the action
   bool observation_explained = true;  // false if the model gave z probability 0 (belief kept as predicted)
   Belief belief;                      // after the correction
+  std::optional<PoseEstimate> pose;   // where the filter puts the object, if it tracks pose
   double object_entropy_bits = 0;     // H(o)
   double state_entropy_bits = 0;      // H(o, x)
   std::string true_aspect;            // ground truth, shown in traces, never given to the planner

@@ -28,14 +28,18 @@ json step_to_json(const ObjectModel& m, const Step& s) {
   json action = nullptr;
   if (s.action) action = m.programs[*s.action].name;
   if (s.recognized) action = "RECOGNIZE-" + m.objects[*s.recognized].name;
-  return {{"index", s.index},
-          {"action", action},
-          {"scores", scores},
-          {"observation", observation_to_json(m, s.observation)},
-          {"observation_explained", s.observation_explained},
-          {"belief", belief_to_json(m, s.belief)},
-          {"entropy", {{"object_bits", s.object_entropy_bits}, {"state_bits", s.state_entropy_bits}}},
-          {"true_aspect", s.true_aspect}};
+  json j = {{"index", s.index},
+            {"action", action},
+            {"scores", scores},
+            {"observation", observation_to_json(m, s.observation)},
+            {"observation_explained", s.observation_explained},
+            {"belief", belief_to_json(m, s.belief)},
+            {"entropy", {{"object_bits", s.object_entropy_bits}, {"state_bits", s.state_entropy_bits}}},
+            {"true_aspect", s.true_aspect}};
+  // Only where the world measures position and the filter tracks it.
+  if (s.observation.object_xy) j["measured_xy"] = *s.observation.object_xy;
+  if (s.pose) j["pose"] = {{"mean_xy", s.pose->mean}, {"sd_xy", s.pose->sd}};
+  return j;
 }
 
 json result_to_json(const ObjectModel& m, const EpisodeResult& r) {

@@ -184,6 +184,25 @@ TEST_F(Api, VisualRecognitionRunsAsATaskWithBothConfusionMatrices) {
   EXPECT_EQ(http(port(), "GET", "/api/v1/trials?scenario=four-objects").json()["trials"].size(), 8u);
 }
 
+// In the sim world the particle filter tracks where the box is; its steps say so.
+TEST_F(Api, ASimTrialWithParticlesRecordsWhereTheBoxWasSeenAndEstimated) {
+  const json t = wait_task(port(), start({{"kind", "recognize"},
+                                          {"scenario", "two-boxes"},
+                                          {"world", "sim"},
+                                          {"belief", "particles"},
+                                          {"seed", 4},
+                                          {"real_time_factor", 0}})["id"]);
+  ASSERT_EQ(t["status"], "SUCCEEDED") << t.dump();
+  const json steps =
+      http(port(), "GET", "/api/v1/trials/" + std::to_string(t["trial_id"].get<int>()) + "/steps").json()["steps"];
+  ASSERT_FALSE(steps.empty());
+  for (const auto& s : steps) {
+    ASSERT_TRUE(s.contains("measured_xy")) << s.dump();
+    ASSERT_TRUE(s.contains("pose")) << s.dump();
+    EXPECT_NEAR(s["pose"]["mean_xy"][1].get<double>(), s["measured_xy"][1].get<double>(), 0.06);
+  }
+}
+
 TEST_F(Api, ServesTheAtgOfAStoredModel) {
   const json scenarios = http(port(), "GET", "/api/v1/scenarios").json();
   int mallet = 0;

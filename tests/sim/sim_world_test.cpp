@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include "core/belief/particle_filter.hpp"
 #include "core/model/model_json.hpp"
 
 namespace aspectlab::sim {
@@ -62,6 +63,39 @@ TEST(SimWorld, RefusesProgramsItCannotRun) {
   } catch (const SceneError& e) {
     EXPECT_NE(std::string(e.what()).find("cannot run program 'FLY'"), std::string::npos);
   }
+}
+
+// The box's position measured from its fiducials, and followed by the particle filter: where
+// PULL draws the box in (34 cm here, further than the motion model's diffusion), the estimate
+// goes with it.
+TEST(SimWorld, MeasuresWhereTheBoxIsAndTheParticleFilterFollowsIt) {
+  const Scene scene = load_scene(kData + "/scenes/two-boxes.json");
+  const ObjectModel model = load_model(kData + "/models/two-boxes.json");
+  SimWorld world(scene, model);
+  double worst = 0;
+  for (std::uint64_t seed = 1; seed <= 10; ++seed) {
+    world.reset({}, seed);
+    const Observation z = world.observe();
+    ASSERT_TRUE(z.object_xy) << seed;  // a tag is always in view of the fixed camera
+    const Eigen::Vector3d truth = world.object_pose().translation();
+    worst = std::max(worst, std::hypot((*z.object_xy)[0] - truth.x(), (*z.object_xy)[1] - truth.y()));
+  }
+  EXPECT_LT(worst, 0.03);  // PnP on 640x480 at ~0.6 m
+
+  ParticleFilter filter(model);
+  filter.seed(3);
+  filter.reset();
+  world.reset({model.find_object("box1"), std::nullopt}, 4, {"far", std::nullopt});
+  filter.correct(world.observe());
+  const double before = world.object_pose().translation().y();
+  const std::size_t pull = *model.find_program("PULL");
+  filter.predict(pull);
+  filter.correct(world.execute(pull));
+  const Eigen::Vector3d after = world.object_pose().translation();
+  ASSERT_LT(after.y(), before - 0.05) << "the pull drew the box in";
+  const PoseEstimate e = *filter.pose();
+  EXPECT_NEAR(e.mean[0], after.x(), 0.03);
+  EXPECT_NEAR(e.mean[1], after.y(), 0.03);
 }
 
 }  // namespace

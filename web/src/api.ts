@@ -83,6 +83,8 @@ export interface Step {
   belief: { objects: Record<string, number>; aspects: Record<string, number> };
   entropy: { object_bits: number; state_bits: number };
   true_aspect: string;
+  measured_xy?: [number, number]; // where the sim world's perception put the object (m)
+  pose?: { mean_xy: [number, number]; sd_xy: [number, number] }; // the particle filter's estimate
 }
 
 export interface ModelSummary {

@@ -14,7 +14,7 @@ import {
   type RecognitionCondition,
   type SearchTrackResult,
 } from "./experiments";
-import { bestObject, formatScores, observedPlus } from "./trace";
+import { bestObject, formatScores, observedPlus, positionText } from "./trace";
 
 const $ = <T extends HTMLElement>(id: string) => document.getElementById(id) as T;
 const esc = (s: string) => s.replace(/[&<>"]/g, (c) => ({ "&": "&amp;", "<": "&lt;", ">": "&gt;", '"': "&quot;" })[c]!);
@@ -52,7 +52,8 @@ function renderView(): void {
       .join(" ");
     return (
       `<tr data-step="${s.index}"><td>${s.index}</td><td class="action">${esc(s.action ?? "(observe)")}</td>` +
-      `<td>${esc(observedPlus(s).join(" ") || "nothing")}</td><td>${esc(obj)} ${p.toFixed(3)}</td>` +
+      `<td>${esc(observedPlus(s).join(" ") || "nothing")}${positionText(s) ? `<br><small class="position">${esc(positionText(s))}</small>` : ""}</td>` +
+      `<td>${esc(obj)} ${p.toFixed(3)}</td>` +
       `<td class="scores">${s.index === 0 ? "" : scores}</td></tr>`
     );
   });

@@ -28,3 +28,15 @@ export function formatScores(step: Step): { action: string; text: string; chosen
     .sort((a, b) => (b[1] ?? -1) - (a[1] ?? -1))
     .map(([action, v]) => ({ action, text: v === null ? "-" : v.toFixed(3), chosen: action === step.action }));
 }
+
+// Where the object was measured and where the particle filter puts it, in cm; "" without either.
+export function positionText(step: Step): string {
+  const cm = (v: number) => (100 * v).toFixed(1);
+  const parts: string[] = [];
+  if (step.measured_xy) parts.push(`seen at (${cm(step.measured_xy[0])}, ${cm(step.measured_xy[1])}) cm`);
+  if (step.pose) {
+    const [x, y] = step.pose.mean_xy, [sx, sy] = step.pose.sd_xy;
+    parts.push(`estimated (${cm(x)} ± ${cm(sx)}, ${cm(y)} ± ${cm(sy)}) cm`);
+  }
+  return parts.join("; ");
+}

@@ -1,6 +1,6 @@
 import { describe, expect, it } from "vitest";
 import type { Step } from "../src/api";
-import { bestObject, chosenIsBest, formatScores, observedPlus } from "../src/trace";
+import { bestObject, chosenIsBest, formatScores, observedPlus, positionText } from "../src/trace";
 
 const step = (over: Partial<Step>): Step => ({
   index: 1,
@@ -32,5 +32,13 @@ describe("plan trace formatting", () => {
   it("reads the programs observed '+' and the most probable object", () => {
     expect(observedPlus(step({}))).toEqual(["TRACK-tag1", "PULL"]);
     expect(bestObject(step({}))).toEqual(["box2", 0.7]);
+  });
+
+  it("writes where the object was seen and estimated, in cm, and nothing without a pose", () => {
+    expect(positionText(step({}))).toBe("");
+    expect(positionText(step({ measured_xy: [0.1, 0.456] }))).toBe("seen at (10.0, 45.6) cm");
+    expect(positionText(step({ measured_xy: [0.1, 0.456], pose: { mean_xy: [0.098, 0.46], sd_xy: [0.012, 0.03] } }))).toBe(
+      "seen at (10.0, 45.6) cm; estimated (9.8 ± 1.2, 46.0 ± 3.0) cm",
+    );
   });
 });

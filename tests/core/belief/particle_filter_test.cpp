@@ -112,5 +112,42 @@ TEST(ParticleFilter, AnObservationNoParticleExplainsLeavesThePrediction) {
   EXPECT_EQ(pf.belief().p(), before);
 }
 
+// Where observations measure position, the particles track it: a measured object standing
+// still is pinned down as the measurements add up (sd near σ/√k); a manual action may move it,
+// so its estimate widens until the next measurement; and it follows when the object moved.
+TEST(ParticleFilter, TracksTheObjectsPositionWhereObservationsMeasureIt) {
+  const ObjectModel& m = two_boxes();
+  ParticleFilterOptions o;
+  o.position_sigma = 0.03;
+  ParticleFilter f(m, o);
+  f.seed(5);
+  f.reset();
+  EXPECT_FALSE(f.pose());
+  Rng noise(9);
+  std::normal_distribution<double> n(0.0, 0.03);
+  const auto measured = [&](double x, double y) {
+    Observation z;
+    z.object_xy = std::array<double, 2>{x + n(noise), y + n(noise)};
+    return z;
+  };
+  const std::size_t look = *m.find_program("TRACK-tag1"), pull = *m.find_program("PULL");
+  f.correct(measured(0.10, 0.60));
+  for (int k = 0; k < 8; ++k) {
+    f.predict(look);
+    f.correct(measured(0.10, 0.60));
+  }
+  const PoseEstimate still = *f.pose();
+  EXPECT_NEAR(still.mean[0], 0.10, 0.03);
+  EXPECT_NEAR(still.mean[1], 0.60, 0.03);
+  EXPECT_LT(still.sd[0], 0.02);
+  f.predict(pull);
+  EXPECT_GT(f.pose()->sd[1], still.sd[1] + 0.02);  // a manual action may have moved it
+  for (int k = 0; k < 6; ++k) {
+    f.correct(measured(0.10, 0.52));  // it did: 8 cm nearer
+    f.predict(look);
+  }
+  EXPECT_NEAR(f.pose()->mean[1], 0.52, 0.03);
+}
+
 }  // namespace
 }  // namespace aspectlab
