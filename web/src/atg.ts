@@ -22,6 +22,9 @@ export interface Atg {
   edges: AtgEdge[];
 }
 
+// Labels get a white outline so they stay legible where arrows cross them.
+const halo = `paint-order="stroke" stroke="#fff" stroke-width="3"`;
+
 export function atgSvg(g: Atg, size = 560): string {
   const c = size / 2, ring = size / 2 - 70, r = 26;
   const at = new Map<string, { x: number; y: number }>();
@@ -50,7 +53,7 @@ export function atgSvg(g: Atg, size = 560): string {
         `<path d="M${a.x.toFixed(1)},${a.y.toFixed(1)} Q${mx.toFixed(1)},${my.toFixed(1)} ${ex.toFixed(1)},${ey.toFixed(1)}" ` +
         `fill="none" stroke="#c53030" stroke-opacity="0.75" stroke-width="${width}" marker-end="url(#atg-arrow)"/>` +
         `<text x="${((a.x + b.x) / 2 + nx * bend * 0.55).toFixed(1)}" y="${((a.y + b.y) / 2 + ny * bend * 0.55).toFixed(1)}" ` +
-        `font-size="10" text-anchor="middle">${esc(e.action)} ${e.p.toFixed(2)}</text></g>`
+        `font-size="10" text-anchor="middle" ${halo}>${esc(e.action)} ${e.p.toFixed(2)}</text></g>`
       );
     })
     .join("");
@@ -61,7 +64,7 @@ export function atgSvg(g: Atg, size = 560): string {
       return (
         `<g class="atg-node" data-aspect="${esc(n.aspect)}"><title>${esc(n.aspect)}: + ${esc(n.plus.join(" "))}</title>` +
         `<circle cx="${x.toFixed(1)}" cy="${y.toFixed(1)}" r="${r}" fill="rgb(${Math.round(255 - 140 * n.prior)},${Math.round(255 - 80 * n.prior)},255)" stroke="#2b6cb0"/>` +
-        `<text x="${x.toFixed(1)}" y="${(y + r + 12).toFixed(1)}" font-size="11" text-anchor="middle">${esc(label)}</text>` +
+        `<text x="${x.toFixed(1)}" y="${(y + r + 12).toFixed(1)}" font-size="11" text-anchor="middle" ${halo}>${esc(label)}</text>` +
         `<text x="${x.toFixed(1)}" y="${(y + 4).toFixed(1)}" font-size="10" text-anchor="middle">${n.prior.toFixed(2)}</text></g>`
       );
     })
