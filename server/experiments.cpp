@@ -57,6 +57,29 @@ db::NewTrial batch_trial(std::optional<std::int64_t> experiment_id, std::optiona
   return t;
 }
 
+RecordedTrials::RecordedTrials(db::Store* store, const ObjectModel& model,
+                               std::function<db::NewTrial(std::uint64_t)> row,
+                               std::function<void(int, const RecognitionSummary&)> after)
+    : store_(store), model_(model), row_(std::move(row)), after_(std::move(after)) {
+  running_.confusion.assign(model.num_objects(), std::vector<int>(model.num_objects(), 0));
+}
+
+TrialHooks RecordedTrials::hooks() {
+  TrialHooks h;
+  h.begin = [this](int, std::uint64_t seed) -> EventSink& {
+    if (!store_) return null_sink_;
+    recorder_ = std::make_unique<db::TrialRecorder>(*store_, model_, row_(seed));
+    return *recorder_;
+  };
+  h.end = [this](int i, const EpisodeResult& r) {
+    if (recorder_) recorder_->finish(r);
+    recorder_.reset();
+    running_.add(r);
+    if (after_) after_(i, running_);
+  };
+  return h;
+}
+
 int run_box_recognition(const BoxRecognitionOptions& o) {
   std::unique_ptr<db::Store> store;
   if (o.db) store = std::make_unique<db::Store>(*o.db);
@@ -71,27 +94,18 @@ int run_box_recognition(const BoxRecognitionOptions& o) {
   std::optional<std::int64_t> experiment_id;
   if (store) experiment_id = store->begin_experiment("box-recognition", parameters);
 
-  NullSink null_sink;
-  std::unique_ptr<db::TrialRecorder> recorder;
-  RecognitionSummary running;
-  running.confusion.assign(model->num_objects(), std::vector<int>(model->num_objects(), 0));
   const int every = std::max(1, o.trials / 10);
-
-  TrialHooks hooks;
-  hooks.begin = [&](int, std::uint64_t seed) -> EventSink& {
-    if (!store) return null_sink;
-    recorder = std::make_unique<db::TrialRecorder>(
-        *store, *model, batch_trial(experiment_id, model_id, model->name, o.planner, parameters, seed));
-    return *recorder;
-  };
-  hooks.end = [&](int i, const EpisodeResult& r) {
-    if (recorder) recorder->finish(r);
-    recorder.reset();
-    running.add(r);
-    if ((i + 1) % every == 0 || i + 1 == o.trials)
-      std::fprintf(stderr, "box-recognition: trial %d/%d  accuracy %.3f  mean actions %.2f\n", i + 1, o.trials,
-                   running.accuracy(), running.mean_actions());
-  };
+  RecordedTrials recorded(
+      store.get(), *model,
+      [&](std::uint64_t seed) {
+        return batch_trial(experiment_id, model_id, model->name, o.planner, parameters, seed);
+      },
+      [&](int i, const RecognitionSummary& so_far) {
+        if ((i + 1) % every == 0 || i + 1 == o.trials)
+          std::fprintf(stderr, "box-recognition: trial %d/%d  accuracy %.3f  mean actions %.2f\n", i + 1, o.trials,
+                       so_far.accuracy(), so_far.mean_actions());
+      });
+  const TrialHooks hooks = recorded.hooks();
 
   EpisodeConfig config;
   config.max_actions = o.max_actions;

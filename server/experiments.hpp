@@ -7,11 +7,15 @@
 #include <vector>
 
 #include <functional>
+#include <memory>
 
 #include <nlohmann/json.hpp>
 
+#include "core/experiment/recognition_experiment.hpp"
 #include "core/plan/planner_registry.hpp"
+#include "core/task/event_sink.hpp"
 #include "db/store.hpp"
+#include "db/trial_recorder.hpp"
 
 namespace aspectlab::server {
 
@@ -21,6 +25,24 @@ const std::vector<NamedEntry>& experiment_names();
 db::NewTrial batch_trial(std::optional<std::int64_t> experiment_id, std::optional<std::int64_t> model_id,
                          const std::string& scenario, const std::string& planner, const nlohmann::json& parameters,
                          std::uint64_t seed);
+
+// The hooks of a batch of recognition trials: each trial stored (when there is a store) under
+// the row `row` gives for its seed, the running summary kept, `after` told of each trial.
+class RecordedTrials {
+ public:
+  RecordedTrials(db::Store* store, const ObjectModel& model, std::function<db::NewTrial(std::uint64_t)> row,
+                 std::function<void(int index, const RecognitionSummary& so_far)> after);
+  TrialHooks hooks();
+
+ private:
+  db::Store* store_;
+  const ObjectModel& model_;
+  std::function<db::NewTrial(std::uint64_t)> row_;
+  std::function<void(int, const RecognitionSummary&)> after_;
+  NullSink null_sink_;
+  std::unique_ptr<db::TrialRecorder> recorder_;
+  RecognitionSummary running_;
+};
 
 struct BoxRecognitionOptions {
   std::string planner = "mi";

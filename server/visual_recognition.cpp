@@ -62,30 +62,22 @@ json visual_recognition_experiment(const VisualRecognitionOptions& o, db::Store*
     json trial_parameters = parameters;
     trial_parameters["condition"] = c.name;
 
-    NullSink null_sink;
-    std::unique_ptr<db::TrialRecorder> recorder;
-    RecognitionSummary running;
-    running.confusion.assign(model.num_objects(), std::vector<int>(model.num_objects(), 0));
-    TrialHooks hooks;
+    RecordedTrials recorded(
+        store, model,
+        [&](std::uint64_t seed) {
+          return batch_trial(experiment_id, resolved.id, model.name, "mi", trial_parameters, seed);
+        },
+        [&](int i, const RecognitionSummary& so_far) {
+          if (progress && ((i + 1) % 10 == 0 || i + 1 == o.trials))
+            progress({{"condition", c.name},
+                      {"trials_done", i + 1},
+                      {"trials", o.trials},
+                      {"accuracy", so_far.accuracy()},
+                      {"mean_actions", so_far.mean_actions()}});
+        });
+    TrialHooks hooks = recorded.hooks();
     // Balanced, as in Table 3.1 (35 presentations of each object in 140), the pose from the seed.
     hooks.present = [&](int i) { return Presentation{std::size_t(i) % model.num_objects(), std::nullopt}; };
-    hooks.begin = [&](int, std::uint64_t seed) -> EventSink& {
-      if (!store) return null_sink;
-      recorder = std::make_unique<db::TrialRecorder>(
-          *store, model, batch_trial(experiment_id, resolved.id, model.name, "mi", trial_parameters, seed));
-      return *recorder;
-    };
-    hooks.end = [&](int i, const EpisodeResult& r) {
-      if (recorder) recorder->finish(r);
-      recorder.reset();
-      running.add(r);
-      if (progress && ((i + 1) % 10 == 0 || i + 1 == o.trials))
-        progress({{"condition", c.name},
-                  {"trials_done", i + 1},
-                  {"trials", o.trials},
-                  {"accuracy", running.accuracy()},
-                  {"mean_actions", running.mean_actions()}});
-    };
     const RecognitionSummary s =
         run_recognition_trials(model, world, planner, *filter, o.trials, o.seed, config, hooks);
     out[c.name] = s.to_json(model);

@@ -37,6 +37,23 @@ CliRun run(const std::string& args) {
   return r;
 }
 
+struct TempDir {
+  std::filesystem::path path;
+  explicit TempDir(const std::string& tag)
+      : path(std::filesystem::temp_directory_path() / ("aspectlab-" + tag + "-" + std::to_string(getpid()))) {
+    std::filesystem::create_directories(path);
+  }
+  ~TempDir() { std::filesystem::remove_all(path); }
+};
+
+// The trials an experiment stored, from its result's experiment_id.
+std::vector<aspectlab::db::TrialRecord> experiment_trials(const std::string& db, const json& result) {
+  aspectlab::db::Store store(db);
+  aspectlab::db::TrialFilter f;
+  f.experiment_id = result["experiment_id"].get<std::int64_t>();
+  return store.trials(f, 200, std::nullopt).trials;
+}
+
 TEST(Cli, BoxRecognitionWithMiIsAccurateAndBeatsRandomOnTheSameSeeds) {
   const CliRun mi = run("experiment box-recognition --planner mi --trials 200 --seed 1 --json");
   ASSERT_EQ(mi.status, 0) << mi.err;
@@ -341,15 +358,6 @@ TEST(Cli, ALearnedTwoBoxModelRecognisesTheBoxesInTheSimWorld) {
 
 namespace {
 
-struct TempDir {
-  std::filesystem::path path;
-  explicit TempDir(const std::string& tag)
-      : path(std::filesystem::temp_directory_path() / ("aspectlab-" + tag + "-" + std::to_string(getpid()))) {
-    std::filesystem::create_directories(path);
-  }
-  ~TempDir() { std::filesystem::remove_all(path); }
-};
-
 // Table 3.1 in the sim world with the learned four-object model (data/models/four-objects.json):
 // looking alone cannot tell the crimper from the toy (both show only red to Dexter's trackers);
 // the mallet and the hammer look like nothing else. Every trial of both conditions is stored.
@@ -367,13 +375,11 @@ TEST(Cli, VisualRecognitionLeavesTheCrimperAndTheToyConfusedByLooking) {
   EXPECT_EQ(j["manual"]["trials"], 16);
   EXPECT_NE(r.err.find("visual-recognition: manual: trial 16/16"), std::string::npos);  // progress
 
+  const auto trials = experiment_trials(db, j);
+  ASSERT_EQ(trials.size(), 32u);
   aspectlab::db::Store store(db);
-  aspectlab::db::TrialFilter f;
-  f.experiment_id = j["experiment_id"].get<std::int64_t>();
-  const auto page = store.trials(f, 100, std::nullopt);
-  ASSERT_EQ(page.trials.size(), 32u);
   int visual = 0;
-  for (const auto& t : page.trials) {
+  for (const auto& t : trials) {
     visual += t.parameters["condition"] == "visual";
     EXPECT_EQ(t.model_id, j["model_id"].get<std::int64_t>());
     EXPECT_FALSE(store.steps(t.id).empty());
@@ -390,12 +396,9 @@ TEST(Cli, ExperimentsTakeAStoredModelById) {
   const std::string id = std::to_string(json::parse(l.out)["model_id"].get<int>());
   const CliRun r = run("experiment box-recognition --model " + id + " --db " + db + " --trials 3 --json");
   ASSERT_EQ(r.status, 0) << r.err;
-  aspectlab::db::Store store(db);
-  aspectlab::db::TrialFilter f;
-  f.experiment_id = json::parse(r.out)["experiment_id"].get<std::int64_t>();
-  const auto page = store.trials(f, 10, std::nullopt);
-  ASSERT_EQ(page.trials.size(), 3u);
-  EXPECT_EQ(page.trials[0].model_id, std::stoll(id));  // the trials name the stored version they ran on
+  const auto trials = experiment_trials(db, json::parse(r.out));
+  ASSERT_EQ(trials.size(), 3u);
+  EXPECT_EQ(trials[0].model_id, std::stoll(id));  // the trials name the stored version they ran on
 
   const CliRun goal = run("experiment box-goal --planner mi --model " + id + " --db " + db + " --trials 2 --json");
   EXPECT_EQ(goal.status, 0) << goal.err;
@@ -413,12 +416,9 @@ TEST(Cli, SearchTrackStoresEachPresentationAsATrial) {
   const CliRun r = run("experiment searchtrack --trials 3 --presentations 4 --seed 1 --json --db " + db);
   ASSERT_EQ(r.status, 0) << r.err;
   const json j = json::parse(r.out);
-  aspectlab::db::Store store(db);
-  aspectlab::db::TrialFilter f;
-  f.experiment_id = j["experiment_id"].get<std::int64_t>();
-  const auto page = store.trials(f, 10, std::nullopt);
-  ASSERT_EQ(page.trials.size(), 4u);
-  for (const auto& t : page.trials) {
+  const auto trials = experiment_trials(db, j);
+  ASSERT_EQ(trials.size(), 4u);
+  for (const auto& t : trials) {
     EXPECT_EQ(t.planner, "searchtrack");
     const int i = t.parameters["presentation"].get<int>() - 1;
     EXPECT_EQ(t.result["steps"], j["learning_curve"][std::size_t(i)]);
