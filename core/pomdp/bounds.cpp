@@ -28,7 +28,8 @@ void LowerBound::init_blind(const Pomdp& m, double budget) {
       double change = 0;
       for (int s = 0; s < m.num_states; ++s) {
         double v = 0;
-        for (int k = T.row_begin(s); k < T.row_end(s); ++k) v += T.value[std::size_t(k)] * alpha[T.index[std::size_t(k)]];
+        for (int k = T.row_begin(s); k < T.row_end(s); ++k)
+          v += T.value[std::size_t(k)] * alpha[T.index[std::size_t(k)]];
         next[s] = m.R(s, a) + g * v;
         change = std::max(change, std::abs(next[s] - alpha[s]));
       }
@@ -173,7 +174,8 @@ double UpperBound::value_excluding(const SparseVector& b, std::size_t skip, cons
     const Point& pt = points_[pi];
     if (pt.excess >= best) continue;  // cannot beat the current minimum even with ratio 1
     double ratio = std::numeric_limits<double>::infinity();
-    for (std::size_t k = 0; k < pt.b.size(); ++k) ratio = std::min(ratio, dense_[std::size_t(pt.b.index[k])] / pt.b.value[k]);
+    for (std::size_t k = 0; k < pt.b.size(); ++k)
+      ratio = std::min(ratio, dense_[std::size_t(pt.b.index[k])] / pt.b.value[k]);
     best = std::min(best, ratio * pt.excess);
   }
   for (std::size_t i = 0; i < b.size(); ++i) dense_[std::size_t(b.index[i])] = 0.0;
@@ -190,6 +192,30 @@ void UpperBound::reindex() {
 void UpperBound::add(const SparseVector& b, double v) {
   const double excess = v - b.dot(corner_);
   if (excess >= 0 || b.size() == 0) return;  // the corners already say as much
+  if (b.size() == 1) {
+    // A corner: lower it. Every point on that state is then measured against the lower corner,
+    // and those the corners now imply (excess >= 0) are dropped.
+    const auto s = std::size_t(b.index[0]);
+    corner_[Eigen::Index(s)] = v / b.value[0];
+    bool dropped = false;
+    for (int id : by_state_[s]) {
+      Point& p = points_[std::size_t(id)];
+      p.excess = p.v - p.b.dot(corner_);
+      dropped |= p.excess >= 0;
+    }
+    if (dropped) {
+      std::size_t kept = 0;
+      entries_ = 0;
+      for (std::size_t i = 0; i < points_.size(); ++i)
+        if (points_[i].excess < 0) {
+          entries_ += points_[i].b.size();
+          points_[kept++] = std::move(points_[i]);
+        }
+      points_.resize(kept);
+      reindex();
+    }
+    return;
+  }
   for (int id : by_state_[std::size_t(b.index[0])]) {  // an equal belief shares its first state
     Point& p = points_[std::size_t(id)];
     if (p.b == b) {

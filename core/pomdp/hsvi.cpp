@@ -12,9 +12,12 @@ namespace aspectlab::pomdp {
 
 std::string_view to_string(SolveStatus s) {
   switch (s) {
-    case SolveStatus::Converged: return "converged";
-    case SolveStatus::Timeout: return "timeout";
-    case SolveStatus::Cancelled: return "cancelled";
+    case SolveStatus::Converged:
+      return "converged";
+    case SolveStatus::Timeout:
+      return "timeout";
+    case SolveStatus::Cancelled:
+      return "cancelled";
   }
   return "?";
 }
@@ -52,8 +55,14 @@ class Hsvi {
     SolveResult r;
     std::size_t lo_pruned = lo_.size(), hi_pruned = 1;
     for (;;) {
-      if (gap() <= opt_.precision) { r.status = SolveStatus::Converged; break; }
-      if (stop_requested()) { r.status = cancelled() ? SolveStatus::Cancelled : SolveStatus::Timeout; break; }
+      if (gap() <= opt_.precision) {
+        r.status = SolveStatus::Converged;
+        break;
+      }
+      if (stop_requested()) {
+        r.status = cancelled() ? SolveStatus::Cancelled : SolveStatus::Timeout;
+        break;
+      }
       // The trial's target: the final precision, or a fraction of the gap still open at b0 when
       // that is larger, so early trials stay shallow and the bounds tighten sooner.
       // With alternate_trials, plain trials (aiming at the final precision, so deep rewards as in
@@ -64,6 +73,11 @@ class Hsvi {
       const double trial_start = elapsed();
       explore(b0_, 0);
       (plain ? plain_time_ : gap_time_) += elapsed() - trial_start;
+      if (corner_time_ <= kCornerShare * elapsed()) {
+        const double sweep_start = elapsed();
+        sweep_corners();
+        corner_time_ += elapsed() - sweep_start;
+      }
       ++p_.trials;
       record();
       if (lo_.size() > 2 * lo_pruned) {
@@ -194,6 +208,25 @@ class Hsvi {
     backup(b, n, best_a);
   }
 
+  // Between trials (within a tenth of the time), back up the upper bound at a few corners (the
+  // beliefs certain of one state), round robin: the sawtooth interpolates from the corners, so a
+  // loose corner (FIB's) keeps every belief near it loose however many points are added there.
+  void sweep_corners() {
+    if (hi_.frozen()) return;
+    const int n = std::min(m_.num_states, kCornersPerTrial);
+    for (int k = 0; k < n && !stop_requested(); ++k) {
+      const int s = next_corner_;
+      next_corner_ = (next_corner_ + 1) % m_.num_states;
+      SparseVector e;
+      e.index = {s};
+      e.value = {1.0};
+      Node node = expand(e);
+      double v_up = -std::numeric_limits<double>::infinity();
+      for (int a = 0; a < m_.num_actions; ++a) v_up = std::max(v_up, refresh_upper(node, a));
+      hi_.add(e, v_up);
+    }
+  }
+
   // `explored` is the action whose successors the trial went through: only its successors'
   // upper values are recomputed; the others keep the values computed on the way down, which
   // are still upper bounds (bounds only tighten), so the backup stays sound.
@@ -226,7 +259,8 @@ class Hsvi {
     const std::size_t fallback = lo_.best(b);    // for observations b cannot produce: any vector is sound
     std::vector<std::size_t> by_o(std::size_t(m_.num_observations), fallback);
     const auto& nexts = n.next[std::size_t(best_a)];
-    for (std::size_t k = 0; k < nexts.size(); ++k) by_o[std::size_t(nexts[k].observation)] = choice[std::size_t(best_a)][k];
+    for (std::size_t k = 0; k < nexts.size(); ++k)
+      by_o[std::size_t(nexts[k].observation)] = choice[std::size_t(best_a)][k];
 
     // g(s') = Σ_o O(o|s',a) α_{i(o)}(s');  α(s) = R(s,a) + γ Σ_s' T(s'|s,a) g(s').
     const SparseMatrix& Z = m_.Z[std::size_t(best_a)];
@@ -258,6 +292,10 @@ class Hsvi {
   double last_report_ = -1e9;
   double trial_epsilon_ = 0;
   double plain_time_ = 0, gap_time_ = 0;
+  static constexpr int kCornersPerTrial = 16;
+  static constexpr double kCornerShare = 0.1;  // of the time, at most, for corner sweeps
+  int next_corner_ = 0;
+  double corner_time_ = 0;
 };
 
 }  // namespace

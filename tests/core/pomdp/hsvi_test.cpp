@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "core/pomdp/belief_update.hpp"
+#include "core/pomdp/bounds.hpp"
 #include "core/pomdp/evaluate.hpp"
 #include "core/pomdp/pomdp_format.hpp"
 
@@ -36,6 +37,43 @@ TEST(Hsvi, BracketsTheExactValueOfTiger) {
   // V*(b0) = 19.3716 ± 0.0005 (SARSOP's and ZMDP's converged bounds agree on [19.3711, 19.3721]).
   EXPECT_LE(r.final.lower, 19.3721 + 1e-6);
   EXPECT_GE(r.final.upper, 19.3711 - 1e-6);
+}
+
+// A backed-up value at a corner (a belief certain of one state) lowers that corner itself, so
+// every belief near it gains, and the points the lower corner now implies are dropped.
+TEST(UpperBound, ACornerValueLowersTheCornerAndDropsWhatItImplies) {
+  if (!fs::exists(benchmarks())) GTEST_SKIP() << "no shared benchmarks";
+  const Pomdp m = tiger();
+  UpperBound hi;
+  hi.init_fib(m, 1.0);
+  const Eigen::VectorXd fib = hi.corners();
+  SparseVector half;
+  half.index = {0, 1};
+  half.value = {0.5, 0.5};
+  SparseVector near0;
+  near0.index = {0, 1};
+  near0.value = {0.9, 0.1};
+  const double at_half = 0.5 * (fib[0] + fib[1]) - 1.0;
+  hi.add(half, at_half);  // a point just under the corners' line
+  ASSERT_EQ(hi.size(), 1u);
+  const double before = hi.value(near0);
+  SparseVector corner0;
+  corner0.index = {0};
+  corner0.value = {1.0};
+  hi.add(corner0, fib[0] - 3.0);
+  EXPECT_DOUBLE_EQ(hi.corners()[0], fib[0] - 3.0);
+  EXPECT_LT(hi.value(near0), before - 2.0);  // 0.9 of the corner's 3 less
+  EXPECT_EQ(hi.size(), 0u);                  // the lower corner implies the point at (0.5, 0.5)
+  EXPECT_LE(hi.value(half), at_half);        // and the bound there did not loosen
+}
+
+TEST(Hsvi, ConvergesOnPaintInAFractionOfASecond) {
+  if (!fs::exists(benchmarks())) GTEST_SKIP() << "no shared benchmarks";
+  // Before corners were backed up, paint took 0.51 s here and nearly 1,700 upper points; with
+  // them, 0.01 s and 25. The point count says it without timing anything.
+  const SolveResult r = solve_hsvi(load_pomdp(benchmarks() / "nova_paint_95.pomdp"), quick(10));
+  EXPECT_EQ(r.status, SolveStatus::Converged);
+  EXPECT_LT(r.final.upper_points, 200u);
 }
 
 TEST(Hsvi, BoundsNeverLoosenOverTime) {
