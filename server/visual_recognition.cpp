@@ -6,7 +6,6 @@
 
 #include "core/experiment/recognition_experiment.hpp"
 #include "core/plan/mi_planner.hpp"
-#include "db/trial_recorder.hpp"
 #include "server/experiments.hpp"
 #include "server/model_source.hpp"
 #include "server/worlds.hpp"

@@ -209,7 +209,8 @@ void UpperBound::add(const SparseVector& b, double v) {
       for (std::size_t i = 0; i < points_.size(); ++i)
         if (points_[i].excess < 0) {
           entries_ += points_[i].b.size();
-          points_[kept++] = std::move(points_[i]);
+          if (kept != i) points_[kept] = std::move(points_[i]);  // a self-move would empty it
+          ++kept;
         }
       points_.resize(kept);
       reindex();
