@@ -1,7 +1,9 @@
 #include "core/pomdp/bounds.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <limits>
+#include <numeric>
 
 namespace aspectlab::pomdp {
 namespace {
@@ -150,7 +152,7 @@ void UpperBound::init_fib(const Pomdp& m, double budget) {
   points_.clear();
   dense_.assign(std::size_t(S), 0.0);
   by_state_.assign(std::size_t(S), {});
-  shared_.clear();
+  order_dirty_ = true;
 }
 
 double UpperBound::value(const SparseVector& b) const { return value_excluding(b, points_.size()); }
@@ -158,25 +160,35 @@ double UpperBound::value(const SparseVector& b) const { return value_excluding(b
 double UpperBound::value_excluding(const SparseVector& b, std::size_t skip, const std::vector<char>* removed) const {
   const double cb = b.dot(corner_);
   if (points_.empty()) return cb;
+  if (order_dirty_) {
+    order_.resize(points_.size());
+    std::iota(order_.begin(), order_.end(), 0);
+    std::sort(order_.begin(), order_.end(),
+              [&](int x, int y) { return points_[std::size_t(x)].excess < points_[std::size_t(y)].excess; });
+    order_dirty_ = false;
+  }
   for (std::size_t i = 0; i < b.size(); ++i) dense_[std::size_t(b.index[i])] = b.value[i];
-  // Count, for each point sharing a state with b, how many of its states b has.
-  touched_.clear();
-  for (std::size_t i = 0; i < b.size(); ++i)
-    for (int p : by_state_[std::size_t(b.index[i])]) {
-      if (shared_[std::size_t(p)]++ == 0) touched_.push_back(p);
-    }
-  double best = 0;  // min over points of ratio * excess, each <= 0
-  for (int p : touched_) {
+  // Sawtooth: min over points whose support lies inside b's of ratio * excess, ratio the
+  // smallest b(s) / b_i(s). The ratio is at most 1 (both sum to 1), so in order of excess the
+  // first point that cannot beat the minimum ends the search; a point with a state b lacks
+  // is left at its first such state.
+  double best = 0;
+  for (const int p : order_) {
     const std::size_t pi = std::size_t(p);
-    const bool inside = std::size_t(shared_[pi]) == points_[pi].b.size();
-    shared_[pi] = 0;
-    if (!inside || pi == skip || (removed && (*removed)[pi])) continue;
     const Point& pt = points_[pi];
-    if (pt.excess >= best) continue;  // cannot beat the current minimum even with ratio 1
+    if (pt.excess >= best) break;
+    if (pi == skip || (removed && (*removed)[pi])) continue;
     double ratio = std::numeric_limits<double>::infinity();
-    for (std::size_t k = 0; k < pt.b.size(); ++k)
-      ratio = std::min(ratio, dense_[std::size_t(pt.b.index[k])] / pt.b.value[k]);
-    best = std::min(best, ratio * pt.excess);
+    bool inside = true;
+    for (std::size_t k = 0; k < pt.b.size(); ++k) {
+      const double v = dense_[std::size_t(pt.b.index[k])];
+      if (v == 0.0) {
+        inside = false;
+        break;
+      }
+      ratio = std::min(ratio, v / pt.b.value[k]);
+    }
+    if (inside) best = std::min(best, ratio * pt.excess);
   }
   for (std::size_t i = 0; i < b.size(); ++i) dense_[std::size_t(b.index[i])] = 0.0;
   return cb + best;
@@ -186,7 +198,7 @@ void UpperBound::reindex() {
   for (auto& v : by_state_) v.clear();
   for (std::size_t p = 0; p < points_.size(); ++p)
     for (int s : points_[p].b.index) by_state_[std::size_t(s)].push_back(int(p));
-  shared_.assign(points_.size(), 0);
+  order_dirty_ = true;
 }
 
 void UpperBound::add(const SparseVector& b, double v) {
@@ -203,6 +215,7 @@ void UpperBound::add(const SparseVector& b, double v) {
       p.excess = p.v - p.b.dot(corner_);
       dropped |= p.excess >= 0;
     }
+    order_dirty_ = true;
     if (dropped) {
       std::size_t kept = 0;
       entries_ = 0;
@@ -223,6 +236,7 @@ void UpperBound::add(const SparseVector& b, double v) {
       if (v < p.v) {
         p.v = v;
         p.excess = excess;
+        order_dirty_ = true;
       }
       return;
     }
@@ -232,7 +246,7 @@ void UpperBound::add(const SparseVector& b, double v) {
   entries_ += b.size();
   const int id = int(points_.size()) - 1;
   for (int s : b.index) by_state_[std::size_t(s)].push_back(id);
-  shared_.push_back(0);
+  order_dirty_ = true;
 }
 
 void UpperBound::prune() {

@@ -38,7 +38,7 @@ class UpperBound {
   void init_fib(const Pomdp& m, double seconds_budget);
   double value(const SparseVector& b) const;
   void add(const SparseVector& b, double v);  // keeps the smaller value at an existing point
-  void prune();                                // drops points the others already imply
+  void prune();                               // drops points the others already imply
   std::size_t size() const { return points_.size(); }
   std::size_t bytes() const { return entries_ * (sizeof(int) + sizeof(double)) * 2; }  // beliefs and index
   void freeze() { frozen_ = true; }  // no more points: the bound stays valid, it just stops tightening
@@ -56,12 +56,13 @@ class UpperBound {
 
   Eigen::VectorXd corner_;
   std::vector<Point> points_;
-  // Points by state: a point constrains V_up(b) only if its support lies inside b's, so an
-  // evaluation visits just the points that share states with b and counts the shared ones.
+  // Points by state, to find an equal point when one is added and the points on a corner.
   std::vector<std::vector<int>> by_state_;
+  // The points by excess, most negative first: an evaluation stops at the first that cannot
+  // lower the bound. Sorted again on the first evaluation after a change.
+  mutable std::vector<int> order_;
+  mutable bool order_dirty_ = true;
   mutable std::vector<double> dense_;  // scratch: b as a dense vector during one evaluation
-  mutable std::vector<int> shared_;     // scratch: per point, how many of its states b has
-  mutable std::vector<int> touched_;
   std::size_t entries_ = 0;
   bool frozen_ = false;
 };
