@@ -26,12 +26,15 @@ void set_algorithm(SolverOptions& o, std::string_view name) {
   if (name == "hsvi2") {
     o.gap_fraction = 0.0;
     o.alternate_trials = false;
+    o.corner_sweeps = false;
   } else if (name == "hsvi2-gap") {
     o.gap_fraction = 0.5;
     o.alternate_trials = false;
+    o.corner_sweeps = true;
   } else if (name == "hsvi2-mixed") {
     o.gap_fraction = 0.5;
     o.alternate_trials = true;
+    o.corner_sweeps = true;
   } else {
     throw std::invalid_argument("unknown algorithm '" + std::string(name) + "' (known: hsvi2, hsvi2-gap, hsvi2-mixed)");
   }
@@ -73,7 +76,7 @@ class Hsvi {
       const double trial_start = elapsed();
       explore(b0_, 0);
       (plain ? plain_time_ : gap_time_) += elapsed() - trial_start;
-      if (corner_time_ <= kCornerShare * elapsed()) {
+      if (opt_.corner_sweeps && corner_time_ <= kCornerShare * elapsed()) {
         const double sweep_start = elapsed();
         sweep_corners();
         corner_time_ += elapsed() - sweep_start;

@@ -23,7 +23,7 @@ struct SolverProgress {
 
 struct SolverOptions {
   double timeout_s = 60;
-  double precision = 1e-3;                  // target gap at b0
+  double precision = 1e-3;  // target gap at b0
   const std::atomic<bool>* cancel = nullptr;
   std::function<void(const SolverProgress&)> progress;
   double progress_interval_s = 0.5;
@@ -32,6 +32,9 @@ struct SolverOptions {
   // trials always aim at the final precision.
   double gap_fraction = 0.0;
   bool alternate_trials = false;  // with gap_fraction: half the time goes to plain trials
+  // Between trials, back up the upper bound at corners (a tenth of the time at most): not in
+  // Smith & Simmons' HSVI2, so plain "hsvi2" leaves it off.
+  bool corner_sweeps = false;
   // The bounds' memory budget: past a third of it the upper bound stops adding points; past
   // two thirds the lower bound drops its oldest vectors. Either way both stay valid bounds.
   double memory_mb = 384;
@@ -39,7 +42,7 @@ struct SolverOptions {
 
 // The named variants: "hsvi2" (every trial aims at the final precision, as Smith & Simmons),
 // "hsvi2-gap" (trials aim at half the gap still open), "hsvi2-mixed" (the default: the two
-// kinds of trial share the time). Throws std::invalid_argument for another name.
+// kinds of trial share the time); the last two also sweep the corners. Throws std::invalid_argument for another name.
 inline constexpr const char* kDefaultAlgorithm = "hsvi2-mixed";
 void set_algorithm(SolverOptions& o, std::string_view name);
 

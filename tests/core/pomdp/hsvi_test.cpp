@@ -70,10 +70,15 @@ TEST(UpperBound, ACornerValueLowersTheCornerAndDropsWhatItImplies) {
 TEST(Hsvi, ConvergesOnPaintInAFractionOfASecond) {
   if (!fs::exists(benchmarks())) GTEST_SKIP() << "no shared benchmarks";
   // Before corners were backed up, paint took 0.51 s here and nearly 1,700 upper points; with
-  // them, 0.01 s and 25. The point count says it without timing anything.
-  const SolveResult r = solve_hsvi(load_pomdp(benchmarks() / "nova_paint_95.pomdp"), quick(10));
+  // them (hsvi2-mixed and hsvi2-gap), 0.01 s and 25. The point count says it without timing.
+  SolverOptions o = quick(10);
+  set_algorithm(o, "hsvi2-mixed");
+  ASSERT_TRUE(o.corner_sweeps);
+  const SolveResult r = solve_hsvi(load_pomdp(benchmarks() / "nova_paint_95.pomdp"), o);
   EXPECT_EQ(r.status, SolveStatus::Converged);
   EXPECT_LT(r.final.upper_points, 200u);
+  set_algorithm(o, "hsvi2");  // as Smith & Simmons: no corner sweeps
+  EXPECT_FALSE(o.corner_sweeps);
 }
 
 TEST(Hsvi, BoundsNeverLoosenOverTime) {
@@ -139,7 +144,8 @@ double exact_finite_horizon(const Pomdp& m, BeliefUpdater& up, const SparseVecto
   double best = -1e300;
   for (int a = 0; a < m.num_actions; ++a) {
     double q = up.reward(b, a);
-    for (const Successor& s : up.successors(b, a)) q += m.discount * s.probability * exact_finite_horizon(m, up, s.belief, h - 1);
+    for (const Successor& s : up.successors(b, a))
+      q += m.discount * s.probability * exact_finite_horizon(m, up, s.belief, h - 1);
     best = std::max(best, q);
   }
   return best;
