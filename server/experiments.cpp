@@ -57,6 +57,16 @@ db::NewTrial batch_trial(std::optional<std::int64_t> experiment_id, std::optiona
   return t;
 }
 
+std::unique_ptr<db::Store> open_store(const std::optional<std::string>& file) {
+  return file ? std::make_unique<db::Store>(*file) : nullptr;
+}
+
+void finish_experiment(db::Store* store, std::optional<std::int64_t> experiment_id, json& out) {
+  if (!store || !experiment_id) return;
+  out["experiment_id"] = *experiment_id;
+  store->finish_experiment(*experiment_id, db::RunStatus::Succeeded, out);
+}
+
 RecordedTrials::RecordedTrials(db::Store* store, const ObjectModel& model,
                                std::function<db::NewTrial(std::uint64_t)> row,
                                std::function<void(int, const RecognitionSummary&)> after)
@@ -81,8 +91,7 @@ TrialHooks RecordedTrials::hooks() {
 }
 
 int run_box_recognition(const BoxRecognitionOptions& o) {
-  std::unique_ptr<db::Store> store;
-  if (o.db) store = std::make_unique<db::Store>(*o.db);
+  const std::unique_ptr<db::Store> store = open_store(o.db);
   const ResolvedModel resolved = resolve_model(o.model, o.data_dir, store.get());
   const auto& model = resolved.model;
   const auto model_id = resolved.id;
@@ -117,10 +126,7 @@ int run_box_recognition(const BoxRecognitionOptions& o) {
   out["planner"] = o.planner;
   out["seed"] = o.seed;
   out["world"] = o.world;
-  if (experiment_id) {
-    out["experiment_id"] = *experiment_id;
-    store->finish_experiment(*experiment_id, db::RunStatus::Succeeded, out);
-  }
+  finish_experiment(store.get(), experiment_id, out);
 
   if (o.json) {
     std::cout << out.dump() << '\n';
@@ -165,8 +171,7 @@ GoalSpec parse_goal(const ObjectModel& m, std::string goal) {
 }  // namespace
 
 int run_box_goal(const BoxGoalOptions& o) {
-  std::unique_ptr<db::Store> store;
-  if (o.db) store = std::make_unique<db::Store>(*o.db);
+  const std::unique_ptr<db::Store> store = open_store(o.db);
   const ResolvedModel resolved = resolve_model(o.model, o.data_dir, store.get());
   const auto& model = resolved.model;
   const auto model_id = resolved.id;
@@ -221,10 +226,7 @@ int run_box_goal(const BoxGoalOptions& o) {
               {"planner", o.planner},
               {"world", o.world},
               {"seed", o.seed}};
-  if (experiment_id) {
-    out["experiment_id"] = *experiment_id;
-    store->finish_experiment(*experiment_id, db::RunStatus::Succeeded, out);
-  }
+  finish_experiment(store.get(), experiment_id, out);
   if (o.json)
     std::cout << out.dump() << '\n';
   else
@@ -298,16 +300,12 @@ json mallet_lift_experiment(const MalletLiftOptions& o, db::Store* store,
     if (progress) progress(runs.back());
   }
   json out = {{"experiment", "mallet-lift"}, {"seed", o.seed}, {"runs", runs}};
-  if (experiment_id) {
-    out["experiment_id"] = *experiment_id;
-    store->finish_experiment(*experiment_id, db::RunStatus::Succeeded, out);
-  }
+  finish_experiment(store, experiment_id, out);
   return out;
 }
 
 int run_mallet_lift(const MalletLiftOptions& o) {
-  std::unique_ptr<db::Store> store;
-  if (o.db) store = std::make_unique<db::Store>(*o.db);
+  const std::unique_ptr<db::Store> store = open_store(o.db);
   const json out = mallet_lift_experiment(o, store.get(), [](const json& run) {
     std::fprintf(stderr, "mallet-lift: %s: %s -> %s\n", run["presentation"].get<std::string>().c_str(),
                  run["plan"].dump().c_str(), run["lifted"].get<bool>() ? "lifted" : "not lifted");
@@ -380,16 +378,12 @@ json searchtrack_experiment(const SearchTrackOptions_& o, db::Store* store,
               {"cues", cues},
               {"learned_mass_near_cues", near_total},
               {"search_distribution", schema.distribution().to_json()}};
-  if (experiment_id) {
-    out["experiment_id"] = *experiment_id;
-    store->finish_experiment(*experiment_id, db::RunStatus::Succeeded, out);
-  }
+  finish_experiment(store, experiment_id, out);
   return out;
 }
 
 int run_searchtrack(const SearchTrackOptions_& o) {
-  std::unique_ptr<db::Store> store;
-  if (o.db) store = std::make_unique<db::Store>(*o.db);
+  const std::unique_ptr<db::Store> store = open_store(o.db);
   const json out = searchtrack_experiment(o, store.get(), [](const json& p) {
     std::fprintf(stderr, "searchtrack: presentation %d/%d  steps %d  %s\n", p["presentation"].get<int>(),
                  p["presentations"].get<int>(), p["steps"].get<int>(),

@@ -26,6 +26,11 @@ db::NewTrial batch_trial(std::optional<std::int64_t> experiment_id, std::optiona
                          const std::string& scenario, const std::string& planner, const nlohmann::json& parameters,
                          std::uint64_t seed);
 
+// The store an experiment writes to, when --db names one.
+std::unique_ptr<db::Store> open_store(const std::optional<std::string>& file);
+// With a store, records `out` as the experiment's findings and adds its experiment_id to it.
+void finish_experiment(db::Store* store, std::optional<std::int64_t> experiment_id, nlohmann::json& out);
+
 // The hooks of a batch of recognition trials: each trial stored (when there is a store) under
 // the row `row` gives for its seed, the running summary kept, `after` told of each trial.
 class RecordedTrials {

@@ -8,14 +8,14 @@
 #include "core/model/atg.hpp"
 #include "core/model/model_json.hpp"
 #include "db/store.hpp"
+#include "server/experiments.hpp"
 #include "server/model_source.hpp"
 
 namespace aspectlab::server {
 namespace {
 
 ObjectModel resolve(const ModelShowOptions& o) {
-  std::unique_ptr<db::Store> store;
-  if (o.db) store = std::make_unique<db::Store>(*o.db);
+  const std::unique_ptr<db::Store> store = open_store(o.db);
   return *resolve_model(o.model, o.data_dir, store.get()).model;
 }
 

@@ -82,10 +82,7 @@ json visual_recognition_experiment(const VisualRecognitionOptions& o, db::Store*
     out[c.name] = s.to_json(model);
     out[c.name]["actions_allowed"] = c.name == "visual" ? "visual programs only" : "visual and manual programs";
   }
-  if (experiment_id) {
-    out["experiment_id"] = *experiment_id;
-    store->finish_experiment(*experiment_id, db::RunStatus::Succeeded, out);
-  }
+  finish_experiment(store, experiment_id, out);
   return out;
 }
 
@@ -106,8 +103,7 @@ void print_confusion(const json& summary) {
 }  // namespace
 
 int run_visual_recognition(const VisualRecognitionOptions& o) {
-  std::unique_ptr<db::Store> store;
-  if (o.db) store = std::make_unique<db::Store>(*o.db);
+  const std::unique_ptr<db::Store> store = open_store(o.db);
   const json out = visual_recognition_experiment(o, store.get(), [](const json& p) {
     std::fprintf(stderr, "visual-recognition: %s: trial %d/%d  accuracy %.3f  mean actions %.2f\n",
                  p["condition"].get<std::string>().c_str(), p["trials_done"].get<int>(), p["trials"].get<int>(),

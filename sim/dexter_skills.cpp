@@ -33,6 +33,13 @@ std::optional<std::size_t> feature_part(const Rig& rig, const std::string& hue) 
   return best;
 }
 
+// The part's long axis, as an index of its frame: a cylinder's is its z, a box's its longest side.
+Eigen::Index long_axis(const Part& part) {
+  Eigen::Index longest;
+  part.size.maxCoeff(&longest);
+  return part.shape == Part::Shape::Cylinder ? 2 : longest;
+}
+
 struct GraspPose {
   Eigen::Vector3d point;  // where the fingertips close
   Eigen::Matrix3d palm;   // world from palm: z up, x the closing direction
@@ -43,10 +50,8 @@ GraspPose grasp_pose(const Rig& rig, std::size_t part_index) {
   const Part& part = rig.object_spec.parts[part_index];
   const Eigen::Isometry3d T = rig.world.pose(rig.object) * part.offset;
   const GripperSpec& g = *rig.robot.spec().arms[0].gripper;
-  // The part's long axis (a cylinder's is its z) and whether it fits between the fingers.
-  Eigen::Index longest;
-  part.size.maxCoeff(&longest);
-  const Eigen::Index axis_index = part.shape == Part::Shape::Cylinder ? 2 : longest;
+  // The part's long axis and whether it fits between the fingers.
+  const Eigen::Index axis_index = long_axis(part);
   Eigen::Vector3d axis = T.linear().col(axis_index);
   axis.z() = 0;
   if (axis.norm() < 1e-6) axis = Eigen::Vector3d::UnitX();
@@ -225,9 +230,7 @@ class FingertipSearchTrack final : public skills::SearchTrackEnvironment {
     GraspPose g = grasp_pose(rig_, part_);
     const Part& part = rig_.object_spec.parts[part_];
     const Eigen::Isometry3d T = rig_.world.pose(rig_.object) * part.offset;
-    Eigen::Index longest;
-    part.size.maxCoeff(&longest);
-    const Eigen::Index axis = part.shape == Part::Shape::Cylinder ? 2 : longest;
+    const Eigen::Index axis = long_axis(part);
     Eigen::Vector3d along = T.linear().col(axis);
     along.z() = 0;
     if (along.norm() > 1e-6) along.normalize();

@@ -2,7 +2,7 @@
 // each labelled with its name and prior; actions as arrows from aspect to aspect, labelled with
 // the action and P(x'|x,a), thicker where more probable. Two arrows between one pair of aspects
 // bend to opposite sides so neither hides the other.
-const esc = (s: string) => s.replace(/[&<>"]/g, (c) => ({ "&": "&amp;", "<": "&lt;", ">": "&gt;", '"': "&quot;" })[c]!);
+import { esc } from "./html";
 
 export interface AtgNode {
   aspect: string;

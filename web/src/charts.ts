@@ -1,11 +1,11 @@
 // Small SVG charts, built as markup strings so they are testable without a browser.
+import { esc } from "./html";
 
 export interface Point {
   x: number;
   y: number;
 }
 
-const esc = (s: string) => s.replace(/[&<>"]/g, (c) => ({ "&": "&amp;", "<": "&lt;", ">": "&gt;", '"': "&quot;" })[c]!);
 
 // An SVG path through the points, scaled into a width x height box (y up), for x in
 // [0, xMax] and y in [0, yMax].

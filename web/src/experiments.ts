@@ -1,7 +1,7 @@
 // Pictures of an experiment's findings: the mallet's plans as chains of skills, SEARCHTRACK's
 // learned policy, its learning curve and its search distribution as a heat map over pan/tilt;
 // the visual recognition experiment as two confusion matrices (looking only, touching allowed).
-const esc = (s: string) => s.replace(/[&<>"]/g, (c) => ({ "&": "&amp;", "<": "&lt;", ">": "&gt;", '"': "&quot;" })[c]!);
+import { esc } from "./html";
 
 export interface MalletRun {
   presentation: string;

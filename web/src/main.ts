@@ -1,6 +1,7 @@
 // The dashboard: start a recognition task in the model or the simulated world, watch its
 // camera, belief, entropy and plan trace live over the Foxglove WebSocket, and browse stored
 // trials over REST.
+import { esc } from "./html";
 import "./style.css";
 import { api, ApiError, type Scenario, type Step, type Task, type Trial, type TrialResult } from "./api";
 import { barChart, entropyChart } from "./charts";
@@ -17,7 +18,6 @@ import {
 import { bestObject, formatScores, observedPlus, positionText } from "./trace";
 
 const $ = <T extends HTMLElement>(id: string) => document.getElementById(id) as T;
-const esc = (s: string) => s.replace(/[&<>"]/g, (c) => ({ "&": "&amp;", "<": "&lt;", ">": "&gt;", '"': "&quot;" })[c]!);
 
 // ------------------------------------------------------------------ the episode view
 // One view renders both a live task and a stored trial, from the same step records.
