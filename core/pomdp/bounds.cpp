@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstring>
 #include <limits>
 #include <numeric>
 
@@ -153,9 +154,52 @@ void UpperBound::init_fib(const Pomdp& m, double budget) {
   dense_.assign(std::size_t(S), 0.0);
   by_state_.assign(std::size_t(S), {});
   order_dirty_ = true;
+  forget_changes();
+  cache_.clear();
 }
 
-double UpperBound::value(const SparseVector& b) const { return value_excluding(b, points_.size()); }
+double UpperBound::value(const SparseVector& b) const {
+  if (b.size() == 0) return 0.0;
+  // A belief met before is looked up, and only the points changed since are tried against it;
+  // a corner of b's lowered since, or a compaction of the points, means a full evaluation.
+  // Any value computed once stays an upper bound (the bound only tightens), so the smaller of
+  // the stored and the fresh value is kept.
+  const std::uint64_t key = hash(b);
+  if (cache_.empty()) cache_.resize(kCacheSlots);
+  CacheSlot& slot = cache_[key & (kCacheSlots - 1)];
+  const auto log_end = std::uint32_t(change_log_.size());
+  double v;
+  if (slot.key == key && slot.epoch == epoch_ && log_end - slot.log_position <= points_.size() / 4 + 8 &&
+      std::none_of(b.index.begin(), b.index.end(),
+                   [&](int s) { return corner_changed_at_[std::size_t(s)] >= std::int64_t(slot.log_position); })) {
+    const double cb = b.dot(corner_);
+    for (std::size_t i = 0; i < b.size(); ++i) dense_[std::size_t(b.index[i])] = b.value[i];
+    const std::uint64_t outside_b = ~signature(b);
+    double best = slot.value - cb;
+    for (std::uint32_t k = slot.log_position; k < log_end; ++k) {
+      const int id = change_log_[k];
+      if (id >= 0) best = std::min(best, contribution(points_[std::size_t(id)], b.size(), outside_b));
+    }
+    for (std::size_t i = 0; i < b.size(); ++i) dense_[std::size_t(b.index[i])] = 0.0;
+    v = cb + best;
+  } else {
+    v = value_excluding(b, points_.size());
+    if (slot.key == key) v = std::min(v, slot.value);
+  }
+  slot = {key, v, log_end, epoch_};
+  return v;
+}
+
+double UpperBound::contribution(const Point& pt, std::size_t b_size, std::uint64_t outside_b) const {
+  if (pt.excess >= 0 || pt.b.size() > b_size || (pt.signature & outside_b) != 0) return 0.0;
+  double ratio = std::numeric_limits<double>::infinity();
+  for (std::size_t k = 0; k < pt.b.size(); ++k) {
+    const double v = dense_[std::size_t(pt.b.index[k])];
+    if (v == 0.0) return 0.0;  // a state b lacks: the point says nothing here
+    ratio = std::min(ratio, v * pt.inverse[k]);
+  }
+  return ratio * pt.excess;
+}
 
 double UpperBound::value_excluding(const SparseVector& b, std::size_t skip, const std::vector<char>* removed) const {
   const double cb = b.dot(corner_);
@@ -170,28 +214,49 @@ double UpperBound::value_excluding(const SparseVector& b, std::size_t skip, cons
   for (std::size_t i = 0; i < b.size(); ++i) dense_[std::size_t(b.index[i])] = b.value[i];
   // Sawtooth: min over points whose support lies inside b's of ratio * excess, ratio the
   // smallest b(s) / b_i(s). The ratio is at most 1 (both sum to 1), so in order of excess the
-  // first point that cannot beat the minimum ends the search; a point with a state b lacks
-  // is left at its first such state.
+  // first point that cannot beat the minimum ends the search. A point with more states than b,
+  // or a signature bit b lacks, cannot lie inside it; any other is left at its first state b lacks.
+  const std::uint64_t outside_b = ~signature(b);
   double best = 0;
   for (const int p : order_) {
     const std::size_t pi = std::size_t(p);
     const Point& pt = points_[pi];
     if (pt.excess >= best) break;
     if (pi == skip || (removed && (*removed)[pi])) continue;
-    double ratio = std::numeric_limits<double>::infinity();
-    bool inside = true;
-    for (std::size_t k = 0; k < pt.b.size(); ++k) {
-      const double v = dense_[std::size_t(pt.b.index[k])];
-      if (v == 0.0) {
-        inside = false;
-        break;
-      }
-      ratio = std::min(ratio, v / pt.b.value[k]);
-    }
-    if (inside) best = std::min(best, ratio * pt.excess);
+    best = std::min(best, contribution(pt, b.size(), outside_b));
   }
   for (std::size_t i = 0; i < b.size(); ++i) dense_[std::size_t(b.index[i])] = 0.0;
   return cb + best;
+}
+
+std::uint64_t UpperBound::hash(const SparseVector& b) {
+  // splitmix64 over (state, value bits): equal beliefs computed the same way have equal bits.
+  std::uint64_t h = 0x9E3779B97F4A7C15ull * (b.size() + 1);
+  for (std::size_t i = 0; i < b.size(); ++i) {
+    std::uint64_t bits;
+    std::memcpy(&bits, &b.value[i], sizeof bits);
+    for (std::uint64_t x : {std::uint64_t(unsigned(b.index[i])), bits}) {
+      h ^= x + 0x9E3779B97F4A7C15ull + (h << 6) + (h >> 2);
+      h ^= h >> 30;
+      h *= 0xBF58476D1CE4E5B9ull;
+      h ^= h >> 27;
+      h *= 0x94D049BB133111EBull;
+      h ^= h >> 31;
+    }
+  }
+  return h;
+}
+
+std::uint64_t UpperBound::signature(const SparseVector& b) {
+  std::uint64_t bits = 0;
+  for (int s : b.index) bits |= std::uint64_t{1} << (unsigned(s) & 63u);
+  return bits;
+}
+
+UpperBound::Point UpperBound::make_point(const SparseVector& b, double v, double excess) {
+  Point p{b, v, excess, std::vector<double>(b.size()), signature(b)};
+  for (std::size_t k = 0; k < b.size(); ++k) p.inverse[k] = 1.0 / b.value[k];
+  return p;
 }
 
 void UpperBound::reindex() {
@@ -205,29 +270,17 @@ void UpperBound::add(const SparseVector& b, double v) {
   const double excess = v - b.dot(corner_);
   if (excess >= 0 || b.size() == 0) return;  // the corners already say as much
   if (b.size() == 1) {
-    // A corner: lower it. Every point on that state is then measured against the lower corner,
-    // and those the corners now imply (excess >= 0) are dropped.
+    // A corner: lower it. Every point on that state is then measured against the lower corner;
+    // those the corners now imply (excess >= 0) say nothing more and go at the next prune.
     const auto s = std::size_t(b.index[0]);
     corner_[Eigen::Index(s)] = v / b.value[0];
-    bool dropped = false;
     for (int id : by_state_[s]) {
       Point& p = points_[std::size_t(id)];
       p.excess = p.v - p.b.dot(corner_);
-      dropped |= p.excess >= 0;
     }
+    corner_changed_at_[s] = std::int64_t(change_log_.size());
+    change_log_.push_back(-1);
     order_dirty_ = true;
-    if (dropped) {
-      std::size_t kept = 0;
-      entries_ = 0;
-      for (std::size_t i = 0; i < points_.size(); ++i)
-        if (points_[i].excess < 0) {
-          entries_ += points_[i].b.size();
-          if (kept != i) points_[kept] = std::move(points_[i]);  // a self-move would empty it
-          ++kept;
-        }
-      points_.resize(kept);
-      reindex();
-    }
     return;
   }
   for (int id : by_state_[std::size_t(b.index[0])]) {  // an equal belief shares its first state
@@ -236,16 +289,18 @@ void UpperBound::add(const SparseVector& b, double v) {
       if (v < p.v) {
         p.v = v;
         p.excess = excess;
+        change_log_.push_back(id);
         order_dirty_ = true;
       }
       return;
     }
   }
   if (frozen_) return;
-  points_.push_back({b, v, excess});
+  points_.push_back(make_point(b, v, excess));
   entries_ += b.size();
   const int id = int(points_.size()) - 1;
   for (int s : b.index) by_state_[std::size_t(s)].push_back(id);
+  change_log_.push_back(id);
   order_dirty_ = true;
 }
 
@@ -261,6 +316,13 @@ void UpperBound::prune() {
   entries_ = 0;
   for (const Point& p : points_) entries_ += p.b.size();
   reindex();
+  forget_changes();  // the points have new ids: what the cache holds is measured afresh
+}
+
+void UpperBound::forget_changes() {
+  change_log_.clear();
+  corner_changed_at_.assign(corner_.size(), -1);
+  ++epoch_;
 }
 
 }  // namespace aspectlab::pomdp

@@ -63,8 +63,10 @@ TEST(UpperBound, ACornerValueLowersTheCornerAndDropsWhatItImplies) {
   hi.add(corner0, fib[0] - 3.0);
   EXPECT_DOUBLE_EQ(hi.corners()[0], fib[0] - 3.0);
   EXPECT_LT(hi.value(near0), before - 2.0);  // 0.9 of the corner's 3 less
-  EXPECT_EQ(hi.size(), 0u);                  // the lower corner implies the point at (0.5, 0.5)
   EXPECT_LE(hi.value(half), at_half);        // and the bound there did not loosen
+  hi.prune();
+  EXPECT_EQ(hi.size(), 0u);  // the lower corner implies the point at (0.5, 0.5): the prune drops it
+  EXPECT_LE(hi.value(half), at_half);
 }
 
 TEST(Hsvi, ConvergesOnPaintInAFractionOfASecond) {
@@ -137,6 +139,46 @@ Pomdp random_pomdp(std::uint64_t seed, int S, int A, int O, double discount) {
   const auto b = row(S);
   m.initial = Eigen::Map<const Eigen::VectorXd>(b.data(), S);
   return m;
+}
+
+// The upper bound keeps the values of beliefs met before and tries only the points changed
+// since; asked at the same beliefs after the same changes, it must give what a bound that
+// never met them gives (the full sawtooth), corners lowered on the way included.
+TEST(UpperBound, AValueMetBeforeIsTheFullSawtoothAfterLaterChanges) {
+  const Pomdp m = random_pomdp(7, 12, 2, 2, 0.9);
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  auto random_belief = [&] {
+    SparseVector b;
+    double sum = 0;
+    for (int s = 0; s < m.num_states; ++s)
+      if (unit(rng) < 0.5) {
+        b.index.push_back(s);
+        b.value.push_back(unit(rng) + 0.05);
+        sum += b.value.back();
+      }
+    if (b.index.empty()) {
+      b.index = {0};
+      b.value = {1.0};
+      sum = 1.0;
+    }
+    for (double& v : b.value) v /= sum;
+    return b;
+  };
+  std::vector<SparseVector> queries;
+  for (int i = 0; i < 40; ++i) queries.push_back(random_belief());
+  UpperBound met, fresh;
+  met.init_fib(m, 1.0);
+  fresh.init_fib(m, 1.0);
+  for (int step = 0; step < 300; ++step) {
+    SparseVector b = random_belief();
+    if (step % 25 == 0) b = SparseVector{{int(rng() % 12)}, {1.0}};
+    const double v = b.dot(met.corners()) - 0.5 * unit(rng);
+    met.add(b, v);
+    fresh.add(b, v);
+    for (int k = 0; k < 3; ++k) met.value(queries[rng() % queries.size()]);
+  }
+  for (const SparseVector& q : queries) EXPECT_NEAR(met.value(q), fresh.value(q), 1e-12);
 }
 
 double exact_finite_horizon(const Pomdp& m, BeliefUpdater& up, const SparseVector& b, int h) {
