@@ -2,15 +2,36 @@
 
 #include <algorithm>
 #include <chrono>
-#include <cstring>
 #include <limits>
 #include <numeric>
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 namespace aspectlab::pomdp {
 namespace {
 
 double elapsed(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+// min_s a(s) b(s): the dense sawtooth ratio, two lanes at a time where SSE2 is there.
+double min_product(const double* a, const double* b, std::size_t n) {
+  double ratio = std::numeric_limits<double>::infinity();
+  std::size_t s = 0;
+#if defined(__SSE2__)
+  __m128d r0 = _mm_set1_pd(ratio), r1 = r0;
+  for (; s + 4 <= n; s += 4) {
+    r0 = _mm_min_pd(r0, _mm_mul_pd(_mm_loadu_pd(a + s), _mm_loadu_pd(b + s)));
+    r1 = _mm_min_pd(r1, _mm_mul_pd(_mm_loadu_pd(a + s + 2), _mm_loadu_pd(b + s + 2)));
+  }
+  alignas(16) double lanes[2];
+  _mm_store_pd(lanes, _mm_min_pd(r0, r1));
+  ratio = std::min(lanes[0], lanes[1]);
+#endif
+  for (; s < n; ++s) ratio = std::min(ratio, a[s] * b[s]);
+  return ratio;
 }
 
 }  // namespace
@@ -21,6 +42,7 @@ void LowerBound::init_blind(const Pomdp& m, double budget) {
   policy_ = {};
   policy_.num_states = m.num_states;
   witness_.clear();
+  ++epoch_;
   for (int a = 0; a < m.num_actions; ++a) {
     // α_a = R(·,a) + γ T_a α_a, from the constant min_s R(s,a) / (1-γ) below it (each
     // iterate stays a lower bound on always doing a).
@@ -43,6 +65,24 @@ void LowerBound::init_blind(const Pomdp& m, double budget) {
     policy_.action.push_back(a);
     witness_.push_back(SparseVector::from_dense(m.initial));
   }
+}
+
+LowerBound::Best LowerBound::lookup(const SparseVector& b) const {
+  const std::uint64_t key = belief_hash(b);
+  auto& slot = cache_.slot(key);
+  Best best{0, 0, -std::numeric_limits<double>::infinity()};
+  if (slot.key == key && slot.epoch == epoch_) best = slot.entry;
+  // As Policy::best: the first of equal maxima wins.
+  for (std::size_t i = best.vectors; i < policy_.alpha.size(); ++i) {
+    const double v = b.dot(policy_.alpha[i]);
+    if (v > best.value) {
+      best.value = v;
+      best.index = std::uint32_t(i);
+    }
+  }
+  best.vectors = std::uint32_t(policy_.alpha.size());
+  slot = {key, epoch_, best};
+  return best;
 }
 
 bool LowerBound::add(const Eigen::VectorXd& computed, int action, const SparseVector& witness) {
@@ -69,6 +109,7 @@ void LowerBound::prune(const SparseVector& keep_at) {
     }
   policy_ = std::move(kept);
   witness_ = std::move(kept_w);
+  ++epoch_;
 }
 
 void LowerBound::drop_oldest(std::size_t n, const SparseVector& keep_at) {
@@ -90,12 +131,13 @@ void LowerBound::drop_oldest(std::size_t n, const SparseVector& keep_at) {
   }
   policy_ = std::move(kept);
   witness_ = std::move(kept_w);
+  ++epoch_;
 }
 
 std::size_t LowerBound::bytes() const {
   std::size_t b = policy_.size() * std::size_t(policy_.num_states) * sizeof(float);
   for (const SparseVector& w : witness_) b += w.size() * (sizeof(int) + sizeof(double));
-  return b;
+  return b + cache_.bytes();
 }
 
 void UpperBound::init_fib(const Pomdp& m, double budget) {
@@ -151,7 +193,7 @@ void UpperBound::init_fib(const Pomdp& m, double budget) {
   }
   corner_ = Q.rowwise().maxCoeff();
   points_.clear();
-  dense_.assign(std::size_t(S), 0.0);
+  dense_.assign(std::size_t(S), dense_points() ? 1.0 : 0.0);
   by_state_.assign(std::size_t(S), {});
   order_dirty_ = true;
   forget_changes();
@@ -164,41 +206,59 @@ double UpperBound::value(const SparseVector& b) const {
   // a corner of b's lowered since, or a compaction of the points, means a full evaluation.
   // Any value computed once stays an upper bound (the bound only tightens), so the smaller of
   // the stored and the fresh value is kept.
-  const std::uint64_t key = hash(b);
-  if (cache_.empty()) cache_.resize(kCacheSlots);
-  CacheSlot& slot = cache_[key & (kCacheSlots - 1)];
+  const std::uint64_t key = belief_hash(b);
+  auto& slot = cache_.slot(key);
   const auto log_end = std::uint32_t(change_log_.size());
+  const Known& known = slot.entry;
   double v;
-  if (slot.key == key && slot.epoch == epoch_ && log_end - slot.log_position <= points_.size() / 4 + 8 &&
+  if (slot.key == key && slot.epoch == epoch_ && log_end - known.log_position <= points_.size() / 4 + 8 &&
       std::none_of(b.index.begin(), b.index.end(),
-                   [&](int s) { return corner_changed_at_[std::size_t(s)] >= std::int64_t(slot.log_position); })) {
+                   [&](int s) { return corner_changed_at_[std::size_t(s)] >= std::int64_t(known.log_position); })) {
     const double cb = b.dot(corner_);
-    for (std::size_t i = 0; i < b.size(); ++i) dense_[std::size_t(b.index[i])] = b.value[i];
-    const std::uint64_t outside_b = ~signature(b);
-    double best = slot.value - cb;
-    for (std::uint32_t k = slot.log_position; k < log_end; ++k) {
+    load(b);
+    const Signature b_signature = signature(b);
+    double best = known.value - cb;
+    for (std::uint32_t k = known.log_position; k < log_end; ++k) {
       const int id = change_log_[k];
-      if (id >= 0) best = std::min(best, contribution(points_[std::size_t(id)], b.size(), outside_b));
+      if (id >= 0) best = std::min(best, contribution(points_[std::size_t(id)], b.size(), b_signature));
     }
-    for (std::size_t i = 0; i < b.size(); ++i) dense_[std::size_t(b.index[i])] = 0.0;
+    unload(b);
     v = cb + best;
   } else {
     v = value_excluding(b, points_.size());
-    if (slot.key == key) v = std::min(v, slot.value);
+    if (slot.key == key) v = std::min(v, known.value);
   }
-  slot = {key, v, log_end, epoch_};
+  slot = {key, epoch_, {v, log_end}};
   return v;
 }
 
-double UpperBound::contribution(const Point& pt, std::size_t b_size, std::uint64_t outside_b) const {
-  if (pt.excess >= 0 || pt.b.size() > b_size || (pt.signature & outside_b) != 0) return 0.0;
+double UpperBound::contribution(const Point& pt, std::size_t b_size, const Signature& b_signature) const {
+  if (pt.excess >= 0 || pt.b.size() > b_size) return 0.0;
+  for (std::size_t w = 0; w < b_signature.size(); ++w)
+    if ((pt.signature[w] & ~b_signature[w]) != 0) return 0.0;
   double ratio = std::numeric_limits<double>::infinity();
-  for (std::size_t k = 0; k < pt.b.size(); ++k) {
-    const double v = dense_[std::size_t(pt.b.index[k])];
-    if (v == 0.0) return 0.0;  // a state b lacks: the point says nothing here
-    ratio = std::min(ratio, v * pt.inverse[k]);
+  if (dense_points()) {
+    // The signature is exact: the support lies inside b's, and outside it 1 × inf changes nothing.
+    ratio = min_product(dense_.data(), pt.inverse.data(), dense_.size());
+  } else {
+    for (std::size_t k = 0; k < pt.b.size(); ++k) {
+      const double v = dense_[std::size_t(pt.b.index[k])];
+      if (v == 0.0) return 0.0;  // a state b lacks: the point says nothing here
+      ratio = std::min(ratio, v * pt.inverse[k]);
+    }
   }
   return ratio * pt.excess;
+}
+
+void UpperBound::load(const SparseVector& b) const {
+  // A state b holds at 0 stays at the background: it is outside b's signature too.
+  for (std::size_t i = 0; i < b.size(); ++i)
+    if (b.value[i] != 0.0) dense_[std::size_t(b.index[i])] = b.value[i];
+}
+
+void UpperBound::unload(const SparseVector& b) const {
+  const double background = dense_points() ? 1.0 : 0.0;
+  for (std::size_t i = 0; i < b.size(); ++i) dense_[std::size_t(b.index[i])] = background;
 }
 
 double UpperBound::value_excluding(const SparseVector& b, std::size_t skip, const std::vector<char>* removed) const {
@@ -211,51 +271,40 @@ double UpperBound::value_excluding(const SparseVector& b, std::size_t skip, cons
               [&](int x, int y) { return points_[std::size_t(x)].excess < points_[std::size_t(y)].excess; });
     order_dirty_ = false;
   }
-  for (std::size_t i = 0; i < b.size(); ++i) dense_[std::size_t(b.index[i])] = b.value[i];
+  load(b);
   // Sawtooth: min over points whose support lies inside b's of ratio * excess, ratio the
   // smallest b(s) / b_i(s). The ratio is at most 1 (both sum to 1), so in order of excess the
   // first point that cannot beat the minimum ends the search. A point with more states than b,
   // or a signature bit b lacks, cannot lie inside it; any other is left at its first state b lacks.
-  const std::uint64_t outside_b = ~signature(b);
+  const Signature b_signature = signature(b);
   double best = 0;
   for (const int p : order_) {
     const std::size_t pi = std::size_t(p);
     const Point& pt = points_[pi];
     if (pt.excess >= best) break;
     if (pi == skip || (removed && (*removed)[pi])) continue;
-    best = std::min(best, contribution(pt, b.size(), outside_b));
+    best = std::min(best, contribution(pt, b.size(), b_signature));
   }
-  for (std::size_t i = 0; i < b.size(); ++i) dense_[std::size_t(b.index[i])] = 0.0;
+  unload(b);
   return cb + best;
 }
 
-std::uint64_t UpperBound::hash(const SparseVector& b) {
-  // splitmix64 over (state, value bits): equal beliefs computed the same way have equal bits.
-  std::uint64_t h = 0x9E3779B97F4A7C15ull * (b.size() + 1);
-  for (std::size_t i = 0; i < b.size(); ++i) {
-    std::uint64_t bits;
-    std::memcpy(&bits, &b.value[i], sizeof bits);
-    for (std::uint64_t x : {std::uint64_t(unsigned(b.index[i])), bits}) {
-      h ^= x + 0x9E3779B97F4A7C15ull + (h << 6) + (h >> 2);
-      h ^= h >> 30;
-      h *= 0xBF58476D1CE4E5B9ull;
-      h ^= h >> 27;
-      h *= 0x94D049BB133111EBull;
-      h ^= h >> 31;
-    }
-  }
-  return h;
-}
-
-std::uint64_t UpperBound::signature(const SparseVector& b) {
-  std::uint64_t bits = 0;
-  for (int s : b.index) bits |= std::uint64_t{1} << (unsigned(s) & 63u);
+UpperBound::Signature UpperBound::signature(const SparseVector& b) {
+  Signature bits{};
+  for (std::size_t i = 0; i < b.size(); ++i)
+    if (b.value[i] != 0.0) bits[(unsigned(b.index[i]) >> 6) & 3u] |= std::uint64_t{1} << (unsigned(b.index[i]) & 63u);
   return bits;
 }
 
-UpperBound::Point UpperBound::make_point(const SparseVector& b, double v, double excess) {
-  Point p{b, v, excess, std::vector<double>(b.size()), signature(b)};
-  for (std::size_t k = 0; k < b.size(); ++k) p.inverse[k] = 1.0 / b.value[k];
+UpperBound::Point UpperBound::make_point(const SparseVector& b, double v, double excess) const {
+  Point p{b, v, excess, {}, signature(b)};
+  if (dense_points()) {
+    p.inverse.assign(std::size_t(corner_.size()), std::numeric_limits<double>::infinity());
+    for (std::size_t k = 0; k < b.size(); ++k) p.inverse[std::size_t(b.index[k])] = 1.0 / b.value[k];
+  } else {
+    p.inverse.resize(b.size());
+    for (std::size_t k = 0; k < b.size(); ++k) p.inverse[k] = 1.0 / b.value[k];
+  }
   return p;
 }
 

@@ -5,9 +5,11 @@
 //    points, interpolated with the sawtooth approximation
 //      V_up(b) = c·b + min_i ratio_i(b) (v_i - c·b_i),  ratio_i(b) = min_{s∈b_i} b(s)/b_i(s).
 #pragma once
+#include <array>
 #include <cstdint>
 #include <vector>
 
+#include "core/pomdp/belief_cache.hpp"
 #include "core/pomdp/policy.hpp"
 #include "core/pomdp/pomdp.hpp"
 
@@ -16,8 +18,9 @@ namespace aspectlab::pomdp {
 class LowerBound {
  public:
   void init_blind(const Pomdp& m, double seconds_budget);
-  double value(const SparseVector& b) const { return policy_.value(b); }
-  std::size_t best(const SparseVector& b) const { return policy_.best(b); }
+  // As Policy::value and Policy::best; a belief met before is tried only against newer vectors.
+  double value(const SparseVector& b) const { return policy_.alpha.empty() ? 0.0 : lookup(b).value; }
+  std::size_t best(const SparseVector& b) const { return lookup(b).index; }
   // Adds α (created at witness b) unless it adds nothing there.
   bool add(const Eigen::VectorXd& alpha, int action, const SparseVector& witness);
   // Drops vectors that are the best at none of the witnesses (plus `keep_at`).
@@ -30,8 +33,17 @@ class LowerBound {
   Policy take_policy() && { return std::move(policy_); }  // at the end: no copy of every vector
 
  private:
+  struct Best {
+    std::uint32_t index = 0;
+    std::uint32_t vectors = 0;  // how many there were: those after are still to try
+    double value = 0;
+  };
+  Best lookup(const SparseVector& b) const;
+
   Policy policy_;
   std::vector<SparseVector> witness_;
+  mutable BeliefCache<Best> cache_;
+  std::uint32_t epoch_ = 1;  // bumped when vectors are dropped: the indices change
 };
 
 class UpperBound {
@@ -41,9 +53,10 @@ class UpperBound {
   void add(const SparseVector& b, double v);  // keeps the smaller value at an existing point
   void prune();                               // drops points the others already imply
   std::size_t size() const { return points_.size(); }
-  // beliefs (index, value, inverse) and the index by state
+  // beliefs (index, value, inverse), the index by state and the cache
   std::size_t bytes() const {
-    return entries_ * (2 * sizeof(int) + 2 * sizeof(double)) + cache_.size() * sizeof(CacheSlot);
+    const std::size_t inverse = dense_points() ? points_.size() * std::size_t(corner_.size()) : entries_;
+    return entries_ * (2 * sizeof(int) + sizeof(double)) + inverse * sizeof(double) + cache_.bytes();
   }
   void freeze() { frozen_ = true; }  // no more points: the bound stays valid, it just stops tightening
   bool frozen() const { return frozen_; }
@@ -51,18 +64,27 @@ class UpperBound {
 
  private:
   double value_excluding(const SparseVector& b, std::size_t skip, const std::vector<char>* removed = nullptr) const;
+  // Bit s mod 256 for each state of a support: exact up to 256 states, a quick "not inside b"
+  // beyond.
+  using Signature = std::array<std::uint64_t, 4>;
   struct Point {
     SparseVector b;
     double v;
-    double excess;                // v - c·b (<= 0)
-    std::vector<double> inverse;  // 1 / b(s) over b's support: the ratio without a division
-    std::uint64_t signature;      // bit s mod 64 for each s in the support: a quick "not inside b"
+    double excess;  // v - c·b (<= 0)
+    // 1 / b(s): over the support, or, up to kDenseStates states, for every state (+inf outside
+    // the support), so the ratio is one pass without a division or a branch.
+    std::vector<double> inverse;
+    Signature signature;
   };
-  static Point make_point(const SparseVector& b, double v, double excess);
-  static std::uint64_t signature(const SparseVector& b);
-  static std::uint64_t hash(const SparseVector& b);
+  static constexpr int kDenseStates = 256;
+  bool dense_points() const { return corner_.size() <= kDenseStates; }
+  Point make_point(const SparseVector& b, double v, double excess) const;
+  static Signature signature(const SparseVector& b);
+  // b into dense_ (1 elsewhere with dense points, 0 otherwise) for one evaluation, and out again.
+  void load(const SparseVector& b) const;
+  void unload(const SparseVector& b) const;
   // ratio(b) * excess for one point (0 when its support is not inside b's); b is in dense_.
-  double contribution(const Point& pt, std::size_t b_size, std::uint64_t outside_b) const;
+  double contribution(const Point& pt, std::size_t b_size, const Signature& b_signature) const;
   void forget_changes();
   void reindex();
 
@@ -75,17 +97,14 @@ class UpperBound {
   mutable std::vector<int> order_;
   mutable bool order_dirty_ = true;
   mutable std::vector<double> dense_;  // scratch: b as a dense vector during one evaluation
-  // Values at beliefs met before (HSVI's trials from b0 meet most beliefs many times), kept in
-  // a direct-mapped table by a 64-bit hash of the belief, with where the change log stood then.
-  // The change log lists the points added or lowered since the last compaction of the points,
-  // and -1 where a corner was lowered (corner_changed_at_ holds the position).
-  struct CacheSlot {
-    std::uint64_t key = 0;
-    double value = 0;
-    std::uint32_t log_position = 0, epoch = 0;
+  // Values at beliefs met before, with where the change log stood then. The change log lists
+  // the points added or lowered since the last compaction of the points, and -1 where a corner
+  // was lowered (corner_changed_at_ holds the position).
+  struct Known {
+    double value;
+    std::uint32_t log_position;
   };
-  static constexpr std::size_t kCacheSlots = std::size_t{1} << 18;
-  mutable std::vector<CacheSlot> cache_;
+  mutable BeliefCache<Known> cache_;
   std::vector<int> change_log_;
   std::vector<std::int64_t> corner_changed_at_;
   std::uint32_t epoch_ = 0;
