@@ -1,9 +1,12 @@
-// pomdp_bench FILE [--seconds 60] [--checkpoints 1,10,60] [--algorithm A]: solves one .pomdp file and
-// prints one Markdown table row: problem, |S|, |A|, |O|, load time, time to reach the gap
-// 1e-3 (or "-"), the bounds at each checkpoint, the number of alpha vectors and the peak
-// resident memory. One file per process, so the memory figure is that file's alone.
+// pomdp_bench FILE [--seconds 60] [--checkpoints 1,10,60] [--algorithm A] [--race T=L,...]: solves one
+// .pomdp file and prints one Markdown table row: problem, |S|, |A|, |O|, load time, time to reach
+// the gap 1e-3 (or "-"), the bounds at each checkpoint, the number of alpha vectors and the peak
+// resident memory. One file per process, so the memory figure is that file's alone. With --race,
+// one more column: for each lower bound L another solver reached in T seconds, when this one first
+// reached it (L as printed stands for anything within half a unit of its last digit).
 #include <sys/resource.h>
 
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <sstream>
@@ -17,18 +20,43 @@ using namespace aspectlab::pomdp;
 
 int main(int argc, char** argv) {
   if (argc < 2) {
-    std::fprintf(stderr, "usage: pomdp_bench FILE [--seconds S] [--checkpoints 1,10,60] [--algorithm hsvi2|hsvi2-gap|hsvi2-mixed]\n");
+    std::fprintf(
+        stderr,
+        "usage: pomdp_bench FILE [--seconds S] [--checkpoints 1,10,60] [--algorithm hsvi2|hsvi2-gap|hsvi2-mixed]\n");
     return 2;
   }
   std::string file = argv[1];
   double seconds = 60;
   std::string algorithm = kDefaultAlgorithm;
   std::vector<double> checkpoints = {1, 10, 60};
+  struct Race {
+    std::string time, lower;  // as given, for the table
+    double target = 0;        // the lower bound less half a unit of its last printed digit
+    double reached_at = -1;
+  };
+  std::vector<Race> races;
   for (int i = 2; i + 1 < argc; i += 2) {
     const std::string k = argv[i];
-    if (k == "--seconds") seconds = std::atof(argv[i + 1]);
-    else if (k == "--algorithm") algorithm = argv[i + 1];
-    else if (k == "--checkpoints") {
+    if (k == "--seconds")
+      seconds = std::atof(argv[i + 1]);
+    else if (k == "--algorithm")
+      algorithm = argv[i + 1];
+    else if (k == "--race") {
+      std::stringstream ss(argv[i + 1]);
+      std::string t;
+      while (std::getline(ss, t, ',')) {
+        const auto eq = t.find('=');
+        if (eq == std::string::npos) {
+          std::fprintf(stderr, "--race: expected SECONDS=LOWER, got '%s'\n", t.c_str());
+          return 2;
+        }
+        Race r{t.substr(0, eq), t.substr(eq + 1)};
+        const auto dot = r.lower.find('.');
+        const int decimals = dot == std::string::npos ? 0 : int(r.lower.size() - dot - 1);
+        r.target = std::atof(r.lower.c_str()) - 0.5 * std::pow(10.0, -decimals);
+        races.push_back(r);
+      }
+    } else if (k == "--checkpoints") {
       checkpoints.clear();
       std::stringstream ss(argv[i + 1]);
       std::string t;
@@ -54,8 +82,10 @@ int main(int argc, char** argv) {
   o.timeout_s = seconds;
   o.precision = 1e-3;
   set_algorithm(o, algorithm);
-  o.progress_interval_s = 0.05;
+  o.progress_interval_s = 0;  // every trial: checkpoints and races are timed to the trial
   o.progress = [&](const SolverProgress& p) {
+    for (Race& race : races)
+      if (race.reached_at < 0 && p.lower >= race.target) race.reached_at = p.time_s;
     for (std::size_t i = 0; i < checkpoints.size(); ++i)
       if (!filled[i] && p.time_s > checkpoints[i]) {
         at[i] = last;  // the bounds as they stood at the checkpoint
@@ -82,9 +112,25 @@ int main(int argc, char** argv) {
               m.num_actions, m.num_observations, load_s,
               converged_at >= 0 ? (std::to_string(converged_at).substr(0, 6) + " s").c_str() : "-");
   for (std::size_t i = 0; i < at.size(); ++i) {
-    if (initialised[i]) std::printf(" %.4f / %.4f |", at[i].lower, at[i].upper);
-    else std::printf(" (initialising) |");
+    if (initialised[i])
+      std::printf(" %.4f / %.4f |", at[i].lower, at[i].upper);
+    else
+      std::printf(" (initialising) |");
   }
-  std::printf(" %zu | %.0f |\n", r.policy.size(), double(u.ru_maxrss) / 1024.0);
+  std::printf(" %zu | %.0f |", r.policy.size(), double(u.ru_maxrss) / 1024.0);
+  if (!races.empty()) {
+    std::string cell;
+    for (const Race& race : races) {
+      if (!cell.empty()) cell += "; ";
+      char when[64];
+      if (race.reached_at >= 0)
+        std::snprintf(when, sizeof when, "%.3g s", race.reached_at);
+      else
+        std::snprintf(when, sizeof when, "not in %g s", seconds);
+      cell += race.lower + " (" + race.time + " s): " + when;
+    }
+    std::printf(" %s |", cell.c_str());
+  }
+  std::printf("\n");
   return 0;
 }

@@ -31,7 +31,9 @@ inline std::uint64_t belief_hash(const SparseVector& b) {
 }
 
 // Entry is what the bound keeps; `epoch` lets the bound disown every slot at once (when it
-// renumbers what the entries refer to) without touching them.
+// renumbers what the entries refer to) without touching them. The table starts small and,
+// while beliefs keep pushing each other out, doubles up to kMaxSlots, starting empty again
+// (it only ever holds what can be computed afresh).
 template <class Entry>
 class BeliefCache {
  public:
@@ -40,18 +42,30 @@ class BeliefCache {
     std::uint32_t epoch = 0;
     Entry entry{};
   };
-  static constexpr std::size_t kSlots = std::size_t{1} << 18;
+  static constexpr std::size_t kMinSlots = std::size_t{1} << 12, kMaxSlots = std::size_t{1} << 18;
 
-  // The slot for `key`: holds that belief's entry if slot.key == key and slot.epoch is current.
+  // The slot for `key`: holds that belief's entry if slot.key == key and slot.epoch is current;
+  // the caller then writes the belief's entry there.
   Slot& slot(std::uint64_t key) {
-    if (slots_.empty()) slots_.resize(kSlots);  // on first use: a solve that never asks pays nothing
-    return slots_[key & (kSlots - 1)];
+    if (slots_.empty()) slots_.resize(kMinSlots);
+    Slot* s = &slots_[key & (slots_.size() - 1)];
+    if (s->key != key && s->key != 0 && ++evictions_ > slots_.size() && slots_.size() < kMaxSlots) {
+      const std::size_t n = 2 * slots_.size();
+      std::vector<Slot>(n).swap(slots_);
+      evictions_ = 0;
+      s = &slots_[key & (n - 1)];
+    }
+    return *s;
   }
   std::size_t bytes() const { return slots_.size() * sizeof(Slot); }
-  void clear() { std::vector<Slot>().swap(slots_); }
+  void clear() {
+    std::vector<Slot>().swap(slots_);
+    evictions_ = 0;
+  }
 
  private:
   std::vector<Slot> slots_;
+  std::size_t evictions_ = 0;
 };
 
 }  // namespace aspectlab::pomdp
