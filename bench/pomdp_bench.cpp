@@ -70,7 +70,13 @@ int main(int argc, char** argv) {
     m = load_pomdp(file);
     load_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "%s\n", e.what());
+    // A file the parser refuses is a row too: the table lists every shared file.
+    std::string why = e.what();
+    const std::string name = file.substr(file.find_last_of('/') + 1);
+    if (why.rfind(file, 0) == 0) why = name + why.substr(file.size());  // FILE:LINE:COL without the directory
+    for (char& c : why)
+      if (c == '|' || c == '\n') c = ' ';
+    std::printf("| %s | | | | | refused by the parser: %s |\n", name.c_str(), why.c_str());
     return 2;
   }
   std::vector<SolverProgress> at(checkpoints.size());

@@ -1,53 +1,104 @@
 #!/usr/bin/env bash
 # Runs pomdp_bench on every shared benchmark file and writes bench/results/pomdp-ALGORITHM.md
-# with the machine it ran on. Usage: bench/run_pomdp_bench.sh [SECONDS] [PARALLEL] [ALGORITHM]
+# with the machine it ran on, next to SARSOP's figures, then RockSample[7,8] alone for
+# LONG seconds (its memory after a long run). Usage:
+#   bench/run_pomdp_bench.sh [SECONDS=120] [PARALLEL=2] [ALGORITHM=hsvi2-mixed] [LONG=300]
+# The binary is copied first, so the tree can be rebuilt while this runs.
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
-seconds=${1:-60}
-parallel=${2:-1}
+seconds=${1:-120}
+parallel=${2:-2}
 algorithm=${3:-hsvi2-mixed}
+long=${4:-300}
 files="$root/../shared/benchmarks/pomdp"
-bin="${POMDP_BENCH:-$root/build/pomdp_bench}"
 out="$root/bench/results/pomdp-$algorithm.md"
-[[ -x $bin ]] || { echo "build first: ./lab test (or cmake --build build)"; exit 2; }
+src="${POMDP_BENCH:-$root/build/pomdp_bench}"
+[[ -x $src ]] || { echo "build first: ./lab test (or cmake --build build)"; exit 2; }
 tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+bin="$tmp/pomdp_bench"
+cp "$src" "$bin"
+commit=$(git -C "$root" rev-parse --short HEAD)
+dirty=$(git -C "$root" status --porcelain --untracked-files=no -- core bench | grep -v "bench/results/" || true)
+
+# SARSOP 0.96 on a machine of this kind, one core (../shared/benchmarks/pomdp/README.md):
+# file | its times | its lower bounds there | its upper bounds there
+sarsop="cassandra_tiger.95.POMDP|0.01|19.3711|19.3721 (exact)
+cassandra_shuttle.95.POMDP|0.01|32.889|32.8897 (exact; SARSOP: <0.01 s)
+cassandra_parr95.95.POMDP|0.01|7.2001|7.2010 (exact; SARSOP: <0.01 s)
+cassandra_cheese.95.POMDP|0.01|3.4853|3.4862 (exact)
+nova_paint_95.pomdp|0.02|3.2936|3.2946 (exact)
+cassandra_4x3.95.POMDP|0.47|1.8899|1.8909 (exact)
+RockSample_4_4.pomdp|0.29|17.9245|17.9245 (exact)
+nova_tiger_grid.pomdp|30,120|2.1278,2.1500|2.4072, 2.4029
+sarsop_Hallway.pomdp|30,120|0.9887,0.9959|1.2076, 1.2052
+sarsop_Hallway2.pomdp|30,120|0.3370,0.3699|0.9091, 0.9019
+RockSample_5_5.pomdp|30,120|19.2369,19.2369|20.6493, 20.2671
+RockSample_5_7.pomdp|30,120|23.9184,24.5109|27.3612, 26.9146
+RockSample_7_8.pomdp|30,300|20.0279,20.9775|25.5511, 24.9586
+sarsop_TagAvoid.pomdp|30,120|-6.2011,-6.1799|-1.8346, -2.1605
+nova_tag.pomdp|30|-6.2179|-1.7890
+libpomdp_auvnavigation2d.pomdp|30,120|730.96,730.96|754.64, 754.53"
+race_of() {  # the --race argument for one file, or nothing (none either where SARSOP was exact)
+  echo "$sarsop" | awk -F'|' -v f="$1" '$1 == f && $4 !~ /exact/ {
+    n = split($2, t, ","); split($3, l, ","); s = "";
+    for (i = 1; i <= n; i++) s = s (i > 1 ? "," : "") t[i] "=" l[i];
+    print s }'
+}
+
+run() {  # file, seconds, checkpoints -> one table row
+  local f=$1 name race exact
+  name=$(basename "$f")
+  race=$(race_of "$name")
+  local row
+  row=$("$bin" "$f" --seconds "$2" --checkpoints "$3" --algorithm "$algorithm" ${race:+--race "$race"} 2>/dev/null || true)
+  # Where SARSOP converged, the race is 'to gap' against its time; a refused file's row is one cell.
+  if [[ -z $race && $row != *"| refused"* ]]; then
+    exact=$(echo "$sarsop" | awk -F'|' -v f="$name" '$1 == f && $4 ~ /exact/ { print $2 }')
+    local note=""
+    [[ -n $exact ]] && note="SARSOP's gap in $exact s"
+    row="$row $note |"
+  fi
+  echo "$row"
+}
+export -f run race_of
+export bin algorithm sarsop
+
 ls "$files"/*.pomdp "$files"/*.POMDP | sort > "$tmp/list"
-cat "$tmp/list" | xargs -P "$parallel" -I{} sh -c "'$bin' '{}' --seconds $seconds --checkpoints 1,10,30,$seconds --algorithm $algorithm > '$tmp/'\$(basename '{}').row 2>/dev/null || true"
+echo "solving $(wc -l < "$tmp/list") files, $parallel at a time, $seconds s each at most ($algorithm)" >&2
+xargs -P "$parallel" -I{} bash -c 'run "$1" '"$seconds"' 1,10,30,'"$seconds"' > "'"$tmp"'/$(basename "$1").row"; echo "  done $(basename "$1")" >&2' _ {} < "$tmp/list"
+echo "RockSample[7,8] alone for $long s" >&2
+run "$files/RockSample_7_8.pomdp" "$long" "30,120,$long" > "$tmp/long.row"
+
 {
   echo "# $algorithm on the shared POMDP benchmarks"
   echo
   echo "Machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //'), $(free -g | awk '/Mem:/{print $2}') GiB;"
-  echo "run $(date -u +%Y-%m-%d) with \`bench/run_pomdp_bench.sh $seconds $parallel $algorithm\` ($parallel file(s) at a time, one core each),"
-  echo "git $(git -C "$root" describe --always --dirty)."
+  echo "run $(date -u +%Y-%m-%d) with \`bench/run_pomdp_bench.sh $seconds $parallel $algorithm $long\` ($parallel file(s) at a time, one core each),"
+  echo "git $commit${dirty:+ (with uncommitted changes to core/ or bench/)}."
   echo
   echo "Bounds are lower / upper at the initial belief. 'to gap' is the time to reach a gap of 1e-3."
+  echo "'SARSOP's lower reached' gives, for each lower bound SARSOP reached in its time (below), when"
+  echo "this solver first reached it (a figure stands for anything within half a unit of its last digit)."
   echo
-  echo "| problem | S | A | O | load s | to gap | 1 s | 10 s | 30 s | ${seconds} s | alpha | peak MiB |"
+  echo "| problem | S | A | O | load s | to gap | 1 s | 10 s | 30 s | ${seconds} s | alpha | peak MiB | SARSOP's lower reached |"
+  echo "|---|---|---|---|---|---|---|---|---|---|---|---|---|"
+  while read -r f; do cat "$tmp/$(basename "$f").row"; done < "$tmp/list"
+  echo
+  echo "## RockSample[7,8] for $long s"
+  echo
+  echo "Run alone after the table (one core), \`pomdp_bench RockSample_7_8.pomdp --seconds $long --checkpoints 30,120,$long\`:"
+  echo
+  echo "| problem | S | A | O | load s | to gap | 30 s | 120 s | $long s | alpha | peak MiB | SARSOP's lower reached |"
   echo "|---|---|---|---|---|---|---|---|---|---|---|---|"
-  for f in $(cat "$tmp/list"); do cat "$tmp/$(basename "$f").row"; done
+  cat "$tmp/long.row"
   echo
   echo "## The figures to race"
   echo
   echo "SARSOP 0.96 on a machine of this kind, one core, bounds at b0 (from the shared benchmarks' README):"
   echo
-  echo "| problem | SARSOP time | SARSOP lower / upper |"
-  echo "|---|---|---|"
-  echo "| cassandra_tiger.95.POMDP | 0.01 s | 19.3711 / 19.3721 (exact) |"
-  echo "| cassandra_shuttle.95.POMDP | <0.01 s | 32.889 / 32.8897 (exact) |"
-  echo "| cassandra_parr95.95.POMDP | <0.01 s | 7.2001 / 7.2010 (exact) |"
-  echo "| cassandra_cheese.95.POMDP | 0.01 s | 3.4853 / 3.4862 (exact) |"
-  echo "| nova_paint_95.pomdp | 0.02 s | 3.2936 / 3.2946 (exact) |"
-  echo "| cassandra_4x3.95.POMDP | 0.47 s | 1.8899 / 1.8909 (exact) |"
-  echo "| RockSample_4_4.pomdp | 0.29 s | 17.9245 / 17.9245 (exact) |"
-  echo "| nova_tiger_grid.pomdp | 30 s | 2.1278 / 2.4072 |"
-  echo "| sarsop_Hallway.pomdp | 30 s | 0.9887 / 1.2076 |"
-  echo "| sarsop_Hallway2.pomdp | 30 s | 0.3370 / 0.9091 |"
-  echo "| RockSample_5_5.pomdp | 30 s | 19.2369 / 20.6493 |"
-  echo "| RockSample_5_7.pomdp | 30 s | 23.9184 / 27.3612 |"
-  echo "| RockSample_7_8.pomdp | 30 s / 300 s | 20.0279 / 25.5511, 20.9775 / 24.9586 |"
-  echo "| sarsop_TagAvoid.pomdp | 30 s | -6.2011 / -1.8346 |"
-  echo "| nova_tag.pomdp | 30 s | -6.2179 / -1.7890 |"
-  echo "| libpomdp_auvnavigation2d.pomdp | 30 s | 730.96 / 754.64 |"
+  echo "| problem | SARSOP time | SARSOP lower | SARSOP upper |"
+  echo "|---|---|---|---|"
+  echo "$sarsop" | awk -F'|' '{ gsub(",", " s, ", $2); gsub(",", ", ", $3); print "| " $1 " | " $2 " s | " $3 " | " $4 " |" }'
 } > "$out"
-rm -rf "$tmp"
-echo "wrote $out"
+echo "wrote $out" >&2
