@@ -4,6 +4,8 @@
 //  - UpperBound: state ("corner") values from the fast informed bound and a set of belief
 //    points, interpolated with the sawtooth approximation
 //      V_up(b) = c·b + min_i ratio_i(b) (v_i - c·b_i),  ratio_i(b) = min_{s∈b_i} b(s)/b_i(s).
+// Both remember what they said at beliefs met before (a BeliefCache) and, asked again, try only
+// the vectors or points added since: the same answer, computed from what changed.
 #pragma once
 #include <array>
 #include <cstdint>
