@@ -24,8 +24,8 @@ dirty=$(git -C "$root" status --porcelain --untracked-files=no -- core bench | g
 # SARSOP 0.96 on a machine of this kind, one core (../shared/benchmarks/pomdp/README.md):
 # file | its times | its lower bounds there | its upper bounds there
 sarsop="cassandra_tiger.95.POMDP|0.01|19.3711|19.3721 (exact)
-cassandra_shuttle.95.POMDP|0.01|32.889|32.8897 (exact; SARSOP: <0.01 s)
-cassandra_parr95.95.POMDP|0.01|7.2001|7.2010 (exact; SARSOP: <0.01 s)
+cassandra_shuttle.95.POMDP|<0.01|32.889|32.8897 (exact)
+cassandra_parr95.95.POMDP|<0.01|7.2001|7.2010 (exact)
 cassandra_cheese.95.POMDP|0.01|3.4853|3.4862 (exact)
 nova_paint_95.pomdp|0.02|3.2936|3.2946 (exact)
 cassandra_4x3.95.POMDP|0.47|1.8899|1.8909 (exact)
