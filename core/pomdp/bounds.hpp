@@ -32,7 +32,11 @@ class LowerBound {
   std::size_t bytes() const;
   std::size_t size() const { return policy_.size(); }
   const AlphaVector& alpha(std::size_t i) const { return policy_.alpha[i]; }
-  Policy take_policy() && { return std::move(policy_); }  // at the end: no copy of every vector
+  // At the end: no copy of every vector (and nothing cached refers to them any more).
+  Policy take_policy() && {
+    ++epoch_;
+    return std::move(policy_);
+  }
 
  private:
   struct Best {
