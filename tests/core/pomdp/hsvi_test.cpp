@@ -141,6 +141,22 @@ Pomdp random_pomdp(std::uint64_t seed, int S, int A, int O, double discount) {
   return m;
 }
 
+// A belief over about half of the states, drawn at random (state 0 alone if none is drawn).
+SparseVector random_sparse_belief(std::mt19937_64& rng, int num_states) {
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  SparseVector b;
+  double sum = 0;
+  for (int s = 0; s < num_states; ++s)
+    if (unit(rng) < 0.5) {
+      b.index.push_back(s);
+      b.value.push_back(unit(rng) + 0.05);
+      sum += b.value.back();
+    }
+  if (b.index.empty()) return SparseVector{{0}, {1.0}};
+  for (double& v : b.value) v /= sum;
+  return b;
+}
+
 // The upper bound keeps the values of beliefs met before and tries only the points changed
 // since; asked at the same beliefs after the same changes, it must give what a bound that
 // never met them gives (the full sawtooth), corners lowered on the way included.
@@ -148,23 +164,7 @@ TEST(UpperBound, AValueMetBeforeIsTheFullSawtoothAfterLaterChanges) {
   const Pomdp m = random_pomdp(7, 12, 2, 2, 0.9);
   std::mt19937_64 rng(11);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
-  auto random_belief = [&] {
-    SparseVector b;
-    double sum = 0;
-    for (int s = 0; s < m.num_states; ++s)
-      if (unit(rng) < 0.5) {
-        b.index.push_back(s);
-        b.value.push_back(unit(rng) + 0.05);
-        sum += b.value.back();
-      }
-    if (b.index.empty()) {
-      b.index = {0};
-      b.value = {1.0};
-      sum = 1.0;
-    }
-    for (double& v : b.value) v /= sum;
-    return b;
-  };
+  auto random_belief = [&] { return random_sparse_belief(rng, m.num_states); };
   std::vector<SparseVector> queries;
   for (int i = 0; i < 40; ++i) queries.push_back(random_belief());
   UpperBound met, fresh;
@@ -179,6 +179,47 @@ TEST(UpperBound, AValueMetBeforeIsTheFullSawtoothAfterLaterChanges) {
     for (int k = 0; k < 3; ++k) met.value(queries[rng() % queries.size()]);
   }
   for (const SparseVector& q : queries) EXPECT_NEAR(met.value(q), fresh.value(q), 1e-12);
+}
+
+// The lower bound keeps the best vector at beliefs met before and tries only vectors added
+// since; after adds, prunes and drops of the oldest it must still give the first maximum
+// over the vectors it holds, as a policy that never met the beliefs would.
+TEST(LowerBound, ABestMetBeforeIsTheFirstMaximumAfterAddsPrunesAndDrops) {
+  const int S = 9;
+  const Pomdp m = random_pomdp(5, S, 3, 2, 0.9);
+  std::mt19937_64 rng(13);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  std::vector<SparseVector> queries;
+  for (int i = 0; i < 30; ++i) queries.push_back(random_sparse_belief(rng, S));
+  LowerBound lower;
+  lower.init_blind(m, 1.0);
+  auto expect_first_maximum = [&](const char* after) {
+    SCOPED_TRACE(after);
+    for (const SparseVector& q : queries) {
+      std::size_t first = 0;
+      for (std::size_t i = 1; i < lower.size(); ++i)
+        if (q.dot(lower.alpha(i)) > q.dot(lower.alpha(first))) first = i;
+      EXPECT_EQ(lower.best(q), first);
+      EXPECT_EQ(lower.value(q), q.dot(lower.alpha(first)));
+    }
+  };
+  for (int step = 1; step <= 200; ++step) {
+    const SparseVector witness = random_sparse_belief(rng, S);
+    Eigen::VectorXd alpha(S);
+    for (int s = 0; s < S; ++s) alpha[s] = -5.0 + 0.05 * step + unit(rng);
+    lower.add(alpha, step % 3, witness);
+    for (int k = 0; k < 3; ++k) lower.value(queries[rng() % queries.size()]);
+    if (step % 40 == 0) {
+      expect_first_maximum("adds");
+      lower.prune(queries[0]);
+      expect_first_maximum("a prune");
+    }
+    if (step % 70 == 0) {
+      lower.drop_oldest(lower.size() / 2, queries[1]);
+      expect_first_maximum("a drop of the oldest");
+    }
+  }
+  EXPECT_GT(lower.size(), 3u);
 }
 
 double exact_finite_horizon(const Pomdp& m, BeliefUpdater& up, const SparseVector& b, int h) {
