@@ -1,10 +1,33 @@
 include(GoogleTest)
 
+# The shared POMDP benchmark files (../shared/benchmarks/pomdp): from $ASPECTLAB_SHARED, next to
+# this checkout, or next to the local repository it was cloned from (a fresh clone elsewhere).
+set(shared_candidates "$ENV{ASPECTLAB_SHARED}" "${PROJECT_SOURCE_DIR}/../shared")
+execute_process(COMMAND git -C "${PROJECT_SOURCE_DIR}" remote get-url origin
+                OUTPUT_VARIABLE origin OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET RESULT_VARIABLE no_origin)
+if(NOT no_origin AND IS_DIRECTORY "${origin}")
+  list(APPEND shared_candidates "${origin}/../shared")
+endif()
+set(ASPECTLAB_POMDP_BENCHMARKS "")
+foreach(candidate IN LISTS shared_candidates)
+  if(candidate AND EXISTS "${candidate}/benchmarks/pomdp/cassandra_tiger.95.POMDP")
+    get_filename_component(ASPECTLAB_POMDP_BENCHMARKS "${candidate}/benchmarks/pomdp" REALPATH)
+    break()
+  endif()
+endforeach()
+if(ASPECTLAB_POMDP_BENCHMARKS)
+  message(STATUS "POMDP benchmark files for the tests: ${ASPECTLAB_POMDP_BENCHMARKS}")
+else()
+  message(WARNING "no shared POMDP benchmark files found (tried: ${shared_candidates}); "
+                  "the tests that solve them will skip. Set ASPECTLAB_SHARED and configure again.")
+endif()
+
 function(aspectlab_test name)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE GTest::gtest_main ${ASPECTLAB_TEST_LIBS})
   target_compile_definitions(${name} PRIVATE ASPECTLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-                                             ASPECTLAB_BINARY="$<TARGET_FILE:aspectlab>")
+                                             ASPECTLAB_BINARY="$<TARGET_FILE:aspectlab>"
+                                             ASPECTLAB_POMDP_BENCHMARKS="${ASPECTLAB_POMDP_BENCHMARKS}")
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 120)
 endfunction()
 

@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "../support/pomdp_files.hpp"
 #include "db/store.hpp"
 
 namespace {
@@ -126,29 +127,34 @@ TEST(Cli, AnInvalidModelFileIsRefusedNamingTheFieldAndFile) {
   std::filesystem::remove(file);
 }
 
-std::string shared(const std::string& f) {
-  return std::string(ASPECTLAB_SOURCE_DIR) + "/../shared/benchmarks/pomdp/" + f;
+// Tiger, with its discount or another, in a file of its own; the caller removes it.
+std::filesystem::path tiger_file(const std::string& name, const std::string& discount = "0.95") {
+  const auto file = std::filesystem::temp_directory_path() / ("aspectlab-" + std::to_string(getpid()) + "-" + name);
+  std::string text = aspectlab::testing::kTigerPomdp;
+  const std::string line = "discount: 0.95";
+  text.replace(text.find(line), line.size(), "discount: " + discount);
+  std::ofstream(file) << text;
+  return file;
 }
 
 TEST(Cli, SolvePrintsProgressAndOneJsonResult) {
-  if (!std::filesystem::exists(shared("cassandra_tiger.95.POMDP"))) GTEST_SKIP();
+  const auto tiger = tiger_file("tiger.pomdp");
   const auto policy =
       std::filesystem::temp_directory_path() / ("aspectlab-tiger-" + std::to_string(getpid()) + ".policy");
-  const CliRun r =
-      run("solve " + shared("cassandra_tiger.95.POMDP") + " --timeout 5 --json --policy-out " + policy.string());
+  const CliRun r = run("solve " + tiger.string() + " --timeout 5 --json --policy-out " + policy.string());
   ASSERT_EQ(r.status, 0) << r.err;
   const json j = json::parse(r.out);
   for (const char* k : {"lower", "upper", "gap", "time_s", "alpha_vectors", "states", "actions", "observations"})
     EXPECT_TRUE(j.contains(k)) << k;
   EXPECT_LE(j["gap"].get<double>(), 1e-3);
   EXPECT_NE(r.err.find("time_s"), std::string::npos);  // the progress table goes to stderr with --json
-  const CliRun s = run("simulate " + shared("cassandra_tiger.95.POMDP") + " --policy " + policy.string() +
-                       " --runs 2000 --seed 4 --json");
+  const CliRun s = run("simulate " + tiger.string() + " --policy " + policy.string() + " --runs 2000 --seed 4 --json");
   ASSERT_EQ(s.status, 0) << s.err;
   const json e = json::parse(s.out);
   EXPECT_EQ(e["runs"], 2000);
   EXPECT_NEAR(e["mean_reward"].get<double>(), 19.37, 3 * e["ci95"].get<double>() + 0.5);
   std::filesystem::remove(policy);
+  std::filesystem::remove(tiger);
 }
 
 TEST(Cli, SolveRefusesBrokenFilesAndADiscountOfOneWithStatusTwo) {
@@ -158,10 +164,11 @@ TEST(Cli, SolveRefusesBrokenFilesAndADiscountOfOneWithStatusTwo) {
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.err.find(bad.string() + ":5:12: state index 5 is out of range"), std::string::npos) << r.err;
   std::filesystem::remove(bad);
-  if (!std::filesystem::exists(shared("cassandra_concert.POMDP"))) return;
-  const CliRun d = run("solve " + shared("cassandra_concert.POMDP"));
+  const auto undiscounted = tiger_file("undiscounted.pomdp", "1");
+  const CliRun d = run("solve " + undiscounted.string());
   EXPECT_EQ(d.status, 2);
   EXPECT_NE(d.err.find("needs a discount below 1"), std::string::npos) << d.err;
+  std::filesystem::remove(undiscounted);
 }
 
 TEST(Cli, BoxGoalReachesTag4AndExportPomdpWritesAReadableFile) {

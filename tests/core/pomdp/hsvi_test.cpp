@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include "../../support/pomdp_files.hpp"
 #include "core/pomdp/belief_update.hpp"
 #include "core/pomdp/bounds.hpp"
 #include "core/pomdp/evaluate.hpp"
@@ -15,12 +16,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-fs::path benchmarks() { return fs::path(ASPECTLAB_SOURCE_DIR) / ".." / "shared" / "benchmarks" / "pomdp"; }
+fs::path benchmarks() { return testing::pomdp_benchmarks(); }
 
-Pomdp tiger() {
-  const fs::path f = benchmarks() / "cassandra_tiger.95.POMDP";
-  return load_pomdp(f);
-}
+Pomdp tiger() { return parse_pomdp(testing::kTigerPomdp, "tiger.pomdp"); }
 
 SolverOptions quick(double timeout, double precision = 1e-3) {
   SolverOptions o;
@@ -30,7 +28,6 @@ SolverOptions quick(double timeout, double precision = 1e-3) {
 }
 
 TEST(Hsvi, BracketsTheExactValueOfTiger) {
-  if (!fs::exists(benchmarks())) GTEST_SKIP() << "no shared benchmarks";
   const SolveResult r = solve_hsvi(tiger(), quick(10));
   EXPECT_EQ(r.status, SolveStatus::Converged);
   EXPECT_LE(r.final.upper - r.final.lower, 1e-3);
@@ -42,7 +39,6 @@ TEST(Hsvi, BracketsTheExactValueOfTiger) {
 // A backed-up value at a corner (a belief certain of one state) lowers that corner itself, so
 // every belief near it gains, and the points the lower corner now implies are dropped.
 TEST(UpperBound, ACornerValueLowersTheCornerAndDropsWhatItImplies) {
-  if (!fs::exists(benchmarks())) GTEST_SKIP() << "no shared benchmarks";
   const Pomdp m = tiger();
   UpperBound hi;
   hi.init_fib(m, 1.0);
@@ -70,7 +66,7 @@ TEST(UpperBound, ACornerValueLowersTheCornerAndDropsWhatItImplies) {
 }
 
 TEST(Hsvi, ConvergesOnPaintInAFractionOfASecond) {
-  if (!fs::exists(benchmarks())) GTEST_SKIP() << "no shared benchmarks";
+  ASPECTLAB_NEEDS_POMDP_BENCHMARKS();
   // Before corners were backed up, paint took 0.51 s here and nearly 1,700 upper points; with
   // them (hsvi2-mixed and hsvi2-gap), 0.01 s and 25. The point count says it without timing.
   SolverOptions o = quick(10);
@@ -84,7 +80,7 @@ TEST(Hsvi, ConvergesOnPaintInAFractionOfASecond) {
 }
 
 TEST(Hsvi, BoundsNeverLoosenOverTime) {
-  if (!fs::exists(benchmarks())) GTEST_SKIP() << "no shared benchmarks";
+  ASPECTLAB_NEEDS_POMDP_BENCHMARKS();
   std::vector<SolverProgress> seen;
   SolverOptions o = quick(3, 1e-6);
   o.progress_interval_s = 0;
@@ -314,7 +310,7 @@ TEST(Policy, StoredVectorsAreRoundedDownSoTheyStayLowerBounds) {
 // On every shared file the tests solve, the simulated value of the policy lies between the
 // bounds (within its confidence interval).
 TEST(Evaluate, SimulatedValueLiesBetweenTheBounds) {
-  if (!fs::exists(benchmarks())) GTEST_SKIP() << "no shared benchmarks";
+  ASPECTLAB_NEEDS_POMDP_BENCHMARKS();
   for (const char* name : {"cassandra_tiger.95.POMDP", "cassandra_shuttle.95.POMDP", "cassandra_parr95.95.POMDP",
                            "cassandra_cheese.95.POMDP", "nova_paint_95.pomdp", "cassandra_4x3.95.POMDP",
                            "RockSample_4_4.pomdp", "nova_tiger_grid.pomdp", "sarsop_Hallway.pomdp"}) {

@@ -4,12 +4,12 @@
 
 #include <gtest/gtest.h>
 
+#include "../../support/pomdp_files.hpp"
+
 namespace aspectlab::pomdp {
 namespace {
 
 namespace fs = std::filesystem;
-
-fs::path benchmarks() { return fs::path(ASPECTLAB_SOURCE_DIR) / ".." / "shared" / "benchmarks" / "pomdp"; }
 
 Pomdp parse(const std::string& text) { return parse_pomdp(text, "test.pomdp"); }
 
@@ -23,35 +23,10 @@ std::string error_of(const std::string& text) {
   return "(accepted)";
 }
 
-const char* kTiger = R"(# the tiger problem
-discount: 0.95
-values: reward
-states: tiger-left tiger-right
-actions: listen open-left open-right
-observations: tiger-left tiger-right
-start: 0.5 0.5
-T:listen
-identity
-T:open-left
-uniform
-T:open-right
-uniform
-O:listen
-0.85 0.15
-0.15 0.85
-O:open-left
-uniform
-O:open-right
-uniform
-R:listen : * : * : * -1
-R:open-left : tiger-left : * : * -100
-R:open-left : tiger-right : * : * 10
-R:open-right : tiger-left : * : * 10
-R:open-right : tiger-right : * : * -100
-)";
+using testing::kTigerPomdp;
 
 TEST(PomdpFormat, ReadsTigerWithNamesMatricesIdentityAndUniform) {
-  const Pomdp m = parse(kTiger);
+  const Pomdp m = parse(kTigerPomdp);
   EXPECT_EQ(m.num_states, 2);
   EXPECT_EQ(m.num_actions, 3);
   EXPECT_EQ(m.num_observations, 2);
@@ -148,7 +123,7 @@ TEST(PomdpFormat, EachErrorNamesFileLineAndColumn) {
 }
 
 TEST(PomdpFormat, WritesWhatItReadsBack) {
-  const Pomdp m = parse(kTiger);
+  const Pomdp m = parse(kTigerPomdp);
   const Pomdp again = parse_pomdp(format_pomdp(m), "written.pomdp");
   EXPECT_EQ(again, m);
 }
@@ -160,9 +135,9 @@ TEST(PomdpFormat, TerminalStatesAreZeroRewardAbsorbing) {
 
 // Every shared benchmark file loads (or is refused with the right message) and round-trips.
 TEST(PomdpFormat, EverySharedBenchmarkFileLoadsAndRoundTrips) {
-  if (!fs::is_directory(benchmarks())) GTEST_SKIP() << "no shared benchmarks at " << benchmarks();
+  ASPECTLAB_NEEDS_POMDP_BENCHMARKS();
   int loaded = 0;
-  for (const auto& e : fs::directory_iterator(benchmarks())) {
+  for (const auto& e : fs::directory_iterator(testing::pomdp_benchmarks())) {
     const std::string ext = e.path().extension().string();
     if (ext != ".pomdp" && ext != ".POMDP") continue;
     const std::string name = e.path().filename().string();

@@ -10,6 +10,7 @@
 
 #include <gtest/gtest.h>
 
+#include "../../support/pomdp_files.hpp"
 #include "core/pomdp/pomdp_format.hpp"
 
 namespace aspectlab::pomdp {
@@ -49,13 +50,15 @@ std::string mutate(std::string text, std::mt19937_64& rng) {
 }
 
 TEST(PomdpFuzz, CorruptedFilesAreReadOrRefusedNeverCrash) {
-  const fs::path dir = fs::path(ASPECTLAB_SOURCE_DIR) / ".." / "shared" / "benchmarks" / "pomdp";
+  const fs::path dir = testing::pomdp_benchmarks();
   std::vector<std::string> seeds = {
       "discount: 0.9\nvalues: cost\nstates: a b c\nactions: 2\nobservations: x y\nstart include: a c\n"
       "T: * identity\nT: 1 : a\n0.2 0.3 0.5\nO: * uniform\nO: 0 : * : x 0.7\nO: 0 : * : y 0.3\n"
-      "R: 0 : * : b : * 4\nR: 1 : c : a\n1 2\n"};
-  for (const char* f : {"cassandra_tiger.95.POMDP", "cassandra_4x3.95.POMDP", "cassandra_parr95.95.POMDP", "nova_paint_95.pomdp"})
-    if (fs::exists(dir / f)) seeds.push_back(read(dir / f));
+      "R: 0 : * : b : * 4\nR: 1 : c : a\n1 2\n",
+      testing::kTigerPomdp};
+  if (testing::have_pomdp_benchmarks())
+    for (const char* f : {"cassandra_4x3.95.POMDP", "cassandra_parr95.95.POMDP", "nova_paint_95.pomdp"})
+      seeds.push_back(read(dir / f));
   const char* env = std::getenv("ASPECTLAB_FUZZ_ITERATIONS");
   const int iterations = env ? std::max(1, std::atoi(env)) : 20000;
   std::mt19937_64 rng(20261213);
