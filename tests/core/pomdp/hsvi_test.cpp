@@ -65,7 +65,7 @@ TEST(UpperBound, ACornerValueLowersTheCornerAndDropsWhatItImplies) {
   EXPECT_LE(hi.value(half), at_half);
 }
 
-TEST(Hsvi, ConvergesOnPaintInAFractionOfASecond) {
+TEST(Hsvi, ConvergesOnPaintWithFewUpperPointsOnceCornersAreBackedUp) {
   ASPECTLAB_NEEDS_POMDP_BENCHMARKS();
   // Before corners were backed up, paint took 0.51 s here and nearly 1,700 upper points; with
   // them (hsvi2-mixed and hsvi2-gap), 0.01 s and 25. The point count says it without timing.
