@@ -1,8 +1,9 @@
 // Browser end-to-end test: a real `aspectlab serve` on a free loopback port with a
 // temporary database, driven through Debian's headless Chromium by playwright-core.
 // Starts a recognition task from the dashboard, waits for the trace to show the recognised
-// object, checks it against the trial's truth, opens the stored trial, then runs a trial in
-// the simulated world and watches its camera; saves screenshots.
+// object, checks it against the trial's truth, opens the stored trial, runs a trial in the
+// simulated world and watches its camera, then a pomdp trial whose solve is drawn; saves
+// screenshots.
 import { spawn } from "node:child_process";
 import { mkdirSync, mkdtempSync, rmSync } from "node:fs";
 import net from "node:net";
@@ -123,6 +124,24 @@ test("dashboard runs a recognition task live and shows the stored trial", async 
     assert.equal(simTask.request.world, "sim");
     assert.equal(await simResult.getAttribute("data-truth"), "box1");
     await page.screenshot({ path: path.join(outDir, "sim-result.png"), fullPage: true });
+
+    // A first pomdp task solves the recognition POMDP: its bounds are drawn as they close in.
+    await page.selectOption("#world", "model");
+    await page.selectOption("#planner", "pomdp");
+    await page.selectOption("#object", "box2");
+    await page.fill("#seed", "5");
+    await page.click("#start");
+    await page.waitForSelector("#solver-panel:not([hidden]) #solver-chart svg.bounds", { timeout: 30000 });
+    const pomdpResult = await page.waitForSelector("#result[data-recognized]", { timeout: 60000 });
+    assert.equal(await pomdpResult.getAttribute("data-truth"), "box2");
+    const chart = await page.$eval("#solver-chart svg.bounds", (svg) => ({
+      points: Number(svg.dataset.points),
+      lower: Number(svg.dataset.lower),
+      upper: Number(svg.dataset.upper),
+    }));
+    assert.ok(chart.points >= 3, `the bounds were drawn as they came (${chart.points} points)`);
+    assert.ok(chart.lower <= chart.upper, `lower ${chart.lower} <= upper ${chart.upper}`);
+    await page.screenshot({ path: path.join(outDir, "pomdp-solve.png"), fullPage: true });
 
     // The experiments run from the dashboard too, and their findings are drawn.
     await page.selectOption("#exp-name", "mallet-lift");

@@ -4,7 +4,7 @@
 import { esc } from "./html";
 import "./style.css";
 import { api, ApiError, type Scenario, type Step, type Task, type Trial, type TrialResult } from "./api";
-import { barChart, entropyChart } from "./charts";
+import { barChart, boundsChart, entropyChart, type SolverBounds } from "./charts";
 import { FoxgloveClient } from "./foxglove";
 import { atgSvg } from "./atg";
 import {
@@ -87,13 +87,17 @@ interface TraceMessage {
 // Trace steps of recent live tasks, kept whether or not they are shown: a task's first steps
 // can arrive before the POST that started it has answered.
 const liveTasks = new Map<number, { trial: number; steps: Step[]; result: TrialResult | null }>();
+// The bounds a pomdp task's solver reported, by task (the last few tasks only).
+const solverRuns = new Map<number, SolverBounds[]>();
 
 function follow(taskId: number): void {
   if (following !== taskId) {
     liveBelief = null;
     cameraFrames = 0;
+    $("camera-panel").hidden = true; // until this task's first frame
   }
   following = taskId;
+  showSolverBounds(taskId);
   const t = liveTasks.get(taskId);
   view = {
     label: t ? `live: task ${taskId}, trial ${t.trial}` : `live: task ${taskId}`,
@@ -224,6 +228,7 @@ function onLive(topic: string, msg: unknown): void {
   }
   if (topic === "/task/status") {
     const t = msg as Task;
+    recordSolverBounds(t);
     if (following === t.id) showTaskStatus(t);
     if (["SUCCEEDED", "FAILED", "CANCELLED"].includes(t.status)) void loadTrials();
   } else if (topic === "/belief") {
@@ -253,7 +258,33 @@ function onLive(topic: string, msg: unknown): void {
   }
 }
 
+function recordSolverBounds(t: Task): void {
+  const s = t.progress.solver;
+  if (!s) return;
+  let run = solverRuns.get(t.id);
+  if (!run) {
+    run = [];
+    solverRuns.set(t.id, run);
+    for (const old of [...solverRuns.keys()].slice(0, -5)) solverRuns.delete(old);
+  }
+  const last = run[run.length - 1];
+  if (!last || s.time_s > last.time_s) run.push({ time_s: s.time_s, lower: s.lower, upper: s.upper });
+}
+
+function showSolverBounds(taskId: number): void {
+  const run = solverRuns.get(taskId);
+  $("solver-panel").hidden = !run;
+  $("solver-chart").innerHTML = run ? boundsChart(run) : "";
+  if (run) {
+    const last = run[run.length - 1];
+    $("solver-info").textContent =
+      `${last.time_s.toFixed(1)} s: V(b₀) in [${last.lower.toFixed(4)}, ${last.upper.toFixed(4)}], ` +
+      `gap ${(last.upper - last.lower).toFixed(4)}`;
+  }
+}
+
 function showTaskStatus(t: Task): void {
+  showSolverBounds(t.id);
   const el = $("task-status");
   el.dataset.status = t.status;
   const s = t.progress.solver;
@@ -357,6 +388,7 @@ async function openTrial(id: number): Promise<void> {
   following = -1; // stop following live tasks until the user starts one
   liveBelief = null;
   $("camera-panel").hidden = true; // no frames are stored with a trial
+  $("solver-panel").hidden = true; // nor the solver's bounds
   view = {
     label: `stored trial ${trial.id}: ${trial.scenario}, ${trial.planner}, seed ${trial.root_seed_text ?? trial.root_seed}`,
     maxActions: Number(trial.parameters.max_actions ?? 20),
