@@ -11,6 +11,7 @@
 #include "server/experiment_task.hpp"
 #include "server/problem.hpp"
 #include "server/recognize_task.hpp"
+#include "server/wire_json.hpp"
 
 namespace aspectlab::server {
 
@@ -24,7 +25,7 @@ using Query = std::vector<std::pair<std::string, std::string>>;
 HttpResponse json_response(int status, const json& body) {
   HttpResponse r;
   r.status = status;
-  r.body = body.dump();
+  r.body = wire_json(body);
   return r;
 }
 

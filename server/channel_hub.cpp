@@ -1,6 +1,7 @@
 #include "server/channel_hub.hpp"
 
 #include "server/sim_stream.hpp"
+#include "server/wire_json.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -31,7 +32,7 @@ ChannelHub::Channel* ChannelHub::find(std::uint32_t id) {
 }
 
 void ChannelHub::publish(const std::string& topic, const json& message) {
-  const std::string payload = message.dump();
+  const std::string payload = wire_json(message);
   const std::uint64_t t = now_ns();
   std::vector<std::pair<std::shared_ptr<WsClient>, std::uint32_t>> targets;
   bool droppable = false;

@@ -29,10 +29,52 @@ std::string url_decode(const std::string& s) {
   return out;
 }
 
+std::optional<std::size_t> first_non_utf8(std::string_view s) {
+  // Well-formed sequences by lead byte (RFC 3629): the length, and the range the second byte may
+  // take, which rules out overlong forms, UTF-16 surrogates and code points past U+10FFFF.
+  struct Lead {
+    unsigned char from, to;
+    std::size_t length;
+    unsigned char second_from, second_to;
+  };
+  static constexpr Lead kLeads[] = {
+      {0x00, 0x7F, 1, 0x00, 0x00}, {0xC2, 0xDF, 2, 0x80, 0xBF}, {0xE0, 0xE0, 3, 0xA0, 0xBF},
+      {0xE1, 0xEC, 3, 0x80, 0xBF}, {0xED, 0xED, 3, 0x80, 0x9F}, {0xEE, 0xEF, 3, 0x80, 0xBF},
+      {0xF0, 0xF0, 4, 0x90, 0xBF}, {0xF1, 0xF3, 4, 0x80, 0xBF}, {0xF4, 0xF4, 4, 0x80, 0x8F}};
+  std::size_t i = 0;
+  while (i < s.size()) {
+    const auto c = static_cast<unsigned char>(s[i]);
+    const Lead* lead = nullptr;
+    for (const Lead& l : kLeads)
+      if (c >= l.from && c <= l.to) lead = &l;
+    if (!lead || i + lead->length > s.size()) return i;
+    for (std::size_t k = 1; k < lead->length; ++k) {
+      const auto b = static_cast<unsigned char>(s[i + k]);
+      const unsigned char lo = k == 1 ? lead->second_from : 0x80, hi = k == 1 ? lead->second_to : 0xBF;
+      if (b < lo || b > hi) return i;
+    }
+    i += lead->length;
+  }
+  return std::nullopt;
+}
+
+namespace {
+
+// Decoded text goes into JSON and SQL: it must be UTF-8.
+std::string decode_utf8(const std::string& s, const char* what) {
+  std::string out = url_decode(s);
+  if (const auto at = first_non_utf8(out))
+    throw std::invalid_argument(std::string(what) + " is not UTF-8 once its %-escapes are decoded (byte " +
+                                std::to_string(*at + 1) + " of the decoded text)");
+  return out;
+}
+
+}  // namespace
+
 ParsedTarget parse_target(const std::string& target) {
   ParsedTarget t;
   const auto q = target.find('?');
-  t.path = url_decode(target.substr(0, q));
+  t.path = decode_utf8(target.substr(0, q), "the request path");
   if (q == std::string::npos) return t;
   std::string rest = target.substr(q + 1);
   std::size_t start = 0;
@@ -41,8 +83,9 @@ ParsedTarget parse_target(const std::string& target) {
     const std::string part = rest.substr(start, amp == std::string::npos ? std::string::npos : amp - start);
     if (!part.empty()) {
       const auto eq = part.find('=');
-      t.query.emplace_back(url_decode(part.substr(0, eq)),
-                           eq == std::string::npos ? "" : url_decode(part.substr(eq + 1)));
+      t.query.emplace_back(
+          decode_utf8(part.substr(0, eq), "a query parameter's name"),
+          eq == std::string::npos ? "" : decode_utf8(part.substr(eq + 1), "a query parameter's value"));
     }
     if (amp == std::string::npos) break;
     start = amp + 1;

@@ -4,6 +4,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace aspectlab::server {
@@ -27,12 +28,15 @@ struct HttpResponse {
   std::string body;
 };
 
-// Path and decoded query parameters of a target; throws std::invalid_argument on bad escapes.
+// Path and decoded query parameters of a target; throws std::invalid_argument on bad escapes
+// and on escapes that decode to bytes that are not UTF-8.
 struct ParsedTarget {
   std::string path;
   std::vector<std::pair<std::string, std::string>> query;
 };
 ParsedTarget parse_target(const std::string& target);
 std::string url_decode(const std::string& s);
+// Where `s` stops being well-formed UTF-8 (RFC 3629), or nothing when it is.
+std::optional<std::size_t> first_non_utf8(std::string_view s);
 
 }  // namespace aspectlab::server

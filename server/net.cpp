@@ -17,6 +17,7 @@
 #include "server/channel_hub.hpp"
 #include "server/foxglove.hpp"
 #include "server/problem.hpp"
+#include "server/wire_json.hpp"
 
 namespace aspectlab::server {
 
@@ -73,8 +74,8 @@ class WsSession final : public WsClient, public std::enable_shared_from_this<WsS
     if (ec) return;
     static std::atomic<int> sessions{0};
     session_id_ = "ws-" + std::to_string(++sessions);
-    enqueue({foxglove::server_info(session_id_).dump(), false, false, 0});
-    enqueue({foxglove::advertise(hub_.channels()).dump(), false, false, 0});
+    enqueue({wire_json(foxglove::server_info(session_id_)), false, false, 0});
+    enqueue({wire_json(foxglove::advertise(hub_.channels())), false, false, 0});
     do_read();
   }
 
@@ -108,7 +109,7 @@ class WsSession final : public WsClient, public std::enable_shared_from_this<WsS
   }
 
   void status(foxglove::StatusLevel level, const std::string& msg) {
-    enqueue({foxglove::status(level, msg).dump(), false, false, 0});
+    enqueue({wire_json(foxglove::status(level, msg)), false, false, 0});
   }
 
   // Runs on the session's strand.
@@ -119,11 +120,10 @@ class WsSession final : public WsClient, public std::enable_shared_from_this<WsS
       const auto now = std::chrono::steady_clock::now();
       if (now - last_drop_notice_ > std::chrono::seconds(1)) {  // tell the client, at most once a second
         last_drop_notice_ = now;
-        queue_.push({foxglove::status(foxglove::StatusLevel::Warning,
-                                      "slow connection: dropped " + std::to_string(dropped_) +
-                                          " stale messages so far (only the newest /belief is kept)",
-                                      "dropped-messages")
-                         .dump(),
+        queue_.push({wire_json(foxglove::status(foxglove::StatusLevel::Warning,
+                                                "slow connection: dropped " + std::to_string(dropped_) +
+                                                    " stale messages so far (only the newest /belief is kept)",
+                                                "dropped-messages")),
                      false, false, 0},
                     writing_);
       }

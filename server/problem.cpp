@@ -1,4 +1,5 @@
 #include "server/problem.hpp"
+#include "server/wire_json.hpp"
 
 namespace aspectlab::server {
 
@@ -51,7 +52,7 @@ HttpResponse problem_response(const ApiError& e, const std::string& instance) {
   HttpResponse r;
   r.status = e.status();
   r.content_type = "application/problem+json";
-  r.body = problem_json(e.status(), e.code(), e.what(), e.pointer(), instance).dump();
+  r.body = wire_json(problem_json(e.status(), e.code(), e.what(), e.pointer(), instance));
   return r;
 }
 

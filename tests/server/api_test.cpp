@@ -329,6 +329,22 @@ TEST_F(Api, UnknownIdsAreNotFound) {
   expect_problem(http(port(), "GET", "/api/v1/nothing"), 404, "not_found");
 }
 
+// Decoded paths and parameters go into problem+json and SQL: bytes that are not UTF-8 are a
+// 400 that says where, never a crash; UTF-8 that is well formed is served as any other text.
+TEST_F(Api, EscapesThatDecodeToBytesThatAreNotUtf8AreABadRequest) {
+  for (const char* target : {"/api/v1/tasks/%ff", "/api/v1/tasks/%C0%AF", "/api/v1/trials/%ED%A0%80",
+                             "/api/v1/trials?planner=%F4%90%80%80", "/api/v1/trials?%E2%82=1", "/%ff.js"}) {
+    SCOPED_TRACE(target);
+    const HttpResult r = http(port(), "GET", target);
+    expect_problem(r, 400, "bad_request");
+    EXPECT_NE(json::parse(r.body)["detail"].get<std::string>().find("is not UTF-8"), std::string::npos) << r.body;
+  }
+  const HttpResult e = http(port(), "GET", "/api/v1/tasks/%C3%A9");
+  expect_problem(e, 404, "not_found");
+  EXPECT_EQ(json::parse(e.body)["instance"], "/api/v1/tasks/\u00e9");
+  EXPECT_EQ(http(port(), "GET", "/healthz").status, 200);
+}
+
 TEST_F(Api, WrongMethodsAreRefusedWithAllow) {
   const HttpResult r = http(port(), "DELETE", "/api/v1/trials");
   expect_problem(r, 405, "method_not_allowed");
