@@ -62,6 +62,7 @@ set(ASPECTLAB_TEST_LIBS aspectlab::server Boost::headers Threads::Threads)
 aspectlab_test(server_tests
   server/test_client.cpp
   server/api_test.cpp
+  server/api_fuzz_test.cpp
   server/websocket_test.cpp
   server/send_queue_test.cpp
   server/openapi_test.cpp
