@@ -140,18 +140,46 @@ std::size_t LowerBound::bytes() const {
   return b + cache_.bytes();
 }
 
+QTable mdp_upper_bound(const Pomdp& m, double seconds_budget) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const int S = m.num_states, A = m.num_actions;
+  const double g = m.discount;
+  // Q(s,a) = R(s,a) + γ Σ_s' T(s'|s,a) max_a' Q(s',a'), down from R_max / (1-γ) and in place:
+  // the operator is monotone and the start lies above its fixed point, so every iterate does.
+  QTable Q = QTable::Constant(S, A, m.R.maxCoeff() / (1.0 - g));
+  const auto terminal = m.terminal_states();
+  for (int s = 0; s < S; ++s)
+    if (terminal[std::size_t(s)]) Q.row(s).setZero();
+  Eigen::VectorXd best_of = Q.rowwise().maxCoeff();
+  for (int it = 0; it < 100000 && elapsed(t0) < seconds_budget; ++it) {
+    double change = 0;
+    for (int s = 0; s < S; ++s) {
+      for (int a = 0; a < A; ++a) {
+        const SparseMatrix& T = m.T[std::size_t(a)];
+        double future = 0;
+        for (int k = T.row_begin(s); k < T.row_end(s); ++k)
+          future += T.value[std::size_t(k)] * best_of[T.index[std::size_t(k)]];
+        const double updated = m.R(s, a) + g * future;
+        change = std::max(change, std::abs(updated - Q(s, a)));
+        Q(s, a) = updated;
+      }
+      best_of[s] = Q.row(s).maxCoeff();
+    }
+    if (change < 1e-9 * (1.0 + Q.cwiseAbs().maxCoeff())) break;
+  }
+  return Q;
+}
+
 void UpperBound::init_fib(const Pomdp& m, double budget) {
   const auto t0 = std::chrono::steady_clock::now();
   const int S = m.num_states, A = m.num_actions;
   const double g = m.discount;
-  // Fast informed bound: Q(s,a) = R(s,a) + γ Σ_o max_a' Σ_s' T(s'|s,a) O(o|s',a) Q(s',a'),
-  // iterated down from R_max / (1-γ); every iterate is an upper bound.
-  const double rmax = m.R.maxCoeff();
-  Eigen::MatrixXd Q = Eigen::MatrixXd::Constant(S, A, rmax / (1.0 - g));
-  const auto terminal = m.terminal_states();
-  for (int s = 0; s < S; ++s)
-    if (terminal[std::size_t(s)]) Q.row(s).setZero();
-  Eigen::MatrixXd next(S, A);
+  // FIB falls from the MDP bound instead of from R_max / (1-γ): an MDP sweep costs |O|·|A|
+  // times less than a FIB sweep, and the long fall is most of FIB's time when γ is near 1
+  // (aloha: 0.999). FIB's operator is monotone with Q_FIB <= Q_MDP, so every iterate, partly
+  // updated or not (in place, Gauss-Seidel), stays above Q_FIB and hence is an upper bound.
+  QTable Q = mdp_upper_bound(m, budget / 4);
+  // The fast informed bound, Q(s,a) = R(s,a) + γ Σ_o max_a' Σ_s' T(s'|s,a) O(o|s',a) Q(s',a').
   std::vector<double> acc(std::size_t(m.num_observations) * std::size_t(A), 0.0);
   std::vector<int> seen;
   for (int it = 0; it < 100000; ++it) {
@@ -164,6 +192,7 @@ void UpperBound::init_fib(const Pomdp& m, double budget) {
         for (int k = T.row_begin(s); k < T.row_end(s); ++k) {
           const int sp = T.index[std::size_t(k)];
           const double t = T.value[std::size_t(k)];
+          const double* q = &Q(sp, 0);
           for (int j = Z.row_begin(sp); j < Z.row_end(sp); ++j) {
             const int o = Z.index[std::size_t(j)];
             double* row = &acc[std::size_t(o) * std::size_t(A)];
@@ -171,7 +200,7 @@ void UpperBound::init_fib(const Pomdp& m, double budget) {
             for (int x : seen) fresh = fresh && x != o;
             if (fresh) seen.push_back(o);
             const double w = t * Z.value[std::size_t(j)];
-            for (int ap = 0; ap < A; ++ap) row[ap] += w * Q(sp, ap);
+            for (int ap = 0; ap < A; ++ap) row[ap] += w * q[ap];
           }
         }
         double future = 0;
@@ -184,11 +213,11 @@ void UpperBound::init_fib(const Pomdp& m, double budget) {
           }
           future += best;
         }
-        next(s, a) = m.R(s, a) + g * future;
-        change = std::max(change, std::abs(next(s, a) - Q(s, a)));
+        const double updated = m.R(s, a) + g * future;
+        change = std::max(change, std::abs(updated - Q(s, a)));
+        Q(s, a) = updated;
       }
     }
-    Q.swap(next);
     if (change < 1e-9 * (1.0 + Q.cwiseAbs().maxCoeff()) || elapsed(t0) > budget) break;
   }
   corner_ = Q.rowwise().maxCoeff();

@@ -1,8 +1,9 @@
 // The two value-function bounds HSVI keeps (Smith & Simmons 2004, 2005):
 //  - LowerBound: a set of alpha vectors, V_lo(b) = max_i b·α_i, initialised from the blind
 //    policies (always doing one action);
-//  - UpperBound: state ("corner") values from the fast informed bound and a set of belief
-//    points, interpolated with the sawtooth approximation
+//  - UpperBound: state ("corner") values from the fast informed bound (iterated down from the
+//    cheaper MDP bound, updated in place) and a set of belief points, interpolated with the
+//    sawtooth approximation
 //      V_up(b) = c·b + min_i ratio_i(b) (v_i - c·b_i),  ratio_i(b) = min_{s∈b_i} b(s)/b_i(s).
 // Both remember what they said at beliefs met before (a BeliefCache) and, asked again, try only
 // the vectors or points added since: the same answer, computed from what changed.
@@ -51,6 +52,13 @@ class LowerBound {
   mutable BeliefCache<Best> cache_;
   std::uint32_t epoch_ = 1;  // bumped when vectors are dropped: the indices change
 };
+
+// Q(s,a) with the actions of a state side by side.
+using QTable = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+
+// The MDP bound Q_MDP (the value if the state were seen), iterated down from R_max / (1-γ) for at
+// most the budget: an upper bound on Q* at every iterate, and the start of FIB's iteration.
+QTable mdp_upper_bound(const Pomdp& m, double seconds_budget);
 
 class UpperBound {
  public:

@@ -177,6 +177,61 @@ TEST(UpperBound, AValueMetBeforeIsTheFullSawtoothAfterLaterChanges) {
   for (const SparseVector& q : queries) EXPECT_NEAR(met.value(q), fresh.value(q), 1e-12);
 }
 
+// The MDP bound's and FIB's fixed points, by the textbook iteration (Jacobi, from R_max / (1-γ)),
+// to check the faster route of mdp_upper_bound and UpperBound::init_fib (in place, FIB started
+// from the MDP bound) against.
+Eigen::MatrixXd q_by_the_book(const Pomdp& m, bool informed) {
+  const int S = m.num_states, A = m.num_actions, O = m.num_observations;
+  Eigen::MatrixXd Q = Eigen::MatrixXd::Constant(S, A, m.R.maxCoeff() / (1 - m.discount));
+  for (int it = 0; it < 5000; ++it) {
+    Eigen::MatrixXd next(S, A);
+    for (int s = 0; s < S; ++s)
+      for (int a = 0; a < A; ++a) {
+        double future = 0;
+        if (informed) {
+          for (int o = 0; o < O; ++o) {
+            double best = -1e300;
+            for (int ap = 0; ap < A; ++ap) {
+              double v = 0;
+              for (int sp = 0; sp < S; ++sp)
+                v += m.T[std::size_t(a)].at(s, sp) * m.Z[std::size_t(a)].at(sp, o) * Q(sp, ap);
+              best = std::max(best, v);
+            }
+            future += best;
+          }
+        } else {
+          for (int sp = 0; sp < S; ++sp) future += m.T[std::size_t(a)].at(s, sp) * Q.row(sp).maxCoeff();
+        }
+        next(s, a) = m.R(s, a) + m.discount * future;
+      }
+    Q = next;
+  }
+  return Q;
+}
+
+TEST(UpperBound, StartsFromTheMdpBoundAndEndsAtTheFastInformedBound) {
+  for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+    SCOPED_TRACE(seed);
+    const Pomdp m = random_pomdp(seed, 6, 3, 2, 0.95);
+    const Eigen::MatrixXd mdp = q_by_the_book(m, false), fib = q_by_the_book(m, true);
+    const QTable start = mdp_upper_bound(m, 10.0);
+    UpperBound converged, stopped;
+    converged.init_fib(m, 10.0);
+    stopped.init_fib(m, 0.0);  // one FIB sweep from R_max / (1-γ), no MDP bound first
+    for (int s = 0; s < m.num_states; ++s) {
+      for (int a = 0; a < m.num_actions; ++a) {
+        EXPECT_NEAR(start(s, a), mdp(s, a), 1e-6 * (1 + std::abs(mdp(s, a))));
+        EXPECT_GE(start(s, a), fib(s, a) - 1e-9);  // so FIB may start there
+      }
+      const double corner = fib.row(s).maxCoeff();
+      EXPECT_NEAR(converged.corners()[s], corner, 1e-6 * (1 + std::abs(corner)));
+      EXPECT_GE(stopped.corners()[s], corner - 1e-9);
+      EXPECT_GT(stopped.corners()[s], converged.corners()[s] + 1e-3);  // it really stopped early
+    }
+    EXPECT_GT((start - fib).maxCoeff(), 1e-3);  // the MDP bound is the looser of the two here
+  }
+}
+
 // The lower bound keeps the best vector at beliefs met before and tries only vectors added
 // since; after adds, prunes and drops of the oldest it must still give the first maximum
 // over the vectors it holds, as a policy that never met the beliefs would.
