@@ -3,13 +3,13 @@
 # one core each, so a change is measured against what it changes under the same load. Prints a
 # markdown table (bounds at 1 s, 10 s, 30 s and SECONDS; when SARSOP's lower bounds were reached).
 #   bench/run_pomdp_ab.sh OLD_BINARY NEW_BINARY [SECONDS=120] [ALGORITHM=hsvi2-mixed] FILE...
-# (FILE: a name under ../shared/benchmarks/pomdp or a path.)
+# (FILE: a path, or a name among the shared benchmark files.)
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 (($# >= 3)) || { sed -n '2,6p' "$0"; exit 2; }
 old=$1 new=$2 seconds=$3 algorithm=${4:-hsvi2-mixed}
 shift 4 || shift $#
-source "$root/bench/sarsop_figures.sh"  # $sarsop and race_of
+source "$root/bench/pomdp_common.sh"  # pomdp_files_dir, $sarsop and race_of
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 cp "$old" "$tmp/old" && cp "$new" "$tmp/new"  # either may be rebuilt while this runs
@@ -17,7 +17,7 @@ cp "$old" "$tmp/old" && cp "$new" "$tmp/new"  # either may be rebuilt while this
 echo "| problem | build | to gap | 1 s | 10 s | 30 s | ${seconds} s | alpha | peak MiB | SARSOP's lower reached |"
 echo "|---|---|---|---|---|---|---|---|---|---|"
 for f in "$@"; do
-  [[ -e $f ]] || f="$root/../shared/benchmarks/pomdp/$f"
+  [[ -e $f ]] || f="$(pomdp_files_dir)/$f"
   race=$(race_of "$(basename "$f")")
   for b in old new; do
     "$tmp/$b" "$f" --seconds "$seconds" --checkpoints "1,10,30,$seconds" --algorithm "$algorithm" \

@@ -10,7 +10,6 @@ seconds=${1:-120}
 parallel=${2:-2}
 algorithm=${3:-hsvi2-mixed}
 long=${4:-300}
-files="$root/../shared/benchmarks/pomdp"
 out="$root/bench/results/pomdp-$algorithm.md"
 src="${POMDP_BENCH:-$root/build/pomdp_bench}"
 [[ -x $src ]] || { echo "build first: ./lab test (or cmake --build build)"; exit 2; }
@@ -21,7 +20,8 @@ cp "$src" "$bin"
 commit=$(git -C "$root" rev-parse --short HEAD)
 dirty=$(git -C "$root" status --porcelain --untracked-files=no -- core bench | grep -v "bench/results/" || true)
 
-source "$root/bench/sarsop_figures.sh"  # $sarsop and race_of
+source "$root/bench/pomdp_common.sh"  # pomdp_files_dir, $sarsop and race_of
+files=$(pomdp_files_dir)
 
 run() {  # file, seconds, checkpoints -> one table row
   local f=$1 name race exact

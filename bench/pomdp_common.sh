@@ -1,5 +1,18 @@
-# Sourced by the POMDP bench scripts: SARSOP's figures on the shared files, and the --race
-# argument pomdp_bench takes to time when a solver first reaches them.
+# Sourced by the POMDP bench scripts (with $root set): where the shared benchmark files are,
+# SARSOP's figures on them, and the --race argument pomdp_bench takes to time when a solver
+# first reaches those.
+
+# $ASPECTLAB_SHARED, next to the checkout, or next to the local repository it was cloned from
+# (as tests/CMakeLists.txt looks).
+pomdp_files_dir() {
+  local origin candidate
+  origin=$(git -C "$root" remote get-url origin 2>/dev/null || true)
+  for candidate in "${ASPECTLAB_SHARED:-}" "$root/../shared" ${origin:+"$origin/../shared"}; do
+    [[ -n $candidate && -d $candidate/benchmarks/pomdp ]] && { (cd "$candidate/benchmarks/pomdp" && pwd); return; }
+  done
+  echo "no shared POMDP benchmarks found (set ASPECTLAB_SHARED to the directory holding benchmarks/pomdp)" >&2
+  return 1
+}
 # SARSOP 0.96 on a machine of this kind, one core (../shared/benchmarks/pomdp/README.md):
 # file | its times | its lower bounds there | its upper bounds there
 sarsop="cassandra_tiger.95.POMDP|0.01|19.3711|19.3721 (exact)
