@@ -1,6 +1,8 @@
 #include "server/http_types.hpp"
 
+#include <optional>
 #include <stdexcept>
+#include <string_view>
 
 namespace aspectlab::server {
 
@@ -29,6 +31,9 @@ std::string url_decode(const std::string& s) {
   return out;
 }
 
+namespace {
+
+// Where `s` stops being well-formed UTF-8 (RFC 3629), or nothing when it is.
 std::optional<std::size_t> first_non_utf8(std::string_view s) {
   // Well-formed sequences by lead byte (RFC 3629): the length, and the range the second byte may
   // take, which rules out overlong forms, UTF-16 surrogates and code points past U+10FFFF.
@@ -37,16 +42,23 @@ std::optional<std::size_t> first_non_utf8(std::string_view s) {
     std::size_t length;
     unsigned char second_from, second_to;
   };
-  static constexpr Lead kLeads[] = {
-      {0x00, 0x7F, 1, 0x00, 0x00}, {0xC2, 0xDF, 2, 0x80, 0xBF}, {0xE0, 0xE0, 3, 0xA0, 0xBF},
-      {0xE1, 0xEC, 3, 0x80, 0xBF}, {0xED, 0xED, 3, 0x80, 0x9F}, {0xEE, 0xEF, 3, 0x80, 0xBF},
-      {0xF0, 0xF0, 4, 0x90, 0xBF}, {0xF1, 0xF3, 4, 0x80, 0xBF}, {0xF4, 0xF4, 4, 0x80, 0x8F}};
+  static constexpr Lead kLeads[] = {{0xC2, 0xDF, 2, 0x80, 0xBF}, {0xE0, 0xE0, 3, 0xA0, 0xBF},
+                                    {0xE1, 0xEC, 3, 0x80, 0xBF}, {0xED, 0xED, 3, 0x80, 0x9F},
+                                    {0xEE, 0xEF, 3, 0x80, 0xBF}, {0xF0, 0xF0, 4, 0x90, 0xBF},
+                                    {0xF1, 0xF3, 4, 0x80, 0xBF}, {0xF4, 0xF4, 4, 0x80, 0x8F}};
   std::size_t i = 0;
   while (i < s.size()) {
     const auto c = static_cast<unsigned char>(s[i]);
+    if (c < 0x80) {  // ASCII, nearly every byte of a request
+      ++i;
+      continue;
+    }
     const Lead* lead = nullptr;
     for (const Lead& l : kLeads)
-      if (c >= l.from && c <= l.to) lead = &l;
+      if (c >= l.from && c <= l.to) {
+        lead = &l;
+        break;
+      }
     if (!lead || i + lead->length > s.size()) return i;
     for (std::size_t k = 1; k < lead->length; ++k) {
       const auto b = static_cast<unsigned char>(s[i + k]);
@@ -57,8 +69,6 @@ std::optional<std::size_t> first_non_utf8(std::string_view s) {
   }
   return std::nullopt;
 }
-
-namespace {
 
 // Decoded text goes into JSON and SQL: it must be UTF-8.
 std::string decode_utf8(const std::string& s, const char* what) {

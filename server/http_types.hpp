@@ -4,7 +4,6 @@
 #include <map>
 #include <optional>
 #include <string>
-#include <string_view>
 #include <vector>
 
 namespace aspectlab::server {
@@ -36,7 +35,5 @@ struct ParsedTarget {
 };
 ParsedTarget parse_target(const std::string& target);
 std::string url_decode(const std::string& s);
-// Where `s` stops being well-formed UTF-8 (RFC 3629), or nothing when it is.
-std::optional<std::size_t> first_non_utf8(std::string_view s);
 
 }  // namespace aspectlab::server

@@ -12,6 +12,9 @@
 namespace aspectlab::pomdp {
 namespace {
 
+// A value iteration has settled when its last sweep changed no value by more than this.
+bool settled(double change, double largest_value) { return change < 1e-9 * (1.0 + largest_value); }
+
 double elapsed(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
@@ -59,7 +62,7 @@ void LowerBound::init_blind(const Pomdp& m, double budget) {
         change = std::max(change, std::abs(next[s] - alpha[s]));
       }
       alpha.swap(next);
-      if (change < 1e-9 * (1.0 + alpha.cwiseAbs().maxCoeff()) || elapsed(t0) > budget) break;
+      if (settled(change, alpha.cwiseAbs().maxCoeff()) || elapsed(t0) > budget) break;
     }
     policy_.alpha.push_back(to_alpha(alpha));
     policy_.action.push_back(a);
@@ -165,7 +168,7 @@ QTable mdp_upper_bound(const Pomdp& m, double seconds_budget) {
       }
       best_of[s] = Q.row(s).maxCoeff();
     }
-    if (change < 1e-9 * (1.0 + Q.cwiseAbs().maxCoeff())) break;
+    if (settled(change, Q.cwiseAbs().maxCoeff())) break;
   }
   return Q;
 }
@@ -218,7 +221,7 @@ void UpperBound::init_fib(const Pomdp& m, double budget) {
         Q(s, a) = updated;
       }
     }
-    if (change < 1e-9 * (1.0 + Q.cwiseAbs().maxCoeff()) || elapsed(t0) > budget) break;
+    if (settled(change, Q.cwiseAbs().maxCoeff()) || elapsed(t0) > budget) break;
   }
   corner_ = Q.rowwise().maxCoeff();
   points_.clear();

@@ -90,6 +90,11 @@ const liveTasks = new Map<number, { trial: number; steps: Step[]; result: TrialR
 // The bounds a pomdp task's solver reported, by task (the last few tasks only).
 const solverRuns = new Map<number, SolverBounds[]>();
 
+// Maps by task id keep only the newest few tasks (a Map iterates in insertion order).
+function keepNewest<V>(byTask: Map<number, V>, n = 5): void {
+  for (const old of [...byTask.keys()].slice(0, -n)) byTask.delete(old);
+}
+
 function follow(taskId: number): void {
   if (following !== taskId) {
     liveBelief = null;
@@ -242,7 +247,7 @@ function onLive(topic: string, msg: unknown): void {
     if (!t) {
       t = { trial: m.trial_id, steps: [], result: null };
       liveTasks.set(m.task_id, t);
-      for (const old of [...liveTasks.keys()].slice(0, -5)) liveTasks.delete(old);
+      keepNewest(liveTasks);
     }
     if (m.step) t.steps = t.steps.filter((s) => s.index < m.step!.index).concat([m.step]);
     if (m.result) t.result = m.result;
@@ -265,7 +270,7 @@ function recordSolverBounds(t: Task): void {
   if (!run) {
     run = [];
     solverRuns.set(t.id, run);
-    for (const old of [...solverRuns.keys()].slice(0, -5)) solverRuns.delete(old);
+    keepNewest(solverRuns);
   }
   const last = run[run.length - 1];
   if (!last || s.time_s > last.time_s) run.push({ time_s: s.time_s, lower: s.lower, upper: s.upper });
