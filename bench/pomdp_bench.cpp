@@ -85,7 +85,7 @@ int main(int argc, char** argv) {
   bool reported = false;
   double converged_at = -1;
   SolverOptions o;
-  o.timeout_s = seconds;
+  o.stop = aspectlab::Termination::seconds(seconds);
   o.precision = 1e-3;
   set_algorithm(o, algorithm);
   o.progress_interval_s = 0;  // every trial: checkpoints and races are timed to the trial

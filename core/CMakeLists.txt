@@ -17,6 +17,7 @@ add_library(aspectlab_core
   plan/information.cpp
   plan/mi_planner.cpp
   plan/planner_registry.cpp
+  plan/policy_solve.cpp
   plan/object_pomdp.cpp
   plan/pomdp_planner.cpp
   world/model_world.cpp

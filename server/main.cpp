@@ -200,7 +200,11 @@ int main(int argc, char** argv) {
   SolveOptions solve_o;
   auto* solve_cmd = app.add_subcommand("solve", "solve a .pomdp file with HSVI2, printing the bounds as it goes");
   solve_cmd->add_option("file", solve_o.file, "the .pomdp file")->required();
-  solve_cmd->add_option("--timeout", solve_o.timeout_s, "seconds")->check(CLI::PositiveNumber)->capture_default_str();
+  solve_cmd->add_option("--timeout", solve_o.timeout_s, "a deadline in seconds")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  solve_cmd->add_option("--backups", solve_o.backups, "a work budget: stop after this many backups (reproducible)")
+      ->check(CLI::PositiveNumber);
   solve_cmd->add_option("--precision", solve_o.precision, "target gap at the initial belief")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
@@ -210,6 +214,9 @@ int main(int argc, char** argv) {
                    "the time)")
       ->check(CLI::IsMember({"hsvi2", "hsvi2-gap", "hsvi2-mixed"}))
       ->capture_default_str();
+  solve_cmd->add_flag("--closed-policy", solve_o.closed_policy,
+                      "keep every vector a kept one was built from, so acting by the policy earns its lower bound "
+                      "before convergence too (slower)");
   solve_cmd->add_option("--policy-out", solve_o.policy_out, "write the policy (.json, or APPL XML for .policy/.xml)");
   solve_cmd->add_flag("--json", solve_o.json, "print one JSON object at the end");
 

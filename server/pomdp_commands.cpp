@@ -46,7 +46,9 @@ int run_solve(const SolveOptions& o) {
   std::fprintf(table, "%10s %14s %14s %12s %8s %8s %8s\n", "time_s", "lower", "upper", "gap", "|alpha|", "|upper|",
                "trials");
   SolverOptions so;
-  so.timeout_s = o.timeout_s;
+  so.stop = Termination::seconds(o.timeout_s);
+  if (o.backups) so.stop = so.stop.with_work(*o.backups);
+  so.closed_policy = o.closed_policy;
   so.precision = o.precision;
   set_algorithm(so, o.algorithm);
   so.progress = [&](const SolverProgress& p) {

@@ -136,7 +136,7 @@ class LiveSink final : public EventSink {
   void pause() {
     using namespace std::chrono;
     const auto until = steady_clock::now() + milliseconds(delay_ms_);
-    while (steady_clock::now() < until && !ctx_.cancel_flag().load()) std::this_thread::sleep_for(milliseconds(10));
+    while (steady_clock::now() < until && !ctx_.cancelled()) std::this_thread::sleep_for(milliseconds(10));
   }
 
   ChannelHub& hub_;
@@ -164,14 +164,17 @@ TaskBody make_recognize_task(RecognizeRequest req, const Scenario& scenario, db:
            {"solver",
             {{"time_s", p.time_s}, {"lower", p.lower}, {"upper", p.upper}, {"alpha_vectors", p.alpha_vectors}}}});
     };
-    auto planner = make_planner(req.planner, *model, stored_policies(store, model_id, kPolicySolveSeconds, solving));
+    // The solve heeds the task's cancel: a cancelled task stops solving at once, and the episode
+    // below ends before its first action.
+    auto planner = make_planner(req.planner, *model,
+                                stored_policies(store, model_id, {}, Termination().with_cancel(ctx.cancel_token()), solving));
     auto filter = make_filter(req.filter, *model);
     std::unique_ptr<World> world_ptr;
     if (req.world == "sim") {
       sim::SimOptions options;
       options.frame_rate = req.frame_rate;
       options.real_time_factor = req.real_time_factor;
-      options.cancel = &ctx.cancel_flag();
+      options.stop = Termination().with_cancel(ctx.cancel_token());
       if (req.frame_rate > 0)
         options.on_frame = [&hub, task = ctx.id()](const sim::SimFrame& f) {
           const std::uint64_t t = now_ns();
@@ -207,7 +210,7 @@ TaskBody make_recognize_task(RecognizeRequest req, const Scenario& scenario, db:
     EpisodeConfig config;
     config.max_actions = req.max_actions;
     config.recognition_threshold = req.threshold;
-    config.cancel = &ctx.cancel_flag();
+    config.stop = Termination().with_cancel(ctx.cancel_token());
     const EpisodeResult r = run_episode(world, *filter, *planner, sinks, presentation, req.seed, config);
     recorder.finish(r);
 

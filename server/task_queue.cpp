@@ -41,14 +41,14 @@ json TaskInfo::to_json() const {
 struct TaskQueue::Entry {
   TaskInfo info;
   TaskBody body;
-  std::atomic<bool> cancel{false};
+  CancelToken cancel;
 };
 
 class TaskQueue::Context final : public TaskContext {
  public:
   Context(TaskQueue& q, Entry& e) : q_(q), e_(e) {}
   std::int64_t id() const override { return e_.info.id; }
-  const std::atomic<bool>& cancel_flag() const override { return e_.cancel; }
+  const CancelToken& cancel_token() const override { return e_.cancel; }
   void set_trial(std::int64_t t) override {
     {
       std::lock_guard lock(q_.mutex_);
@@ -78,7 +78,7 @@ TaskQueue::~TaskQueue() {
   {
     std::lock_guard lock(mutex_);
     stopping_ = true;
-    for (auto& [id, e] : tasks_) e->cancel = true;
+    for (auto& [id, e] : tasks_) e->cancel.cancel();
   }
   cv_.notify_all();
   for (std::thread& t : workers_) t.join();
@@ -151,7 +151,7 @@ CancelResult TaskQueue::cancel(std::int64_t id) {
         r = CancelResult::Cancelled;
         break;
       case TaskStatus::Running:
-        e->cancel = true;
+        e->cancel.cancel();
         r = CancelResult::Requested;
         break;
       default:

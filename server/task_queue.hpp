@@ -18,6 +18,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/util/termination.hpp"
+
 namespace aspectlab::server {
 
 enum class TaskStatus { Queued, Running, Succeeded, Failed, Cancelled };
@@ -46,7 +48,9 @@ class TaskContext {
  public:
   virtual ~TaskContext() = default;
   virtual std::int64_t id() const = 0;
-  virtual const std::atomic<bool>& cancel_flag() const = 0;
+  // Raised when the task is cancelled (or the server stops): hand it to every loop the task runs.
+  virtual const CancelToken& cancel_token() const = 0;
+  bool cancelled() const { return cancel_token().cancelled(); }
   virtual void set_trial(std::int64_t trial_id) = 0;
   virtual void set_progress(nlohmann::json progress) = 0;
 };

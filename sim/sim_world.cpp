@@ -164,11 +164,13 @@ void SimWorld::tick() {
     stream_frame();
     next_frame_s_ += 1.0 / (options_.frame_rate > 0 ? options_.frame_rate : scene_.camera.frame_rate);
   }
-  if (options_.real_time_factor > 0 && !(options_.cancel && options_.cancel->load())) {
+  if (options_.real_time_factor > 0) {
     const auto due =
         wall_start_ + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                           std::chrono::duration<double>((world_->time() - sim_start_s_) / options_.real_time_factor));
-    std::this_thread::sleep_until(due);
+    // In slices, so a stop is heard within 20 ms however slow the pacing asked for.
+    while (!options_.stop.should_stop() && std::chrono::steady_clock::now() < due)
+      std::this_thread::sleep_until(std::min(due, std::chrono::steady_clock::now() + std::chrono::milliseconds(20)));
   }
 }
 

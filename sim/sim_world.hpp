@@ -18,6 +18,7 @@
 
 #include "core/model/object_model.hpp"
 #include "core/util/rng.hpp"
+#include "core/util/termination.hpp"
 #include "core/world/world.hpp"
 #include "sim/dexter_skills.hpp"
 #include "sim/perception.hpp"
@@ -47,7 +48,7 @@ struct SimOptions {
   std::function<void(const SimFrame&)> on_frame;  // frames while skills run, and at every observation
   double frame_rate = 0;                          // frames per simulated second; 0: the scene camera's
   double real_time_factor = 0;                    // 0: as fast as possible; 1: paced to the wall clock
-  const std::atomic<bool>* cancel = nullptr;      // once set, pacing stops so the skill ends at once
+  Termination stop;  // once it trips (cancel, deadline), pacing stops so the skill ends at once
 };
 
 // Where reset() puts the object; unset fields are drawn from the seed.

@@ -5,7 +5,7 @@
 #include "core/plan/mi_planner.hpp"
 #include "core/plan/pomdp_planner.hpp"
 #include "core/plan/random_planner.hpp"
-#include "core/pomdp/hsvi.hpp"
+#include "core/plan/policy_solve.hpp"
 
 namespace aspectlab {
 
@@ -26,13 +26,7 @@ const std::vector<NamedEntry>& filter_names() {
   return names;
 }
 
-std::shared_ptr<const pomdp::Policy> solve_policy(const ObjectPomdp& task, double timeout_s) {
-  pomdp::SolverOptions o;
-  o.timeout_s = timeout_s;
-  o.precision = 1e-3;
-  pomdp::set_algorithm(o, pomdp::kDefaultAlgorithm);
-  return std::make_shared<const pomdp::Policy>(pomdp::solve_hsvi(task.pomdp(), o).policy);
-}
+std::shared_ptr<const pomdp::Policy> solve_policy(const ObjectPomdp& task) { return solve_task_policy(task).policy; }
 
 bool is_planner(const std::string& name) {
   for (const NamedEntry& e : planner_names())

@@ -24,10 +24,11 @@ namespace pomdp {
 class Policy;
 }
 
-// How a planner that needs a solved policy gets one: by default it is solved here (HSVI2,
-// a few seconds); the server and the CLI pass one that caches policies in the store.
+// How a planner that needs a solved policy gets one: by default it is solved here with the
+// lab's settings (core/plan/policy_solve.hpp); the server and the CLI pass one that caches
+// policies in the store.
 using PolicyProvider = std::function<std::shared_ptr<const pomdp::Policy>(const ObjectModel&, const ObjectPomdp&)>;
-std::shared_ptr<const pomdp::Policy> solve_policy(const ObjectPomdp& task, double timeout_s = 10.0);
+std::shared_ptr<const pomdp::Policy> solve_policy(const ObjectPomdp& task);
 
 // Return nullptr for an unknown name; the caller says where the name came from.
 std::unique_ptr<Planner> make_planner(const std::string& name, const ObjectModel& m, const PolicyProvider& policies = {});

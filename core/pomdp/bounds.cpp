@@ -15,10 +15,6 @@ namespace {
 // A value iteration has settled when its last sweep changed no value by more than this.
 bool settled(double change, double largest_value) { return change < 1e-9 * (1.0 + largest_value); }
 
-double elapsed(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
-
 // min_s a(s) b(s): the dense sawtooth ratio, two lanes at a time where SSE2 is there.
 double min_product(const double* a, const double* b, std::size_t n) {
   double ratio = std::numeric_limits<double>::infinity();
@@ -39,12 +35,12 @@ double min_product(const double* a, const double* b, std::size_t n) {
 
 }  // namespace
 
-void LowerBound::init_blind(const Pomdp& m, double budget) {
-  const auto t0 = std::chrono::steady_clock::now();
+void LowerBound::init_blind(const Pomdp& m, const Termination& stop) {
   const double g = m.discount;
   policy_ = {};
   policy_.num_states = m.num_states;
   witness_.clear();
+  used_.clear();
   ++epoch_;
   for (int a = 0; a < m.num_actions; ++a) {
     // α_a = R(·,a) + γ T_a α_a, from the constant min_s R(s,a) / (1-γ) below it (each
@@ -62,11 +58,12 @@ void LowerBound::init_blind(const Pomdp& m, double budget) {
         change = std::max(change, std::abs(next[s] - alpha[s]));
       }
       alpha.swap(next);
-      if (settled(change, alpha.cwiseAbs().maxCoeff()) || elapsed(t0) > budget) break;
+      if (settled(change, alpha.cwiseAbs().maxCoeff()) || stop.should_stop()) break;
     }
     policy_.alpha.push_back(to_alpha(alpha));
     policy_.action.push_back(a);
     witness_.push_back(SparseVector::from_dense(m.initial));
+    used_.emplace_back();  // built from itself
   }
 }
 
@@ -88,63 +85,78 @@ LowerBound::Best LowerBound::lookup(const SparseVector& b) const {
   return best;
 }
 
-bool LowerBound::add(const Eigen::VectorXd& computed, int action, const SparseVector& witness) {
+bool LowerBound::add(const Eigen::VectorXd& computed, int action, const SparseVector& witness,
+                     std::vector<std::uint32_t> used) {
   AlphaVector alpha = to_alpha(computed);
   if (!policy_.alpha.empty() && witness.dot(alpha) <= value(witness) + 1e-10) return false;
   policy_.alpha.push_back(std::move(alpha));
   policy_.action.push_back(action);
   witness_.push_back(witness);
+  std::sort(used.begin(), used.end());
+  used.erase(std::unique(used.begin(), used.end()), used.end());
+  used_.push_back(std::move(used));
   return true;
+}
+
+void LowerBound::keep_closure(std::vector<char> keep) {
+  // A vector is built only from older ones: one pass from the newest down marks the closure.
+  for (std::size_t i = policy_.size(); closed_ && i-- > 0;)
+    if (keep[i])
+      for (const std::uint32_t j : used_[i]) keep[j] = 1;
+  std::vector<std::uint32_t> renumber(policy_.size(), 0);
+  Policy kept;
+  kept.num_states = policy_.num_states;
+  std::vector<SparseVector> kept_w;
+  std::vector<std::vector<std::uint32_t>> kept_used;
+  for (std::size_t i = 0; i < policy_.size(); ++i) {
+    if (!keep[i]) continue;
+    renumber[i] = std::uint32_t(kept.alpha.size());
+    kept.alpha.push_back(std::move(policy_.alpha[i]));
+    kept.action.push_back(policy_.action[i]);
+    kept_w.push_back(std::move(witness_[i]));
+    std::vector<std::uint32_t> used;
+    for (const std::uint32_t j : used_[i])
+      if (keep[j]) used.push_back(renumber[j]);  // all of them, but after a memory drop
+    kept_used.push_back(std::move(used));
+  }
+  policy_ = std::move(kept);
+  witness_ = std::move(kept_w);
+  used_ = std::move(kept_used);
+  ++epoch_;
 }
 
 void LowerBound::prune(const SparseVector& keep_at) {
   std::vector<char> keep(policy_.size(), 0);
   keep[best(keep_at)] = 1;
   for (const SparseVector& w : witness_) keep[best(w)] = 1;
-  Policy kept;
-  kept.num_states = policy_.num_states;
-  std::vector<SparseVector> kept_w;
-  for (std::size_t i = 0; i < policy_.size(); ++i)
-    if (keep[i]) {
-      kept.alpha.push_back(std::move(policy_.alpha[i]));
-      kept.action.push_back(policy_.action[i]);
-      kept_w.push_back(std::move(witness_[i]));
-    }
-  policy_ = std::move(kept);
-  witness_ = std::move(kept_w);
-  ++epoch_;
+  keep_closure(std::move(keep));
 }
 
 void LowerBound::drop_oldest(std::size_t n, const SparseVector& keep_at) {
   if (policy_.size() <= n) return;
-  const std::size_t keep = best(keep_at);
-  const std::size_t drop = policy_.size() - n;
-  Policy kept;
-  kept.num_states = policy_.num_states;
-  std::vector<SparseVector> kept_w;
-  std::size_t dropped = 0;
-  for (std::size_t i = 0; i < policy_.size(); ++i) {
-    if (dropped < drop && i != keep) {
-      ++dropped;
-      continue;
+  // The closure of the best at keep_at stays; then the newest of the rest, up to n in all.
+  std::vector<char> keep(policy_.size(), 0);
+  keep[best(keep_at)] = 1;
+  for (std::size_t i = policy_.size(); closed_ && i-- > 0;)
+    if (keep[i])
+      for (const std::uint32_t j : used_[i]) keep[j] = 1;
+  std::size_t count = std::size_t(std::count(keep.begin(), keep.end(), 1));
+  for (std::size_t i = policy_.size(); i-- > 0 && count < n;)
+    if (!keep[i]) {
+      keep[i] = 1;
+      ++count;
     }
-    kept.alpha.push_back(std::move(policy_.alpha[i]));
-    kept.action.push_back(policy_.action[i]);
-    kept_w.push_back(std::move(witness_[i]));
-  }
-  policy_ = std::move(kept);
-  witness_ = std::move(kept_w);
-  ++epoch_;
+  keep_closure(std::move(keep));
 }
 
 std::size_t LowerBound::bytes() const {
   std::size_t b = policy_.size() * std::size_t(policy_.num_states) * sizeof(float);
   for (const SparseVector& w : witness_) b += w.size() * (sizeof(int) + sizeof(double));
+  for (const auto& u : used_) b += u.size() * sizeof(std::uint32_t);
   return b + cache_.bytes();
 }
 
-QTable mdp_upper_bound(const Pomdp& m, double seconds_budget) {
-  const auto t0 = std::chrono::steady_clock::now();
+QTable mdp_upper_bound(const Pomdp& m, const Termination& stop) {
   const int S = m.num_states, A = m.num_actions;
   const double g = m.discount;
   // Q(s,a) = R(s,a) + γ Σ_s' T(s'|s,a) max_a' Q(s',a'), down from R_max / (1-γ) and in place:
@@ -154,7 +166,7 @@ QTable mdp_upper_bound(const Pomdp& m, double seconds_budget) {
   for (int s = 0; s < S; ++s)
     if (terminal[std::size_t(s)]) Q.row(s).setZero();
   Eigen::VectorXd best_of = Q.rowwise().maxCoeff();
-  for (int it = 0; it < 100000 && elapsed(t0) < seconds_budget; ++it) {
+  for (int it = 0; it < 100000 && !stop.should_stop(); ++it) {
     double change = 0;
     for (int s = 0; s < S; ++s) {
       for (int a = 0; a < A; ++a) {
@@ -173,21 +185,21 @@ QTable mdp_upper_bound(const Pomdp& m, double seconds_budget) {
   return Q;
 }
 
-void UpperBound::init_fib(const Pomdp& m, double budget) {
-  const auto t0 = std::chrono::steady_clock::now();
+void UpperBound::init_fib(const Pomdp& m, const Termination& stop) {
   const int S = m.num_states, A = m.num_actions;
   const double g = m.discount;
   // FIB falls from the MDP bound instead of from R_max / (1-γ): an MDP sweep costs |O|·|A|
   // times less than a FIB sweep, and the long fall is most of FIB's time when γ is near 1
   // (aloha: 0.999). FIB's operator is monotone with Q_FIB <= Q_MDP, so every iterate, partly
   // updated or not (in place, Gauss-Seidel), stays above Q_FIB and hence is an upper bound.
-  QTable Q = mdp_upper_bound(m, budget / 4);
+  const auto& span = stop.deadline_span_s();
+  QTable Q = mdp_upper_bound(m, span ? stop.with_deadline(*span / 4) : stop);
   // The fast informed bound, Q(s,a) = R(s,a) + γ Σ_o max_a' Σ_s' T(s'|s,a) O(o|s',a) Q(s',a').
   std::vector<double> acc(std::size_t(m.num_observations) * std::size_t(A), 0.0);
   std::vector<int> seen;
   for (int it = 0; it < 100000; ++it) {
     double change = 0;
-    for (int a = 0; a < A; ++a) {
+    for (int a = 0; a < A && !stop.cancelled(); ++a) {  // a sweep cut short is still an upper bound
       const SparseMatrix& T = m.T[std::size_t(a)];
       const SparseMatrix& Z = m.Z[std::size_t(a)];
       for (int s = 0; s < S; ++s) {
@@ -221,7 +233,7 @@ void UpperBound::init_fib(const Pomdp& m, double budget) {
         Q(s, a) = updated;
       }
     }
-    if (settled(change, Q.cwiseAbs().maxCoeff()) || elapsed(t0) > budget) break;
+    if (settled(change, Q.cwiseAbs().maxCoeff()) || stop.should_stop()) break;
   }
   corner_ = Q.rowwise().maxCoeff();
   points_.clear();

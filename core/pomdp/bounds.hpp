@@ -1,6 +1,9 @@
 // The two value-function bounds HSVI keeps (Smith & Simmons 2004, 2005):
 //  - LowerBound: a set of alpha vectors, V_lo(b) = max_i b·α_i, initialised from the blind
-//    policies (always doing one action);
+//    policies (always doing one action). Each vector remembers the vectors its backup used at
+//    the successor beliefs, and pruning keeps those too: then V_lo <= H V_lo holds for the set,
+//    so acting by it earns at least V_lo (a witness-only prune broke this: RockSample[4,4]
+//    after 500 backups claimed 17.92 and its policy earned 7.7);
 //  - UpperBound: state ("corner") values from the fast informed bound (iterated down from the
 //    cheaper MDP bound, updated in place) and a set of belief points, interpolated with the
 //    sawtooth approximation
@@ -15,23 +18,30 @@
 #include "core/pomdp/belief_cache.hpp"
 #include "core/pomdp/policy.hpp"
 #include "core/pomdp/pomdp.hpp"
+#include "core/util/termination.hpp"
 
 namespace aspectlab::pomdp {
 
 class LowerBound {
  public:
-  void init_blind(const Pomdp& m, double seconds_budget);
+  // Iterates each blind policy to its fixed point, or until `stop` (cancel or deadline) trips.
+  void init_blind(const Pomdp& m, const Termination& stop = {});
   // As Policy::value and Policy::best; a belief met before is tried only against newer vectors.
   double value(const SparseVector& b) const { return policy_.alpha.empty() ? 0.0 : lookup(b).value; }
   std::size_t best(const SparseVector& b) const { return lookup(b).index; }
-  // Adds α (created at witness b) unless it adds nothing there.
-  bool add(const Eigen::VectorXd& alpha, int action, const SparseVector& witness);
-  // Drops vectors that are the best at none of the witnesses (plus `keep_at`).
+  // Adds α (created at witness b by a backup that used the vectors `used` at b's successors)
+  // unless it adds nothing there.
+  bool add(const Eigen::VectorXd& alpha, int action, const SparseVector& witness, std::vector<std::uint32_t> used = {});
+  // Drops vectors that are the best at none of the witnesses (plus `keep_at`) and that no kept
+  // vector was built from.
   void prune(const SparseVector& keep_at);
-  // Drops the vectors with the oldest witnesses (never the best at keep_at) until at most n remain.
+  // Drops the oldest vectors until at most n remain, keeping the best at keep_at and whatever a
+  // kept vector was built from (so possibly more than n). Only the memory budget asks for this.
   void drop_oldest(std::size_t n, const SparseVector& keep_at);
   std::size_t bytes() const;
   std::size_t size() const { return policy_.size(); }
+  // false: prune by witnesses only (smaller, but acting by the set may earn less than it claims).
+  void keep_what_vectors_were_built_from(bool on) { closed_ = on; }
   const AlphaVector& alpha(std::size_t i) const { return policy_.alpha[i]; }
   // At the end: no copy of every vector (and nothing cached refers to them any more).
   Policy take_policy() && {
@@ -47,8 +57,13 @@ class LowerBound {
   };
   Best lookup(const SparseVector& b) const;
 
+  // Keeps vectors marked in `keep` and (when closed_) every vector they were built from; renumbers.
+  void keep_closure(std::vector<char> keep);
+  bool closed_ = true;
+
   Policy policy_;
   std::vector<SparseVector> witness_;
+  std::vector<std::vector<std::uint32_t>> used_;  // [i]: the vectors α_i's backup took at its successors
   mutable BeliefCache<Best> cache_;
   std::uint32_t epoch_ = 1;  // bumped when vectors are dropped: the indices change
 };
@@ -56,13 +71,15 @@ class LowerBound {
 // Q(s,a) with the actions of a state side by side.
 using QTable = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
 
-// The MDP bound Q_MDP (the value if the state were seen), iterated down from R_max / (1-γ) for at
-// most the budget: an upper bound on Q* at every iterate, and the start of FIB's iteration.
-QTable mdp_upper_bound(const Pomdp& m, double seconds_budget);
+// The MDP bound Q_MDP (the value if the state were seen), iterated down from R_max / (1-γ) to its
+// fixed point or until `stop` trips: an upper bound on Q* at every iterate, and the start of
+// FIB's iteration.
+QTable mdp_upper_bound(const Pomdp& m, const Termination& stop = {});
 
 class UpperBound {
  public:
-  void init_fib(const Pomdp& m, double seconds_budget);
+  // FIB to its fixed point or until `stop` trips; with a deadline, the MDP bound gets a quarter of it.
+  void init_fib(const Pomdp& m, const Termination& stop = {});
   double value(const SparseVector& b) const;
   void add(const SparseVector& b, double v);  // keeps the smaller value at an existing point
   void prune();                               // drops points the others already imply

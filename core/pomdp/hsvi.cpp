@@ -14,8 +14,10 @@ std::string_view to_string(SolveStatus s) {
   switch (s) {
     case SolveStatus::Converged:
       return "converged";
-    case SolveStatus::Timeout:
-      return "timeout";
+    case SolveStatus::BudgetSpent:
+      return "budget_spent";
+    case SolveStatus::Deadline:
+      return "deadline";
     case SolveStatus::Cancelled:
       return "cancelled";
   }
@@ -48,9 +50,15 @@ class Hsvi {
  public:
   Hsvi(const Pomdp& m, const SolverOptions& o) : m_(m), opt_(o), up_(m), t0_(Clock::now()) {
     b0_ = SparseVector::from_dense(m.initial);
-    const double init_budget = std::max(0.05, 0.2 * o.timeout_s);
-    lo_.init_blind(m, init_budget / 2);
-    hi_.init_fib(m, init_budget / 2);
+    lo_.keep_what_vectors_were_built_from(o.closed_policy);
+    // With a deadline, initialisation gets a fifth of it, half for each bound; either way it
+    // stops at once on cancel.
+    const auto& span = o.stop.deadline_span_s();
+    const auto phase = [&](double share) {
+      return span ? o.stop.without_work().with_deadline(std::max(0.025, share * *span)) : o.stop.without_work();
+    };
+    lo_.init_blind(m, phase(0.1));
+    hi_.init_fib(m, phase(0.1));
     record();
   }
 
@@ -62,24 +70,26 @@ class Hsvi {
         r.status = SolveStatus::Converged;
         break;
       }
-      if (stop_requested()) {
-        r.status = cancelled() ? SolveStatus::Cancelled : SolveStatus::Timeout;
+      if (const StopCause c = opt_.stop.check(p_.backups); c != StopCause::None) {
+        r.status = c == StopCause::Cancelled  ? SolveStatus::Cancelled
+                   : c == StopCause::Deadline ? SolveStatus::Deadline
+                                              : SolveStatus::BudgetSpent;
         break;
       }
       // The trial's target: the final precision, or a fraction of the gap still open at b0 when
       // that is larger, so early trials stay shallow and the bounds tighten sooner.
       // With alternate_trials, plain trials (aiming at the final precision, so deep rewards as in
       // Tag are still found) and gap trials (shallow, tightening the bounds sooner) share the time
-      // equally: the next trial is of the kind that has had less of it.
-      const bool plain = opt_.alternate_trials && plain_time_ < gap_time_;
+      // equally, counted in backups: the next trial is of the kind that has had fewer.
+      const bool plain = opt_.alternate_trials && plain_backups_ < gap_backups_;
       trial_epsilon_ = plain ? opt_.precision : std::max(opt_.precision, opt_.gap_fraction * gap());
-      const double trial_start = elapsed();
+      const long trial_start = p_.backups;
       explore(b0_, 0);
-      (plain ? plain_time_ : gap_time_) += elapsed() - trial_start;
-      if (opt_.corner_sweeps && corner_time_ <= kCornerShare * elapsed()) {
-        const double sweep_start = elapsed();
+      (plain ? plain_backups_ : gap_backups_) += p_.backups - trial_start;
+      if (opt_.corner_sweeps && double(corner_backups_) <= kCornerShare * double(p_.backups)) {
+        const long sweep_start = p_.backups;
         sweep_corners();
-        corner_time_ += elapsed() - sweep_start;
+        corner_backups_ += p_.backups - sweep_start;
       }
       ++p_.trials;
       record();
@@ -103,8 +113,7 @@ class Hsvi {
 
  private:
   double elapsed() const { return std::chrono::duration<double>(Clock::now() - t0_).count(); }
-  bool cancelled() const { return opt_.cancel && opt_.cancel->load(); }
-  bool stop_requested() const { return cancelled() || elapsed() >= opt_.timeout_s; }
+  bool stop_requested() const { return opt_.stop.should_stop(p_.backups); }
   double gap() const { return p_.upper - p_.lower; }
 
   void keep_within_memory() {
@@ -203,15 +212,16 @@ class Hsvi {
       // compute them again for the backup (the same order, so the cached upper values still fit).
       for (auto& v : n.next) std::vector<Successor>().swap(v);
       explore(*pick, depth + 1);
-      // Past the deadline the trial still backs up on its way out (that is where it gains),
-      // but gives up if that would overrun the deadline by more than 5%.
-      if (cancelled() || elapsed() > 1.05 * opt_.timeout_s + 0.1) return;
+      // Past the deadline or the work budget the trial still backs up on its way out (that is
+      // where it gains), but gives up if that would overrun the deadline by more than 5%.
+      if (opt_.stop.cancelled() || opt_.stop.past_deadline(0.05 * opt_.stop.deadline_span_s().value_or(0) + 0.1))
+        return;
       for (int a = 0; a < m_.num_actions; ++a) n.next[std::size_t(a)] = up_.successors(b, a);
     }
     backup(b, n, best_a);
   }
 
-  // Between trials (within a tenth of the time), back up the upper bound at a few corners (the
+  // Between trials (within a tenth of the backups), back up the upper bound at a few corners (the
   // beliefs certain of one state), round robin: the sawtooth interpolates from the corners, so a
   // loose corner (FIB's) keeps every belief near it loose however many points are added there.
   void sweep_corners() {
@@ -227,6 +237,7 @@ class Hsvi {
       double v_up = -std::numeric_limits<double>::infinity();
       for (int a = 0; a < m_.num_actions; ++a) v_up = std::max(v_up, refresh_upper(node, a));
       hi_.add(e, v_up);
+      ++p_.backups;
     }
   }
 
@@ -281,7 +292,9 @@ class Hsvi {
       for (int k = T.row_begin(s); k < T.row_end(s); ++k) v += T.value[std::size_t(k)] * g[T.index[std::size_t(k)]];
       alpha[s] = m_.R(s, best_a) + m_.discount * v;
     }
-    lo_.add(alpha, best_a, b);
+    std::vector<std::uint32_t> used;
+    for (const std::size_t i : choice[std::size_t(best_a)]) used.push_back(std::uint32_t(i));
+    lo_.add(alpha, best_a, b, std::move(used));
   }
 
   const Pomdp& m_;
@@ -294,11 +307,11 @@ class Hsvi {
   SolverProgress p_{0, -std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(), 0, 0, 0, 0};
   double last_report_ = -1e9;
   double trial_epsilon_ = 0;
-  double plain_time_ = 0, gap_time_ = 0;
+  long plain_backups_ = 0, gap_backups_ = 0;
   static constexpr int kCornersPerTrial = 16;
-  static constexpr double kCornerShare = 0.1;  // of the time, at most, for corner sweeps
+  static constexpr double kCornerShare = 0.1;  // of the backups, at most, for corner sweeps
   int next_corner_ = 0;
-  double corner_time_ = 0;
+  long corner_backups_ = 0;
 };
 
 }  // namespace

@@ -3,13 +3,17 @@
 // observation with the largest weighted excess uncertainty
 //   P(o|b,a) · (width(b^{a,o}) - ε γ^{-(t+1)}),
 // with point-based backups of both bounds on the way back. Anytime: it stops at the target
-// gap at b0, at the deadline or when cancelled, and reports progress at a bounded rate.
+// gap at b0 or when its Termination says (a budget of backups, a deadline, a cancel token),
+// and reports progress at a bounded rate. Every choice it makes between kinds of work (plain
+// and gap trials, corner sweeps) is shared by counts of backups, never by time, so a work
+// budget gives the same policy on any machine.
 #pragma once
 #include <atomic>
 #include <functional>
 #include <string>
 
 #include "core/pomdp/bounds.hpp"
+#include "core/util/termination.hpp"
 
 namespace aspectlab::pomdp {
 
@@ -22,9 +26,11 @@ struct SolverProgress {
 };
 
 struct SolverOptions {
-  double timeout_s = 60;
+  // Work counts backups (trial and corner backups alike). The bounds' initialisation is not
+  // counted: it runs to its fixed point, or to a fifth of the deadline when there is one, and
+  // heeds the cancel token between sweeps.
+  Termination stop = Termination::seconds(60);
   double precision = 1e-3;  // target gap at b0
-  const std::atomic<bool>* cancel = nullptr;
   std::function<void(const SolverProgress&)> progress;
   double progress_interval_s = 0.5;
   int max_depth = 2000;
@@ -32,9 +38,15 @@ struct SolverOptions {
   // trials always aim at the final precision.
   double gap_fraction = 0.0;
   bool alternate_trials = false;  // with gap_fraction: half the time goes to plain trials
-  // Between trials, back up the upper bound at corners (a tenth of the time at most): not in
+  // Between trials, back up the upper bound at corners (a tenth of the backups at most): not in
   // Smith & Simmons' HSVI2, so plain "hsvi2" leaves it off.
   bool corner_sweeps = false;
+  // Prune the lower bound's vectors by witnesses only (false: fast; the bound on V* is valid, but
+  // until the solve converges, acting by the policy may earn less than it: RockSample[4,4] after
+  // 500 backups claims 17.92 and earns 7.7), or keep every vector a kept one was built from too
+  // (true: acting by the policy earns at least its lower bound at every instant; the set grows,
+  // about half the backups per second on Hallway). Policies the lab acts by are closed.
+  bool closed_policy = false;
   // The bounds' memory budget: past a third of it the upper bound stops adding points; past
   // two thirds the lower bound drops its oldest vectors. Either way both stay valid bounds.
   double memory_mb = 384;
@@ -46,11 +58,12 @@ struct SolverOptions {
 inline constexpr const char* kDefaultAlgorithm = "hsvi2-mixed";
 void set_algorithm(SolverOptions& o, std::string_view name);
 
-enum class SolveStatus { Converged, Timeout, Cancelled };
+// Why the solve ended: the gap reached the precision, or the termination condition said so.
+enum class SolveStatus { Converged, BudgetSpent, Deadline, Cancelled };
 std::string_view to_string(SolveStatus s);
 
 struct SolveResult {
-  SolveStatus status = SolveStatus::Timeout;
+  SolveStatus status = SolveStatus::BudgetSpent;
   SolverProgress final;
   Policy policy;
 };

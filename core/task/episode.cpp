@@ -14,6 +14,10 @@ std::string_view to_string(StopReason r) {
       return "budget_spent";
     case StopReason::Cancelled:
       return "cancelled";
+    case StopReason::PlannerDone:
+      return "planner_done";
+    case StopReason::Deadline:
+      return "deadline";
   }
   return "?";
 }
@@ -32,6 +36,7 @@ Step make_step(int index, const BeliefFilter& filter, const World& world) {
 EpisodeResult run_episode(World& world, BeliefFilter& filter, Planner& planner, EventSink& sink,
                           const Presentation& presentation, std::uint64_t seed, const EpisodeConfig& config) {
   Rng planner_rng = make_rng(seed, Stream::Planner);
+  planner.begin_episode();
   world.reset(presentation, seed);
   filter.seed(derive_seed(seed, static_cast<std::uint64_t>(Stream::Filter)));
   filter.reset();
@@ -70,12 +75,16 @@ EpisodeResult run_episode(World& world, BeliefFilter& filter, Planner& planner, 
       r.reason = StopReason::BudgetSpent;
       break;
     }
-    if (config.cancel && config.cancel->load()) {
-      r.reason = StopReason::Cancelled;
+    if (const StopCause c = config.stop.check(); c != StopCause::None) {
+      r.reason = c == StopCause::Cancelled ? StopReason::Cancelled : StopReason::Deadline;
       break;
     }
 
     Decision d = planner.select(filter.belief(), planner_rng);
+    if (d.done) {  // nothing left to do (the goal program ran, or no plan reaches the goal)
+      r.reason = StopReason::PlannerDone;
+      break;
+    }
     if (d.recognize) {  // the planner names the object (the POMDP's RECOGNIZE action)
       r.recognized = *d.recognize;
       r.confidence = filter.belief().objects()[Eigen::Index(*d.recognize)];

@@ -1,15 +1,17 @@
 // One recognition episode: the loop of DESIGN.md —
 //   reset → observe → (update belief → select → execute)* → recognise
 // stopping when max_o bel(o) reaches the threshold (or, for a planner that decides recognition
-// itself, when it recognises), when the goal is observed, when the action budget is spent, or
-// when the cancel flag is raised. Each step goes to the event sink as it happens.
+// itself, when it recognises), when the goal is observed, when the planner has nothing left to
+// do, when the action budget is spent, or when the termination condition trips (cancel,
+// deadline). Each step goes to the event sink as it happens. This is the only place a trial
+// steps: recognition, goal, ATG and exploration tasks differ in planner and stop rule only.
 #pragma once
-#include <atomic>
 #include <cstdint>
 
 #include "core/belief/belief_filter.hpp"
 #include "core/plan/planner.hpp"
 #include "core/task/event_sink.hpp"
+#include "core/util/termination.hpp"
 #include "core/world/world.hpp"
 
 namespace aspectlab {
@@ -17,11 +19,11 @@ namespace aspectlab {
 struct EpisodeConfig {
   double recognition_threshold = 0.99;
   int max_actions = 20;
-  const std::atomic<bool>* cancel = nullptr;
+  Termination stop;  // cancel and deadline, checked before every action
   std::optional<Reading> goal;  // stop once an observation contains this reading (Sec. 5.2.1)
 };
 
-enum class StopReason { Recognized, GoalReached, BudgetSpent, Cancelled };
+enum class StopReason { Recognized, GoalReached, PlannerDone, BudgetSpent, Cancelled, Deadline };
 std::string_view to_string(StopReason r);
 
 struct EpisodeResult {

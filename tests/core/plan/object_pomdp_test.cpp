@@ -78,7 +78,7 @@ TEST(PomdpPlanner, TheGoalPolicyMakesTag4Visible) {
   const ObjectModel m = two_boxes();
   const std::size_t tag4 = *m.find_program("TRACK-tag4");
   auto task = std::make_shared<const ObjectPomdp>(ObjectPomdp::goal(m, {tag4, Gamma::Plus, 0.95}));
-  PomdpPlanner planner(task, solve_policy(*task, 10.0));
+  PomdpPlanner planner(task, solve_policy(*task));
   BayesFilter filter(m);
   ModelWorld world(m);
   struct Null final : EventSink {

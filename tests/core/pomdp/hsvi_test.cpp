@@ -2,6 +2,7 @@
 
 #include <filesystem>
 #include <random>
+#include <thread>
 
 #include <gtest/gtest.h>
 
@@ -20,15 +21,16 @@ fs::path benchmarks() { return testing::pomdp_benchmarks(); }
 
 Pomdp tiger() { return parse_pomdp(testing::kTigerPomdp, "tiger.pomdp"); }
 
-SolverOptions quick(double timeout, double precision = 1e-3) {
+// Solves bounded by backups, never by time: the same result on any machine at any load.
+SolverOptions quick(std::int64_t backups, double precision = 1e-3) {
   SolverOptions o;
-  o.timeout_s = timeout;
+  o.stop = Termination::work(backups);
   o.precision = precision;
   return o;
 }
 
 TEST(Hsvi, BracketsTheExactValueOfTiger) {
-  const SolveResult r = solve_hsvi(tiger(), quick(10));
+  const SolveResult r = solve_hsvi(tiger(), quick(200'000));
   EXPECT_EQ(r.status, SolveStatus::Converged);
   EXPECT_LE(r.final.upper - r.final.lower, 1e-3);
   // V*(b0) = 19.3716 ± 0.0005 (SARSOP's and ZMDP's converged bounds agree on [19.3711, 19.3721]).
@@ -41,7 +43,7 @@ TEST(Hsvi, BracketsTheExactValueOfTiger) {
 TEST(UpperBound, ACornerValueLowersTheCornerAndDropsWhatItImplies) {
   const Pomdp m = tiger();
   UpperBound hi;
-  hi.init_fib(m, 1.0);
+  hi.init_fib(m);
   const Eigen::VectorXd fib = hi.corners();
   SparseVector half;
   half.index = {0, 1};
@@ -69,7 +71,7 @@ TEST(Hsvi, ConvergesOnPaintWithFewUpperPointsOnceCornersAreBackedUp) {
   ASPECTLAB_NEEDS_POMDP_BENCHMARKS();
   // Before corners were backed up, paint took 0.51 s here and nearly 1,700 upper points; with
   // them (hsvi2-mixed and hsvi2-gap), 0.01 s and 25. The point count says it without timing.
-  SolverOptions o = quick(10);
+  SolverOptions o = quick(200'000);
   set_algorithm(o, "hsvi2-mixed");
   ASSERT_TRUE(o.corner_sweeps);
   const SolveResult r = solve_hsvi(load_pomdp(benchmarks() / "nova_paint_95.pomdp"), o);
@@ -82,7 +84,7 @@ TEST(Hsvi, ConvergesOnPaintWithFewUpperPointsOnceCornersAreBackedUp) {
 TEST(Hsvi, BoundsNeverLoosenOverTime) {
   ASPECTLAB_NEEDS_POMDP_BENCHMARKS();
   std::vector<SolverProgress> seen;
-  SolverOptions o = quick(3, 1e-6);
+  SolverOptions o = quick(5'000, 1e-6);
   o.progress_interval_s = 0;
   o.progress = [&](const SolverProgress& p) { seen.push_back(p); };
   solve_hsvi(load_pomdp(benchmarks() / "cassandra_4x3.95.POMDP"), o);
@@ -164,8 +166,8 @@ TEST(UpperBound, AValueMetBeforeIsTheFullSawtoothAfterLaterChanges) {
   std::vector<SparseVector> queries;
   for (int i = 0; i < 40; ++i) queries.push_back(random_belief());
   UpperBound met, fresh;
-  met.init_fib(m, 1.0);
-  fresh.init_fib(m, 1.0);
+  met.init_fib(m);
+  fresh.init_fib(m);
   for (int step = 0; step < 300; ++step) {
     SparseVector b = random_belief();
     if (step % 25 == 0) b = SparseVector{{int(rng() % 12)}, {1.0}};
@@ -214,10 +216,10 @@ TEST(UpperBound, StartsFromTheMdpBoundAndEndsAtTheFastInformedBound) {
     SCOPED_TRACE(seed);
     const Pomdp m = random_pomdp(seed, 6, 3, 2, 0.95);
     const Eigen::MatrixXd mdp = q_by_the_book(m, false), fib = q_by_the_book(m, true);
-    const QTable start = mdp_upper_bound(m, 10.0);
+    const QTable start = mdp_upper_bound(m);
     UpperBound converged, stopped;
-    converged.init_fib(m, 10.0);
-    stopped.init_fib(m, 0.0);  // one FIB sweep from R_max / (1-γ), no MDP bound first
+    converged.init_fib(m);
+    stopped.init_fib(m, Termination::seconds(0));  // one FIB sweep from R_max / (1-γ), no MDP bound first
     for (int s = 0; s < m.num_states; ++s) {
       for (int a = 0; a < m.num_actions; ++a) {
         EXPECT_NEAR(start(s, a), mdp(s, a), 1e-6 * (1 + std::abs(mdp(s, a))));
@@ -243,7 +245,7 @@ TEST(LowerBound, ABestMetBeforeIsTheFirstMaximumAfterAddsPrunesAndDrops) {
   std::vector<SparseVector> queries;
   for (int i = 0; i < 30; ++i) queries.push_back(random_sparse_belief(rng, S));
   LowerBound lower;
-  lower.init_blind(m, 1.0);
+  lower.init_blind(m);
   auto expect_first_maximum = [&](const char* after) {
     SCOPED_TRACE(after);
     for (const SparseVector& q : queries) {
@@ -295,7 +297,7 @@ TEST(Hsvi, BracketsExactValuesOfSmallRandomPomdps) {
     // V* lies within the horizon-H value plus what the remaining steps can add or take.
     const double tail = std::pow(m.discount, H) / (1 - m.discount);
     const double lo = vh + tail * m.R.minCoeff(), hi = vh + tail * m.R.maxCoeff();
-    const SolveResult r = solve_hsvi(m, quick(5, 1e-5));
+    const SolveResult r = solve_hsvi(m, quick(200'000, 1e-5));
     EXPECT_EQ(r.status, SolveStatus::Converged);
     EXPECT_LE(r.final.lower, hi + 1e-9);
     EXPECT_GE(r.final.upper, lo - 1e-9);
@@ -306,7 +308,7 @@ TEST(Hsvi, BracketsExactValuesOfSmallRandomPomdps) {
 TEST(Hsvi, RefusesADiscountOfOne) {
   Pomdp m = random_pomdp(1, 2, 2, 2, 1.0);
   try {
-    solve_hsvi(m, quick(1));
+    solve_hsvi(m, quick(1'000));
     FAIL();
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("needs a discount below 1"), std::string::npos);
@@ -315,17 +317,74 @@ TEST(Hsvi, RefusesADiscountOfOne) {
 
 TEST(Hsvi, StopsWhenCancelled) {
   const Pomdp m = random_pomdp(3, 4, 3, 3, 0.99);
-  std::atomic<bool> cancel{true};
-  SolverOptions o = quick(60, 1e-9);
-  o.cancel = &cancel;
+  CancelToken cancel;
+  cancel.cancel();
+  SolverOptions o = quick(100'000'000, 1e-9);
+  o.stop = o.stop.with_cancel(cancel);
   const SolveResult r = solve_hsvi(m, o);
   EXPECT_EQ(r.status, SolveStatus::Cancelled);
-  EXPECT_LT(r.final.time_s, 20);
+  EXPECT_EQ(r.final.backups, 0);  // not one backup after the cancel, initialisation included
   EXPECT_GT(r.policy.size(), 0u);
 }
 
+// A work budget decides what a solve gives: two runs with the same budget agree on every bound
+// and every vector of the policy, whatever else the machine does meanwhile (and whatever the
+// progress callback costs).
+TEST(Hsvi, AWorkBudgetGivesTheSamePolicyEveryRun) {
+  const Pomdp m = random_pomdp(5, 12, 3, 4, 0.95);
+  SolverOptions o = quick(3'000, 1e-9);
+  set_algorithm(o, "hsvi2-mixed");
+  const SolveResult a = solve_hsvi(m, o);
+  long reports = 0;
+  o.progress_interval_s = 0;
+  o.progress = [&](const SolverProgress&) {
+    ++reports;
+    volatile double x = 0;
+    for (int i = 0; i < 20000; ++i) x = x + 1;  // a slow listener does not change the result
+  };
+  const SolveResult b = solve_hsvi(m, o);
+  EXPECT_EQ(a.status, SolveStatus::BudgetSpent);
+  EXPECT_GT(reports, 10);
+  EXPECT_EQ(a.final.backups, b.final.backups);
+  EXPECT_EQ(a.final.lower, b.final.lower);
+  EXPECT_EQ(a.final.upper, b.final.upper);
+  ASSERT_EQ(a.policy.size(), b.policy.size());
+  for (std::size_t i = 0; i < a.policy.size(); ++i) {
+    EXPECT_EQ(a.policy.action[i], b.policy.action[i]);
+    EXPECT_EQ(a.policy.alpha[i], b.policy.alpha[i]);
+  }
+  // and a larger budget is a different (tighter or equal) solve, so the budget is what was used
+  SolverOptions more = quick(6'000, 1e-9);
+  set_algorithm(more, "hsvi2-mixed");
+  const SolveResult c = solve_hsvi(m, more);
+  EXPECT_GT(c.final.backups, a.final.backups);
+  EXPECT_LE(c.final.upper - c.final.lower, a.final.upper - a.final.lower);
+}
+
+// A cancel raised from another thread while the solver works stops it within a backup or an
+// initialisation sweep: well inside 100 ms on this small problem (the bound is generous; what is
+// checked is that the cancel is heeded at all before the huge budget would end the solve).
+TEST(Hsvi, ACancelFromAnotherThreadStopsTheSolve) {
+  const Pomdp m = random_pomdp(3, 30, 4, 4, 0.999);
+  CancelToken cancel;
+  SolverOptions o = quick(1'000'000'000, 1e-12);
+  o.stop = o.stop.with_cancel(cancel);
+  std::atomic<long> backups{0};
+  o.progress_interval_s = 0;
+  o.progress = [&](const SolverProgress& p) { backups = p.backups; };
+  std::thread solver([&] {
+    const SolveResult r = solve_hsvi(m, o);
+    EXPECT_EQ(r.status, SolveStatus::Cancelled);
+  });
+  while (backups.load() < 50) std::this_thread::yield();
+  const auto t0 = std::chrono::steady_clock::now();
+  cancel.cancel();
+  solver.join();
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 2.0);
+}
+
 TEST(Policy, RoundTripsThroughJsonAndApplXml) {
-  const SolveResult r = solve_hsvi(random_pomdp(2, 3, 2, 2, 0.9), quick(2));
+  const SolveResult r = solve_hsvi(random_pomdp(2, 3, 2, 2, 0.9), quick(2'000));
   const Policy& p = r.policy;
   const Policy j = Policy::from_json(p.to_json());
   const Policy x = Policy::from_appl_xml(p.to_appl_xml());
@@ -362,8 +421,9 @@ TEST(Policy, StoredVectorsAreRoundedDownSoTheyStayLowerBounds) {
   }
 }
 
-// On every shared file the tests solve, the simulated value of the policy lies between the
-// bounds (within its confidence interval).
+// On every shared file the tests solve, the simulated value of a closed policy lies between the
+// bounds (within its confidence interval), long before the solve converges. (With witness-only
+// pruning, RockSample[4,4] after 500 backups claimed 17.92 and its policy earned 7.7.)
 TEST(Evaluate, SimulatedValueLiesBetweenTheBounds) {
   ASPECTLAB_NEEDS_POMDP_BENCHMARKS();
   for (const char* name : {"cassandra_tiger.95.POMDP", "cassandra_shuttle.95.POMDP", "cassandra_parr95.95.POMDP",
@@ -371,7 +431,9 @@ TEST(Evaluate, SimulatedValueLiesBetweenTheBounds) {
                            "RockSample_4_4.pomdp", "nova_tiger_grid.pomdp", "sarsop_Hallway.pomdp"}) {
     SCOPED_TRACE(name);
     const Pomdp m = load_pomdp(benchmarks() / name);
-    const SolveResult r = solve_hsvi(m, quick(2));
+    SolverOptions o = quick(500);
+    o.closed_policy = true;  // so acting by the policy earns its lower bound at every instant
+    const SolveResult r = solve_hsvi(m, o);
     const Evaluation e = evaluate_policy(m, r.policy, 2000, 7);
     EXPECT_GE(e.mean_reward + e.ci95, r.final.lower) << "mean " << e.mean_reward << " ± " << e.ci95;
     EXPECT_LE(e.mean_reward - e.ci95, r.final.upper) << "mean " << e.mean_reward << " ± " << e.ci95;

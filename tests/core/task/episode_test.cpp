@@ -76,9 +76,10 @@ TEST(Episode, ACancelFlagStopsItBeforeTheNextAction) {
   BayesFilter filter(m);
   MiPlanner planner(m);
   Recorder sink;
-  std::atomic<bool> cancel{true};
+  CancelToken cancel;
+  cancel.cancel();
   EpisodeConfig c;
-  c.cancel = &cancel;
+  c.stop = Termination().with_cancel(cancel);
   const EpisodeResult r = run_episode(world, filter, planner, sink, {}, 5, c);
   EXPECT_EQ(r.reason, StopReason::Cancelled);
   EXPECT_EQ(r.actions, 0);
