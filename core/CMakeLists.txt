@@ -23,7 +23,6 @@ add_library(aspectlab_core
   world/model_world.cpp
   task/episode.cpp
   task/step_json.cpp
-  task/atg_task.cpp
   experiment/recognition_experiment.cpp
   pomdp/pomdp.cpp
   pomdp/pomdp_format.cpp

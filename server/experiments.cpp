@@ -11,7 +11,7 @@
 #include "core/plan/pomdp_planner.hpp"
 #include "core/pomdp/pomdp_format.hpp"
 #include "core/skills/searchtrack.hpp"
-#include "core/task/atg_task.hpp"
+#include "core/plan/atg_planner.hpp"
 #include "db/trial_recorder.hpp"
 #include "server/catalog.hpp"
 #include "server/model_source.hpp"
@@ -77,9 +77,11 @@ RecordedTrials::RecordedTrials(db::Store* store, const ObjectModel& model,
 TrialHooks RecordedTrials::hooks() {
   TrialHooks h;
   h.begin = [this](int, std::uint64_t seed) -> EventSink& {
-    if (!store_) return null_sink_;
+    actions_.actions.clear();
+    if (!store_) return actions_;
     recorder_ = std::make_unique<db::TrialRecorder>(*store_, model_, row_(seed));
-    return *recorder_;
+    sinks_ = std::make_unique<FanoutSink>(std::vector<EventSink*>{recorder_.get(), &actions_});
+    return *sinks_;
   };
   h.end = [this](int i, const EpisodeResult& r) {
     if (recorder_) recorder_->finish(r);
@@ -194,7 +196,6 @@ int run_box_goal(const BoxGoalOptions& o) {
   EpisodeConfig config;
   config.max_actions = o.max_actions;
   config.goal = Reading{goal.program, goal.gamma};
-  NullSink null_sink;
   const json parameters = {{"goal", o.goal}, {"planner", o.planner},         {"object", o.object}, {"trials", o.trials},
                            {"seed", o.seed}, {"max_actions", o.max_actions}, {"world", o.world},   {"model", o.model}};
   std::optional<std::int64_t> experiment_id;
@@ -202,22 +203,26 @@ int run_box_goal(const BoxGoalOptions& o) {
   int reached = 0;
   long steps_when_reached = 0;
   const int every = std::max(1, o.trials / 10);
-  for (int i = 0; i < o.trials; ++i) {
-    const std::uint64_t seed = trial_seed(o.seed, std::uint64_t(i));
-    std::unique_ptr<db::TrialRecorder> recorder;
-    if (store)
-      recorder = std::make_unique<db::TrialRecorder>(
-          *store, *model, batch_trial(experiment_id, model_id, model->name, o.planner, parameters, seed));
-    EventSink& sink = recorder ? static_cast<EventSink&>(*recorder) : null_sink;
-    const EpisodeResult r = run_episode(world, *filter, *planner, sink, {object, std::nullopt}, seed, config);
-    if (recorder) recorder->finish(r);
+  RecordedTrials recorded(
+      store.get(), *model,
+      [&](std::uint64_t seed) {
+        return batch_trial(experiment_id, model_id, model->name, o.planner, parameters, seed);
+      },
+      [&](int i, const RecognitionSummary&) {
+        if ((i + 1) % every == 0 || i + 1 == o.trials)
+          std::fprintf(stderr, "box-goal: trial %d/%d  success %.3f\n", i + 1, o.trials, double(reached) / (i + 1));
+      });
+  TrialHooks hooks = recorded.hooks();
+  hooks.present = [&](int) { return Presentation{.object = object}; };
+  const auto record = hooks.end;
+  hooks.end = [&](int i, const EpisodeResult& r) {
     if (r.goal_true) {  // observed, and really there: a false detection is not a success
       ++reached;
       steps_when_reached += r.actions;
     }
-    if ((i + 1) % every == 0 || i + 1 == o.trials)
-      std::fprintf(stderr, "box-goal: trial %d/%d  success %.3f\n", i + 1, o.trials, double(reached) / (i + 1));
-  }
+    record(i, r);
+  };
+  run_trials(world, *planner, *filter, o.trials, o.seed, config, hooks);
   json out = {{"trials", o.trials},
               {"success_rate", double(reached) / o.trials},
               {"mean_steps", reached ? double(steps_when_reached) / reached : 0.0},
@@ -244,7 +249,7 @@ json mallet_lift_experiment(const MalletLiftOptions& o, db::Store* store,
   const auto& model = resolved.model;
   const auto lift = model->find_program("LIFT");
   if (!lift) throw std::invalid_argument("--model: '" + model->name + "' has no LIFT program");
-  const Atg atg = build_atg(*model, 0);
+  AtgPlanner planner(*model, *lift);
   sim::SimWorld world(sim::load_scene(scene_file(o.data_dir, o.scene)), *model);
   auto filter = make_filter(o.filter, *model);
   if (!filter) throw std::invalid_argument("unknown filter '" + o.filter + "'");
@@ -253,52 +258,42 @@ json mallet_lift_experiment(const MalletLiftOptions& o, db::Store* store,
   const json parameters = {
       {"seed", o.seed}, {"model", o.model}, {"scene", o.scene}, {"filter", o.filter}, {"world", "sim"}};
   if (store) experiment_id = store->begin_experiment("mallet-lift", parameters);
-  struct Presentation_ {
-    std::string name, region;
-    std::size_t orientation;
-  };
-  const std::vector<Presentation_> presentations{{"in-reach", "in-reach", 0},
-                                                 {"handle-out-of-reach", "handle-out-of-reach", 1}};
+  // Figs. 3.4 and 3.5: the mallet in reach, then with its handle out of reach.
+  const std::vector<std::pair<std::string, Presentation>> presentations{
+      {"in-reach", {.object = 0, .region = "in-reach", .orientation = 0}},
+      {"handle-out-of-reach", {.object = 0, .region = "handle-out-of-reach", .orientation = 1}}};
   json runs = json::array();
-  int index = 0;
-  for (const auto& p : presentations) {
-    const std::uint64_t seed = trial_seed(o.seed, std::uint64_t(index++));
-    world.reset({std::size_t(0), std::nullopt}, seed, {p.region, p.orientation});
-    NullSink null_sink;
-    std::unique_ptr<db::TrialRecorder> recorder;
+  RecordedTrials recorded(store, *model, [&](std::uint64_t seed) {
     json trial_parameters = parameters;
-    trial_parameters["presentation"] = p.name;
-    if (store)
-      recorder = std::make_unique<db::TrialRecorder>(
-          *store, *model, batch_trial(experiment_id, model_id, model->name, "atg", trial_parameters, seed));
-    EventSink& sink = recorder ? static_cast<EventSink&>(*recorder) : null_sink;
-    filter->seed(derive_seed(seed, static_cast<std::uint64_t>(Stream::Filter)));
-    const AtgTaskResult r = run_atg_task(world, *filter, *model, atg, *lift, sink);
-    json plan = json::array(), believed = json::array();
-    for (const std::size_t a : r.executed) plan.push_back(model->programs[a].name);
-    for (const auto& b : r.believed) believed.push_back(b);
-    const bool lifted = r.goal_observed && world.last_skill().name == "LIFT" &&
+    trial_parameters["presentation"] = presentations[runs.size()].first;
+    return batch_trial(experiment_id, model_id, model->name, "atg", trial_parameters, seed);
+  });
+  TrialHooks hooks = recorded.hooks();
+  hooks.present = [&](int i) { return presentations[std::size_t(i)].second; };
+  const auto record = hooks.end;
+  hooks.end = [&](int i, const EpisodeResult& r) {
+    json plan = json::array();
+    for (const std::size_t a : recorded.actions()) plan.push_back(model->programs[a].name);
+    // Lifted: LIFT read '+' and the world agrees (the skill converged with the mallet off the table).
+    const bool lifted = r.goal_reached && world.last_skill().name == "LIFT" &&
                         world.last_skill().state == control::ControllerState::Converged;
-    runs.push_back({{"presentation", p.name},
+    runs.push_back({{"presentation", presentations[std::size_t(i)].first},
                     {"plan", plan},
                     {"lifted", lifted},
-                    {"replans", r.replans},
-                    {"believed_aspects", believed},
-                    {"seed", seed},
+                    {"replans", planner.replans()},
+                    {"believed_aspects", planner.believed()},
+                    {"seed", trial_seed(o.seed, std::uint64_t(i))},
+                    {"stop", to_string(r.reason)},
                     {"last_skill", world.last_skill().reason}});
-    if (recorder) {
-      EpisodeResult er;
-      er.truth = er.recognized = 0;
-      er.correct = true;
-      er.confidence = 1;
-      er.actions = int(r.executed.size());
-      er.reason = lifted ? StopReason::GoalReached : StopReason::BudgetSpent;
-      er.goal_reached = r.goal_observed;
-      er.goal_true = lifted;
-      recorder->finish(er);
-    }
+    EpisodeResult scored = r;
+    scored.goal_true = lifted;
+    record(i, scored);
     if (progress) progress(runs.back());
-  }
+  };
+  EpisodeConfig config;
+  config.max_actions = 12;
+  config.goal = Reading{*lift, Gamma::Plus};
+  run_trials(world, planner, *filter, int(presentations.size()), o.seed, config, hooks);
   json out = {{"experiment", "mallet-lift"}, {"seed", o.seed}, {"runs", runs}};
   finish_experiment(store, experiment_id, out);
   return out;

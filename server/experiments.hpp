@@ -36,16 +36,25 @@ void finish_experiment(db::Store* store, std::optional<std::int64_t> experiment_
 class RecordedTrials {
  public:
   RecordedTrials(db::Store* store, const ObjectModel& model, std::function<db::NewTrial(std::uint64_t)> row,
-                 std::function<void(int index, const RecognitionSummary& so_far)> after);
+                 std::function<void(int index, const RecognitionSummary& so_far)> after = {});
   TrialHooks hooks();
+  // The actions of the trial now running (or last run), in order.
+  const std::vector<std::size_t>& actions() const { return actions_.actions; }
 
  private:
+  struct ActionLog final : EventSink {
+    std::vector<std::size_t> actions;
+    void on_step(const Step& s) override {
+      if (s.action) actions.push_back(*s.action);
+    }
+  };
   db::Store* store_;
   const ObjectModel& model_;
   std::function<db::NewTrial(std::uint64_t)> row_;
   std::function<void(int, const RecognitionSummary&)> after_;
-  NullSink null_sink_;
+  ActionLog actions_;
   std::unique_ptr<db::TrialRecorder> recorder_;
+  std::unique_ptr<FanoutSink> sinks_;
   RecognitionSummary running_;
 };
 

@@ -6,7 +6,10 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/belief/no_belief.hpp"
+#include "core/experiment/recognition_experiment.hpp"
 #include "core/model/aspect_learning.hpp"
+#include "core/plan/random_planner.hpp"
 #include "core/model/model_json.hpp"
 #include "db/store.hpp"
 #include "server/worlds.hpp"
@@ -24,28 +27,41 @@ int run_learn(const LearnOptions& o) {
   std::vector<std::size_t> manual;
   for (std::size_t j = 0; j < skeleton.programs.size(); ++j)
     if (skeleton.programs[j].kind == ProgramKind::Manual) manual.push_back(j);
-  Rng rng(derive_seed(o.seed, 41));
-  std::vector<InteractionRecord> records;
-  const auto record = [&](const Observation& z, std::size_t object, int episode, std::optional<std::size_t> action) {
-    InteractionRecord r;
-    r.object = object;
-    r.episode = episode;
-    r.action = action;
-    r.gamma.assign(skeleton.programs.size(), -1);
-    for (const Reading& reading : z.readings) r.gamma[reading.program] = reading.gamma == Gamma::Plus ? 1 : 0;
-    records.push_back(std::move(r));
-  };
-  for (int e = 0; e < o.episodes; ++e) {
-    const std::size_t object = std::size_t(e) % skeleton.objects.size();
-    world.reset({object, std::nullopt}, trial_seed(o.seed, std::uint64_t(e)));
-    record(world.observe(), object, e, std::nullopt);
-    for (int k = 0; k < o.steps; ++k) {
-      const std::size_t a = manual[std::uniform_int_distribution<std::size_t>(0, manual.size() - 1)(rng)];
-      record(world.execute(a), object, e, a);
+  // Exploration through the one loop: random manual programs, no model to believe anything
+  // with, every observation recorded with the object shown (the label) and the action before it.
+  RandomPlanner explore = RandomPlanner::exploring(skeleton.num_actions(), manual);
+  NoBelief no_belief(skeleton.objects.size());
+  struct Recorder final : EventSink {
+    std::vector<InteractionRecord> records;
+    std::size_t programs = 0, object = 0;
+    int episode = 0;
+    void on_step(const Step& s) override {
+      InteractionRecord r;
+      r.object = object;
+      r.episode = episode;
+      r.action = s.action;
+      r.gamma.assign(programs, -1);
+      for (const Reading& reading : s.observation.readings)
+        r.gamma[reading.program] = reading.gamma == Gamma::Plus ? 1 : 0;
+      records.push_back(std::move(r));
     }
+  } recorder;
+  recorder.programs = skeleton.programs.size();
+  TrialHooks hooks;
+  hooks.present = [&](int e) {
+    recorder.episode = e;
+    recorder.object = std::size_t(e) % skeleton.objects.size();
+    return Presentation{.object = recorder.object};
+  };
+  hooks.begin = [&](int, std::uint64_t) -> EventSink& { return recorder; };
+  hooks.end = [&](int e, const EpisodeResult&) {
     if ((e + 1) % 10 == 0 || e + 1 == o.episodes)
-      std::fprintf(stderr, "learn: episode %d/%d, %zu observations\n", e + 1, o.episodes, records.size());
-  }
+      std::fprintf(stderr, "learn: episode %d/%d, %zu observations\n", e + 1, o.episodes, recorder.records.size());
+  };
+  EpisodeConfig config;
+  config.max_actions = o.steps;
+  run_trials(world, explore, no_belief, o.episodes, o.seed, config, hooks);
+  const std::vector<InteractionRecord>& records = recorder.records;
   AspectLearningOptions lo;
   lo.seed = o.seed;
   lo.progress = [](const std::string& s) { std::fprintf(stderr, "learn: %s\n", s.c_str()); };

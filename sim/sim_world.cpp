@@ -70,12 +70,12 @@ SimWorld::~SimWorld() = default;
 
 void SimWorld::build(std::uint64_t seed) {
   robot_.reset();
-  world_ = std::make_unique<PhysicsWorld>(derive_seed(seed, 17), scene_.step_s, scene_.gravity);
+  world_ = std::make_unique<PhysicsWorld>(stream_seed(seed, Stream::Physics), scene_.step_s, scene_.gravity);
   world_->add_table(scene_.table);
   robot_ = std::make_unique<Robot>(*world_, *scene_.robot, kRobotGroup);
 }
 
-void SimWorld::place(Rng& rng, const SimPlacement& where) {
+void SimWorld::place(Rng& rng, const Presentation& where) {
   const ObjectSpec& spec = scene_.object(model_.objects[object_].name);
   const auto& regions = scene_.placement.regions;
   auto it = regions.begin();
@@ -102,14 +102,14 @@ void SimWorld::place(Rng& rng, const SimPlacement& where) {
   body_ = world_->add_body(spec.parts, pose);
 }
 
-void SimWorld::reset(const Presentation& p, std::uint64_t seed, const SimPlacement& where) {
+void SimWorld::reset(const Presentation& p, std::uint64_t seed) {
   Rng rng = make_rng(seed, Stream::World);
   object_ = p.object ? *p.object : std::uniform_int_distribution<std::size_t>(0, model_.objects.size() - 1)(rng);
   if (object_ >= model_.objects.size()) throw std::out_of_range("no object " + std::to_string(object_));
   // A requested aspect: draw placements until one shows it.
   for (int attempt = 0;; ++attempt) {
     build(seed + std::uint64_t(attempt));
-    place(rng, where);
+    place(rng, p);
     const ObjectSpec& spec = scene_.object(model_.objects[object_].name);
     Rig rig{scene_, *world_, *robot_, body_, spec, {}};
     settle(rig, 1.0);
@@ -118,9 +118,9 @@ void SimWorld::reset(const Presentation& p, std::uint64_t seed, const SimPlaceme
       throw std::runtime_error("no placement in scene " + scene_.name + " shows aspect " +
                                model_.aspects[*p.aspect].name);
   }
-  frame_counter_ = derive_seed(seed, 23);
-  stream_counter_ = derive_seed(seed, 29);
-  program_rng_ = Rng(derive_seed(seed, 37));
+  frame_counter_ = stream_seed(seed, Stream::ObservedFrames);
+  stream_counter_ = stream_seed(seed, Stream::WatchedFrames);
+  program_rng_ = make_rng(seed, Stream::Programs);
   dexter_ = {};
   renderer_.camera().set_pan_tilt(0, 0);
   next_frame_s_ = world_->time();

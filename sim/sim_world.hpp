@@ -51,19 +51,12 @@ struct SimOptions {
   Termination stop;  // once it trips (cancel, deadline), pacing stops so the skill ends at once
 };
 
-// Where reset() puts the object; unset fields are drawn from the seed.
-struct SimPlacement {
-  std::optional<std::string> region;       // a placement region of the scene
-  std::optional<std::size_t> orientation;  // an index into its stable orientations
-};
-
 class SimWorld final : public World {
  public:
   SimWorld(Scene scene, const ObjectModel& model, SimOptions options = {});
   ~SimWorld() override;
 
-  void reset(const Presentation& p, std::uint64_t seed) override { reset(p, seed, {}); }
-  void reset(const Presentation& p, std::uint64_t seed, const SimPlacement& where);
+  void reset(const Presentation& p, std::uint64_t seed) override;
   Observation observe() override;
   Observation execute(std::size_t action) override;
   std::size_t true_object() const override { return object_; }
@@ -80,7 +73,7 @@ class SimWorld final : public World {
 
  private:
   void build(std::uint64_t seed);
-  void place(Rng& rng, const SimPlacement& where);
+  void place(Rng& rng, const Presentation& where);
   void tick();
   std::vector<Drawable> drawables() const;
   SimFrame frame(cv::Mat image);  // perceive the rendered image, annotate it, list the bodies

@@ -37,16 +37,26 @@ RecognitionSummary run_recognition_trials(const ObjectModel& model, World& world
                                           const EpisodeConfig& config, const TrialHooks& hooks) {
   RecognitionSummary summary;
   summary.confusion.assign(model.num_objects(), std::vector<int>(model.num_objects(), 0));
-  for (int i = 0; i < trials; ++i) {
-    const std::uint64_t seed = trial_seed(root_seed, std::uint64_t(i));
-    EventSink& sink = hooks.begin(i, seed);
-    const Presentation presentation = hooks.present ? hooks.present(i) : Presentation{};
-    EpisodeResult r = run_episode(world, filter, planner, sink, presentation, seed, config);
+  TrialHooks scored = hooks;
+  scored.end = [&](int i, const EpisodeResult& r) {
     summary.add(r);
     if (hooks.end) hooks.end(i, r);
-    if (r.reason == StopReason::Cancelled) break;
-  }
+  };
+  run_trials(world, planner, filter, trials, root_seed, config, scored);
   return summary;
+}
+
+void run_trials(World& world, Planner& planner, BeliefFilter& filter, int trials, std::uint64_t root_seed,
+                const EpisodeConfig& config, const TrialHooks& hooks) {
+  NullSink nobody;
+  for (int i = 0; i < trials; ++i) {
+    const std::uint64_t seed = trial_seed(root_seed, std::uint64_t(i));
+    EventSink& sink = hooks.begin ? hooks.begin(i, seed) : nobody;
+    const Presentation presentation = hooks.present ? hooks.present(i) : Presentation{};
+    const EpisodeResult r = run_episode(world, filter, planner, sink, presentation, seed, config);
+    if (hooks.end) hooks.end(i, r);
+    if (r.reason == StopReason::Cancelled || r.reason == StopReason::Deadline) break;
+  }
 }
 
 }  // namespace aspectlab

@@ -35,7 +35,12 @@ struct TrialHooks {
   std::function<Presentation(int index)> present;  // unset: the object is drawn from the trial's seed
 };
 
-// The trials themselves, with a planner and a filter the caller made.
+// A batch of episodes through the one loop: trial i gets trial_seed(root, i); stops early when
+// a trial is cancelled. Recognition, goal and ATG batches alike; the hooks keep the score.
+void run_trials(World& world, Planner& planner, BeliefFilter& filter, int trials, std::uint64_t root_seed,
+                const EpisodeConfig& config, const TrialHooks& hooks);
+
+// The trials themselves, with a planner and a filter the caller made, summarised.
 RecognitionSummary run_recognition_trials(const ObjectModel& model, World& world, Planner& planner,
                                           BeliefFilter& filter, int trials, std::uint64_t root_seed,
                                           const EpisodeConfig& config, const TrialHooks& hooks);

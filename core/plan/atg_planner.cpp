@@ -42,28 +42,48 @@ std::optional<AtgPlan> most_probable_path(const Atg& g, std::size_t from,
   return std::nullopt;
 }
 
-AtgRun run_atg_plan(const Atg& g, std::size_t start, const std::function<bool(std::size_t)>& goal,
-                    const std::function<std::size_t(std::size_t)>& act, int max_actions) {
-  AtgRun run;
-  std::size_t at = start;
-  bool first = true;
-  while (int(run.executed.size()) < max_actions) {
-    if (goal(at)) {
-      run.reached = true;
-      return run;
-    }
-    const auto plan = most_probable_path(g, at, goal);
-    if (!plan || plan->actions.empty()) return run;
-    if (!first) ++run.replans;
-    first = false;
-    for (std::size_t k = 0; k < plan->actions.size() && int(run.executed.size()) < max_actions; ++k) {
-      run.executed.push_back(plan->actions[k]);
-      at = act(plan->actions[k]);
-      if (at != plan->aspects[k]) break;  // the edge failed: replan from where the world is
-    }
+AtgPlanner::AtgPlanner(const ObjectModel& m, std::size_t goal_program, std::size_t object)
+    : m_(m), goal_(goal_program), atg_(build_atg(m, object)) {}
+
+bool AtgPlanner::affords(std::size_t x) const { return m_.aspects[x].p_plus[goal_] >= 0.5; }
+
+void AtgPlanner::begin_episode() {
+  expected_.reset();
+  goal_ran_ = false;
+  replans_ = 0;
+  believed_.clear();
+}
+
+Decision AtgPlanner::select(const Belief& b, Rng&) {
+  Decision d;
+  if (goal_ran_) {  // the goal program ran: what it read is the outcome
+    d.done = true;
+    return d;
   }
-  run.reached = goal(at);
-  return run;
+  Eigen::Index most = 0;
+  b.aspects().maxCoeff(&most);
+  const std::size_t at = std::size_t(most);
+  if (expected_ && *expected_ != at) ++replans_;  // the edge failed: plan again from where the world is
+  expected_.reset();
+  const auto goal = [this](std::size_t x) { return affords(x); };
+  d.scores.assign(m_.num_actions(), 0.0);
+  for (const AtgEdge& e : atg_.edges)
+    if (e.from == at)
+      if (const auto rest = most_probable_path(atg_, e.to, goal))
+        d.scores[e.action] = std::max(d.scores[e.action], e.p * rest->probability);
+  if (affords(at)) {
+    d.action = goal_;
+    d.scores[goal_] = 1.0;
+    goal_ran_ = true;
+  } else if (const auto plan = most_probable_path(atg_, at, goal); plan && !plan->actions.empty()) {
+    d.action = plan->actions.front();
+    expected_ = plan->aspects.front();
+  } else {
+    d.done = true;  // no path to an aspect that affords the goal
+    return d;
+  }
+  believed_.push_back(m_.aspects[at].name);
+  return d;
 }
 
 }  // namespace aspectlab

@@ -1,6 +1,10 @@
-// The baseline: an action drawn uniformly from the model's actions, whatever the belief.
+// The baseline: an action drawn uniformly from the model's actions (or from a given few),
+// whatever the belief. With `explore` it is learning's exploration (Sec. 3.3: random skills
+// before there is any model): it never recognises, so only the action budget ends an episode.
 #pragma once
 #include <limits>
+#include <numeric>
+#include <vector>
 
 #include "core/plan/planner.hpp"
 
@@ -8,17 +12,29 @@ namespace aspectlab {
 
 class RandomPlanner final : public Planner {
  public:
-  explicit RandomPlanner(std::size_t num_actions) : num_actions_(num_actions) {}
-  std::string name() const override { return "random"; }
+  explicit RandomPlanner(std::size_t num_actions) : num_actions_(num_actions), candidates_(num_actions) {
+    std::iota(candidates_.begin(), candidates_.end(), std::size_t(0));
+  }
+  // Draws from `candidates` only (e.g. the manual programs), exploring: no threshold stops it.
+  static RandomPlanner exploring(std::size_t num_actions, std::vector<std::size_t> candidates) {
+    RandomPlanner p(num_actions);
+    p.candidates_ = std::move(candidates);
+    p.explore_ = true;
+    return p;
+  }
+  std::string name() const override { return explore_ ? "explore" : "random"; }
   Decision select(const Belief&, Rng& rng) override {
     Decision d;
     d.scores.assign(num_actions_, std::numeric_limits<double>::quiet_NaN());  // no criterion
-    d.action = std::uniform_int_distribution<std::size_t>(0, num_actions_ - 1)(rng);
+    d.action = candidates_[std::uniform_int_distribution<std::size_t>(0, candidates_.size() - 1)(rng)];
     return d;
   }
+  bool decides_recognition() const override { return explore_; }
 
  private:
   std::size_t num_actions_;
+  std::vector<std::size_t> candidates_;
+  bool explore_ = false;
 };
 
 }  // namespace aspectlab

@@ -26,9 +26,25 @@ constexpr std::uint64_t trial_seed(std::uint64_t batch_root, std::uint64_t i) {
   return derive_seed(batch_root, i) >> 1;
 }
 
-// Named streams, so adding a consumer never shifts another's draws.
-enum class Stream : std::uint64_t { Presentation = 1, World = 2, Planner = 3, Filter = 4 };
+// Named streams, so adding a consumer never shifts another's draws (the numbers are the ones the
+// stored trials were drawn with: changing one changes what a seed gives).
+enum class Stream : std::uint64_t {
+  Presentation = 1,
+  World = 2,  // the sim's placement of the object; a model world's draws
+  Planner = 3,
+  Filter = 4,
+  Physics = 17,         // ODE's own random seed
+  ObservedFrames = 23,  // the sensor noise of the frames observations read
+  WatchedFrames = 29,   // the noise of frames streamed for a person (never read by the robot)
+  SearchTrack = 31,     // the SEARCHTRACK experiment's learner
+  Programs = 37,        // what the sim's programs draw (e.g. REACHGRASP's schemas)
+  Exploration = 41,     // learning's random choice of skills
+  AspectLearning = 43,
+};
 
-inline Rng make_rng(std::uint64_t root, Stream s) { return Rng(derive_seed(root, static_cast<std::uint64_t>(s))); }
+constexpr std::uint64_t stream_seed(std::uint64_t root, Stream s) {
+  return derive_seed(root, static_cast<std::uint64_t>(s));
+}
+inline Rng make_rng(std::uint64_t root, Stream s) { return Rng(stream_seed(root, s)); }
 
 }  // namespace aspectlab

@@ -9,10 +9,13 @@
 
 namespace aspectlab {
 
-// What is put in front of the robot at reset; unset fields are drawn from the seed.
+// What is put in front of the robot at reset, and where; unset fields are drawn from the seed.
+// A world without space (ModelWorld) has no placement and ignores region and orientation.
 struct Presentation {
   std::optional<std::size_t> object;
   std::optional<std::size_t> aspect;
+  std::optional<std::string> region;       // a placement region of the scene
+  std::optional<std::size_t> orientation;  // an index into the scene's stable orientations
 };
 
 class World {

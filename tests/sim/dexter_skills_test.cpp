@@ -25,7 +25,7 @@ struct Mallet {
     return control::to_char(world.last_skill().state);
   }
   void present(const std::string& region, std::size_t orientation, std::uint64_t seed) {
-    world.reset({}, seed, {region, orientation});
+    world.reset(Presentation{.region = region, .orientation = orientation}, seed);
   }
 };
 
@@ -93,10 +93,10 @@ TEST(DexterSkills, TheCrimperIsHeldByItsHandlesTheToysPegMostlyNot) {
   const std::size_t grasp = *m.find_program("GRASP-red");
   int crimper = 0, toy = 0;
   for (std::uint64_t seed = 1; seed <= 12; ++seed) {
-    world.reset({m.find_object("crimper"), std::nullopt}, seed, {"in-reach", std::nullopt});
+    world.reset(Presentation{.object = m.find_object("crimper"), .region = "in-reach"}, seed);
     world.execute(grasp);
     crimper += world.last_skill().state == control::ControllerState::Converged;
-    world.reset({m.find_object("toy"), std::nullopt}, seed, {"in-reach", std::nullopt});
+    world.reset(Presentation{.object = m.find_object("toy"), .region = "in-reach"}, seed);
     world.execute(grasp);
     toy += world.last_skill().state == control::ControllerState::Converged;
   }
@@ -116,7 +116,7 @@ TEST(DexterSkills, ReachGraspIsOneSkillWhoseSchemasLearnToHoldTheHandle) {
   int held = 0, lifted = 0;
   const int trials = 16;
   for (int i = 0; i < trials; ++i) {
-    world.reset({}, std::uint64_t(i + 1), {"in-reach", 0});
+    world.reset(Presentation{.region = "in-reach", .orientation = 0}, std::uint64_t(i + 1));
     const Observation z = world.execute(1);
     ASSERT_EQ(z.readings.back().program, 1u);
     const bool ok = world.last_skill().state == control::ControllerState::Converged;
@@ -133,7 +133,7 @@ TEST(DexterSkills, ReachGraspIsOneSkillWhoseSchemasLearnToHoldTheHandle) {
   // holds and the mallet's head turns it out of the fingers when lifted.
   EXPECT_GE(lifted, held / 2);  // measured 6 of 8
   // Out of reach the force schema finds no reference it can reach: the program is absorbed.
-  world.reset({}, 99, {"handle-out-of-reach", 1});
+  world.reset(Presentation{.region = "handle-out-of-reach", .orientation = 1}, 99);
   world.execute(1);
   EXPECT_EQ(world.last_skill().state, control::ControllerState::NoReference) << world.last_skill().reason;
 }

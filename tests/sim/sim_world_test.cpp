@@ -34,7 +34,7 @@ TEST(SimWorld, ExecuteAddsTheSkillsOwnState) {
   const Scene scene = load_scene(kData + "/scenes/two-boxes.json");
   const ObjectModel model = load_model(kData + "/models/two-boxes.json");
   SimWorld world(scene, model);
-  world.reset({model.find_object("box2"), std::nullopt}, 3, {"far", std::nullopt});
+  world.reset(Presentation{.object = model.find_object("box2"), .region = "far"}, 3);
   const std::size_t grasp = *model.find_program("GRASP");
   const Observation z = world.execute(grasp);
   ASSERT_EQ(z.readings.size(), 6u);
@@ -85,7 +85,7 @@ TEST(SimWorld, MeasuresWhereTheBoxIsAndTheParticleFilterFollowsIt) {
   ParticleFilter filter(model);
   filter.seed(3);
   filter.reset();
-  world.reset({model.find_object("box1"), std::nullopt}, 4, {"far", std::nullopt});
+  world.reset(Presentation{.object = model.find_object("box1"), .region = "far"}, 4);
   filter.correct(world.observe());
   const double before = world.object_pose().translation().y();
   const std::size_t pull = *model.find_program("PULL");

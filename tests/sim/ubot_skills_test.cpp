@@ -31,7 +31,7 @@ Fixture& fixture() {
 TEST(UbotSkills, PullBringsAFarBoxIntoReach) {
   Fixture& f = fixture();
   for (std::uint64_t seed = 1; seed <= 10; ++seed) {
-    f.world.reset({}, seed, {"far", std::nullopt});
+    f.world.reset(Presentation{.region = "far"}, seed);
     ASSERT_EQ(f.world.region(), "far");
     const double y0 = f.world.object_pose().translation().y();
     EXPECT_EQ(f.run("GRASP"), '-') << "seed " << seed;  // out of reach before
@@ -45,12 +45,12 @@ TEST(UbotSkills, PullBringsAFarBoxIntoReach) {
 TEST(UbotSkills, GraspFailsOutOfReachAndSucceedsInReach) {
   Fixture& f = fixture();
   for (std::uint64_t seed = 20; seed < 30; ++seed) {
-    f.world.reset({}, seed, {"far", std::nullopt});
+    f.world.reset(Presentation{.region = "far"}, seed);
     const Eigen::Vector3d before = f.world.object_pose().translation();
     EXPECT_EQ(f.run("GRASP"), '-') << "seed " << seed;
     EXPECT_LT((f.world.object_pose().translation() - before).norm(), 0.01);  // nothing was touched
     EXPECT_EQ(f.world.last_skill().gamma(), Gamma::Minus);
-    f.world.reset({}, seed, {"near", std::nullopt});
+    f.world.reset(Presentation{.region = "near"}, seed);
     EXPECT_EQ(f.run("GRASP"), '1') << "seed " << seed << ": " << f.world.last_skill().reason;
     EXPECT_EQ(f.world.last_skill().gamma(), Gamma::Plus);
   }
@@ -70,7 +70,7 @@ void expect_quarter_turns(const std::string& skill, const Eigen::Vector3d& axis)
   Fixture& f = fixture();
   int on_expected_face = 0;
   for (int trial = 0; trial < 100; ++trial) {
-    f.world.reset({}, std::uint64_t(1000 + trial), {"near", std::size_t(trial)});
+    f.world.reset(Presentation{.region = "near", .orientation = std::size_t(trial)}, std::uint64_t(1000 + trial));
     const Eigen::Matrix3d expected = Eigen::AngleAxisd(M_PI / 2, axis) * f.world.object_pose().linear();
     f.run(skill);
     const Eigen::Matrix3d R = f.world.object_pose().linear();
@@ -87,7 +87,7 @@ TEST(UbotSkills, RotateZLeavesTheBoxOnTheExpectedFace) { expect_quarter_turns("R
 
 TEST(UbotSkills, RotationNeedsAGraspSoAFarBoxStaysAsItIs) {
   Fixture& f = fixture();
-  f.world.reset({}, 7, {"far", std::nullopt});
+  f.world.reset(Presentation{.region = "far"}, 7);
   const Eigen::Isometry3d before = f.world.object_pose();
   EXPECT_EQ(f.run("ROTATE-X"), '-');
   EXPECT_TRUE(f.world.object_pose().isApprox(before, 1e-3));

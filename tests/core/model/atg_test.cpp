@@ -61,12 +61,27 @@ TEST(AtgPlanner, TakesTheMostProbablePath) {
   EXPECT_EQ(around->actions, (std::vector<std::size_t>{action("GRASP-wood"), action("PULL"), action("GRASP-red")}));
 }
 
-TEST(AtgPlanner, ReplansWhenAnEdgeFails) {
-  const Atg g = build_atg(mallet(), 0);
+// A belief certain of the mallet in aspect x: what the planner takes as observed.
+Belief certain(std::size_t x) {
+  Eigen::MatrixXd p = Eigen::MatrixXd::Zero(Eigen::Index(mallet().num_objects()), Eigen::Index(mallet().num_aspects()));
+  p(0, Eigen::Index(x)) = 1;
+  return Belief(p);
+}
+
+TEST(AtgPlanner, ReplansWhenAnEdgeFailsThenRunsTheGoalProgramAndIsDone) {
+  AtgPlanner planner(mallet(), action("LIFT"));
+  planner.begin_episode();
+  Rng rng(1);
   // The world of Fig. 3.5: the mallet looked in reach, but grasping the handle reveals it is not.
   std::size_t world = aspect("in-reach");
   bool revealed = false;
-  const auto act = [&](std::size_t a) {
+  std::vector<std::size_t> executed;
+  for (int k = 0; k < 10; ++k) {
+    const Decision d = planner.select(certain(world), rng);
+    if (d.done) break;
+    const std::size_t a = d.action;
+    executed.push_back(a);
+    EXPECT_GT(d.scores[a], 0.0);
     if (a == action("GRASP-red") && !revealed) {
       revealed = true;
       world = aspect("handle-out-of-reach");
@@ -77,23 +92,32 @@ TEST(AtgPlanner, ReplansWhenAnEdgeFails) {
     } else if (a == action("GRASP-red")) {
       world = aspect("held-by-handle");
     }
-    return world;
-  };
-  const AtgRun run = run_atg_plan(g, aspect("in-reach"), affords_lift, act);
-  EXPECT_TRUE(run.reached);
-  EXPECT_EQ(run.replans, 1);
-  EXPECT_EQ(run.executed,
-            (std::vector<std::size_t>{action("GRASP-red"), action("GRASP-wood"), action("PULL"), action("GRASP-red")}));
+  }
+  EXPECT_EQ(planner.replans(), 1);
+  EXPECT_EQ(executed, (std::vector<std::size_t>{action("GRASP-red"), action("GRASP-wood"), action("PULL"),
+                                                action("GRASP-red"), action("LIFT")}));
+  EXPECT_EQ(planner.believed().front(), "in-reach");
+  planner.begin_episode();  // a new episode forgets the last one
+  EXPECT_EQ(planner.replans(), 0);
+  EXPECT_EQ(planner.select(certain(aspect("in-reach")), rng).action, action("GRASP-red"));
 }
 
 TEST(AtgPlanner, SaysWhenNoPathIsLeft) {
   const Atg g = build_atg(mallet(), 0);
   const auto none = most_probable_path(g, aspect("in-reach"), [](std::size_t) { return false; });
   EXPECT_FALSE(none);
-  const AtgRun run = run_atg_plan(
-      g, aspect("in-reach"), [](std::size_t) { return false; }, [](std::size_t) { return 0; });
-  EXPECT_FALSE(run.reached);
-  EXPECT_TRUE(run.executed.empty());
+  // A goal program no aspect affords: the planner is done at once, without acting.
+  std::optional<std::size_t> never;
+  for (std::size_t j = 0; j < mallet().num_actions() && !never; ++j) {
+    bool afforded = false;
+    for (const auto& x : mallet().aspects) afforded |= x.p_plus[j] >= 0.5;
+    if (!afforded) never = j;
+  }
+  ASSERT_TRUE(never);
+  AtgPlanner planner(mallet(), *never);
+  planner.begin_episode();
+  Rng rng(1);
+  EXPECT_TRUE(planner.select(certain(aspect("in-reach")), rng).done);
 }
 
 }  // namespace
