@@ -29,7 +29,7 @@ int run_learn(const LearnOptions& o) {
     if (skeleton.programs[j].kind == ProgramKind::Manual) manual.push_back(j);
   // Exploration through the one loop: random manual programs, no model to believe anything
   // with, every observation recorded with the object shown (the label) and the action before it.
-  RandomPlanner explore = RandomPlanner::exploring(skeleton.num_actions(), manual);
+  RandomPlanner explore = RandomPlanner::exploring(skeleton.num_actions(), manual, o.seed);
   NoBelief no_belief(skeleton.objects.size());
   struct Recorder final : EventSink {
     std::vector<InteractionRecord> records;

@@ -1,4 +1,4 @@
-// The simulated world behind the World seam (DESIGN.md, "The one loop"): physics, the robot and
+// The simulated world behind the World seam (docs/architecture.md, "The one loop"): physics, the robot and
 // its skills, the rendered camera and perception. reset() places the object (a region and a
 // stable orientation drawn from the seed, or any pose showing a requested aspect) and lets it
 // settle; observe() renders the camera and reads the visual programs from what perception finds;

@@ -1,4 +1,4 @@
-// The BeliefFilter seam (DESIGN.md, "The one loop"): a recursive state estimator that
+// The BeliefFilter seam (docs/architecture.md, "The one loop"): a recursive state estimator that
 // predicts through an action (Eq. 4.1) and corrects with an observation (Eq. 4.2).
 #pragma once
 #include <array>

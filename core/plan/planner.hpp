@@ -1,4 +1,4 @@
-// The Planner seam (DESIGN.md, "The one loop"): given the current belief, choose the next
+// The Planner seam (docs/architecture.md, "The one loop"): given the current belief, choose the next
 // action and say how each candidate scored, so a trace can show why.
 #pragma once
 #include <optional>

@@ -4,6 +4,7 @@
 #pragma once
 #include <limits>
 #include <numeric>
+#include <optional>
 #include <vector>
 
 #include "core/plan/planner.hpp"
@@ -16,17 +17,21 @@ class RandomPlanner final : public Planner {
     std::iota(candidates_.begin(), candidates_.end(), std::size_t(0));
   }
   // Draws from `candidates` only (e.g. the manual programs), exploring: no threshold stops it.
-  static RandomPlanner exploring(std::size_t num_actions, std::vector<std::size_t> candidates) {
+  // Its draws come from one Exploration stream of the learning seed, across all episodes.
+  static RandomPlanner exploring(std::size_t num_actions, std::vector<std::size_t> candidates,
+                                 std::uint64_t learning_seed) {
     RandomPlanner p(num_actions);
     p.candidates_ = std::move(candidates);
     p.explore_ = true;
+    p.own_ = make_rng(learning_seed, Stream::Exploration);
     return p;
   }
   std::string name() const override { return explore_ ? "explore" : "random"; }
   Decision select(const Belief&, Rng& rng) override {
     Decision d;
     d.scores.assign(num_actions_, std::numeric_limits<double>::quiet_NaN());  // no criterion
-    d.action = candidates_[std::uniform_int_distribution<std::size_t>(0, candidates_.size() - 1)(rng)];
+    Rng& draw = own_ ? *own_ : rng;
+    d.action = candidates_[std::uniform_int_distribution<std::size_t>(0, candidates_.size() - 1)(draw)];
     return d;
   }
   bool decides_recognition() const override { return explore_; }
@@ -35,6 +40,7 @@ class RandomPlanner final : public Planner {
   std::size_t num_actions_;
   std::vector<std::size_t> candidates_;
   bool explore_ = false;
+  std::optional<Rng> own_;
 };
 
 }  // namespace aspectlab

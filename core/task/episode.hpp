@@ -1,4 +1,4 @@
-// One recognition episode: the loop of DESIGN.md —
+// One recognition episode: the loop of docs/architecture.md —
 //   reset → observe → (update belief → select → execute)* → recognise
 // stopping when max_o bel(o) reaches the threshold (or, for a planner that decides recognition
 // itself, when it recognises), when the goal is observed, when the planner has nothing left to

@@ -1,4 +1,4 @@
-// The EventSink seam (DESIGN.md, "The one loop"): every step of an episode is handed to a
+// The EventSink seam (docs/architecture.md, "The one loop"): every step of an episode is handed to a
 // sink as it happens — the store writes it, the WebSocket channels stream it.
 #pragma once
 #include <optional>

@@ -1,4 +1,4 @@
-// Seeded randomness (DESIGN.md, "Randomness"): one root seed per trial; every generator
+// Seeded randomness (docs/architecture.md, "Randomness"): one root seed per trial; every generator
 // is derived from it by stream number, so a trial replays exactly.
 #pragma once
 #include <cstdint>

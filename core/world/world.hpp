@@ -1,4 +1,4 @@
-// The World seam (DESIGN.md, "The one loop"): something the robot acts in. A ModelWorld
+// The World seam (docs/architecture.md, "The one loop"): something the robot acts in. A ModelWorld
 // samples from an object model; the simulated world (sim/) runs physics and perception.
 #pragma once
 #include <cstdint>

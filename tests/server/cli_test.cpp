@@ -5,6 +5,8 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <thread>
+#include <atomic>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -169,6 +171,59 @@ TEST(Cli, SolveRefusesBrokenFilesAndADiscountOfOneWithStatusTwo) {
   EXPECT_EQ(d.status, 2);
   EXPECT_NE(d.err.find("needs a discount below 1"), std::string::npos) << d.err;
   std::filesystem::remove(undiscounted);
+}
+
+// Another job keeping every core busy while it lives (as `stress --cpu N`).
+class CpuLoad {
+ public:
+  explicit CpuLoad(unsigned threads) {
+    for (unsigned i = 0; i < threads; ++i)
+      busy_.emplace_back([this] {
+        volatile std::uint64_t x = 0;
+        while (!stop_.load(std::memory_order_relaxed)) x = x + 1;
+      });
+  }
+  ~CpuLoad() {
+    stop_ = true;
+    for (auto& t : busy_) t.join();
+  }
+
+ private:
+  std::atomic<bool> stop_{false};
+  std::vector<std::thread> busy_;
+};
+
+// Work budgets, not wall-clock, decide what a seed gives: the same --json bytes on an idle
+// machine and on one whose cores another job keeps busy, policy solves included.
+TEST(Cli, APomdpExperimentGivesTheSameJsonOnALoadedMachine) {
+  for (const std::string args : {"experiment box-goal --planner pomdp --trials 20 --seed 3 --json",
+                                 "experiment box-recognition --planner pomdp --trials 20 --seed 3 --json"}) {
+    SCOPED_TRACE(args);
+    const CliRun quiet = run(args);
+    ASSERT_EQ(quiet.status, 0) << quiet.err;
+    CliRun loaded;
+    {
+      CpuLoad load(std::max(2u, std::thread::hardware_concurrency()));
+      loaded = run(args);
+    }
+    ASSERT_EQ(loaded.status, 0) << loaded.err;
+    EXPECT_EQ(quiet.out, loaded.out);
+  }
+}
+
+// And the seed is what it depends on: another seed is another run.
+TEST(Cli, AnotherSeedGivesAnotherRun) {
+  const CliRun a = run("experiment box-recognition --planner mi --trials 30 --seed 3 --json");
+  const CliRun b = run("experiment box-recognition --planner mi --trials 30 --seed 3 --json");
+  const CliRun c = run("experiment box-recognition --planner mi --trials 30 --seed 4 --json");
+  ASSERT_EQ(a.status, 0) << a.err;
+  EXPECT_EQ(a.out, b.out);
+  EXPECT_NE(json::parse(a.out)["seed"], json::parse(c.out)["seed"]);
+  // Not only the echoed seed: what happened differs (actions taken, or what was shown).
+  json ja = json::parse(a.out), jc = json::parse(c.out);
+  ja.erase("seed");
+  jc.erase("seed");
+  EXPECT_NE(ja, jc);
 }
 
 TEST(Cli, BoxGoalReachesTag4AndExportPomdpWritesAReadableFile) {

@@ -106,15 +106,10 @@ TEST(AtgPlanner, SaysWhenNoPathIsLeft) {
   const Atg g = build_atg(mallet(), 0);
   const auto none = most_probable_path(g, aspect("in-reach"), [](std::size_t) { return false; });
   EXPECT_FALSE(none);
-  // A goal program no aspect affords: the planner is done at once, without acting.
-  std::optional<std::size_t> never;
-  for (std::size_t j = 0; j < mallet().num_actions() && !never; ++j) {
-    bool afforded = false;
-    for (const auto& x : mallet().aspects) afforded |= x.p_plus[j] >= 0.5;
-    if (!afforded) never = j;
-  }
-  ASSERT_TRUE(never);
-  AtgPlanner planner(mallet(), *never);
+  // A mallet no aspect of which affords LIFT: the planner is done at once, without acting.
+  ObjectModel unliftable = mallet();
+  for (auto& x : unliftable.aspects) x.p_plus[action("LIFT")] = 0;
+  AtgPlanner planner(unliftable, action("LIFT"));
   planner.begin_episode();
   Rng rng(1);
   EXPECT_TRUE(planner.select(certain(aspect("in-reach")), rng).done);
