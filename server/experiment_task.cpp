@@ -41,11 +41,13 @@ ExperimentRequest parse_experiment_request(const json& body) {
 TaskBody make_experiment_task(ExperimentRequest req, db::Store& store, std::filesystem::path data_dir) {
   return [req = std::move(req), &store, data_dir = std::move(data_dir)](TaskContext& ctx) {
     json result;
+    const Termination stop = Termination().with_cancel(ctx.cancel_token());
     if (req.name == "mallet-lift") {
       MalletLiftOptions o;
       o.seed = req.seed;
       if (req.model) o.model = *req.model;
       o.data_dir = data_dir.string();
+      o.stop = stop;
       int done = 0;
       result = mallet_lift_experiment(o, &store, [&](const json& run) {
         ctx.set_progress({{"phase", "mallet-lift"}, {"runs_done", ++done}, {"runs", 2}, {"last", run["presentation"]}});
@@ -56,6 +58,7 @@ TaskBody make_experiment_task(ExperimentRequest req, db::Store& store, std::file
       o.trials = req.trials.value_or(o.trials);
       if (req.model) o.model = *req.model;
       o.data_dir = data_dir.string();
+      o.stop = stop;
       result = visual_recognition_experiment(o, &store, [&](const json& p) { ctx.set_progress(p); });
     } else {
       SearchTrackOptions_ o;
@@ -63,9 +66,10 @@ TaskBody make_experiment_task(ExperimentRequest req, db::Store& store, std::file
       o.trials = req.trials.value_or(o.trials);
       o.presentations = req.presentations;
       o.data_dir = data_dir.string();
+      o.stop = stop;
       result = searchtrack_experiment(o, &store, [&](const json& p) { ctx.set_progress(p); });
     }
-    return TaskOutcome{TaskStatus::Succeeded, nullptr, result};
+    return TaskOutcome{ctx.cancelled() ? TaskStatus::Cancelled : TaskStatus::Succeeded, nullptr, result};
   };
 }
 

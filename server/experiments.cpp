@@ -250,7 +250,9 @@ json mallet_lift_experiment(const MalletLiftOptions& o, db::Store* store,
   const auto lift = model->find_program("LIFT");
   if (!lift) throw std::invalid_argument("--model: '" + model->name + "' has no LIFT program");
   AtgPlanner planner(*model, *lift);
-  sim::SimWorld world(sim::load_scene(scene_file(o.data_dir, o.scene)), *model);
+  sim::SimOptions sim_options;
+  sim_options.stop = o.stop;
+  sim::SimWorld world(sim::load_scene(scene_file(o.data_dir, o.scene)), *model, sim_options);
   auto filter = make_filter(o.filter, *model);
   if (!filter) throw std::invalid_argument("unknown filter '" + o.filter + "'");
   const auto model_id = resolved.id;
@@ -293,6 +295,7 @@ json mallet_lift_experiment(const MalletLiftOptions& o, db::Store* store,
   EpisodeConfig config;
   config.max_actions = 12;
   config.goal = Reading{*lift, Gamma::Plus};
+  config.stop = o.stop;
   run_trials(world, planner, *filter, int(presentations.size()), o.seed, config, hooks);
   json out = {{"experiment", "mallet-lift"}, {"seed", o.seed}, {"runs", runs}};
   finish_experiment(store, experiment_id, out);
@@ -324,7 +327,7 @@ json searchtrack_experiment(const SearchTrackOptions_& o, db::Store* store,
   sim::SearchTrackWorld world(scene);
   const auto& c = scene.camera;
   skills::SearchTrackSchema schema(skills::SearchDistribution(c.pan_limits, c.tilt_limits, 20, 12));
-  Rng rng(derive_seed(o.seed, 31));
+  Rng rng = make_rng(o.seed, Stream::SearchTrack);
   json curve = json::array(), tracked = json::array();
   json policy;
   const int total = std::max(o.trials, o.presentations);
@@ -332,7 +335,7 @@ json searchtrack_experiment(const SearchTrackOptions_& o, db::Store* store,
       {"trials", o.trials}, {"presentations", o.presentations}, {"seed", o.seed}, {"scene", o.scene}};
   std::optional<std::int64_t> experiment_id;
   if (store) experiment_id = store->begin_experiment("searchtrack", parameters);
-  for (int i = 0; i < total; ++i) {
+  for (int i = 0; i < total && !o.stop.should_stop(); ++i) {
     std::optional<std::int64_t> trial_id;
     if (store) {
       json trial_parameters = parameters;

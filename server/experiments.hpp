@@ -101,6 +101,7 @@ struct MalletLiftOptions {
   std::optional<std::string> db;
   std::string data_dir;
   bool json = false;
+  Termination stop;  // a server task's cancel
 };
 // Figs. 3.4-3.5: lift the mallet from both presentations by planning on its ATG in the sim world.
 int run_mallet_lift(const MalletLiftOptions& o);
@@ -116,6 +117,7 @@ struct SearchTrackOptions_ {
   std::optional<std::string> db;
   std::string data_dir;
   bool json = false;
+  Termination stop;  // a server task's cancel: checked between presentations
 };
 // Fig. 2.1: SEARCHTRACK learned on the pan/tilt head; each presentation is a trial in `store`.
 int run_searchtrack(const SearchTrackOptions_& o);

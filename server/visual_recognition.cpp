@@ -21,7 +21,9 @@ json visual_recognition_experiment(const VisualRecognitionOptions& o, db::Store*
   const ObjectModel& model = *resolved.model;
   auto filter = make_filter(o.filter, model);
   if (!filter) throw std::invalid_argument("unknown filter '" + o.filter + "'");
-  sim::SimWorld world(sim::load_scene(scene_file(o.data_dir, o.scene)), model);
+  sim::SimOptions sim_options;
+  sim_options.stop = o.stop;
+  sim::SimWorld world(sim::load_scene(scene_file(o.data_dir, o.scene)), model, sim_options);
 
   std::vector<bool> visual(model.num_actions());
   for (std::size_t a = 0; a < model.num_actions(); ++a) visual[a] = model.programs[a].kind == ProgramKind::Visual;
@@ -58,6 +60,7 @@ json visual_recognition_experiment(const VisualRecognitionOptions& o, db::Store*
     EpisodeConfig config;
     config.max_actions = c.budget;
     config.recognition_threshold = o.threshold;
+    config.stop = o.stop;
     json trial_parameters = parameters;
     trial_parameters["condition"] = c.name;
 

@@ -12,6 +12,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/util/termination.hpp"
 #include "db/store.hpp"
 
 namespace aspectlab::server {
@@ -28,6 +29,7 @@ struct VisualRecognitionOptions {
   std::optional<std::string> db;
   std::string data_dir;
   bool json = false;
+  Termination stop;  // a server task's cancel: the batch ends after the trial it interrupts
 };
 
 // `progress` hears every tenth trial of each condition.

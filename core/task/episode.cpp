@@ -38,7 +38,7 @@ EpisodeResult run_episode(World& world, BeliefFilter& filter, Planner& planner, 
   Rng planner_rng = make_rng(seed, Stream::Planner);
   planner.begin_episode();
   world.reset(presentation, seed);
-  filter.seed(derive_seed(seed, static_cast<std::uint64_t>(Stream::Filter)));
+  filter.seed(stream_seed(seed, Stream::Filter));
   filter.reset();
 
   Observation z = world.observe();

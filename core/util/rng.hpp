@@ -39,7 +39,6 @@ enum class Stream : std::uint64_t {
   SearchTrack = 31,     // the SEARCHTRACK experiment's learner
   Programs = 37,        // what the sim's programs draw (e.g. REACHGRASP's schemas)
   Exploration = 41,     // learning's random choice of skills
-  AspectLearning = 43,
 };
 
 constexpr std::uint64_t stream_seed(std::uint64_t root, Stream s) {

@@ -494,6 +494,32 @@ TEST(ApiCancel, APomdpTaskCancelledWhileSolvingEndsWithin100Ms) {
   for (const std::string suffix : {"", "-wal", "-shm"}) std::filesystem::remove(db.string() + suffix);
 }
 
+// An experiment task (here 140 sim trials of visual recognition) heeds cancel too: it ends
+// within the action it interrupts, not after its batch.
+TEST_F(Api, AnExperimentTaskCancelledWhileRunningEndsWithin100Ms) {
+  const json t = start({{"kind", "experiment"}, {"name", "visual-recognition"}, {"trials", 140}, {"seed", 4}});
+  const std::string id = std::to_string(t["id"].get<int>());
+  json now;
+  for (int i = 0; i < 3000; ++i) {
+    now = http(port(), "GET", "/api/v1/tasks/" + id).json();
+    if (now["status"] == "RUNNING") break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  }
+  ASSERT_EQ(now["status"], "RUNNING");
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));  // into its first trials
+  const auto asked = std::chrono::steady_clock::now();
+  ASSERT_EQ(http(port(), "POST", "/api/v1/tasks/" + id + ":cancel").status, 202);
+  for (;;) {
+    now = http(port(), "GET", "/api/v1/tasks/" + id).json();
+    if (now["status"] != "RUNNING") break;
+    ASSERT_LT(std::chrono::steady_clock::now() - asked, std::chrono::seconds(10)) << "the cancel was not heard";
+  }
+  const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - asked).count();
+  EXPECT_EQ(now["status"], "CANCELLED") << now.dump();
+  EXPECT_LT(ms, 100.0);
+  std::printf("experiment task cancelled after %.1f ms\n", ms);
+}
+
 TEST(ApiRestart, ATrialRunningWhenTheServerDiedShowsAsInterrupted) {
   const auto db = std::filesystem::temp_directory_path() / ("aspectlab-restart-" + std::to_string(getpid()) + ".db");
   std::filesystem::remove(db);
