@@ -41,6 +41,7 @@ endif()
 add_subdirectory(core)
 add_subdirectory(sim)
 add_subdirectory(db)
+add_subdirectory(app)
 add_subdirectory(server)
 add_subdirectory(bench)
 

@@ -1,4 +1,4 @@
-# aspectlab::server — Beast listener, REST routes, task queue, live channels; the CLI.
+# aspectlab::server — Beast listener, REST routes, task queue, live channels; the CLI's entry point.
 
 # The OpenAPI document lives in the repo as the source of truth and is built into the
 # binary; editing it re-runs configure.
@@ -10,17 +10,16 @@ file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/openapi_document.cpp.in
 configure_file(${CMAKE_CURRENT_BINARY_DIR}/openapi_document.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/openapi_document.cpp COPYONLY)
 
 add_library(aspectlab_server
-  http_types.cpp problem.cpp foxglove.cpp channel_hub.cpp task_queue.cpp catalog.cpp
-  recognize_task.cpp api.cpp experiments.cpp pomdp_commands.cpp policy_cache.cpp net.cpp
-  worlds.cpp sim_stream.cpp sim_commands.cpp model_commands.cpp model_source.cpp visual_recognition.cpp learn_command.cpp experiment_task.cpp
+  http_types.cpp problem.cpp foxglove.cpp channel_hub.cpp task_queue.cpp
+  recognize_task.cpp api.cpp net.cpp sim_stream.cpp experiment_task.cpp experiment_command.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/openapi_document.cpp)
 add_library(aspectlab::server ALIAS aspectlab_server)
 target_include_directories(aspectlab_server PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(aspectlab_server PRIVATE
   ASPECTLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}" ASPECTLAB_GIT_VERSION="${ASPECTLAB_GIT_VERSION}")
 target_link_libraries(aspectlab_server
-  PUBLIC aspectlab::core aspectlab::db aspectlab::sim nlohmann_json::nlohmann_json
-  PRIVATE Boost::headers Threads::Threads spdlog::spdlog)
+  PUBLIC "$<LINK_LIBRARY:WHOLE_ARCHIVE,aspectlab::app>" aspectlab::core aspectlab::db aspectlab::sim nlohmann_json::nlohmann_json
+  PRIVATE Boost::headers Threads::Threads spdlog::spdlog CLI11::CLI11)
 target_compile_options(aspectlab_server PRIVATE -Wall -Wextra)
 
 add_executable(aspectlab main.cpp)

@@ -15,6 +15,8 @@
 
 namespace aspectlab::server {
 
+using namespace app;  // the application layer: catalog, worlds, policies, versions
+
 using nlohmann::json;
 
 namespace {

@@ -6,12 +6,15 @@
 #include <string>
 #include <vector>
 
-#include "server/catalog.hpp"
+#include "app/catalog.hpp"
 #include "server/channel_hub.hpp"
 #include "server/http_types.hpp"
 #include "server/task_queue.hpp"
 
 namespace aspectlab::server {
+
+using app::Catalog;
+using app::Scenario;
 
 struct RouteSpec {
   std::string method;

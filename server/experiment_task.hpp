@@ -1,24 +1,23 @@
-// POST /api/v1/tasks {"kind": "experiment", "name": "mallet-lift" | "searchtrack" |
-// "visual-recognition", ...}: the CLI's experiments run by the server's workers, their progress
-// on /task/status, their findings as the task's result and their trials in the server's store.
+// POST /api/v1/tasks {"kind": "experiment", "name": NAME, ...parameters}: a registered
+// experiment (app/experiment_registry.hpp) run by the server's workers. The body is checked
+// against the experiment's declaration (unknown fields refused, the field in every error); its
+// progress goes out as task progress on /task/status, its findings are the task's result, its
+// trials land in the server's store, and the task's cancel stops it.
 #pragma once
 #include <filesystem>
-#include <optional>
 #include <string>
 
 #include <nlohmann/json.hpp>
 
+#include "app/experiment_registry.hpp"
 #include "db/store.hpp"
 #include "server/task_queue.hpp"
 
 namespace aspectlab::server {
 
 struct ExperimentRequest {
-  std::string name;
-  std::uint64_t seed = 1;
-  std::optional<int> trials;         // searchtrack: 25; visual-recognition: 140
-  int presentations = 50;            // searchtrack
-  std::optional<std::string> model;  // a model name under data/models or a stored model id
+  const app::ExperimentSpec* spec = nullptr;
+  nlohmann::json parameters;  // complete: declared defaults filled in
   nlohmann::json to_json() const;
 };
 

@@ -13,17 +13,18 @@
 #include "core/pomdp/pomdp_format.hpp"
 #include "db/store.hpp"
 #include "server/api.hpp"
-#include "server/catalog.hpp"
-#include "server/experiments.hpp"
-#include "server/learn_command.hpp"
-#include "server/model_commands.hpp"
+#include "app/catalog.hpp"
+#include "app/experiment_registry.hpp"
+#include "app/experiments.hpp"
+#include "server/experiment_command.hpp"
+#include "app/model_commands.hpp"
 #include "server/net.hpp"
-#include "server/pomdp_commands.hpp"
-#include "server/sim_commands.hpp"
-#include "server/visual_recognition.hpp"
-#include "server/worlds.hpp"
+#include "app/pomdp_commands.hpp"
+#include "app/sim_commands.hpp"
+#include "app/worlds.hpp"
 
 using namespace aspectlab;
+using namespace aspectlab::app;
 using namespace aspectlab::server;
 
 namespace {
@@ -69,8 +70,6 @@ int serve(const ServeOptions& o) {
 
 int main(int argc, char** argv) {
   spdlog::set_default_logger(spdlog::stderr_color_mt("aspectlab"));  // stdout is for results
-  constexpr const char* kModelHelp =
-      "the object model: a file, a name under data/models, or a stored model id (with --db)";
   CLI::App app{"aspectlab: a robot lab that learns skills, models objects and plans with them"};
   app.require_subcommand(1);
   app.set_version_flag("--version", git_version());
@@ -89,103 +88,17 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   serve_cmd->add_option("--threads", so.threads, "network threads")->check(CLI::Range(1, 64))->capture_default_str();
 
-  BoxRecognitionOptions bo;
-  bo.data_dir = default_data_dir().string();
   bool list = false;
   auto* exp_cmd = app.add_subcommand("experiment", "run a batch experiment");
   exp_cmd->add_flag("--list", list, "list the experiments");
+  bool openapi = false;
+  exp_cmd->add_flag("--openapi-schema", openapi,
+                    "print the JSON Schema of a REST experiment request, as server/openapi.json must hold it");
   exp_cmd->require_subcommand(0, 1);
-  auto* box = exp_cmd->add_subcommand("box-recognition", "two-box recognition on the model or sim world (Sec. 4.4.1)");
-  std::string planner_help = "planner:";
-  for (const auto& p : planner_names()) planner_help += " " + p.name;
-  box->add_option("--planner", bo.planner, planner_help)->capture_default_str();
-  box->add_option("--filter", bo.filter, "belief filter: bayes (exact) | particles")->capture_default_str();
-  box->add_option("--trials", bo.trials, "number of trials")->check(CLI::Range(1, 1000000))->capture_default_str();
-  box->add_option("--seed", bo.seed, "root seed; trial i uses a seed derived from it")->capture_default_str();
-  box->add_option("--max-actions", bo.max_actions, "action budget per trial")
-      ->check(CLI::Range(1, 1000))
-      ->capture_default_str();
-  box->add_option("--threshold", bo.threshold, "stop when max P(object) reaches this")
-      ->check(CLI::Range(0.5, 1.0))
-      ->capture_default_str();
-  box->add_option("--db", bo.db, "store the experiment and its trials in this SQLite file");
-  box->add_option("--model", bo.model, kModelHelp)->capture_default_str();
-  box->add_option("--data", bo.data_dir, "data directory")->capture_default_str();
-  box->add_option("--world", bo.world, "model (sample the object model) | sim (physics, robot, camera)")
-      ->check(CLI::IsMember(world_names()))
-      ->capture_default_str();
-  box->add_option("--scene", bo.scene, "the sim world's scene: a name under data/scenes or a file")
-      ->capture_default_str();
-  box->add_flag("--json", bo.json, "print one JSON object instead of a table");
-
-  BoxGoalOptions go;
-  go.data_dir = default_data_dir().string();
-  auto* goal_cmd = exp_cmd->add_subcommand("box-goal", "goal task on the model world (Sec. 5.2.1)");
-  goal_cmd->add_option("--goal", go.goal, "goal program state: PROGRAM[=+|-], tagK for TRACK-tagK")
-      ->capture_default_str();
-  goal_cmd->add_option("--planner", go.planner, planner_help)->capture_default_str();
-  goal_cmd->add_option("--object", go.object, "object presented")->capture_default_str();
-  goal_cmd->add_option("--trials", go.trials, "number of trials")->check(CLI::Range(1, 1000000))->capture_default_str();
-  goal_cmd->add_option("--seed", go.seed, "root seed")->capture_default_str();
-  goal_cmd->add_option("--max-actions", go.max_actions, "action budget per trial")
-      ->check(CLI::Range(1, 1000))
-      ->capture_default_str();
-  goal_cmd->add_option("--db", go.db,
-                       "store the experiment and its trials (and the solved policy) in this SQLite file");
-  goal_cmd->add_option("--model", go.model, kModelHelp)->capture_default_str();
-  goal_cmd->add_option("--data", go.data_dir, "data directory")->capture_default_str();
-  goal_cmd->add_option("--world", go.world, "model | sim")->check(CLI::IsMember(world_names()))->capture_default_str();
-  goal_cmd->add_option("--scene", go.scene, "the sim world's scene")->capture_default_str();
-  goal_cmd->add_flag("--json", go.json, "print one JSON object");
-
-  MalletLiftOptions lo;
-  lo.data_dir = default_data_dir().string();
-  auto* lift_cmd =
-      exp_cmd->add_subcommand("mallet-lift", "Dexter lifts the mallet, planning on its ATG (Figs. 3.4-3.5)");
-  lift_cmd->add_option("--seed", lo.seed, "root seed")->capture_default_str();
-  lift_cmd->add_option("--model", lo.model, std::string(kModelHelp) + "; it needs a LIFT program")
-      ->capture_default_str();
-  lift_cmd->add_option("--scene", lo.scene, "the sim world's scene")->capture_default_str();
-  lift_cmd->add_option("--filter", lo.filter, "belief filter: bayes | particles")->capture_default_str();
-  lift_cmd->add_option("--db", lo.db, "store the experiment and its trials in this SQLite file");
-  lift_cmd->add_option("--data", lo.data_dir, "data directory")->capture_default_str();
-  lift_cmd->add_flag("--json", lo.json, "print one JSON object");
-
-  SearchTrackOptions_ sto;
-  sto.data_dir = default_data_dir().string();
-  auto* st_cmd = exp_cmd->add_subcommand("searchtrack", "learn the SEARCHTRACK schema on the pan/tilt head (Fig. 2.1)");
-  st_cmd->add_option("--trials", sto.trials, "learning trials behind the reported policy")
-      ->check(CLI::Range(1, 10000))
-      ->capture_default_str();
-  st_cmd->add_option("--presentations", sto.presentations, "presentations behind the reported search distribution")
-      ->check(CLI::Range(1, 10000))
-      ->capture_default_str();
-  st_cmd->add_option("--seed", sto.seed, "root seed")->capture_default_str();
-  st_cmd->add_option("--scene", sto.scene, "a scene with a pan/tilt head and motion_cues")->capture_default_str();
-  st_cmd->add_option("--db", sto.db, "store the experiment and each presentation as a trial in this SQLite file");
-  st_cmd->add_option("--data", sto.data_dir, "data directory")->capture_default_str();
-  st_cmd->add_flag("--json", sto.json, "print one JSON object");
-
-  VisualRecognitionOptions vro;
-  vro.data_dir = default_data_dir().string();
-  auto* vr_cmd = exp_cmd->add_subcommand(
-      "visual-recognition", "four objects recognised by looking only, and with manual actions allowed (Table 3.1)");
-  vr_cmd->add_option("--trials", vro.trials, "presentations per condition (balanced over the objects)")
-      ->check(CLI::Range(1, 100000))
-      ->capture_default_str();
-  vr_cmd->add_option("--seed", vro.seed, "root seed")->capture_default_str();
-  vr_cmd->add_option("--model", vro.model, kModelHelp)->capture_default_str();
-  vr_cmd->add_option("--scene", vro.scene, "the sim world's scene")->capture_default_str();
-  vr_cmd->add_option("--visual-actions", vro.visual_actions, "action budget with visual programs only")
-      ->check(CLI::Range(0, 100))
-      ->capture_default_str();
-  vr_cmd->add_option("--manual-actions", vro.manual_actions, "action budget with manual programs allowed")
-      ->check(CLI::Range(0, 100))
-      ->capture_default_str();
-  vr_cmd->add_option("--filter", vro.filter, "belief filter: bayes | particles")->capture_default_str();
-  vr_cmd->add_option("--db", vro.db, "store the experiment and its trials in this SQLite file");
-  vr_cmd->add_option("--data", vro.data_dir, "data directory")->capture_default_str();
-  vr_cmd->add_flag("--json", vro.json, "print one JSON object");
+  // One subcommand per registered experiment, its options from the experiment's declaration.
+  std::vector<std::unique_ptr<ExperimentCommand>> experiments;
+  for (const ExperimentSpec& spec : ExperimentRegistry::instance().all())
+    experiments.push_back(std::make_unique<ExperimentCommand>(*exp_cmd, spec));
 
   ExportPomdpOptions eo;
   eo.data_dir = default_data_dir().string();
@@ -243,24 +156,8 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--data", run_o.data_dir, "data directory")->capture_default_str();
   run_cmd->add_flag("--json", run_o.json, "print one JSON object");
 
-  LearnOptions learn_o;
-  learn_o.data_dir = default_data_dir().string();
-  auto* learn_cmd =
-      app.add_subcommand("learn", "explore in the sim world and learn an object model from what was seen");
-  learn_cmd->add_option("--scene", learn_o.scene, "the scene (its model file names the programs and objects)")
-      ->capture_default_str();
-  learn_cmd->add_option("--episodes", learn_o.episodes, "presentations")
-      ->check(CLI::Range(1, 100000))
-      ->capture_default_str();
-  learn_cmd->add_option("--steps", learn_o.steps, "skills per episode")
-      ->check(CLI::Range(1, 100))
-      ->capture_default_str();
-  learn_cmd->add_option("--seed", learn_o.seed, "root seed")->capture_default_str();
-  learn_cmd->add_option("--name", learn_o.name, "the learned model's name (default: SCENE-learned)");
-  learn_cmd->add_option("--out", learn_o.out, "write the learned model file here");
-  learn_cmd->add_option("--db", learn_o.db, "store it as a new model version");
-  learn_cmd->add_option("--data", learn_o.data_dir, "data directory")->capture_default_str();
-  learn_cmd->add_flag("--json", learn_o.json, "print one JSON object");
+  // `aspectlab learn` is the registered experiment "learn" under its own, shorter name.
+  const ExperimentCommand learn_cmd(app, *ExperimentRegistry::instance().find("learn"));
 
   ModelShowOptions mo;
   mo.data_dir = default_data_dir().string();
@@ -296,7 +193,7 @@ int main(int argc, char** argv) {
     if (solve_cmd->parsed()) return run_solve(solve_o);
     if (export_cmd->parsed()) return run_export_pomdp(eo);
     if (sim_cmd->parsed()) return run_simulate(sim_o);
-    if (learn_cmd->parsed()) return run_learn(learn_o);
+    if (learn_cmd.parsed()) return learn_cmd.run();
     if (show_cmd->parsed()) return run_model_show(mo);
     if (atg_cmd->parsed()) return run_model_atg(mo);
     if (run_cmd->parsed()) {
@@ -306,22 +203,19 @@ int main(int argc, char** argv) {
       return run_sim(run_o);
     }
     if (exp_cmd->parsed()) {
-      if (goal_cmd->parsed()) return run_box_goal(go);
-      if (lift_cmd->parsed()) return run_mallet_lift(lo);
-      if (st_cmd->parsed()) return run_searchtrack(sto);
-      if (vr_cmd->parsed()) return run_visual_recognition(vro);
-      if (list || !box->parsed()) {
-        for (const auto& e : experiment_names()) std::printf("%-18s %s\n", e.name.c_str(), e.description.c_str());
-        return list ? 0 : 2;
+      if (openapi) {
+        std::printf("%s\n", ExperimentRegistry::instance().openapi_request_schema().dump(2).c_str());
+        return 0;
       }
-      if (!is_planner(bo.planner)) {
-        std::string known;
-        for (const auto& p : planner_names()) known += " " + p.name;
-        std::fprintf(stderr, "aspectlab: unknown planner '%s' (known:%s)\n", bo.planner.c_str(), known.c_str());
-        return 2;
-      }
-      return run_box_recognition(bo);
+      for (const auto& e : experiments)
+        if (e->parsed()) return e->run();
+      for (const ExperimentSpec& e : ExperimentRegistry::instance().all())
+        std::printf("%-18s %s\n", e.name.c_str(), e.description.c_str());
+      return list ? 0 : 2;
     }
+  } catch (const ParameterError& e) {
+    std::fprintf(stderr, "aspectlab: %s\n", e.what());
+    return 2;
   } catch (const pomdp::FormatError& e) {
     std::fprintf(stderr, "aspectlab: %s\n", e.what());
     return 2;

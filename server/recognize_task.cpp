@@ -9,11 +9,13 @@
 #include "core/world/model_world.hpp"
 #include "db/trial_recorder.hpp"
 #include "server/json_fields.hpp"
-#include "server/policy_cache.hpp"
+#include "app/policy_cache.hpp"
 #include "server/sim_stream.hpp"
-#include "server/worlds.hpp"
+#include "app/worlds.hpp"
 
 namespace aspectlab::server {
+
+using namespace app;  // the application layer: catalog, worlds, policies, versions
 
 using nlohmann::json;
 

@@ -8,11 +8,14 @@
 
 #include <nlohmann/json.hpp>
 
-#include "server/catalog.hpp"
+#include "app/catalog.hpp"
 #include "server/channel_hub.hpp"
 #include "server/task_queue.hpp"
 
 namespace aspectlab::server {
+
+using app::Catalog;
+using app::Scenario;
 
 struct RecognizeRequest {
   std::string scenario;

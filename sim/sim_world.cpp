@@ -138,7 +138,15 @@ std::vector<Drawable> SimWorld::drawables() const {
   return d;
 }
 
-Percept SimWorld::look() { return perception_.perceive(renderer_.render(drawables(), ++frame_counter_)); }
+namespace {
+// Thrown from inside a running skill once the stop trips; execute() ends the skill there.
+struct SkillInterrupted {};
+}  // namespace
+
+Percept SimWorld::look() {
+  if (in_skill_ && options_.stop.should_stop()) throw SkillInterrupted{};
+  return perception_.perceive(renderer_.render(drawables(), ++frame_counter_));
+}
 
 SimFrame SimWorld::frame(cv::Mat image) {
   SimFrame f;
@@ -160,6 +168,7 @@ SimFrame SimWorld::frame(cv::Mat image) {
 void SimWorld::stream_frame() { options_.on_frame(frame(renderer_.render(drawables(), ++stream_counter_))); }
 
 void SimWorld::tick() {
+  if (in_skill_ && options_.stop.should_stop()) throw SkillInterrupted{};
   if (options_.on_frame && world_->time() >= next_frame_s_) {
     stream_frame();
     next_frame_s_ += 1.0 / (options_.frame_rate > 0 ? options_.frame_rate : scene_.camera.frame_rate);
@@ -222,6 +231,27 @@ Observation SimWorld::observe() {
 }
 
 Observation SimWorld::execute(std::size_t action) {
+  // A stop (a task's cancel) ends the running skill at its next control period or camera frame:
+  // nothing is read (an empty observation), and the episode loop stops before the next action.
+  struct InSkill {
+    bool& flag;
+    explicit InSkill(bool& f) : flag(f) { flag = true; }
+    ~InSkill() { flag = false; }
+  };
+  try {
+    const InSkill running(in_skill_);
+    return run_program(action);
+  } catch (const SkillInterrupted&) {
+    skill_ = {};
+    skill_.name = model_.programs.at(action).name;
+    skill_.state = control::ControllerState::Unknown;
+    skill_.trajectory = "X";
+    skill_.reason = "interrupted: the run was stopped";
+    return {};
+  }
+}
+
+Observation SimWorld::run_program(std::size_t action) {
   const Program& program = model_.programs.at(action);
   if (program.kind == ProgramKind::Visual && tracked_hue(scene_, program.name)) {
     skill_ = run_track_hue(

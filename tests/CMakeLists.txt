@@ -28,7 +28,7 @@ function(aspectlab_test name)
   target_compile_definitions(${name} PRIVATE ASPECTLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                              ASPECTLAB_BINARY="$<TARGET_FILE:aspectlab>"
                                              ASPECTLAB_POMDP_BENCHMARKS="${ASPECTLAB_POMDP_BENCHMARKS}")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 120)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 120 ${ASPECTLAB_TEST_PROPERTIES})
 endfunction()
 
 set(ASPECTLAB_TEST_LIBS aspectlab::core)
@@ -58,6 +58,9 @@ aspectlab_test(sim_tests sim/tag_family_test.cpp sim/physics_world_test.cpp sim/
   sim/ubot_skills_test.cpp sim/sim_world_test.cpp
   sim/dexter_skills_test.cpp)
 
+set(ASPECTLAB_TEST_LIBS "$<LINK_LIBRARY:WHOLE_ARCHIVE,aspectlab::app>")
+aspectlab_test(app_tests app/experiment_registry_test.cpp)
+
 set(ASPECTLAB_TEST_LIBS aspectlab::server Boost::headers Threads::Threads)
 aspectlab_test(server_tests
   server/test_client.cpp
@@ -68,3 +71,8 @@ aspectlab_test(server_tests
   server/openapi_test.cpp
   server/cli_test.cpp
 )
+# They load every core themselves: alone, so no other test is timed under their load.
+set(ASPECTLAB_TEST_LIBS nlohmann_json::nlohmann_json Threads::Threads)
+set(ASPECTLAB_TEST_PROPERTIES RUN_SERIAL TRUE)
+aspectlab_test(load_tests server/load_test.cpp)
+unset(ASPECTLAB_TEST_PROPERTIES)

@@ -49,7 +49,7 @@ RecognitionSummary run_recognition_trials(const ObjectModel& model, World& world
 void run_trials(World& world, Planner& planner, BeliefFilter& filter, int trials, std::uint64_t root_seed,
                 const EpisodeConfig& config, const TrialHooks& hooks) {
   NullSink nobody;
-  for (int i = 0; i < trials; ++i) {
+  for (int i = 0; i < trials && !config.stop.should_stop(); ++i) {
     const std::uint64_t seed = trial_seed(root_seed, std::uint64_t(i));
     EventSink& sink = hooks.begin ? hooks.begin(i, seed) : nobody;
     const Presentation presentation = hooks.present ? hooks.present(i) : Presentation{};

@@ -161,10 +161,14 @@ TEST_F(Api, AnExperimentTaskRunsAndReturnsItsFindings) {
   // A model over HTTP is a name or an id, never a path on the server.
   expect_problem(http(port(), "POST", "/api/v1/tasks",
                       R"({"kind": "experiment", "name": "mallet-lift", "model": "../../etc/passwd"})"),
-                 422, "invalid_field", "/model");
+                 422, "invalid_value", "/model");
+  // searchtrack learns a skill: it declares no model.
   expect_problem(
       http(port(), "POST", "/api/v1/tasks", R"({"kind": "experiment", "name": "searchtrack", "model": "mallet"})"), 422,
-      "invalid_field", "/model");
+      "unknown_field", "/model");
+  // Every registered experiment is a task now, box-goal included, checked by its declaration.
+  expect_problem(http(port(), "POST", "/api/v1/tasks", R"({"kind": "experiment", "name": "box-goal", "trials": 0})"),
+                 422, "invalid_value", "/trials");
   // A model that is not there fails the task with the reason, and the server carries on.
   const json missing = wait_task(
       port(),

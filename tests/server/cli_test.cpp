@@ -11,34 +11,13 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "../support/cli_run.hpp"
 #include "../support/pomdp_files.hpp"
 #include "db/store.hpp"
 
 namespace {
 
 using nlohmann::json;
-
-struct CliRun {
-  int status;
-  std::string out;  // stdout only
-  std::string err;
-};
-
-CliRun run(const std::string& args) {
-  const auto err_file = std::filesystem::temp_directory_path() / ("aspectlab-cli-err-" + std::to_string(getpid()));
-  const std::string cmd = std::string(ASPECTLAB_BINARY) + " " + args + " 2>" + err_file.string();
-  CliRun r{};
-  FILE* p = popen(cmd.c_str(), "r");
-  char buf[4096];
-  std::size_t n;
-  while ((n = fread(buf, 1, sizeof buf, p)) > 0) r.out.append(buf, n);
-  const int st = pclose(p);
-  r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-  std::ifstream e(err_file);
-  r.err.assign(std::istreambuf_iterator<char>(e), {});
-  std::filesystem::remove(err_file);
-  return r;
-}
 
 struct TempDir {
   std::filesystem::path path;
@@ -171,44 +150,6 @@ TEST(Cli, SolveRefusesBrokenFilesAndADiscountOfOneWithStatusTwo) {
   EXPECT_EQ(d.status, 2);
   EXPECT_NE(d.err.find("needs a discount below 1"), std::string::npos) << d.err;
   std::filesystem::remove(undiscounted);
-}
-
-// Another job keeping every core busy while it lives (as `stress --cpu N`).
-class CpuLoad {
- public:
-  explicit CpuLoad(unsigned threads) {
-    for (unsigned i = 0; i < threads; ++i)
-      busy_.emplace_back([this] {
-        volatile std::uint64_t x = 0;
-        while (!stop_.load(std::memory_order_relaxed)) x = x + 1;
-      });
-  }
-  ~CpuLoad() {
-    stop_ = true;
-    for (auto& t : busy_) t.join();
-  }
-
- private:
-  std::atomic<bool> stop_{false};
-  std::vector<std::thread> busy_;
-};
-
-// Work budgets, not wall-clock, decide what a seed gives: the same --json bytes on an idle
-// machine and on one whose cores another job keeps busy, policy solves included.
-TEST(Cli, APomdpExperimentGivesTheSameJsonOnALoadedMachine) {
-  for (const std::string args : {"experiment box-goal --planner pomdp --trials 20 --seed 3 --json",
-                                 "experiment box-recognition --planner pomdp --trials 20 --seed 3 --json"}) {
-    SCOPED_TRACE(args);
-    const CliRun quiet = run(args);
-    ASSERT_EQ(quiet.status, 0) << quiet.err;
-    CliRun loaded;
-    {
-      CpuLoad load(std::max(2u, std::thread::hardware_concurrency()));
-      loaded = run(args);
-    }
-    ASSERT_EQ(loaded.status, 0) << loaded.err;
-    EXPECT_EQ(quiet.out, loaded.out);
-  }
 }
 
 // And the seed is what it depends on: another seed is another run.

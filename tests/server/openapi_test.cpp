@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/plan/planner_registry.hpp"
+#include "app/experiment_registry.hpp"
 #include "server/api.hpp"
 #include "server/problem.hpp"
 
@@ -31,6 +32,13 @@ TEST(OpenApi, DocumentsExactlyTheRoutesTheServerServes) {
     }
   for (const RouteSpec& r : Api::routes()) served.insert(r.method + " " + r.pattern);
   EXPECT_EQ(documented, served);
+}
+
+// The experiment request is generated from the experiments' declarations; the file must hold
+// what they say (`aspectlab experiment --openapi-schema` prints it).
+TEST(OpenApi, TheExperimentRequestIsWhatTheRegistryDeclares) {
+  EXPECT_EQ(repo_document()["components"]["schemas"]["ExperimentTaskRequest"],
+            app::ExperimentRegistry::instance().openapi_request_schema());
 }
 
 TEST(OpenApi, TheBuiltInDocumentIsTheRepositorysFile) {

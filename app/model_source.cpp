@@ -1,11 +1,11 @@
-#include "server/model_source.hpp"
+#include "app/model_source.hpp"
 
 #include <filesystem>
 #include <stdexcept>
 
 #include "core/model/model_json.hpp"
 
-namespace aspectlab::server {
+namespace aspectlab::app {
 
 bool is_model_id(const std::string& spec) {
   return !spec.empty() && spec.size() < 19 && spec.find_first_not_of("0123456789") == std::string::npos;
@@ -33,4 +33,4 @@ ResolvedModel resolve_model(const std::string& spec, const std::string& data_dir
   return r;
 }
 
-}  // namespace aspectlab::server
+}  // namespace aspectlab::app

@@ -1,8 +1,8 @@
-#include "server/policy_cache.hpp"
+#include "app/policy_cache.hpp"
 
 #include <spdlog/spdlog.h>
 
-namespace aspectlab::server {
+namespace aspectlab::app {
 
 PolicyProvider stored_policies(db::Store& store, std::int64_t model_id, PolicySolveSettings settings,
                                Termination stop, std::function<void(const pomdp::SolverProgress&)> progress) {
@@ -20,4 +20,4 @@ PolicyProvider stored_policies(db::Store& store, std::int64_t model_id, PolicySo
   };
 }
 
-}  // namespace aspectlab::server
+}  // namespace aspectlab::app

@@ -4,7 +4,7 @@
 #include <optional>
 #include <string>
 
-namespace aspectlab::server {
+namespace aspectlab::app {
 
 struct ModelShowOptions {
   std::string model;  // a file, a scenario name, or a stored model id (with --db)
@@ -19,4 +19,4 @@ struct ModelShowOptions {
 int run_model_show(const ModelShowOptions& o);
 int run_model_atg(const ModelShowOptions& o);
 
-}  // namespace aspectlab::server
+}  // namespace aspectlab::app

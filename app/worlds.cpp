@@ -1,4 +1,4 @@
-#include "server/worlds.hpp"
+#include "app/worlds.hpp"
 
 #include <algorithm>
 #include <stdexcept>
@@ -6,7 +6,7 @@
 #include "core/model/model_json.hpp"
 #include "core/world/model_world.hpp"
 
-namespace aspectlab::server {
+namespace aspectlab::app {
 
 const std::vector<std::string>& world_names() {
   static const std::vector<std::string> names{"model", "sim"};
@@ -41,4 +41,4 @@ std::unique_ptr<World> make_world(const std::string& name, const ObjectModel& mo
   throw std::invalid_argument("no world '" + name + "'; known: model, sim");
 }
 
-}  // namespace aspectlab::server
+}  // namespace aspectlab::app

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-namespace aspectlab::server {
+namespace aspectlab::app {
 
 struct SimRunOptions {
   std::string scene = "two-boxes";
@@ -22,4 +22,4 @@ struct SimRunOptions {
 
 int run_sim(const SimRunOptions& o);
 
-}  // namespace aspectlab::server
+}  // namespace aspectlab::app

@@ -9,11 +9,11 @@
 #include "core/plan/policy_solve.hpp"
 #include "db/store.hpp"
 
-namespace aspectlab::server {
+namespace aspectlab::app {
 
 // `stop` carries the caller's cancel token (a task's); `progress` sees the solver's bounds while
 // a policy is being solved (not when it is cached).
 PolicyProvider stored_policies(db::Store& store, std::int64_t model_id, PolicySolveSettings settings = {},
                                Termination stop = {}, std::function<void(const pomdp::SolverProgress&)> progress = {});
 
-}  // namespace aspectlab::server
+}  // namespace aspectlab::app

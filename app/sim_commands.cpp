@@ -1,4 +1,4 @@
-#include "server/sim_commands.hpp"
+#include "app/sim_commands.hpp"
 
 #include <chrono>
 #include <cstdio>
@@ -9,11 +9,11 @@
 #include <nlohmann/json.hpp>
 
 #include "core/model/model_json.hpp"
-#include "server/worlds.hpp"
+#include "app/worlds.hpp"
 #include "sim/image_codec.hpp"
 #include "sim/sim_world.hpp"
 
-namespace aspectlab::server {
+namespace aspectlab::app {
 
 using nlohmann::json;
 
@@ -111,4 +111,4 @@ int run_sim(const SimRunOptions& o) {
   return 0;
 }
 
-}  // namespace aspectlab::server
+}  // namespace aspectlab::app

@@ -10,7 +10,7 @@
 #include "core/world/world.hpp"
 #include "sim/sim_world.hpp"
 
-namespace aspectlab::server {
+namespace aspectlab::app {
 
 const std::vector<std::string>& world_names();
 bool is_world(const std::string& name);
@@ -23,4 +23,4 @@ ObjectModel scene_repertoire(const sim::Scene& scene, const std::string& data_di
 std::unique_ptr<World> make_world(const std::string& name, const ObjectModel& model, const std::string& data_dir,
                                   const std::string& scene, sim::SimOptions options = {});
 
-}  // namespace aspectlab::server
+}  // namespace aspectlab::app

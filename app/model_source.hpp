@@ -11,7 +11,7 @@
 #include "core/model/object_model.hpp"
 #include "db/store.hpp"
 
-namespace aspectlab::server {
+namespace aspectlab::app {
 
 struct ResolvedModel {
   std::shared_ptr<const ObjectModel> model;
@@ -23,4 +23,4 @@ bool is_model_id(const std::string& spec);
 // Throws std::invalid_argument naming the spec when it is none of the three.
 ResolvedModel resolve_model(const std::string& spec, const std::string& data_dir, db::Store* store);
 
-}  // namespace aspectlab::server
+}  // namespace aspectlab::app

@@ -1,4 +1,4 @@
-#include "server/catalog.hpp"
+#include "app/catalog.hpp"
 
 #include <unistd.h>
 #include <algorithm>
@@ -13,7 +13,7 @@
 #define ASPECTLAB_GIT_VERSION "unknown"
 #endif
 
-namespace aspectlab::server {
+namespace aspectlab::app {
 
 Catalog Catalog::load(const std::filesystem::path& data_dir, db::Store& store) {
   Catalog c;
@@ -62,4 +62,4 @@ std::string host_name() {
   return h;
 }
 
-}  // namespace aspectlab::server
+}  // namespace aspectlab::app

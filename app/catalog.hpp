@@ -12,7 +12,7 @@
 #include "db/store.hpp"
 #include "sim/scene.hpp"
 
-namespace aspectlab::server {
+namespace aspectlab::app {
 
 struct Scenario {
   std::string name;
@@ -41,4 +41,4 @@ std::filesystem::path default_data_dir();
 std::string git_version();
 std::string host_name();
 
-}  // namespace aspectlab::server
+}  // namespace aspectlab::app

@@ -4,7 +4,7 @@
 #include <optional>
 #include <string>
 
-namespace aspectlab::server {
+namespace aspectlab::app {
 
 struct SolveOptions {
   std::string file;
@@ -27,4 +27,4 @@ struct SimulateOptions {
 };
 int run_simulate(const SimulateOptions& o);
 
-}  // namespace aspectlab::server
+}  // namespace aspectlab::app

@@ -1,4 +1,4 @@
-#include "server/model_commands.hpp"
+#include "app/model_commands.hpp"
 
 #include <cstdio>
 #include <filesystem>
@@ -8,10 +8,10 @@
 #include "core/model/atg.hpp"
 #include "core/model/model_json.hpp"
 #include "db/store.hpp"
-#include "server/experiments.hpp"
-#include "server/model_source.hpp"
+#include "app/experiments.hpp"
+#include "app/model_source.hpp"
 
-namespace aspectlab::server {
+namespace aspectlab::app {
 namespace {
 
 ObjectModel resolve(const ModelShowOptions& o) {
@@ -63,4 +63,4 @@ int run_model_atg(const ModelShowOptions& o) {
   return 0;
 }
 
-}  // namespace aspectlab::server
+}  // namespace aspectlab::app

@@ -1,4 +1,4 @@
-#include "server/pomdp_commands.hpp"
+#include "app/pomdp_commands.hpp"
 
 #include <chrono>
 #include <cstdio>
@@ -12,7 +12,7 @@
 #include "core/pomdp/hsvi.hpp"
 #include "core/pomdp/pomdp_format.hpp"
 
-namespace aspectlab::server {
+namespace aspectlab::app {
 
 using nlohmann::json;
 using namespace aspectlab::pomdp;
@@ -104,4 +104,4 @@ int run_simulate(const SimulateOptions& o) {
   return 0;
 }
 
-}  // namespace aspectlab::server
+}  // namespace aspectlab::app

@@ -1,0 +1,157 @@
+#include "app/experiment_registry.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <regex>
+#include <set>
+
+namespace aspectlab::app {
+
+using nlohmann::json;
+
+std::string Parameter::cli_name() const {
+  std::string s = "--" + name;
+  std::replace(s.begin(), s.end(), '_', '-');
+  return s;
+}
+
+ExperimentRegistry& ExperimentRegistry::instance() {
+  static ExperimentRegistry registry;
+  return registry;
+}
+
+void ExperimentRegistry::add(ExperimentSpec spec) {
+  if (find(spec.name)) throw std::logic_error("experiment '" + spec.name + "' is registered twice");
+  const auto at = std::lower_bound(specs_.begin(), specs_.end(), spec.name,
+                                   [](const ExperimentSpec& s, const std::string& n) { return s.name < n; });
+  specs_.insert(at, std::move(spec));
+}
+
+bool ExperimentRegistry::remove(const std::string& name) {
+  return std::erase_if(specs_, [&](const ExperimentSpec& s) { return s.name == name; }) > 0;
+}
+
+const ExperimentSpec* ExperimentRegistry::find(const std::string& name) const {
+  for (const ExperimentSpec& s : specs_)
+    if (s.name == name) return &s;
+  return nullptr;
+}
+
+namespace {
+
+std::string range_text(const Parameter& p) {
+  const auto num = [](double x) {
+    json j = std::floor(x) == x && std::abs(x) < 1e15 ? json(std::int64_t(x)) : json(x);
+    return j.dump();
+  };
+  if (p.min && p.max) return "in [" + num(*p.min) + ", " + num(*p.max) + "]";
+  if (p.min) return ">= " + num(*p.min);
+  return "<= " + num(*p.max);
+}
+
+json check(const Parameter& p, const json& v, bool over_rest) {
+  const auto wrong = [&](const char* expected) {
+    throw ParameterError(p.name, "wrong_type",
+                         "field '" + p.name + "' must be " + expected + ", got " + std::string(v.type_name()));
+  };
+  const auto invalid = [&](const std::string& why) {
+    throw ParameterError(p.name, "invalid_value", "field '" + p.name + "' " + why + ", got " + v.dump());
+  };
+  switch (p.type) {
+    case Parameter::Type::Integer: {
+      if (!v.is_number_integer()) wrong("an integer");
+      if (v.is_number_unsigned() && v.get<std::uint64_t>() > std::uint64_t(INT64_MAX)) invalid("is too large");
+      const double x = double(v.get<std::int64_t>());
+      if ((p.min && x < *p.min) || (p.max && x > *p.max)) invalid("must be " + range_text(p));
+      return v;
+    }
+    case Parameter::Type::Number: {
+      if (!v.is_number()) wrong("a number");
+      const double x = v.get<double>();
+      if (!std::isfinite(x) || (p.min && x < *p.min) || (p.max && x > *p.max)) invalid("must be " + range_text(p));
+      return v;
+    }
+    case Parameter::Type::Flag:
+      if (!v.is_boolean()) wrong("a boolean");
+      return v;
+    case Parameter::Type::String: {
+      if (!v.is_string()) wrong("a string");
+      const std::string s = v.get<std::string>();
+      if (!p.choices.empty() && std::find(p.choices.begin(), p.choices.end(), s) == p.choices.end()) {
+        std::string known;
+        for (const auto& c : p.choices) known += (known.empty() ? "" : ", ") + c;
+        invalid("must be one of " + known);
+      }
+      if (over_rest && p.rest_pattern && !std::regex_match(s, std::regex(*p.rest_pattern)))
+        invalid("must match " + *p.rest_pattern);
+      return v;
+    }
+  }
+  return v;
+}
+
+}  // namespace
+
+json ExperimentRegistry::read_parameters(const ExperimentSpec& spec, const json& given, bool over_rest) {
+  if (!given.is_object())
+    throw ParameterError("", "wrong_type", std::string("parameters must be a JSON object, got ") + given.type_name());
+  json out = json::object();
+  std::set<std::string> known;
+  for (const Parameter& p : spec.parameters) {
+    if (over_rest && !p.rest) continue;
+    known.insert(p.name);
+    const auto it = given.find(p.name);
+    if (it == given.end() || it->is_null()) {
+      if (!p.default_value.is_null()) out[p.name] = p.default_value;
+      continue;
+    }
+    out[p.name] = check(p, *it, over_rest);
+  }
+  for (const auto& [key, value] : given.items())
+    if (!known.count(key))
+      throw ParameterError(key, "unknown_field",
+                           "field '" + key + "' is not a parameter of experiment '" + spec.name + "'");
+  return out;
+}
+
+json ExperimentRegistry::openapi_request_schema() const {
+  json one_of = json::array();
+  for (const ExperimentSpec& s : specs_) {
+    if (!s.over_rest) continue;
+    json properties = {{"kind", {{"const", "experiment"}}}, {"name", {{"const", s.name}}}};
+    for (const Parameter& p : s.parameters) {
+      if (!p.rest) continue;
+      json schema;
+      switch (p.type) {
+        case Parameter::Type::Integer:
+          schema["type"] = "integer";
+          break;
+        case Parameter::Type::Number:
+          schema["type"] = "number";
+          break;
+        case Parameter::Type::Flag:
+          schema["type"] = "boolean";
+          break;
+        case Parameter::Type::String:
+          schema["type"] = "string";
+          if (!p.choices.empty()) schema["enum"] = p.choices;
+          if (p.rest_pattern) schema["pattern"] = *p.rest_pattern;
+          break;
+      }
+      if (p.min) schema["minimum"] = p.type == Parameter::Type::Integer ? json(std::int64_t(*p.min)) : json(*p.min);
+      if (p.max) schema["maximum"] = p.type == Parameter::Type::Integer ? json(std::int64_t(*p.max)) : json(*p.max);
+      if (!p.default_value.is_null()) schema["default"] = p.default_value;
+      schema["description"] = p.description;
+      properties[p.name] = schema;
+    }
+    one_of.push_back({{"type", "object"},
+                      {"title", s.name},
+                      {"description", s.description},
+                      {"required", {"kind", "name"}},
+                      {"additionalProperties", false},
+                      {"properties", properties}});
+  }
+  return {{"oneOf", one_of}};
+}
+
+}  // namespace aspectlab::app

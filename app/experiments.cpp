@@ -1,0 +1,211 @@
+#include "app/experiments.hpp"
+
+#include <cstdarg>
+
+#include <cstdio>
+#include <iostream>
+#include <memory>
+
+#include "core/experiment/recognition_experiment.hpp"
+#include "core/model/atg.hpp"
+#include "core/model/model_json.hpp"
+#include "core/plan/object_pomdp.hpp"
+#include "core/plan/pomdp_planner.hpp"
+#include "core/pomdp/pomdp_format.hpp"
+#include "core/skills/searchtrack.hpp"
+#include "core/plan/atg_planner.hpp"
+#include "db/trial_recorder.hpp"
+#include "app/catalog.hpp"
+#include "app/experiment_registry.hpp"
+#include "app/model_source.hpp"
+#include "app/policy_cache.hpp"
+#include "app/worlds.hpp"
+#include "sim/searchtrack_world.hpp"
+#include "sim/sim_world.hpp"
+
+namespace aspectlab::app {
+
+using nlohmann::json;
+
+db::NewTrial batch_trial(std::optional<std::int64_t> experiment_id, std::optional<std::int64_t> model_id,
+                         const std::string& scenario, const std::string& planner, const json& parameters,
+                         std::uint64_t seed) {
+  db::NewTrial t;
+  t.experiment_id = experiment_id;
+  t.model_id = model_id;
+  t.scenario = scenario;
+  t.planner = planner;
+  t.parameters = parameters;
+  t.root_seed = seed;
+  t.git_version = git_version();
+  t.host = host_name();
+  return t;
+}
+
+std::unique_ptr<db::Store> open_store(const std::optional<std::string>& file) {
+  return file ? std::make_unique<db::Store>(*file) : nullptr;
+}
+
+void finish_experiment(db::Store* store, std::optional<std::int64_t> experiment_id, json& out) {
+  if (!store || !experiment_id) return;
+  out["experiment_id"] = *experiment_id;
+  store->finish_experiment(*experiment_id, db::RunStatus::Succeeded, out);
+}
+
+RecordedTrials::RecordedTrials(db::Store* store, const ObjectModel& model,
+                               std::function<db::NewTrial(std::uint64_t)> row,
+                               std::function<void(int, const RecognitionSummary&)> after)
+    : store_(store), model_(model), row_(std::move(row)), after_(std::move(after)) {
+  running_.confusion.assign(model.num_objects(), std::vector<int>(model.num_objects(), 0));
+}
+
+TrialHooks RecordedTrials::hooks() {
+  TrialHooks h;
+  h.begin = [this](int, std::uint64_t seed) -> EventSink& {
+    actions_.actions.clear();
+    if (!store_) return actions_;
+    recorder_ = std::make_unique<db::TrialRecorder>(*store_, model_, row_(seed));
+    sinks_ = std::make_unique<FanoutSink>(std::vector<EventSink*>{recorder_.get(), &actions_});
+    return *sinks_;
+  };
+  h.end = [this](int i, const EpisodeResult& r) {
+    if (recorder_) recorder_->finish(r);
+    recorder_.reset();
+    running_.add(r);
+    if (after_) after_(i, running_);
+  };
+  return h;
+}
+
+Parameter seed_parameter() {
+  return {.name = "seed",
+          .type = Parameter::Type::Integer,
+          .default_value = 1,
+          .description = "root seed; trial i uses a seed derived from it",
+          .min = 0,
+          .max = double(INT64_MAX)};
+}
+
+Parameter trials_parameter(int default_trials, int max, std::string description) {
+  return {.name = "trials",
+          .type = Parameter::Type::Integer,
+          .default_value = default_trials,
+          .description = std::move(description),
+          .min = 1,
+          .max = max};
+}
+
+namespace {
+std::vector<std::string> names_of(const std::vector<NamedEntry>& entries) {
+  std::vector<std::string> out;
+  for (const NamedEntry& e : entries) out.push_back(e.name);
+  return out;
+}
+}  // namespace
+
+Parameter planner_parameter(std::string default_planner) {
+  return {.name = "planner",
+          .type = Parameter::Type::String,
+          .default_value = std::move(default_planner),
+          .description = "the planner",
+          .choices = names_of(planner_names())};
+}
+
+Parameter filter_parameter() {
+  std::vector<std::string> names = names_of(filter_names());
+  names.push_back("exact");  // the Bayes filter by its other name
+  return {.name = "filter",
+          .type = Parameter::Type::String,
+          .default_value = "bayes",
+          .description = "belief filter (exact is bayes by its other name)",
+          .choices = names};
+}
+
+Parameter model_parameter(std::string default_model, const std::string& more) {
+  return {.name = "model",
+          .type = Parameter::Type::String,
+          .default_value = std::move(default_model),
+          .description = "the object model: a file, a name under data/models, or a stored model id (with a store); "
+                         "over REST a name or an id only" + more,
+          .rest_pattern = "^[a-z0-9_-]+$"};
+}
+
+Parameter world_parameter() {
+  return {.name = "world",
+          .type = Parameter::Type::String,
+          .default_value = "model",
+          .description = "model (sample the object model) | sim (physics, robot, camera)",
+          .choices = world_names()};
+}
+
+Parameter scene_parameter(std::string default_scene, std::string description) {
+  return {.name = "scene",
+          .type = Parameter::Type::String,
+          .default_value = std::move(default_scene),
+          .description = std::move(description),
+          .rest_pattern = "^[a-z0-9_-]+$"};
+}
+
+PolicyProvider lab_policies(const ExperimentContext& ctx, std::optional<std::int64_t> model_id) {
+  if (ctx.store && model_id) return stored_policies(*ctx.store, *model_id, {}, ctx.stop);
+  return [stop = ctx.stop](const ObjectModel&, const ObjectPomdp& task) {
+    return solve_task_policy(task, {}, stop).policy;
+  };
+}
+
+std::string format(const char* fmt, ...) {
+  va_list args;
+  va_start(args, fmt);
+  va_list copy;
+  va_copy(copy, args);
+  const int n = std::vsnprintf(nullptr, 0, fmt, copy);
+  va_end(copy);
+  std::string s(std::size_t(std::max(n, 0)), '\0');
+  std::vsnprintf(s.data(), s.size() + 1, fmt, args);
+  va_end(args);
+  return s;
+}
+
+std::string confusion_table(const json& conf) {
+  std::string s = format("%-10s", "truth");
+  for (const auto& [name, _] : conf.begin().value().items()) s += format("%9s", name.c_str());
+  s += "\n";
+  for (const auto& [truth, row] : conf.items()) {
+    s += format("%-10s", truth.c_str());
+    for (const auto& [_, n] : row.items()) s += format("%9d", n.get<int>());
+    s += "\n";
+  }
+  return s;
+}
+
+GoalSpec parse_goal(const ObjectModel& m, std::string goal) {
+  GoalSpec g;
+  if (auto eq = goal.find('='); eq != std::string::npos) {
+    const std::string v = goal.substr(eq + 1);
+    if (v != "+" && v != "-")
+      throw ParameterError("goal", "invalid_value", "goal: expected PROGRAM, PROGRAM=+ or PROGRAM=-, got '" + goal + "'");
+    g.gamma = v == "+" ? Gamma::Plus : Gamma::Minus;
+    goal = goal.substr(0, eq);
+  }
+  auto p = m.find_program(goal);
+  if (!p) p = m.find_program("TRACK-" + goal);
+  if (!p)
+    throw ParameterError("goal", "invalid_value", "goal: model '" + m.name + "' has no program '" + goal + "' (nor TRACK-" + goal +
+                                ")");
+  g.program = *p;
+  return g;
+}
+
+int run_export_pomdp(const ExportPomdpOptions& o) {
+  const auto model = resolve_model(o.model, o.data_dir, nullptr).model;
+  ObjectPomdp task = o.task == "recognize" ? ObjectPomdp::recognition(*model)
+                     : o.task == "goal"
+                         ? ObjectPomdp::goal(*model, parse_goal(*model, o.goal))
+                         : throw std::invalid_argument("--task: expected recognize or goal, got '" + o.task + "'");
+  std::cout << "# aspectlab export-pomdp --model " << o.model << " --task " << o.task
+            << (o.task == "goal" ? " --goal " + o.goal : "") << "\n# task " << task.key() << '\n'
+            << pomdp::format_pomdp(task.pomdp());
+  return 0;
+}
+
+}  // namespace aspectlab::app

@@ -1,0 +1,92 @@
+// What the experiments (app/experiments/*.cpp, one file each, registered in
+// app/experiment_registry.hpp) share: their trial rows and stored trials, their common
+// parameter declarations, the lab's policy provider, the goal syntax, text formatting.
+#pragma once
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <functional>
+#include <memory>
+
+#include <nlohmann/json.hpp>
+
+#include "core/experiment/recognition_experiment.hpp"
+#include "core/plan/planner_registry.hpp"
+#include "core/task/event_sink.hpp"
+#include "db/store.hpp"
+#include "core/plan/object_pomdp.hpp"
+#include "db/trial_recorder.hpp"
+
+namespace aspectlab::app {
+
+struct ExperimentContext;
+struct Parameter;
+
+// The row of one trial of a batch experiment (its git version and host filled in).
+db::NewTrial batch_trial(std::optional<std::int64_t> experiment_id, std::optional<std::int64_t> model_id,
+                         const std::string& scenario, const std::string& planner, const nlohmann::json& parameters,
+                         std::uint64_t seed);
+
+// The store an experiment writes to, when --db names one.
+std::unique_ptr<db::Store> open_store(const std::optional<std::string>& file);
+// With a store, records `out` as the experiment's findings and adds its experiment_id to it.
+void finish_experiment(db::Store* store, std::optional<std::int64_t> experiment_id, nlohmann::json& out);
+
+// The hooks of a batch of recognition trials: each trial stored (when there is a store) under
+// the row `row` gives for its seed, the running summary kept, `after` told of each trial.
+class RecordedTrials {
+ public:
+  RecordedTrials(db::Store* store, const ObjectModel& model, std::function<db::NewTrial(std::uint64_t)> row,
+                 std::function<void(int index, const RecognitionSummary& so_far)> after = {});
+  TrialHooks hooks();
+  // The actions of the trial now running (or last run), in order.
+  const std::vector<std::size_t>& actions() const { return actions_.actions; }
+
+ private:
+  struct ActionLog final : EventSink {
+    std::vector<std::size_t> actions;
+    void on_step(const Step& s) override {
+      if (s.action) actions.push_back(*s.action);
+    }
+  };
+  db::Store* store_;
+  const ObjectModel& model_;
+  std::function<db::NewTrial(std::uint64_t)> row_;
+  std::function<void(int, const RecognitionSummary&)> after_;
+  ActionLog actions_;
+  std::unique_ptr<db::TrialRecorder> recorder_;
+  std::unique_ptr<FanoutSink> sinks_;
+  RecognitionSummary running_;
+};
+
+// Parameters several experiments declare alike.
+Parameter seed_parameter();
+Parameter trials_parameter(int default_trials, int max, std::string description = "number of trials");
+Parameter planner_parameter(std::string default_planner);
+Parameter filter_parameter();
+Parameter model_parameter(std::string default_model, const std::string& more = "");
+Parameter world_parameter();
+Parameter scene_parameter(std::string default_scene, std::string description = "the sim world's scene: a name under data/scenes or a file");
+
+// How an experiment's POMDP planners get their policies: cached in the store with it, solved
+// here without; either way with the lab's work budget and the context's cancel.
+PolicyProvider lab_policies(const ExperimentContext& ctx, std::optional<std::int64_t> model_id);
+
+// --goal PROGRAM, PROGRAM=+ or PROGRAM=-, tagK for TRACK-tagK (throws ParameterError on "goal").
+GoalSpec parse_goal(const ObjectModel& m, std::string goal);
+
+// printf into a string; a confusion matrix {truth: {recognised: n}} as a table.
+std::string format(const char* fmt, ...) __attribute__((format(printf, 1, 2)));
+std::string confusion_table(const nlohmann::json& confusion);
+
+struct ExportPomdpOptions {
+  std::string model = "two-boxes";  // a scenario name or a model file
+  std::string task = "recognize";   // recognize | goal
+  std::string goal = "tag4";
+  std::string data_dir;
+};
+int run_export_pomdp(const ExportPomdpOptions& o);
+
+}  // namespace aspectlab::app

@@ -1,0 +1,110 @@
+// box-goal (Sec. 5.2.1): act until a goal program state holds (e.g. tag 4 seen); the goal POMDP
+// solved by HSVI2, or any planner of the registry; success rate and mean steps.
+#include "app/experiment_registry.hpp"
+#include "app/experiments.hpp"
+#include "app/model_source.hpp"
+#include "app/policy_cache.hpp"
+#include "app/worlds.hpp"
+#include "core/experiment/recognition_experiment.hpp"
+#include "core/plan/object_pomdp.hpp"
+#include "core/plan/pomdp_planner.hpp"
+
+namespace aspectlab::app {
+namespace {
+
+using nlohmann::json;
+
+json run(const json& p, const ExperimentContext& ctx) {
+  const std::string planner_name = p["planner"], world_name = p["world"], object_name = p["object"];
+  const int trials = p["trials"];
+  const std::uint64_t seed = p["seed"];
+  const ResolvedModel resolved = resolve_model(p["model"], ctx.data_dir, ctx.store);
+  const auto& model = resolved.model;
+  const GoalSpec goal = parse_goal(*model, p["goal"]);
+  const auto object = model->find_object(object_name);
+  if (!object)
+    throw ParameterError("object", "invalid_value", "model '" + model->name + "' has no object '" + object_name + "'");
+
+  std::unique_ptr<Planner> planner;
+  if (planner_name == "pomdp") {
+    auto task = std::make_shared<const ObjectPomdp>(ObjectPomdp::goal(*model, goal));
+    auto policy = lab_policies(ctx, resolved.id)(*model, *task);
+    planner = std::make_unique<PomdpPlanner>(std::move(task), std::move(policy));
+  } else {
+    planner = make_planner(planner_name, *model);
+  }
+  auto filter = make_filter("bayes", *model);
+  sim::SimOptions sim_options;
+  sim_options.stop = ctx.stop;
+  const auto world = make_world(world_name, *model, ctx.data_dir, p["scene"], sim_options);
+  EpisodeConfig config;
+  config.max_actions = p["max_actions"];
+  config.goal = Reading{goal.program, goal.gamma};
+  config.stop = ctx.stop;
+  std::optional<std::int64_t> experiment_id;
+  if (ctx.store) experiment_id = ctx.store->begin_experiment("box-goal", p);
+  int reached = 0;
+  long steps_when_reached = 0;
+  const int every = std::max(1, trials / 10);
+  RecordedTrials recorded(ctx.store, *model, [&](std::uint64_t s) {
+    return batch_trial(experiment_id, resolved.id, model->name, planner_name, p, s);
+  });
+  TrialHooks hooks = recorded.hooks();
+  hooks.present = [&](int) { return Presentation{.object = object}; };
+  const auto record = hooks.end;
+  hooks.end = [&](int i, const EpisodeResult& r) {
+    if (r.goal_true) {  // observed, and really there: a false detection is not a success
+      ++reached;
+      steps_when_reached += r.actions;
+    }
+    record(i, r);
+    if ((i + 1) % every == 0 || i + 1 == trials)
+      ctx.progress({{"trials_done", i + 1}, {"trials", trials}, {"success_rate", double(reached) / (i + 1)}});
+  };
+  run_trials(*world, *planner, *filter, trials, seed, config, hooks);
+  json out = {{"trials", trials},
+              {"success_rate", double(reached) / trials},
+              {"mean_steps", reached ? double(steps_when_reached) / reached : 0.0},
+              {"goal", model->programs[goal.program].name + "=" + std::string(1, to_char(goal.gamma))},
+              {"object", object_name},
+              {"planner", planner_name},
+              {"world", world_name},
+              {"seed", seed}};
+  finish_experiment(ctx.store, experiment_id, out);
+  return out;
+}
+
+const ExperimentRegistration registration{{
+    .name = "box-goal",
+    .description = "uBot goal task (Sec. 5.2.1): act until a goal program state (e.g. tag 4 seen) holds; success rate",
+    .parameters = {{.name = "goal", .type = Parameter::Type::String, .default_value = "tag4",
+                    .description = "goal program state: PROGRAM[=+|-], tagK for TRACK-tagK"},
+                   planner_parameter("pomdp"),
+                   {.name = "object", .type = Parameter::Type::String, .default_value = "box1",
+                    .description = "the object presented (the box that has the goal face)"},
+                   trials_parameter(100, 1'000'000),
+                   seed_parameter(),
+                   {.name = "max_actions", .type = Parameter::Type::Integer, .default_value = 30,
+                    .description = "action budget per trial", .min = 1, .max = 1000},
+                   model_parameter("two-boxes"),
+                   world_parameter(),
+                   scene_parameter("two-boxes")},
+    .run = run,
+    .print =
+        [](const json& r) {
+          return format(
+              "box-goal  planner %s  goal %s  object %s  trials %d\nsuccess rate  %.3f\nmean steps    %.2f (successful "
+              "trials)\n",
+              r["planner"].get<std::string>().c_str(), r["goal"].get<std::string>().c_str(),
+              r["object"].get<std::string>().c_str(), r["trials"].get<int>(), r["success_rate"].get<double>(),
+              r["mean_steps"].get<double>());
+        },
+    .progress_line =
+        [](const json& p) {
+          return format("box-goal: trial %d/%d  success %.3f", p["trials_done"].get<int>(), p["trials"].get<int>(),
+                        p["success_rate"].get<double>());
+        },
+}};
+
+}  // namespace
+}  // namespace aspectlab::app

@@ -1,0 +1,85 @@
+// box-recognition (Sec. 4.4.1, 5.2.2): the uBot tells its two boxes apart, on the model world or
+// in the sim, by a planner of the registry; accuracy, mean actions and a confusion matrix.
+#include "app/experiment_registry.hpp"
+#include "app/experiments.hpp"
+#include "app/model_source.hpp"
+#include "app/policy_cache.hpp"
+#include "app/worlds.hpp"
+#include "core/experiment/recognition_experiment.hpp"
+
+namespace aspectlab::app {
+namespace {
+
+using nlohmann::json;
+
+json run(const json& p, const ExperimentContext& ctx) {
+  const std::string planner = p["planner"], filter = p["filter"], world_name = p["world"];
+  const int trials = p["trials"];
+  const std::uint64_t seed = p["seed"];
+  const ResolvedModel resolved = resolve_model(p["model"], ctx.data_dir, ctx.store);
+  const auto& model = resolved.model;
+  std::optional<std::int64_t> experiment_id;
+  if (ctx.store) experiment_id = ctx.store->begin_experiment("box-recognition", p);
+
+  const int every = std::max(1, trials / 10);
+  RecordedTrials recorded(
+      ctx.store, *model,
+      [&](std::uint64_t s) { return batch_trial(experiment_id, resolved.id, model->name, planner, p, s); },
+      [&](int i, const RecognitionSummary& so_far) {
+        if ((i + 1) % every == 0 || i + 1 == trials)
+          ctx.progress({{"trials_done", i + 1},
+                        {"trials", trials},
+                        {"accuracy", so_far.accuracy()},
+                        {"mean_actions", so_far.mean_actions()}});
+      });
+  EpisodeConfig config;
+  config.max_actions = p["max_actions"];
+  config.recognition_threshold = p["threshold"];
+  config.stop = ctx.stop;
+  sim::SimOptions sim_options;
+  sim_options.stop = ctx.stop;
+  const auto world = make_world(world_name, *model, ctx.data_dir, p["scene"], sim_options);
+  const RecognitionSummary s = run_recognition_experiment(*model, *world, planner, filter, trials, seed, config,
+                                                          recorded.hooks(), lab_policies(ctx, resolved.id));
+  json out = s.to_json(*model);
+  out["planner"] = planner;
+  out["seed"] = seed;
+  out["world"] = world_name;
+  finish_experiment(ctx.store, experiment_id, out);
+  return out;
+}
+
+std::string print(const json& r) {
+  std::string s = format("box-recognition  planner %s  trials %d  seed %llu\naccuracy      %g\nmean actions  %g\n",
+                         r["planner"].get<std::string>().c_str(), r["trials"].get<int>(),
+                         (unsigned long long)r["seed"].get<std::uint64_t>(), r["accuracy"].get<double>(),
+                         r["mean_actions"].get<double>());
+  return s + "confusion (rows: truth, columns: recognized)\n" + confusion_table(r["confusion"]);
+}
+
+const ExperimentRegistration registration{{
+    .name = "box-recognition",
+    .description = "uBot two-box recognition (Sec. 4.4.1, 5.2.2) on the model or sim world: accuracy, mean actions, "
+                   "confusion matrix",
+    .parameters = {planner_parameter("mi"),
+                   filter_parameter(),
+                   trials_parameter(100, 1'000'000),
+                   seed_parameter(),
+                   {.name = "max_actions", .type = Parameter::Type::Integer, .default_value = 20,
+                    .description = "action budget per trial", .min = 1, .max = 1000},
+                   {.name = "threshold", .type = Parameter::Type::Number, .default_value = 0.99,
+                    .description = "stop when max P(object) reaches this", .min = 0.5, .max = 1.0},
+                   model_parameter("two-boxes"),
+                   world_parameter(),
+                   scene_parameter("two-boxes")},
+    .run = run,
+    .print = print,
+    .progress_line =
+        [](const json& p) {
+          return format("box-recognition: trial %d/%d  accuracy %.3f  mean actions %.2f", p["trials_done"].get<int>(),
+                        p["trials"].get<int>(), p["accuracy"].get<double>(), p["mean_actions"].get<double>());
+        },
+}};
+
+}  // namespace
+}  // namespace aspectlab::app

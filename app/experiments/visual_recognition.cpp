@@ -1,0 +1,127 @@
+// visual-recognition (Sec. 3.3.1, Table 3.1): Dexter is shown one of four objects (crimper, mallet,
+// hammer, toy; balanced, poses from the seed) and recognises it with a model learned from its own
+// exploration (`aspectlab learn --scene four-objects`). Each trial is run twice on the same
+// presentation: with visual programs only (the robot looks, it cannot touch) and with manual
+// programs allowed, the MI planner (Sec. 4.2) choosing either way: a confusion matrix per condition.
+#include "app/experiment_registry.hpp"
+
+#include "core/experiment/recognition_experiment.hpp"
+#include "core/plan/mi_planner.hpp"
+#include "app/experiments.hpp"
+#include "app/model_source.hpp"
+#include "app/worlds.hpp"
+#include "sim/sim_world.hpp"
+
+namespace aspectlab::app {
+namespace {
+
+using nlohmann::json;
+
+json run(const json& p, const ExperimentContext& ctx) {
+  db::Store* store = ctx.store;
+  const int trials = p["trials"];
+  const std::uint64_t seed = p["seed"];
+  const ResolvedModel resolved = resolve_model(p["model"], ctx.data_dir, store);
+  const ObjectModel& model = *resolved.model;
+  auto filter = make_filter(p["filter"], model);
+  sim::SimOptions sim_options;
+  sim_options.stop = ctx.stop;
+  sim::SimWorld world(sim::load_scene(scene_file(ctx.data_dir, p["scene"])), model, sim_options);
+
+  std::vector<bool> visual(model.num_actions());
+  for (std::size_t a = 0; a < model.num_actions(); ++a) visual[a] = model.programs[a].kind == ProgramKind::Visual;
+  if (std::find(visual.begin(), visual.end(), true) == visual.end())
+    throw std::invalid_argument("--model: '" + model.name + "' has no visual program");
+
+  json parameters = p;
+  parameters["world"] = "sim";
+  std::optional<std::int64_t> experiment_id;
+  if (store) experiment_id = store->begin_experiment("visual-recognition", parameters);
+
+  struct Condition {
+    std::string name;
+    std::vector<bool> allowed;
+    int budget;
+  };
+  const std::vector<Condition> conditions{{"visual", visual, p["visual_actions"].get<int>()},
+                                          {"manual", std::vector<bool>(model.num_actions(), true), p["manual_actions"].get<int>()}};
+  json out = {{"experiment", "visual-recognition"}, {"seed", seed}, {"model", model.name}, {"trials", trials}};
+  if (resolved.id) out["model_id"] = *resolved.id;
+  json programs = json::object();
+  for (const auto& p : model.programs) programs[p.name] = std::string(to_string(p.kind));
+  out["programs"] = programs;
+
+  for (const Condition& c : conditions) {
+    if (ctx.stop.should_stop()) break;  // cancelled: no trial of the next condition starts
+    MiPlanner planner(model, InformationTarget::Object, c.allowed);
+    EpisodeConfig config;
+    config.max_actions = c.budget;
+    config.recognition_threshold = p["threshold"].get<double>();
+    config.stop = ctx.stop;
+    json trial_parameters = parameters;
+    trial_parameters["condition"] = c.name;
+
+    RecordedTrials recorded(
+        store, model,
+        [&](std::uint64_t seed) {
+          return batch_trial(experiment_id, resolved.id, model.name, "mi", trial_parameters, seed);
+        },
+        [&](int i, const RecognitionSummary& so_far) {
+          if ((i + 1) % 10 == 0 || i + 1 == trials)
+            ctx.progress({{"condition", c.name},
+                      {"trials_done", i + 1},
+                      {"trials", trials},
+                      {"accuracy", so_far.accuracy()},
+                      {"mean_actions", so_far.mean_actions()}});
+        });
+    TrialHooks hooks = recorded.hooks();
+    // Balanced, as in Table 3.1 (35 presentations of each object in 140), the pose from the seed.
+    hooks.present = [&](int i) { return Presentation{std::size_t(i) % model.num_objects(), std::nullopt}; };
+    const RecognitionSummary s =
+        run_recognition_trials(model, world, planner, *filter, trials, seed, config, hooks);
+    out[c.name] = s.to_json(model);
+    out[c.name]["actions_allowed"] = c.name == "visual" ? "visual programs only" : "visual and manual programs";
+  }
+  finish_experiment(store, experiment_id, out);
+  return out;
+}
+
+std::string print(const json& out) {
+  std::string s;
+  for (const char* c : {"visual", "manual"}) {
+    const json& r = out[c];
+    s += format("%s (%s): accuracy %.3f, mean actions %.2f; rows truth, columns recognised\n", c,
+                r["actions_allowed"].get<std::string>().c_str(), r["accuracy"].get<double>(),
+                r["mean_actions"].get<double>());
+    s += confusion_table(r["confusion"]) + "\n";
+  }
+  return s;
+}
+
+const ExperimentRegistration registration{{
+    .name = "visual-recognition",
+    .description = "Dexter recognises four objects with a learned model, by looking only and with manual actions "
+                   "allowed (Table 3.1)",
+    .parameters = {trials_parameter(140, 100'000, "presentations per condition (balanced over the objects)"),
+                   seed_parameter(),
+                   model_parameter("four-objects"),
+                   scene_parameter("four-objects"),
+                   {.name = "visual_actions", .type = Parameter::Type::Integer, .default_value = 3,
+                    .description = "action budget with visual programs only", .min = 0, .max = 100},
+                   {.name = "manual_actions", .type = Parameter::Type::Integer, .default_value = 10,
+                    .description = "action budget with manual programs allowed", .min = 0, .max = 100},
+                   {.name = "threshold", .type = Parameter::Type::Number, .default_value = 0.99,
+                    .description = "stop when max P(object) reaches this", .min = 0.5, .max = 1.0},
+                   filter_parameter()},
+    .run = run,
+    .print = print,
+    .progress_line =
+        [](const json& p) {
+          return format("visual-recognition: %s: trial %d/%d  accuracy %.3f  mean actions %.2f",
+                        p["condition"].get<std::string>().c_str(), p["trials_done"].get<int>(),
+                        p["trials"].get<int>(), p["accuracy"].get<double>(), p["mean_actions"].get<double>());
+        },
+}};
+
+}  // namespace
+}  // namespace aspectlab::app
