@@ -56,7 +56,7 @@ RecordedTrials::RecordedTrials(db::Store* store, const ObjectModel& model,
                                std::function<db::NewTrial(std::uint64_t)> row,
                                std::function<void(int, const RecognitionSummary&)> after)
     : store_(store), model_(model), row_(std::move(row)), after_(std::move(after)) {
-  running_.confusion.assign(model.num_objects(), std::vector<int>(model.num_objects(), 0));
+  running_.confusion.assign(model.num_objects(), std::vector<int>(model.num_objects() + 1, 0));
 }
 
 TrialHooks RecordedTrials::hooks() {
@@ -166,13 +166,21 @@ std::string format(const char* fmt, ...) {
   return s;
 }
 
+std::string scoring_text(const json& r) {
+  return format("accuracy      %.3f  [%.3f, %.3f] over all %d trials\n", r["accuracy"].get<double>(),
+                r["accuracy_ci95"][0].get<double>(), r["accuracy_ci95"][1].get<double>(), r["trials"].get<int>()) +
+         format("undecided     %d (%.1f%%)\n", r["undecided"].get<int>(), 100 * r["undecided_rate"].get<double>()) +
+         format("decided       accuracy %.3f  [%.3f, %.3f]\n", r["accuracy_decided"].get<double>(),
+                r["accuracy_decided_ci95"][0].get<double>(), r["accuracy_decided_ci95"][1].get<double>());
+}
+
 std::string confusion_table(const json& conf) {
   std::string s = format("%-10s", "truth");
-  for (const auto& [name, _] : conf.begin().value().items()) s += format("%9s", name.c_str());
+  for (const auto& [name, _] : conf.begin().value().items()) s += format("%10s", name.c_str());
   s += "\n";
   for (const auto& [truth, row] : conf.items()) {
     s += format("%-10s", truth.c_str());
-    for (const auto& [_, n] : row.items()) s += format("%9d", n.get<int>());
+    for (const auto& [_, n] : row.items()) s += format("%10d", n.get<int>());
     s += "\n";
   }
   return s;

@@ -80,6 +80,9 @@ GoalSpec parse_goal(const ObjectModel& m, std::string goal);
 // printf into a string; a confusion matrix {truth: {recognised: n}} as a table.
 std::string format(const char* fmt, ...) __attribute__((format(printf, 1, 2)));
 std::string confusion_table(const nlohmann::json& confusion);
+// A recognition summary's scores: accuracy over all trials and over decided ones, with their
+// 95% intervals, and the undecided share.
+std::string scoring_text(const nlohmann::json& summary);
 
 struct ExportPomdpOptions {
   std::string model = "two-boxes";  // a scenario name or a model file

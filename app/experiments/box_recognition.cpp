@@ -50,10 +50,9 @@ json run(const json& p, const ExperimentContext& ctx) {
 }
 
 std::string print(const json& r) {
-  std::string s = format("box-recognition  planner %s  trials %d  seed %llu\naccuracy      %g\nmean actions  %g\n",
-                         r["planner"].get<std::string>().c_str(), r["trials"].get<int>(),
-                         (unsigned long long)r["seed"].get<std::uint64_t>(), r["accuracy"].get<double>(),
-                         r["mean_actions"].get<double>());
+  std::string s = format("box-recognition  planner %s  trials %d  seed %llu\n", r["planner"].get<std::string>().c_str(),
+                         r["trials"].get<int>(), (unsigned long long)r["seed"].get<std::uint64_t>());
+  s += scoring_text(r) + format("mean actions  %g\n", r["mean_actions"].get<double>());
   return s + "confusion (rows: truth, columns: recognized)\n" + confusion_table(r["confusion"]);
 }
 

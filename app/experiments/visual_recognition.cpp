@@ -90,9 +90,9 @@ std::string print(const json& out) {
   std::string s;
   for (const char* c : {"visual", "manual"}) {
     const json& r = out[c];
-    s += format("%s (%s): accuracy %.3f, mean actions %.2f; rows truth, columns recognised\n", c,
-                r["actions_allowed"].get<std::string>().c_str(), r["accuracy"].get<double>(),
-                r["mean_actions"].get<double>());
+    s += format("%s (%s): mean actions %.2f; rows truth, columns recognised\n", c,
+                r["actions_allowed"].get<std::string>().c_str(), r["mean_actions"].get<double>());
+    s += scoring_text(r);
     s += confusion_table(r["confusion"]) + "\n";
   }
   return s;

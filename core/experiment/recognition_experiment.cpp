@@ -1,5 +1,6 @@
 #include "core/experiment/recognition_experiment.hpp"
 
+#include <cmath>
 #include <stdexcept>
 
 #include "core/model/object_model.hpp"
@@ -10,15 +11,35 @@ namespace aspectlab {
 void RecognitionSummary::add(const EpisodeResult& r) {
   ++trials;
   correct += r.correct ? 1 : 0;
+  undecided += r.decided ? 0 : 1;
   total_actions += r.actions;
-  confusion[r.truth][r.recognized] += 1;
+  const std::size_t column = r.decided ? r.recognized : confusion[r.truth].size() - 1;
+  confusion[r.truth][column] += 1;
+}
+
+std::array<double, 2> wilson_interval(int successes, int n, double z) {
+  if (n <= 0) return {0.0, 1.0};
+  const double p = double(successes) / n, z2 = z * z;
+  const double centre = (p + z2 / (2.0 * n)) / (1.0 + z2 / n);
+  const double half = z / (1.0 + z2 / n) * std::sqrt(p * (1 - p) / n + z2 / (4.0 * n * n));
+  return {std::max(0.0, centre - half), std::min(1.0, centre + half)};
 }
 
 nlohmann::json RecognitionSummary::to_json(const ObjectModel& m) const {
   nlohmann::json conf = nlohmann::json::object();
-  for (std::size_t t = 0; t < m.num_objects(); ++t)
+  for (std::size_t t = 0; t < m.num_objects(); ++t) {
     for (std::size_t r = 0; r < m.num_objects(); ++r) conf[m.objects[t].name][m.objects[r].name] = confusion[t][r];
-  return {{"trials", trials}, {"accuracy", accuracy()}, {"mean_actions", mean_actions()}, {"confusion", conf}};
+    conf[m.objects[t].name]["undecided"] = confusion[t][m.num_objects()];
+  }
+  return {{"trials", trials},
+          {"accuracy", accuracy()},
+          {"accuracy_ci95", wilson_interval(correct, trials)},
+          {"undecided", undecided},
+          {"undecided_rate", undecided_rate()},
+          {"accuracy_decided", accuracy_decided()},
+          {"accuracy_decided_ci95", wilson_interval(correct, decided())},
+          {"mean_actions", mean_actions()},
+          {"confusion", conf}};
 }
 
 RecognitionSummary run_recognition_experiment(const ObjectModel& model, World& world, const std::string& planner_name,
@@ -36,7 +57,7 @@ RecognitionSummary run_recognition_trials(const ObjectModel& model, World& world
                                           BeliefFilter& filter, int trials, std::uint64_t root_seed,
                                           const EpisodeConfig& config, const TrialHooks& hooks) {
   RecognitionSummary summary;
-  summary.confusion.assign(model.num_objects(), std::vector<int>(model.num_objects(), 0));
+  summary.confusion.assign(model.num_objects(), std::vector<int>(model.num_objects() + 1, 0));
   TrialHooks scored = hooks;
   scored.end = [&](int i, const EpisodeResult& r) {
     summary.add(r);

@@ -3,6 +3,7 @@
 // drawn from that seed; summarised as accuracy, mean number of actions and a confusion matrix.
 #pragma once
 #include <cstdint>
+#include <array>
 #include <functional>
 #include <string>
 #include <vector>
@@ -16,17 +17,27 @@ namespace aspectlab {
 
 class ObjectModel;
 
+// Scored honestly: a trial is correct only when it decided (threshold or RECOGNIZE) on the
+// object shown; an undecided trial counts against accuracy over all trials, and has its own
+// column in the confusion matrix. Proportions come with 95% Wilson score intervals.
 struct RecognitionSummary {
   int trials = 0;
   int correct = 0;
+  int undecided = 0;
   long total_actions = 0;
-  std::vector<std::vector<int>> confusion;  // [truth][recognized]
+  std::vector<std::vector<int>> confusion;  // [truth][recognized], the last column undecided
 
-  double accuracy() const { return trials ? double(correct) / trials : 0.0; }
+  double accuracy() const { return trials ? double(correct) / trials : 0.0; }  // over all trials
+  double accuracy_decided() const { return decided() ? double(correct) / decided() : 0.0; }
+  double undecided_rate() const { return trials ? double(undecided) / trials : 0.0; }
+  int decided() const { return trials - undecided; }
   double mean_actions() const { return trials ? double(total_actions) / trials : 0.0; }
   void add(const EpisodeResult& r);
   nlohmann::json to_json(const ObjectModel& m) const;
 };
+
+// The 95% Wilson score interval of `successes` in `n` (Wilson 1927): [0, 1] when n is 0.
+std::array<double, 2> wilson_interval(int successes, int n, double z = 1.959964);
 
 // Per-trial hooks: where the steps go, and what to do with the result.
 struct TrialHooks {

@@ -110,7 +110,8 @@ EpisodeResult run_episode(World& world, BeliefFilter& filter, Planner& planner, 
     r.goal_reached = goal_seen(s.observation);
     sink.on_step(s);
   }
-  r.correct = r.recognized == r.truth;
+  r.decided = r.reason == StopReason::Recognized;
+  r.correct = r.decided && r.recognized == r.truth;
   if (config.goal) r.goal_true = r.goal_reached && world.true_state(config.goal->program) == config.goal->gamma;
   return r;
 }

@@ -28,9 +28,12 @@ std::string_view to_string(StopReason r);
 
 struct EpisodeResult {
   std::size_t truth = 0;
-  std::size_t recognized = 0;
-  double confidence = 0;  // bel(recognized) at the end
-  bool correct = false;
+  std::size_t recognized = 0;  // the object named, or (undecided) the most probable one at the end
+  double confidence = 0;       // bel(recognized) at the end
+  // Decided: the belief reached the threshold, or the planner named the object (RECOGNIZE). A
+  // trial that spent its budget is undecided, however its belief leans: never counted correct.
+  bool decided = false;
+  bool correct = false;  // decided, and the object named is the one shown
   int actions = 0;
   StopReason reason = StopReason::BudgetSpent;
   bool goal_reached = false;  // the goal was observed (what stops the episode)

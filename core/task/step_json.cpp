@@ -46,6 +46,7 @@ json result_to_json(const ObjectModel& m, const EpisodeResult& r) {
   return {{"truth", m.objects[r.truth].name},
           {"recognized", m.objects[r.recognized].name},
           {"confidence", r.confidence},
+          {"decided", r.decided},
           {"correct", r.correct},
           {"actions", r.actions},
           {"goal_reached", r.goal_reached},

@@ -498,19 +498,20 @@ TEST(ApiCancel, APomdpTaskCancelledWhileSolvingEndsWithin100Ms) {
   for (const std::string suffix : {"", "-wal", "-shm"}) std::filesystem::remove(db.string() + suffix);
 }
 
-// An experiment task (here 140 sim trials of visual recognition) heeds cancel too: it ends
-// within the action it interrupts, not after its batch.
+// An experiment task (here 140 sim trials of visual recognition) heeds cancel too: once in its
+// trials it ends within the skill it interrupts, not after its batch. (Its set-up, loading the
+// scene and creating the tag detector, ~0.1 s, is not interrupted.)
 TEST_F(Api, AnExperimentTaskCancelledWhileRunningEndsWithin100Ms) {
   const json t = start({{"kind", "experiment"}, {"name", "visual-recognition"}, {"trials", 140}, {"seed", 4}});
   const std::string id = std::to_string(t["id"].get<int>());
   json now;
-  for (int i = 0; i < 3000; ++i) {
+  for (int i = 0; i < 15000; ++i) {  // until it is in its trials (progress every 10th), past its set-up
     now = http(port(), "GET", "/api/v1/tasks/" + id).json();
-    if (now["status"] == "RUNNING") break;
+    if (now["status"] != "QUEUED" && now["progress"].contains("trials_done")) break;
     std::this_thread::sleep_for(std::chrono::milliseconds(2));
   }
-  ASSERT_EQ(now["status"], "RUNNING");
-  std::this_thread::sleep_for(std::chrono::milliseconds(300));  // into its first trials
+  ASSERT_EQ(now["status"], "RUNNING") << now.dump();
+  ASSERT_TRUE(now["progress"].contains("trials_done")) << now.dump();
   const auto asked = std::chrono::steady_clock::now();
   ASSERT_EQ(http(port(), "POST", "/api/v1/tasks/" + id + ":cancel").status, 202);
   for (;;) {

@@ -48,9 +48,18 @@ TEST(Cli, BoxRecognitionWithMiIsAccurateAndBeatsRandomOnTheSameSeeds) {
   // planner does not (Ch. 5; its >= 0.98 is asserted in core). Here: better than chance, fewer actions.
   EXPECT_GT(a["accuracy"].get<double>(), b["accuracy"].get<double>());
   EXPECT_LT(a["mean_actions"].get<double>(), b["mean_actions"].get<double>());
-  EXPECT_EQ(a["confusion"]["box1"]["box1"].get<int>() + a["confusion"]["box1"]["box2"].get<int>() +
-                a["confusion"]["box2"]["box1"].get<int>() + a["confusion"]["box2"]["box2"].get<int>(),
-            200);
+  int cells = 0, undecided = 0;
+  for (const auto& [truth, row] : a["confusion"].items())
+    for (const auto& [column, n] : row.items()) {
+      cells += n.get<int>();
+      if (column == "undecided") undecided += n.get<int>();
+    }
+  EXPECT_EQ(cells, 200);  // every trial in one cell: an object named, or undecided
+  EXPECT_EQ(undecided, a["undecided"].get<int>());
+  EXPECT_NEAR(a["undecided_rate"].get<double>(), undecided / 200.0, 1e-12);
+  const double acc = a["accuracy"], lo = a["accuracy_ci95"][0], hi = a["accuracy_ci95"][1];
+  EXPECT_LE(lo, acc);
+  EXPECT_GE(hi, acc);
   EXPECT_NE(mi.err.find("trial 200/200"), std::string::npos);  // progress goes to stderr
 }
 
@@ -371,23 +380,32 @@ TEST(Cli, VisualRecognitionLeavesTheCrimperAndTheToyConfusedByLooking) {
   ASSERT_EQ(r.status, 0) << r.err;
   const json j = json::parse(r.out);
   const json& seen = j["visual"]["confusion"];
-  EXPECT_EQ(seen["mallet"]["mallet"], 4);
-  EXPECT_EQ(seen["hammer"]["hammer"], 4);
-  const int crimper_toy = seen["crimper"]["toy"].get<int>() + seen["toy"]["crimper"].get<int>();
-  EXPECT_GE(crimper_toy, 3) << seen.dump();  // of 8: near a coin toss, not recognition
+  // Of the 8 crimper and toy trials, at least 3 are confused or undecided: not recognition.
+  const int crimper_toy = seen["crimper"]["toy"].get<int>() + seen["toy"]["crimper"].get<int>() +
+                          seen["crimper"]["undecided"].get<int>() + seen["toy"]["undecided"].get<int>();
+  EXPECT_GE(crimper_toy, 3) << seen.dump();
+  // Looking never names a wrong object: every visual trial is right or undecided.
+  for (const auto& [truth, row] : seen.items())
+    for (const auto& [named, n] : row.items())
+      if (named != truth && named != "undecided") EXPECT_EQ(n, 0) << truth << " taken for " << named;
   EXPECT_EQ(j["manual"]["trials"], 16);
   EXPECT_NE(r.err.find("visual-recognition: manual: trial 16/16"), std::string::npos);  // progress
 
   const auto trials = experiment_trials(db, j);
   ASSERT_EQ(trials.size(), 32u);
   aspectlab::db::Store store(db);
-  int visual = 0;
+  int visual = 0, leaning_right = 0;
   for (const auto& t : trials) {
     visual += t.parameters["condition"] == "visual";
+    // The mallet and the hammer look like nothing else: even undecided, the belief leans to them.
+    const std::string truth = t.result["truth"];
+    if (t.parameters["condition"] == "visual" && (truth == "mallet" || truth == "hammer"))
+      leaning_right += t.result["recognized"] == truth;
     EXPECT_EQ(t.model_id, j["model_id"].get<std::int64_t>());
     EXPECT_FALSE(store.steps(t.id).empty());
   }
   EXPECT_EQ(visual, 16);
+  EXPECT_EQ(leaning_right, 8);
 }
 
 // --model takes a file, a name under data/models or a stored model id.

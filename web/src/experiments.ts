@@ -79,15 +79,20 @@ export function searchTrackHtml(r: SearchTrackResult): string {
   );
 }
 
-// One confusion matrix, rows the object shown, columns the object recognised; the diagonal shaded.
+// One confusion matrix, rows the object shown, columns the object recognised (and, last, the
+// trials that spent their budget undecided); the diagonal shaded.
 export function confusionHtml(confusion: Record<string, Record<string, number>>): string {
   const names = Object.keys(confusion);
-  const head = names.map((n) => `<th>${esc(n)}</th>`).join("");
+  const undecided = names.some((t) => confusion[t]?.undecided !== undefined);
+  const columns = undecided ? [...names, "undecided"] : names;
+  const head = columns.map((n) => `<th${n === "undecided" ? ' class="undecided"' : ""}>${esc(n)}</th>`).join("");
   const rows = names
     .map(
       (t) =>
         `<tr data-truth="${esc(t)}"><th>${esc(t)}</th>` +
-        names.map((r) => `<td class="${r === t ? "diag" : ""}" data-recognised="${esc(r)}">${confusion[t]?.[r] ?? 0}</td>`).join("") +
+        columns
+          .map((r) => `<td class="${r === t ? "diag" : r === "undecided" ? "undecided" : ""}" data-recognised="${esc(r)}">${confusion[t]?.[r] ?? 0}</td>`)
+          .join("") +
         `</tr>`,
     )
     .join("");
@@ -97,6 +102,8 @@ export function confusionHtml(confusion: Record<string, Record<string, number>>)
 export interface RecognitionCondition {
   trials: number;
   accuracy: number;
+  undecided?: number;
+  accuracy_ci95?: [number, number];
   mean_actions: number;
   actions_allowed: string;
   confusion: Record<string, Record<string, number>>;
@@ -105,7 +112,9 @@ export interface RecognitionCondition {
 export function visualRecognitionHtml(r: { model: string; visual: RecognitionCondition; manual: RecognitionCondition }): string {
   const part = (name: string, c: RecognitionCondition) =>
     `<figure class="exp-condition" data-condition="${name}" data-accuracy="${c.accuracy}">` +
-    `<figcaption>${esc(c.actions_allowed)}: accuracy ${c.accuracy.toFixed(3)} over ${c.trials} trials, ` +
+    `<figcaption>${esc(c.actions_allowed)}: accuracy ${c.accuracy.toFixed(3)}` +
+    (c.accuracy_ci95 ? ` [${c.accuracy_ci95[0].toFixed(2)}, ${c.accuracy_ci95[1].toFixed(2)}]` : "") +
+    ` over ${c.trials} trials${c.undecided !== undefined ? ` (${c.undecided} undecided)` : ""}, ` +
     `${c.mean_actions.toFixed(2)} actions on average</figcaption>${confusionHtml(c.confusion)}</figure>`;
   return `<div class="exp-visual-recognition">${part("visual", r.visual)}${part("manual", r.manual)}<p>model ${esc(r.model)}</p></div>`;
 }

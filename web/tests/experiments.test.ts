@@ -35,6 +35,18 @@ describe("experiment pictures", () => {
     expect(html).toContain("97% of the learned mass");
   });
 
+  it("gives undecided trials their own last column, never on the diagonal", () => {
+    const html = confusionHtml({ crimper: { crimper: 1, toy: 0, undecided: 16 }, toy: { crimper: 0, toy: 3, undecided: 14 } });
+    expect([...html.matchAll(/<th[^>]*>([^<]*)<\/th>/g)].map((m) => m[1]).slice(0, 4)).toEqual([
+      "shown \\ recognised",
+      "crimper",
+      "toy",
+      "undecided",
+    ]);
+    expect(html).toContain('<td class="undecided" data-recognised="undecided">16</td>');
+    expect(html).toContain('<td class="diag" data-recognised="crimper">1</td>');
+  });
+
   it("lays out a confusion matrix with the object shown in rows and the diagonal marked", () => {
     const html = confusionHtml({ crimper: { crimper: 19, toy: 16 }, toy: { crimper: 14, toy: 21 } });
     expect(html.match(/<tr data-truth=/g)?.length).toBe(2);

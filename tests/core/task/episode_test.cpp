@@ -68,6 +68,39 @@ TEST(Episode, StopsWhenTheBudgetIsSpent) {
   const EpisodeResult r = run_episode(world, filter, planner, sink, {}, 5, c);
   EXPECT_EQ(r.reason, StopReason::BudgetSpent);
   EXPECT_EQ(r.actions, 2);
+  // Undecided: never correct, whichever object the belief leans to.
+  EXPECT_FALSE(r.decided);
+  EXPECT_FALSE(r.correct);
+}
+
+// A batch whose every trial spends its budget has accuracy 0 and every trial in the undecided
+// column, though the belief's argmax is right about half the time.
+TEST(RecognitionExperiment, UndecidedTrialsAreNeverCorrectAndHaveTheirOwnColumn) {
+  const ObjectModel m = two_boxes();
+  ModelWorld world(m);
+  EpisodeConfig c;
+  c.max_actions = 1;
+  c.recognition_threshold = 1.0;
+  Recorder sink;
+  TrialHooks hooks{[&](int, std::uint64_t) -> EventSink& { return sink; }, nullptr};
+  const RecognitionSummary s = run_recognition_experiment(m, world, "random", "bayes", 20, 3, c, hooks);
+  EXPECT_EQ(s.undecided, 20);
+  EXPECT_EQ(s.correct, 0);
+  EXPECT_EQ(s.accuracy(), 0.0);
+  const nlohmann::json j = s.to_json(m);
+  EXPECT_EQ(j["confusion"]["box1"]["undecided"].get<int>() + j["confusion"]["box2"]["undecided"].get<int>(), 20);
+  EXPECT_EQ(j["undecided_rate"], 1.0);
+  EXPECT_EQ(j["accuracy_decided_ci95"], nlohmann::json::array({0.0, 1.0}));  // nothing decided: no information
+}
+
+TEST(RecognitionExperiment, WilsonIntervalsMatchHandComputedValues) {
+  // 8 of 10: centre (0.8 + 1.96²/20) / (1 + 1.96²/10) = 0.7167, half-width 0.2266 (Wilson 1927).
+  const auto [lo, hi] = wilson_interval(8, 10);
+  EXPECT_NEAR(lo, 0.4902, 1e-4);
+  EXPECT_NEAR(hi, 0.9433, 1e-4);
+  const auto [lo0, hi0] = wilson_interval(0, 50);  // none of 50: from 0, not a degenerate [0, 0]
+  EXPECT_EQ(lo0, 0.0);
+  EXPECT_NEAR(hi0, 0.0713, 1e-4);
 }
 
 TEST(Episode, ACancelFlagStopsItBeforeTheNextAction) {
