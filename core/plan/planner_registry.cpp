@@ -11,7 +11,9 @@ namespace aspectlab {
 
 const std::vector<NamedEntry>& planner_names() {
   static const std::vector<NamedEntry> names = {
-      {"mi", "greedy mutual information over the hidden state (Eqs. 4.6-4.10)"},
+      {"mi", "greedy mutual information over the hidden state (Eqs. 4.6-4.10), looking up to 3 actions ahead "
+             "when one step tells nothing or cannot choose"},
+      {"mi-greedy", "the dissertation's one-step greedy mutual information (Eq. 4.10), ties at random"},
       {"mi-object", "greedy mutual information over the object's identity only"},
       {"random", "an action drawn uniformly at random (baseline)"},
       {"pomdp", "the recognition POMDP of Sec. 5.2.2 solved by HSVI2; recognises by its RECOGNIZE actions"},
@@ -41,6 +43,7 @@ std::unique_ptr<Planner> make_planner(const std::string& name, const ObjectModel
     return std::make_unique<PomdpPlanner>(std::move(task), std::move(policy));
   }
   if (name == "mi") return std::make_unique<MiPlanner>(m, InformationTarget::State);
+  if (name == "mi-greedy") return std::make_unique<MiPlanner>(m, InformationTarget::State, std::vector<bool>{}, 1);
   if (name == "mi-object") return std::make_unique<MiPlanner>(m, InformationTarget::Object);
   if (name == "random") return std::make_unique<RandomPlanner>(m.num_actions());
   return nullptr;

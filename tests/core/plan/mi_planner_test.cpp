@@ -4,6 +4,7 @@
 
 #include "../../support/tiny_model.hpp"
 #include "core/belief/bayes_filter.hpp"
+#include "core/model/model_json.hpp"
 #include "core/plan/random_planner.hpp"
 
 namespace aspectlab {
@@ -70,6 +71,61 @@ TEST(MiPlanner, BreaksTiesWithTheSeededGenerator) {
   for (int i = 0; i < 20; ++i) again.push_back(planner.select(Belief(known), r2).action);
   EXPECT_EQ(first, again);
   EXPECT_GT(std::set<std::size_t>(first.begin(), first.end()).size(), 1u);
+}
+
+// A box with a lid, by hand: LOOK tells A from B only once the box is open, and OPEN shows
+// nothing itself (its own reading is + for both). From the closed box every one-step score is
+// 0 bits, so the dissertation's one-step planner can only guess; two steps ahead, OPEN is worth
+// exactly 1 bit (0 now, then LOOK's 1 bit: openA reads LOOK + surely, openB surely -), LOOK and
+// WAIT 0 (after them the box is still closed, and one step of OPEN tells nothing).
+ObjectModel box_with_lid() {
+  return model_from_json(nlohmann::json::parse(R"({
+    "format": "aspectlab.model/1",
+    "name": "box-with-lid",
+    "programs": [{"name": "LOOK", "kind": "manual"}, {"name": "OPEN", "kind": "manual"},
+                 {"name": "WAIT", "kind": "manual"}],
+    "aspects": [
+      {"name": "closed", "p_plus": {"LOOK": 0.5, "OPEN": 0.5, "WAIT": 0.5}},
+      {"name": "openA", "p_plus": {"LOOK": 1.0, "OPEN": 1.0, "WAIT": 0.5}},
+      {"name": "openB", "p_plus": {"LOOK": 0.0, "OPEN": 1.0, "WAIT": 0.5}}
+    ],
+    "objects": [
+      {"name": "A", "prior": {"closed": 1.0}, "transitions": {"OPEN": {"closed": {"openA": 1.0}}}},
+      {"name": "B", "prior": {"closed": 1.0}, "transitions": {"OPEN": {"closed": {"openB": 1.0}}}}
+    ]
+  })"),
+                         "box-with-lid");
+}
+
+TEST(MiPlanner, LooksFurtherWhenOneStepTellsNothing) {
+  const ObjectModel m = box_with_lid();
+  const Belief b = Belief::prior(m);
+  const std::size_t look = *m.find_program("LOOK"), open = *m.find_program("OPEN"), wait = *m.find_program("WAIT");
+  Rng rng(1);
+  MiPlanner greedy(m, InformationTarget::State, {}, 1);
+  const Decision g = greedy.select(b, rng);
+  EXPECT_EQ(greedy.name(), "mi-greedy");
+  for (double s : g.scores) EXPECT_NEAR(s, 0.0, 1e-12);  // one step: nothing to choose by
+  EXPECT_EQ(greedy.last_depth(), 1);
+
+  MiPlanner planner(m);
+  const Decision d = planner.select(b, rng);
+  EXPECT_EQ(planner.last_depth(), 2);
+  EXPECT_EQ(d.action, open);
+  EXPECT_NEAR(d.scores[open], 1.0, 1e-12);
+  EXPECT_NEAR(d.scores[look], 0.0, 1e-12);
+  EXPECT_NEAR(d.scores[wait], 0.0, 1e-12);
+  // Three ahead: OPEN then LOOK still 1 bit (nothing is left to learn after); LOOK first now
+  // reaches OPEN and LOOK within its three: 1 bit too; WAIT as well. Depth 2 is where they part.
+  const std::vector<double> three = planner.lookahead_scores(b, 3);
+  EXPECT_NEAR(three[open], 1.0, 1e-12);
+  EXPECT_NEAR(three[look], 1.0, 1e-12);
+  EXPECT_NEAR(three[wait], 1.0, 1e-12);
+  // Once the box is open, one step (LOOK) decides: no lookahead.
+  BayesFilter f(m);
+  f.predict(open);
+  EXPECT_EQ(planner.select(f.belief(), rng).action, look);
+  EXPECT_EQ(planner.last_depth(), 1);
 }
 
 TEST(RandomPlanner, DrawsEveryActionAndReportsNoScores) {
