@@ -3,6 +3,7 @@
 #include <cmath>
 #include <random>
 
+#include "core/pomdp/belief_cache.hpp"
 #include "core/pomdp/belief_update.hpp"
 #include "core/util/rng.hpp"
 
@@ -27,6 +28,15 @@ Evaluation evaluate_policy(const Pomdp& m, const Policy& p, int runs, std::uint6
   BeliefUpdater up(m);
   const SparseVector b0 = SparseVector::from_dense(m.initial);
   double sum = 0, sum_sq = 0, steps = 0;
+  // Runs share most of their beliefs (the same actions and observations give the same bits):
+  // the policy's action at a belief met before is looked up, not recomputed over every vector.
+  BeliefCache<int> actions;
+  const auto action_at = [&](const SparseVector& b) {
+    const std::uint64_t key = belief_hash(b);
+    auto& slot = actions.slot(key);
+    if (slot.key != key || slot.epoch != 1) slot = {key, 1, p.action_at(b)};
+    return slot.entry;
+  };
   for (int r = 0; r < runs; ++r) {
     Rng rng(derive_seed(seed, std::uint64_t(r)));
     int s = draw(rng, b0.index, b0.value);
@@ -34,7 +44,7 @@ Evaluation evaluate_policy(const Pomdp& m, const Policy& p, int runs, std::uint6
     double total = 0, weight = 1;
     int t = 0;
     for (; t < max_steps && !terminal[std::size_t(s)]; ++t) {
-      const int a = p.action_at(b);
+      const int a = action_at(b);
       total += weight * m.R(s, a);
       weight *= m.discount;
       const SparseMatrix& T = m.T[std::size_t(a)];

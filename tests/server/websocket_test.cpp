@@ -12,6 +12,22 @@ using nlohmann::json;
 
 class WebSocket : public SharedServerTest<WebSocket> {
  protected:
+  // The server handles a client's messages in order and answers an op it does not support with
+  // a status naming it: once that answer is back, everything sent before it has landed. This is
+  // how a test knows its subscriptions are in place, without sleeping.
+  static void sync(WsTestClient& c) {
+    static int n = 0;
+    const std::string op = "aspectlab.test.sync." + std::to_string(++n);
+    c.send_text(json({{"op", op}}).dump());
+    for (;;) {
+      const auto f = c.read(std::chrono::milliseconds(10000));
+      ASSERT_TRUE(f) << "no answer to " << op;
+      if (f->binary) continue;  // data sent before the answer (latched messages)
+      const json m = json::parse(f->data);
+      if (m["op"] == "status" && m["message"].get<std::string>().find(op) != std::string::npos) return;
+    }
+  }
+
   // Handshake and the two opening messages; returns topic -> channel id.
   static std::map<std::string, std::uint32_t> open(WsTestClient& c) {
     const json info = c.read_json();
@@ -59,8 +75,7 @@ TEST_F(WebSocket, SubscribersReceiveEachStepOfATaskAsItHappens) {
                       {{"id", 12}, {"channelId", ids["/belief"]}},
                       {{"id", 13}, {"channelId", ids["/task/status"]}}}}})
                   .dump());
-  // Let the subscription land before the task starts; latched messages may arrive first.
-  std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  sync(c);  // the subscriptions are in place before the task starts
   const json task = start({{"kind", "recognize"}, {"scenario", "two-boxes"}, {"object", "box1"}, {"seed", 21}});
 
   std::vector<int> trace_steps, belief_steps;
@@ -102,7 +117,7 @@ TEST_F(WebSocket, ASimTaskStreamsCameraFramesAndTheSceneWhileItsSkillsRun) {
                       {{"id", 22}, {"channelId", ids["/scene"]}},
                       {{"id", 23}, {"channelId", ids["/plan/trace"]}}}}})
                   .dump());
-  std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  sync(c);
   // Flat out (no pacing), a few frames a simulated second.
   const json task = start({{"kind", "recognize"},
                            {"scenario", "two-boxes"},
@@ -146,7 +161,7 @@ TEST_F(WebSocket, APomdpTaskStreamsTheSolversBoundsWhileItSolves) {
   WsTestClient c(port(), {"foxglove.websocket.v1"});
   auto ids = open(c);
   c.send_text(json({{"op", "subscribe"}, {"subscriptions", {{{"id", 3}, {"channelId", ids["/task/status"]}}}}}).dump());
-  std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  sync(c);
   const json task = start({{"kind", "recognize"}, {"scenario", "two-boxes"}, {"planner", "pomdp"}, {"seed", 2}});
   int solver_updates = 0;
   std::string status;
@@ -187,7 +202,7 @@ TEST_F(WebSocket, UnsubscribedChannelsSendNothingMore) {
   auto ids = open(c);
   c.send_text(json({{"op", "subscribe"}, {"subscriptions", {{{"id", 4}, {"channelId", ids["/plan/trace"]}}}}}).dump());
   c.send_text(json({{"op", "unsubscribe"}, {"subscriptionIds", {4}}}).dump());
-  std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  sync(c);
   const json task = start({{"kind", "recognize"}, {"scenario", "two-boxes"}, {"seed", 8}});
   ASSERT_EQ(wait_task(port(), task["id"])["status"], "SUCCEEDED");
   // The next frame must be the latched /log for the new subscription, not a trace frame.
@@ -246,7 +261,8 @@ TEST_F(WebSocket, ASlowClientIsToldItLostStaleBeliefsAndNeverBlocksOthers) {
   auto fids = open(fast);
   fast.send_text(
       json({{"op", "subscribe"}, {"subscriptions", {{{"id", 9}, {"channelId", fids["/task/status"]}}}}}).dump());
-  std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  sync(slow);
+  sync(fast);
 
   // Three long tasks: 3 x 1000 steps of ~4 KB each on the slow client's channels, more
   // than its queue (4 MB) and the socket buffers hold.
