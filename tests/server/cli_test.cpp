@@ -63,6 +63,33 @@ TEST(Cli, BoxRecognitionWithMiIsAccurateAndBeatsRandomOnTheSameSeeds) {
   EXPECT_NE(mi.err.find("trial 200/200"), std::string::npos);  // progress goes to stderr
 }
 
+// Sec. 4.4 in the sim world: MI recognises the boxes and does not stall. Where one step tells
+// nothing it looks further, so no trial runs more than 2 actions of zero information in a row
+// (the one-step planner ran up to 14 on the model world, seed 1).
+TEST(Cli, MiInTheSimWorldRecognisesWithoutStalling) {
+  const TempDir dir("mi-sim");
+  const std::string db = (dir.path / "mi.db").string();
+  const CliRun r = run("experiment box-recognition --planner mi --world sim --trials 50 --seed 1 --json --db " + db);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const json j = json::parse(r.out);
+  EXPECT_GE(j["accuracy"].get<double>(), 0.96);
+  aspectlab::db::Store store(db);
+  int longest = 0, actions = 0;
+  for (const auto& t : experiment_trials(db, j)) {
+    int run = 0;
+    for (const auto& s : store.steps(t.id)) {
+      if (!s.action) continue;
+      ++actions;
+      const double score = s.data["scores"].value(*s.action, -1.0);
+      ASSERT_GE(score, 0.0) << "step " << s.index << " of trial " << t.id << " has no score for its action";
+      run = score <= 1e-9 ? run + 1 : 0;
+      longest = std::max(longest, run);
+    }
+  }
+  EXPECT_GT(actions, 50);
+  EXPECT_LE(longest, 2);
+}
+
 TEST(Cli, BoxRecognitionStoresItsTrialsWhereTheServerReadsThem) {
   const auto db = std::filesystem::temp_directory_path() / ("aspectlab-cli-" + std::to_string(getpid()) + ".db");
   std::filesystem::remove(db);
