@@ -155,7 +155,7 @@ class LiveSink final : public EventSink {
 TaskBody make_recognize_task(RecognizeRequest req, const Scenario& scenario, db::Store& store, ChannelHub& hub) {
   return [req = std::move(req), model = scenario.model, model_id = scenario.model_id, scene = scenario.scene, &store,
           &hub](TaskContext& ctx) {
-    if (req.planner == "pomdp")
+    if (req.planner.rfind("pomdp", 0) == 0)
       ctx.set_progress({{"step", 0}, {"max_actions", req.max_actions}, {"phase", "solving the POMDP"}});
     // A first pomdp task solves the recognition POMDP: its bounds go out as task progress.
     auto solving = [&ctx, &req](const pomdp::SolverProgress& p) {

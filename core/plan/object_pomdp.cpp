@@ -98,7 +98,7 @@ ObjectPomdp ObjectPomdp::recognition(const ObjectModel& m, const RecognitionRewa
     for (std::size_t x = 0; x < m.num_aspects(); ++x) {
       const int s = op.state(o, x);
       for (std::size_t a = 0; a < m.num_actions(); ++a) p.R(s, int(a)) = r.action_cost;
-      // Eq. 5.5: Pr(o_i | x) is 1 for the true object's states; a wrong answer is penalised.
+      // Eq. 5.5: Pr(o_i | x) is 1 for the true object's states (and `wrong` for the others).
       for (std::size_t i = 0; i < m.num_objects(); ++i) p.R(s, int(m.num_actions() + i)) = i == o ? r.correct : r.wrong;
     }
   op.key_ = nlohmann::json({{"kind", "recognize"}, {"correct", r.correct}, {"wrong", r.wrong},

@@ -2,8 +2,9 @@
 // Sink; T comes from P(x'|x,a,o); an observation is the joint state of the programs read
 // after the action (bit j = program observed_programs(a)[j]), with Ω from Eq. 3.3.
 //  - Recognition (Sec. 5.2.2): one RECOGNIZE-<object> action per object, each leading to the
-//    Sink (Eq. 5.4), rewarded by Pr(o_i | x) (Eq. 5.5) with a penalty for a wrong answer so
-//    that guessing does not pay, and a small cost per action.
+//    Sink (Eq. 5.4), rewarded by Pr(o_i | x) (Eq. 5.5): 1 in the states of object i, 0
+//    elsewhere, nothing else rewarded (the default, as the dissertation). `tuned()` adds a
+//    penalty for a wrong answer and a cost per action (the lab's earlier reward, kept to compare).
 //  - Goal (Sec. 5.2.1): the goal is a program state z_g (e.g. γ(TRACK-tag4) = +) and the
 //    reward is R = Pr(z_g | x, a) (Eq. 5.3).
 #pragma once
@@ -18,10 +19,11 @@
 namespace aspectlab {
 
 struct RecognitionRewards {
-  double correct = 10.0;
-  double wrong = -100.0;
-  double action_cost = -0.5;
+  double correct = 1.0;  // Eq. 5.5: Pr(o_i | x) = 1 in object i's states
+  double wrong = 0.0;    //          and 0 in the others
+  double action_cost = 0.0;
   double discount = 0.95;
+  static RecognitionRewards tuned() { return {10.0, -100.0, -0.5, 0.95}; }
 };
 
 struct GoalSpec {

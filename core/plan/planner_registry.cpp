@@ -16,7 +16,9 @@ const std::vector<NamedEntry>& planner_names() {
       {"mi-greedy", "the dissertation's one-step greedy mutual information (Eq. 4.10), ties at random"},
       {"mi-object", "greedy mutual information over the object's identity only"},
       {"random", "an action drawn uniformly at random (baseline)"},
-      {"pomdp", "the recognition POMDP of Sec. 5.2.2 solved by HSVI2; recognises by its RECOGNIZE actions"},
+      {"pomdp", "the recognition POMDP of Sec. 5.2.2 (reward Eq. 5.5, Sink Eq. 5.4) solved by HSVI2; recognises by its "
+                "RECOGNIZE actions"},
+      {"pomdp-tuned", "as pomdp, with a reward of +10 / -100 for a right / wrong RECOGNIZE and -0.5 per action"},
   };
   return names;
 }
@@ -37,8 +39,9 @@ bool is_planner(const std::string& name) {
 }
 
 std::unique_ptr<Planner> make_planner(const std::string& name, const ObjectModel& m, const PolicyProvider& policies) {
-  if (name == "pomdp") {
-    auto task = std::make_shared<const ObjectPomdp>(ObjectPomdp::recognition(m));
+  if (name == "pomdp" || name == "pomdp-tuned") {
+    auto task = std::make_shared<const ObjectPomdp>(
+        ObjectPomdp::recognition(m, name == "pomdp" ? RecognitionRewards{} : RecognitionRewards::tuned()));
     auto policy = policies ? policies(m, *task) : solve_policy(*task);
     return std::make_unique<PomdpPlanner>(std::move(task), std::move(policy));
   }

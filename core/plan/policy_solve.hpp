@@ -16,7 +16,7 @@
 namespace aspectlab {
 
 struct PolicySolveSettings {
-  std::string algorithm = pomdp::kDefaultAlgorithm;
+  std::string algorithm = "hsvi2";
   double precision = 1e-3;
   std::int64_t backups = 2'000;  // the work budget; past it the lab's lower bounds gain < 0.2%
   bool closed_policy = true;      // acting by the policy earns its lower bound (core/pomdp/hsvi.hpp)

@@ -30,10 +30,17 @@ TEST(ObjectPomdp, RecognitionHasTheModelsActionsRecognizeActionsAndASink) {
   EXPECT_TRUE(p.terminal_states()[std::size_t(task.sink())]);
   // Ω: after SEE (bit 0 = SEE) in x1, SEE+ has 0.2 (Eq. 3.3).
   EXPECT_DOUBLE_EQ(p.Z[0].at(task.state(1, 1), 1), 0.2);
-  // Eq. 5.5 with a penalty: recognising the true object pays, the other one costs.
-  RecognitionRewards r;
-  EXPECT_DOUBLE_EQ(p.R(task.state(0, 0), 2), r.correct);
-  EXPECT_DOUBLE_EQ(p.R(task.state(0, 0), 3), r.wrong);
+  // Eq. 5.5: RECOGNIZE-i pays Pr(o_i | x): 1 in A's states for RECOGNIZE-A, 0 for RECOGNIZE-B;
+  // no other action is rewarded or charged.
+  EXPECT_DOUBLE_EQ(p.R(task.state(0, 0), 2), 1.0);
+  EXPECT_DOUBLE_EQ(p.R(task.state(0, 0), 3), 0.0);
+  EXPECT_DOUBLE_EQ(p.R(task.state(1, 1), 3), 1.0);
+  EXPECT_DOUBLE_EQ(p.R(task.state(0, 0), 1), 0.0);
+  // The lab's earlier reward stays available to compare.
+  const ObjectPomdp tuned = ObjectPomdp::recognition(m, RecognitionRewards::tuned());
+  EXPECT_DOUBLE_EQ(tuned.pomdp().R(task.state(0, 0), 3), -100.0);
+  EXPECT_DOUBLE_EQ(tuned.pomdp().R(task.state(0, 0), 1), -0.5);
+  EXPECT_NE(tuned.key(), task.key());  // a cached policy of one is never used for the other
   EXPECT_NEAR(p.initial.sum(), 1.0, 1e-12);
 }
 
