@@ -24,10 +24,10 @@ struct Parameter {
   Type type = Type::String;
   nlohmann::json default_value;  // null: optional, absent unless given
   std::string description;
-  std::optional<double> min, max;       // Integer, Number
-  std::vector<std::string> choices;     // String: one of these
+  std::optional<double> min, max;           // Integer, Number
+  std::vector<std::string> choices;         // String: one of these
   std::optional<std::string> rest_pattern;  // String over REST (e.g. a model name, never a server path)
-  bool rest = true;                     // false: the command line only
+  bool rest = true;                         // false: the command line only
   std::string cli_name() const;
 };
 

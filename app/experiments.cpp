@@ -6,20 +6,20 @@
 #include <iostream>
 #include <memory>
 
-#include "core/experiment/recognition_experiment.hpp"
-#include "core/model/atg.hpp"
-#include "core/model/model_json.hpp"
-#include "core/plan/object_pomdp.hpp"
-#include "core/plan/pomdp_planner.hpp"
-#include "core/pomdp/pomdp_format.hpp"
-#include "core/skills/searchtrack.hpp"
-#include "core/plan/atg_planner.hpp"
-#include "db/trial_recorder.hpp"
 #include "app/catalog.hpp"
 #include "app/experiment_registry.hpp"
 #include "app/model_source.hpp"
 #include "app/policy_cache.hpp"
 #include "app/worlds.hpp"
+#include "core/experiment/recognition_experiment.hpp"
+#include "core/model/atg.hpp"
+#include "core/model/model_json.hpp"
+#include "core/plan/atg_planner.hpp"
+#include "core/plan/object_pomdp.hpp"
+#include "core/plan/pomdp_planner.hpp"
+#include "core/pomdp/pomdp_format.hpp"
+#include "core/skills/searchtrack.hpp"
+#include "db/trial_recorder.hpp"
 #include "sim/searchtrack_world.hpp"
 #include "sim/sim_world.hpp"
 
@@ -125,8 +125,10 @@ Parameter model_parameter(std::string default_model, const std::string& more) {
   return {.name = "model",
           .type = Parameter::Type::String,
           .default_value = std::move(default_model),
-          .description = "the object model: a file, a name under data/models, or a stored model id (with a store); "
-                         "over REST a name or an id only" + more,
+          .description =
+              "the object model: a file, a name under data/models, or a stored model id (with a store); "
+              "over REST a name or an id only" +
+              more,
           .rest_pattern = "^[a-z0-9_-]+$"};
 }
 
@@ -191,15 +193,16 @@ GoalSpec parse_goal(const ObjectModel& m, std::string goal) {
   if (auto eq = goal.find('='); eq != std::string::npos) {
     const std::string v = goal.substr(eq + 1);
     if (v != "+" && v != "-")
-      throw ParameterError("goal", "invalid_value", "goal: expected PROGRAM, PROGRAM=+ or PROGRAM=-, got '" + goal + "'");
+      throw ParameterError("goal", "invalid_value",
+                           "goal: expected PROGRAM, PROGRAM=+ or PROGRAM=-, got '" + goal + "'");
     g.gamma = v == "+" ? Gamma::Plus : Gamma::Minus;
     goal = goal.substr(0, eq);
   }
   auto p = m.find_program(goal);
   if (!p) p = m.find_program("TRACK-" + goal);
   if (!p)
-    throw ParameterError("goal", "invalid_value", "goal: model '" + m.name + "' has no program '" + goal + "' (nor TRACK-" + goal +
-                                ")");
+    throw ParameterError("goal", "invalid_value",
+                         "goal: model '" + m.name + "' has no program '" + goal + "' (nor TRACK-" + goal + ")");
   g.program = *p;
   return g;
 }

@@ -13,10 +13,10 @@
 #include <nlohmann/json.hpp>
 
 #include "core/experiment/recognition_experiment.hpp"
+#include "core/plan/object_pomdp.hpp"
 #include "core/plan/planner_registry.hpp"
 #include "core/task/event_sink.hpp"
 #include "db/store.hpp"
-#include "core/plan/object_pomdp.hpp"
 #include "db/trial_recorder.hpp"
 
 namespace aspectlab::app {
@@ -68,7 +68,8 @@ Parameter planner_parameter(std::string default_planner);
 Parameter filter_parameter();
 Parameter model_parameter(std::string default_model, const std::string& more = "");
 Parameter world_parameter();
-Parameter scene_parameter(std::string default_scene, std::string description = "the sim world's scene: a name under data/scenes or a file");
+Parameter scene_parameter(std::string default_scene,
+                          std::string description = "the sim world's scene: a name under data/scenes or a file");
 
 // How an experiment's POMDP planners get their policies: cached in the store with it, solved
 // here without; either way with the lab's work budget and the context's cancel.

@@ -5,11 +5,11 @@
 #include <iostream>
 #include <memory>
 
+#include "app/experiments.hpp"
+#include "app/model_source.hpp"
 #include "core/model/atg.hpp"
 #include "core/model/model_json.hpp"
 #include "db/store.hpp"
-#include "app/experiments.hpp"
-#include "app/model_source.hpp"
 
 namespace aspectlab::app {
 namespace {

@@ -4,8 +4,8 @@
 
 namespace aspectlab::app {
 
-PolicyProvider stored_policies(db::Store& store, std::int64_t model_id, PolicySolveSettings settings,
-                               Termination stop, std::function<void(const pomdp::SolverProgress&)> progress) {
+PolicyProvider stored_policies(db::Store& store, std::int64_t model_id, PolicySolveSettings settings, Termination stop,
+                               std::function<void(const pomdp::SolverProgress&)> progress) {
   return [&store, model_id, settings = std::move(settings), stop = std::move(stop), progress = std::move(progress)](
              const ObjectModel&, const ObjectPomdp& task) {
     const std::string solver = settings.key().dump();

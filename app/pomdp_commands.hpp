@@ -8,9 +8,9 @@ namespace aspectlab::app {
 
 struct SolveOptions {
   std::string file;
-  double timeout_s = 60;                 // a deadline, reported in the status when it cut the solve short
-  std::optional<std::int64_t> backups;   // a work budget: the same policy on any machine
-  bool closed_policy = false;            // acting by the policy earns its lower bound (core/pomdp/hsvi.hpp)
+  double timeout_s = 60;                // a deadline, reported in the status when it cut the solve short
+  std::optional<std::int64_t> backups;  // a work budget: the same policy on any machine
+  bool closed_policy = false;           // acting by the policy earns its lower bound (core/pomdp/hsvi.hpp)
   double precision = 1e-3;
   std::string algorithm = "hsvi2-mixed";  // hsvi2 | hsvi2-gap | hsvi2-mixed
   std::optional<std::string> policy_out;  // .json, or APPL XML for .policy/.xml

@@ -8,8 +8,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "core/model/model_json.hpp"
 #include "app/worlds.hpp"
+#include "core/model/model_json.hpp"
 #include "sim/image_codec.hpp"
 #include "sim/sim_world.hpp"
 

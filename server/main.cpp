@@ -9,19 +9,19 @@
 #include <spdlog/spdlog.h>
 #include <CLI/CLI.hpp>
 
+#include "app/catalog.hpp"
+#include "app/experiment_registry.hpp"
+#include "app/experiments.hpp"
+#include "app/model_commands.hpp"
+#include "app/pomdp_commands.hpp"
+#include "app/sim_commands.hpp"
+#include "app/worlds.hpp"
 #include "core/model/model_json.hpp"
 #include "core/pomdp/pomdp_format.hpp"
 #include "db/store.hpp"
 #include "server/api.hpp"
-#include "app/catalog.hpp"
-#include "app/experiment_registry.hpp"
-#include "app/experiments.hpp"
 #include "server/experiment_command.hpp"
-#include "app/model_commands.hpp"
 #include "server/net.hpp"
-#include "app/pomdp_commands.hpp"
-#include "app/sim_commands.hpp"
-#include "app/worlds.hpp"
 
 using namespace aspectlab;
 using namespace aspectlab::app;

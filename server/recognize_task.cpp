@@ -4,14 +4,14 @@
 #include <random>
 #include <thread>
 
+#include "app/policy_cache.hpp"
+#include "app/worlds.hpp"
 #include "core/plan/planner_registry.hpp"
 #include "core/task/step_json.hpp"
 #include "core/world/model_world.hpp"
 #include "db/trial_recorder.hpp"
 #include "server/json_fields.hpp"
-#include "app/policy_cache.hpp"
 #include "server/sim_stream.hpp"
-#include "app/worlds.hpp"
 
 namespace aspectlab::server {
 
@@ -168,8 +168,9 @@ TaskBody make_recognize_task(RecognizeRequest req, const Scenario& scenario, db:
     };
     // The solve heeds the task's cancel: a cancelled task stops solving at once, and the episode
     // below ends before its first action.
-    auto planner = make_planner(req.planner, *model,
-                                stored_policies(store, model_id, {}, Termination().with_cancel(ctx.cancel_token()), solving));
+    auto planner =
+        make_planner(req.planner, *model,
+                     stored_policies(store, model_id, {}, Termination().with_cancel(ctx.cancel_token()), solving));
     auto filter = make_filter(req.filter, *model);
     std::unique_ptr<World> world_ptr;
     if (req.world == "sim") {

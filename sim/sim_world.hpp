@@ -75,7 +75,7 @@ class SimWorld final : public World {
   void build(std::uint64_t seed);
   void place(Rng& rng, const Presentation& where);
   Observation run_program(std::size_t action);  // execute() without the stop's interruption
-  bool in_skill_ = false;                        // only a running skill is interrupted by the stop
+  bool in_skill_ = false;                       // only a running skill is interrupted by the stop
   void tick();
   std::vector<Drawable> drawables() const;
   SimFrame frame(cv::Mat image);  // perceive the rendered image, annotate it, list the bodies

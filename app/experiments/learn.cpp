@@ -10,13 +10,13 @@
 
 #include <nlohmann/json.hpp>
 
+#include "app/worlds.hpp"
 #include "core/belief/no_belief.hpp"
 #include "core/experiment/recognition_experiment.hpp"
 #include "core/model/aspect_learning.hpp"
-#include "core/plan/random_planner.hpp"
 #include "core/model/model_json.hpp"
+#include "core/plan/random_planner.hpp"
 #include "db/store.hpp"
-#include "app/worlds.hpp"
 #include "sim/sim_world.hpp"
 
 namespace aspectlab::app {
@@ -106,14 +106,26 @@ const ExperimentRegistration registration{{
     .name = "learn",
     .description = "explore in the sim world and learn an object model from what was seen (Sec. 3.3)",
     .parameters = {scene_parameter("two-boxes", "the scene (its model file names the programs and objects)"),
-                   {.name = "episodes", .type = Parameter::Type::Integer, .default_value = 240,
-                    .description = "presentations", .min = 1, .max = 100'000},
-                   {.name = "steps", .type = Parameter::Type::Integer, .default_value = 6,
-                    .description = "skills per episode", .min = 1, .max = 100},
+                   {.name = "episodes",
+                    .type = Parameter::Type::Integer,
+                    .default_value = 240,
+                    .description = "presentations",
+                    .min = 1,
+                    .max = 100'000},
+                   {.name = "steps",
+                    .type = Parameter::Type::Integer,
+                    .default_value = 6,
+                    .description = "skills per episode",
+                    .min = 1,
+                    .max = 100},
                    seed_parameter(),
-                   {.name = "name", .type = Parameter::Type::String,
-                    .description = "the learned model's name (default: SCENE-learned)", .rest_pattern = "^[a-z0-9_-]+$"},
-                   {.name = "out", .type = Parameter::Type::String, .description = "write the learned model file here",
+                   {.name = "name",
+                    .type = Parameter::Type::String,
+                    .description = "the learned model's name (default: SCENE-learned)",
+                    .rest_pattern = "^[a-z0-9_-]+$"},
+                   {.name = "out",
+                    .type = Parameter::Type::String,
+                    .description = "write the learned model file here",
                     .rest = false}},
     .run = run,
     .print =

@@ -96,8 +96,8 @@ const ExperimentRegistration registration{{
     .print = print,
     .progress_line =
         [](const json& run) {
-          return format("mallet-lift: %s: %s -> %s", run["last"].get<std::string>().c_str(),
-                        run["plan"].dump().c_str(), run["lifted"].get<bool>() ? "lifted" : "not lifted");
+          return format("mallet-lift: %s: %s -> %s", run["last"].get<std::string>().c_str(), run["plan"].dump().c_str(),
+                        run["lifted"].get<bool>() ? "lifted" : "not lifted");
         },
 }};
 

@@ -1,9 +1,9 @@
 // searchtrack (Fig. 2.1): the SEARCHTRACK schema learned on Dexter's pan/tilt head: its policy,
 // learning curve and search distribution; each presentation is a trial in the store.
+#include "core/skills/searchtrack.hpp"
 #include "app/experiment_registry.hpp"
 #include "app/experiments.hpp"
 #include "app/worlds.hpp"
-#include "core/skills/searchtrack.hpp"
 #include "sim/searchtrack_world.hpp"
 
 namespace aspectlab::app {
@@ -90,8 +90,12 @@ const ExperimentRegistration registration{{
     .description = "the SEARCHTRACK schema learned on Dexter's pan/tilt head: policy, learning curve, search "
                    "distribution (Fig. 2.1)",
     .parameters = {trials_parameter(25, 10'000, "learning trials behind the reported policy"),
-                   {.name = "presentations", .type = Parameter::Type::Integer, .default_value = 50,
-                    .description = "presentations behind the reported search distribution", .min = 1, .max = 10'000},
+                   {.name = "presentations",
+                    .type = Parameter::Type::Integer,
+                    .default_value = 50,
+                    .description = "presentations behind the reported search distribution",
+                    .min = 1,
+                    .max = 10'000},
                    seed_parameter(),
                    scene_parameter("mallet", "a scene with a pan/tilt head and motion_cues")},
     .run = run,

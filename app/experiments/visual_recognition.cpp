@@ -5,11 +5,11 @@
 // programs allowed, the MI planner (Sec. 4.2) choosing either way: a confusion matrix per condition.
 #include "app/experiment_registry.hpp"
 
-#include "core/experiment/recognition_experiment.hpp"
-#include "core/plan/mi_planner.hpp"
 #include "app/experiments.hpp"
 #include "app/model_source.hpp"
 #include "app/worlds.hpp"
+#include "core/experiment/recognition_experiment.hpp"
+#include "core/plan/mi_planner.hpp"
 #include "sim/sim_world.hpp"
 
 namespace aspectlab::app {
@@ -43,8 +43,9 @@ json run(const json& p, const ExperimentContext& ctx) {
     std::vector<bool> allowed;
     int budget;
   };
-  const std::vector<Condition> conditions{{"visual", visual, p["visual_actions"].get<int>()},
-                                          {"manual", std::vector<bool>(model.num_actions(), true), p["manual_actions"].get<int>()}};
+  const std::vector<Condition> conditions{
+      {"visual", visual, p["visual_actions"].get<int>()},
+      {"manual", std::vector<bool>(model.num_actions(), true), p["manual_actions"].get<int>()}};
   json out = {{"experiment", "visual-recognition"}, {"seed", seed}, {"model", model.name}, {"trials", trials}};
   if (resolved.id) out["model_id"] = *resolved.id;
   json programs = json::object();
@@ -69,16 +70,15 @@ json run(const json& p, const ExperimentContext& ctx) {
         [&](int i, const RecognitionSummary& so_far) {
           if ((i + 1) % 10 == 0 || i + 1 == trials)
             ctx.progress({{"condition", c.name},
-                      {"trials_done", i + 1},
-                      {"trials", trials},
-                      {"accuracy", so_far.accuracy()},
-                      {"mean_actions", so_far.mean_actions()}});
+                          {"trials_done", i + 1},
+                          {"trials", trials},
+                          {"accuracy", so_far.accuracy()},
+                          {"mean_actions", so_far.mean_actions()}});
         });
     TrialHooks hooks = recorded.hooks();
     // Balanced, as in Table 3.1 (35 presentations of each object in 140), the pose from the seed.
     hooks.present = [&](int i) { return Presentation{std::size_t(i) % model.num_objects(), std::nullopt}; };
-    const RecognitionSummary s =
-        run_recognition_trials(model, world, planner, *filter, trials, seed, config, hooks);
+    const RecognitionSummary s = run_recognition_trials(model, world, planner, *filter, trials, seed, config, hooks);
     out[c.name] = s.to_json(model);
     out[c.name]["actions_allowed"] = c.name == "visual" ? "visual programs only" : "visual and manual programs";
   }
@@ -106,20 +106,32 @@ const ExperimentRegistration registration{{
                    seed_parameter(),
                    model_parameter("four-objects"),
                    scene_parameter("four-objects"),
-                   {.name = "visual_actions", .type = Parameter::Type::Integer, .default_value = 3,
-                    .description = "action budget with visual programs only", .min = 0, .max = 100},
-                   {.name = "manual_actions", .type = Parameter::Type::Integer, .default_value = 10,
-                    .description = "action budget with manual programs allowed", .min = 0, .max = 100},
-                   {.name = "threshold", .type = Parameter::Type::Number, .default_value = 0.99,
-                    .description = "stop when max P(object) reaches this", .min = 0.5, .max = 1.0},
+                   {.name = "visual_actions",
+                    .type = Parameter::Type::Integer,
+                    .default_value = 3,
+                    .description = "action budget with visual programs only",
+                    .min = 0,
+                    .max = 100},
+                   {.name = "manual_actions",
+                    .type = Parameter::Type::Integer,
+                    .default_value = 10,
+                    .description = "action budget with manual programs allowed",
+                    .min = 0,
+                    .max = 100},
+                   {.name = "threshold",
+                    .type = Parameter::Type::Number,
+                    .default_value = 0.99,
+                    .description = "stop when max P(object) reaches this",
+                    .min = 0.5,
+                    .max = 1.0},
                    filter_parameter()},
     .run = run,
     .print = print,
     .progress_line =
         [](const json& p) {
           return format("visual-recognition: %s: trial %d/%d  accuracy %.3f  mean actions %.2f",
-                        p["condition"].get<std::string>().c_str(), p["trials_done"].get<int>(),
-                        p["trials"].get<int>(), p["accuracy"].get<double>(), p["mean_actions"].get<double>());
+                        p["condition"].get<std::string>().c_str(), p["trials_done"].get<int>(), p["trials"].get<int>(),
+                        p["accuracy"].get<double>(), p["mean_actions"].get<double>());
         },
 }};
 

@@ -2,8 +2,8 @@
 // derived from one root seed (trial i gets trial_seed(root, i)), the object and its pose
 // drawn from that seed; summarised as accuracy, mean number of actions and a confusion matrix.
 #pragma once
-#include <cstdint>
 #include <array>
+#include <cstdint>
 #include <functional>
 #include <string>
 #include <vector>

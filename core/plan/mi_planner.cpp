@@ -24,8 +24,8 @@ std::vector<double> MiPlanner::scores(const Belief& b) const {
 }
 
 namespace {
-constexpr double kTie = 1e-12;          // bits: scores closer than this are equal
-constexpr double kUnlikely = 1e-6;      // outcomes less likely than this are left out of V_d
+constexpr double kTie = 1e-12;      // bits: scores closer than this are equal
+constexpr double kUnlikely = 1e-6;  // outcomes less likely than this are left out of V_d
 }  // namespace
 
 double MiPlanner::value(const Belief& b, std::size_t a, int depth) const {

@@ -29,13 +29,15 @@ ObjectPomdp::ObjectPomdp(const ObjectModel& m, int extra_actions)
   p.num_actions = int(m.num_actions()) + extra_actions;
   p.num_observations = 1 << max_bits;
   for (std::size_t o = 0; o < num_objects_; ++o)
-    for (std::size_t x = 0; x < num_aspects_; ++x) p.state_names.push_back(pomdp_name(m.objects[o].name + "." + m.aspects[x].name));
+    for (std::size_t x = 0; x < num_aspects_; ++x)
+      p.state_names.push_back(pomdp_name(m.objects[o].name + "." + m.aspects[x].name));
   p.state_names.push_back("sink");
   for (const Program& prog : m.programs) p.action_names.push_back(pomdp_name(prog.name));
   p.R = Eigen::MatrixXd::Zero(p.num_states, p.num_actions);
   p.initial = Eigen::VectorXd::Zero(p.num_states);
   for (std::size_t o = 0; o < num_objects_; ++o)
-    for (std::size_t x = 0; x < num_aspects_; ++x) p.initial[state(o, x)] = m.objects[o].prior[x] / double(num_objects_);
+    for (std::size_t x = 0; x < num_aspects_; ++x)
+      p.initial[state(o, x)] = m.objects[o].prior[x] / double(num_objects_);
 }
 
 void ObjectPomdp::fill_dynamics(const ObjectModel& m) {
@@ -101,8 +103,11 @@ ObjectPomdp ObjectPomdp::recognition(const ObjectModel& m, const RecognitionRewa
       // Eq. 5.5: Pr(o_i | x) is 1 for the true object's states (and `wrong` for the others).
       for (std::size_t i = 0; i < m.num_objects(); ++i) p.R(s, int(m.num_actions() + i)) = i == o ? r.correct : r.wrong;
     }
-  op.key_ = nlohmann::json({{"kind", "recognize"}, {"correct", r.correct}, {"wrong", r.wrong},
-                            {"action_cost", r.action_cost}, {"discount", r.discount}})
+  op.key_ = nlohmann::json({{"kind", "recognize"},
+                            {"correct", r.correct},
+                            {"wrong", r.wrong},
+                            {"action_cost", r.action_cost},
+                            {"discount", r.discount}})
                 .dump();
   return op;
 }
@@ -123,8 +128,10 @@ ObjectPomdp ObjectPomdp::goal(const ObjectModel& m, const GoalSpec& g) {
         }
         p.R(op.state(o, x), int(a)) = r;
       }
-  op.key_ = nlohmann::json({{"kind", "goal"}, {"program", m.programs[g.program].name},
-                            {"gamma", std::string(1, to_char(g.gamma))}, {"discount", g.discount}})
+  op.key_ = nlohmann::json({{"kind", "goal"},
+                            {"program", m.programs[g.program].name},
+                            {"gamma", std::string(1, to_char(g.gamma))},
+                            {"discount", g.discount}})
                 .dump();
   return op;
 }

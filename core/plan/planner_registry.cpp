@@ -3,21 +3,23 @@
 #include "core/belief/bayes_filter.hpp"
 #include "core/belief/particle_filter.hpp"
 #include "core/plan/mi_planner.hpp"
+#include "core/plan/policy_solve.hpp"
 #include "core/plan/pomdp_planner.hpp"
 #include "core/plan/random_planner.hpp"
-#include "core/plan/policy_solve.hpp"
 
 namespace aspectlab {
 
 const std::vector<NamedEntry>& planner_names() {
   static const std::vector<NamedEntry> names = {
-      {"mi", "greedy mutual information over the hidden state (Eqs. 4.6-4.10), looking up to 3 actions ahead "
-             "when one step tells nothing or cannot choose"},
+      {"mi",
+       "greedy mutual information over the hidden state (Eqs. 4.6-4.10), looking up to 3 actions ahead "
+       "when one step tells nothing or cannot choose"},
       {"mi-greedy", "the dissertation's one-step greedy mutual information (Eq. 4.10), ties at random"},
       {"mi-object", "greedy mutual information over the object's identity only"},
       {"random", "an action drawn uniformly at random (baseline)"},
-      {"pomdp", "the recognition POMDP of Sec. 5.2.2 (reward Eq. 5.5, Sink Eq. 5.4) solved by HSVI2; recognises by its "
-                "RECOGNIZE actions"},
+      {"pomdp",
+       "the recognition POMDP of Sec. 5.2.2 (reward Eq. 5.5, Sink Eq. 5.4) solved by HSVI2; recognises by its "
+       "RECOGNIZE actions"},
       {"pomdp-tuned", "as pomdp, with a reward of +10 / -100 for a right / wrong RECOGNIZE and -0.5 per action"},
   };
   return names;

@@ -31,7 +31,8 @@ using PolicyProvider = std::function<std::shared_ptr<const pomdp::Policy>(const 
 std::shared_ptr<const pomdp::Policy> solve_policy(const ObjectPomdp& task);
 
 // Return nullptr for an unknown name; the caller says where the name came from.
-std::unique_ptr<Planner> make_planner(const std::string& name, const ObjectModel& m, const PolicyProvider& policies = {});
+std::unique_ptr<Planner> make_planner(const std::string& name, const ObjectModel& m,
+                                      const PolicyProvider& policies = {});
 bool is_planner(const std::string& name);
 std::unique_ptr<BeliefFilter> make_filter(const std::string& name, const ObjectModel& m);
 

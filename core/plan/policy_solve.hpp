@@ -19,7 +19,7 @@ struct PolicySolveSettings {
   std::string algorithm = "hsvi2";
   double precision = 1e-3;
   std::int64_t backups = 2'000;  // the work budget; past it the lab's lower bounds gain < 0.2%
-  bool closed_policy = true;      // acting by the policy earns its lower bound (core/pomdp/hsvi.hpp)
+  bool closed_policy = true;     // acting by the policy earns its lower bound (core/pomdp/hsvi.hpp)
   // What identifies a solve's result (a cached policy is reused only for the same settings).
   nlohmann::json key() const {
     return {{"algorithm", algorithm}, {"precision", precision}, {"backups", backups}, {"closed", closed_policy}};
@@ -31,9 +31,7 @@ struct PolicySolve {
   pomdp::SolveStatus status = pomdp::SolveStatus::BudgetSpent;
   pomdp::SolverProgress final;
   // The result the settings define: converged or the budget spent, not cut short by cancel or deadline.
-  bool complete() const {
-    return status == pomdp::SolveStatus::Converged || status == pomdp::SolveStatus::BudgetSpent;
-  }
+  bool complete() const { return status == pomdp::SolveStatus::Converged || status == pomdp::SolveStatus::BudgetSpent; }
 };
 
 // `stop` may carry a cancel token and a deadline; its work budget is replaced by the settings'.

@@ -19,7 +19,7 @@ namespace aspectlab {
 struct EpisodeConfig {
   double recognition_threshold = 0.99;
   int max_actions = 20;
-  Termination stop;  // cancel and deadline, checked before every action
+  Termination stop;             // cancel and deadline, checked before every action
   std::optional<Reading> goal;  // stop once an observation contains this reading (Sec. 5.2.1)
 };
 

@@ -22,11 +22,18 @@ ExperimentSpec toy() {
       .description = "random actions on the two-box model world (a test's own experiment)",
       .parameters = {trials_parameter(5, 50),
                      seed_parameter(),
-                     {.name = "max_actions", .type = Parameter::Type::Integer, .default_value = 3,
-                      .description = "actions per trial", .min = 1, .max = 10},
+                     {.name = "max_actions",
+                      .type = Parameter::Type::Integer,
+                      .default_value = 3,
+                      .description = "actions per trial",
+                      .min = 1,
+                      .max = 10},
                      {.name = "note", .type = Parameter::Type::String, .description = "optional"},
-                     {.name = "verbose", .type = Parameter::Type::Flag, .default_value = false,
-                      .description = "command line only", .rest = false}},
+                     {.name = "verbose",
+                      .type = Parameter::Type::Flag,
+                      .default_value = false,
+                      .description = "command line only",
+                      .rest = false}},
       .run =
           [](const json& p, const ExperimentContext& ctx) {
             const ObjectModel m = load_model(std::string(ASPECTLAB_SOURCE_DIR) + "/data/models/two-boxes.json");
@@ -70,7 +77,7 @@ TEST_F(ToyRegistered, IsListedRunAndDocumentedFromItsDeclarationAlone) {
   ExperimentContext ctx;
   ctx.progress = [&](const json&) { ++heard; };
   const json a = spec->run(p, ctx), b = spec->run(p, ctx);
-  EXPECT_EQ(a, b);  // a seed gives one result
+  EXPECT_EQ(a, b);              // a seed gives one result
   EXPECT_EQ(a["actions"], 12);  // with these seeds every trial spends its 3 actions (none reaches 0.99 sooner)
   EXPECT_EQ(heard, 8);
   // The OpenAPI request schema gains it, with its parameters; the command-line-only one is not there.

@@ -2,11 +2,11 @@
 #include <sys/wait.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <thread>
-#include <atomic>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>

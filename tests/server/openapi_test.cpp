@@ -6,8 +6,8 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "core/plan/planner_registry.hpp"
 #include "app/experiment_registry.hpp"
+#include "core/plan/planner_registry.hpp"
 #include "server/api.hpp"
 #include "server/problem.hpp"
 
