@@ -9,6 +9,25 @@ namespace aspectlab::app {
 
 using nlohmann::json;
 
+Parameter integer_parameter(std::string name, std::int64_t default_value, std::string description, std::int64_t min,
+                            std::int64_t max) {
+  return {.name = std::move(name),
+          .type = Parameter::Type::Integer,
+          .default_value = default_value,
+          .description = std::move(description),
+          .min = double(min),
+          .max = double(max)};
+}
+
+Parameter number_parameter(std::string name, double default_value, std::string description, double min, double max) {
+  return {.name = std::move(name),
+          .type = Parameter::Type::Number,
+          .default_value = default_value,
+          .description = std::move(description),
+          .min = min,
+          .max = max};
+}
+
 std::string Parameter::cli_name() const {
   std::string s = "--" + name;
   std::replace(s.begin(), s.end(), '_', '-');
@@ -51,11 +70,11 @@ std::string range_text(const Parameter& p) {
 
 json check(const Parameter& p, const json& v, bool over_rest) {
   const auto wrong = [&](const char* expected) {
-    throw ParameterError(p.name, "wrong_type",
-                         "field '" + p.name + "' must be " + expected + ", got " + std::string(v.type_name()));
+    throw ParameterError::about_field(p.name, "wrong_type",
+                                      std::string("must be ") + expected + ", got " + v.type_name());
   };
   const auto invalid = [&](const std::string& why) {
-    throw ParameterError(p.name, "invalid_value", "field '" + p.name + "' " + why + ", got " + v.dump());
+    throw ParameterError::about_field(p.name, "invalid_value", why + ", got " + v.dump());
   };
   switch (p.type) {
     case Parameter::Type::Integer: {
@@ -109,8 +128,7 @@ json ExperimentRegistry::read_parameters(const ExperimentSpec& spec, const json&
   }
   for (const auto& [key, value] : given.items())
     if (!known.count(key))
-      throw ParameterError(key, "unknown_field",
-                           "field '" + key + "' is not a parameter of experiment '" + spec.name + "'");
+      throw ParameterError::about_field(key, "unknown_field", "is not a parameter of experiment '" + spec.name + "'");
   return out;
 }
 

@@ -59,7 +59,14 @@ class ParameterError : public std::invalid_argument {
  public:
   ParameterError(std::string field, std::string code, const std::string& message)
       : std::invalid_argument(message), field(std::move(field)), code(std::move(code)) {}
+  // "field 'F' DETAIL"; `detail` alone lets a surface name the field its own way (--f DETAIL).
+  static ParameterError about_field(const std::string& field, std::string code, const std::string& detail) {
+    ParameterError e(field, std::move(code), "field '" + field + "' " + detail);
+    e.detail = detail;
+    return e;
+  }
   std::string field, code;
+  std::string detail;  // empty unless made by about_field
 };
 
 class ExperimentRegistry {
@@ -79,6 +86,11 @@ class ExperimentRegistry {
  private:
   std::vector<ExperimentSpec> specs_;
 };
+
+// Declarations most parameters fit: an integer or a number in [min, max] with a default.
+Parameter integer_parameter(std::string name, std::int64_t default_value, std::string description, std::int64_t min,
+                            std::int64_t max);
+Parameter number_parameter(std::string name, double default_value, std::string description, double min, double max);
 
 // Registers at static initialisation: `static const ExperimentRegistration r{{...}};`.
 struct ExperimentRegistration {

@@ -55,9 +55,7 @@ void finish_experiment(db::Store* store, std::optional<std::int64_t> experiment_
 RecordedTrials::RecordedTrials(db::Store* store, const ObjectModel& model,
                                std::function<db::NewTrial(std::uint64_t)> row,
                                std::function<void(int, const RecognitionSummary&)> after)
-    : store_(store), model_(model), row_(std::move(row)), after_(std::move(after)) {
-  running_.confusion.assign(model.num_objects(), std::vector<int>(model.num_objects() + 1, 0));
-}
+    : store_(store), model_(model), row_(std::move(row)), after_(std::move(after)), running_(model.num_objects()) {}
 
 TrialHooks RecordedTrials::hooks() {
   TrialHooks h;
@@ -78,21 +76,15 @@ TrialHooks RecordedTrials::hooks() {
 }
 
 Parameter seed_parameter() {
-  return {.name = "seed",
-          .type = Parameter::Type::Integer,
-          .default_value = 1,
-          .description = "root seed; trial i uses a seed derived from it",
-          .min = 0,
-          .max = double(INT64_MAX)};
+  return integer_parameter("seed", 1, "root seed; trial i uses a seed derived from it", 0, INT64_MAX);
 }
 
 Parameter trials_parameter(int default_trials, int max, std::string description) {
-  return {.name = "trials",
-          .type = Parameter::Type::Integer,
-          .default_value = default_trials,
-          .description = std::move(description),
-          .min = 1,
-          .max = max};
+  return integer_parameter("trials", default_trials, std::move(description), 1, max);
+}
+
+Parameter threshold_parameter() {
+  return number_parameter("threshold", 0.99, "stop when max P(object) reaches this", 0.5, 1.0);
 }
 
 namespace {

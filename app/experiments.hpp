@@ -64,6 +64,7 @@ class RecordedTrials {
 // Parameters several experiments declare alike.
 Parameter seed_parameter();
 Parameter trials_parameter(int default_trials, int max, std::string description = "number of trials");
+Parameter threshold_parameter();  // the belief at which a recognition trial stops
 Parameter planner_parameter(std::string default_planner);
 Parameter filter_parameter();
 Parameter model_parameter(std::string default_model, const std::string& more = "");

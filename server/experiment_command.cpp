@@ -73,11 +73,10 @@ int ExperimentCommand::run() const {
   try {
     params = app::ExperimentRegistry::read_parameters(spec_, given(), false);
   } catch (const ParameterError& e) {
-    std::string message = e.what();
     // The REST wording names the JSON field; here the option is what the user typed.
+    std::string message = e.what();
     for (const Parameter& p : spec_.parameters)
-      if (p.name == e.field && message.rfind("field '" + p.name + "'", 0) == 0)
-        message = p.cli_name() + message.substr(8 + p.name.size());
+      if (p.name == e.field && !e.detail.empty()) message = p.cli_name() + " " + e.detail;
     std::fprintf(stderr, "aspectlab: %s %s\n", spec_.name.c_str(), message.c_str());
     return 2;
   }

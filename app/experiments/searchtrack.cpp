@@ -90,14 +90,9 @@ const ExperimentRegistration registration{{
     .description = "the SEARCHTRACK schema learned on Dexter's pan/tilt head: policy, learning curve, search "
                    "distribution (Fig. 2.1)",
     .parameters = {trials_parameter(25, 10'000, "learning trials behind the reported policy"),
-                   {.name = "presentations",
-                    .type = Parameter::Type::Integer,
-                    .default_value = 50,
-                    .description = "presentations behind the reported search distribution",
-                    .min = 1,
-                    .max = 10'000},
-                   seed_parameter(),
-                   scene_parameter("mallet", "a scene with a pan/tilt head and motion_cues")},
+                   integer_parameter("presentations", 50, "presentations behind the reported search distribution", 1,
+                                     10'000),
+                   seed_parameter(), scene_parameter("mallet", "a scene with a pan/tilt head and motion_cues")},
     .run = run,
     .print = print,
     .progress_line =

@@ -56,8 +56,7 @@ RecognitionSummary run_recognition_experiment(const ObjectModel& model, World& w
 RecognitionSummary run_recognition_trials(const ObjectModel& model, World& world, Planner& planner,
                                           BeliefFilter& filter, int trials, std::uint64_t root_seed,
                                           const EpisodeConfig& config, const TrialHooks& hooks) {
-  RecognitionSummary summary;
-  summary.confusion.assign(model.num_objects(), std::vector<int>(model.num_objects() + 1, 0));
+  RecognitionSummary summary(model.num_objects());
   TrialHooks scored = hooks;
   scored.end = [&](int i, const EpisodeResult& r) {
     summary.add(r);
@@ -76,7 +75,6 @@ void run_trials(World& world, Planner& planner, BeliefFilter& filter, int trials
     const Presentation presentation = hooks.present ? hooks.present(i) : Presentation{};
     const EpisodeResult r = run_episode(world, filter, planner, sink, presentation, seed, config);
     if (hooks.end) hooks.end(i, r);
-    if (r.reason == StopReason::Cancelled || r.reason == StopReason::Deadline) break;
   }
 }
 

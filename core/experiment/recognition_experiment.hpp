@@ -27,6 +27,9 @@ struct RecognitionSummary {
   long total_actions = 0;
   std::vector<std::vector<int>> confusion;  // [truth][recognized], the last column undecided
 
+  RecognitionSummary() = default;
+  explicit RecognitionSummary(std::size_t objects) : confusion(objects, std::vector<int>(objects + 1, 0)) {}
+
   double accuracy() const { return trials ? double(correct) / trials : 0.0; }  // over all trials
   double accuracy_decided() const { return decided() ? double(correct) / decided() : 0.0; }
   double undecided_rate() const { return trials ? double(undecided) / trials : 0.0; }

@@ -35,7 +35,6 @@ class AtgPlanner final : public Planner {
 
   int replans() const { return replans_; }                                // edges that failed this episode
   const std::vector<std::string>& believed() const { return believed_; }  // the aspect taken before each action
-  const Atg& atg() const { return atg_; }
 
  private:
   bool affords(std::size_t x) const;

@@ -92,17 +92,25 @@ bool LowerBound::add(const Eigen::VectorXd& computed, int action, const SparseVe
   policy_.alpha.push_back(std::move(alpha));
   policy_.action.push_back(action);
   witness_.push_back(witness);
-  std::sort(used.begin(), used.end());
-  used.erase(std::unique(used.begin(), used.end()), used.end());
+  if (closed_) {
+    std::sort(used.begin(), used.end());
+    used.erase(std::unique(used.begin(), used.end()), used.end());
+  } else {
+    used.clear();  // nothing reads it: witness-only pruning
+  }
   used_.push_back(std::move(used));
   return true;
 }
 
-void LowerBound::keep_closure(std::vector<char> keep) {
+void LowerBound::mark_built_from(std::vector<char>& keep) const {
   // A vector is built only from older ones: one pass from the newest down marks the closure.
   for (std::size_t i = policy_.size(); closed_ && i-- > 0;)
     if (keep[i])
       for (const std::uint32_t j : used_[i]) keep[j] = 1;
+}
+
+void LowerBound::keep_closure(std::vector<char> keep) {
+  mark_built_from(keep);
   std::vector<std::uint32_t> renumber(policy_.size(), 0);
   Policy kept;
   kept.num_states = policy_.num_states;
@@ -137,9 +145,7 @@ void LowerBound::drop_oldest(std::size_t n, const SparseVector& keep_at) {
   // The closure of the best at keep_at stays; then the newest of the rest, up to n in all.
   std::vector<char> keep(policy_.size(), 0);
   keep[best(keep_at)] = 1;
-  for (std::size_t i = policy_.size(); closed_ && i-- > 0;)
-    if (keep[i])
-      for (const std::uint32_t j : used_[i]) keep[j] = 1;
+  mark_built_from(keep);
   std::size_t count = std::size_t(std::count(keep.begin(), keep.end(), 1));
   for (std::size_t i = policy_.size(); i-- > 0 && count < n;)
     if (!keep[i]) {

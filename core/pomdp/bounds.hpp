@@ -57,13 +57,16 @@ class LowerBound {
   };
   Best lookup(const SparseVector& b) const;
 
-  // Keeps vectors marked in `keep` and (when closed_) every vector they were built from; renumbers.
+  // Marks (when closed_) every vector a marked one was built from.
+  void mark_built_from(std::vector<char>& keep) const;
+  // Keeps the vectors marked in `keep` and what they were built from; renumbers.
   void keep_closure(std::vector<char> keep);
   bool closed_ = true;
 
   Policy policy_;
   std::vector<SparseVector> witness_;
-  std::vector<std::vector<std::uint32_t>> used_;  // [i]: the vectors α_i's backup took at its successors
+  // [i]: the vectors α_i's backup took at its successors (kept only when closed_)
+  std::vector<std::vector<std::uint32_t>> used_;
   mutable BeliefCache<Best> cache_;
   std::uint32_t epoch_ = 1;  // bumped when vectors are dropped: the indices change
 };

@@ -292,8 +292,9 @@ class Hsvi {
       for (int k = T.row_begin(s); k < T.row_end(s); ++k) v += T.value[std::size_t(k)] * g[T.index[std::size_t(k)]];
       alpha[s] = m_.R(s, best_a) + m_.discount * v;
     }
-    std::vector<std::uint32_t> used;
-    for (const std::size_t i : choice[std::size_t(best_a)]) used.push_back(std::uint32_t(i));
+    std::vector<std::uint32_t> used;  // what a closed policy must keep with α
+    if (opt_.closed_policy)
+      for (const std::size_t i : choice[std::size_t(best_a)]) used.push_back(std::uint32_t(i));
     lo_.add(alpha, best_a, b, std::move(used));
   }
 

@@ -12,7 +12,6 @@
 #include <atomic>
 #include <chrono>
 #include <cstdint>
-#include <limits>
 #include <memory>
 #include <optional>
 #include <string_view>
@@ -95,15 +94,9 @@ class Termination {
   }
   bool should_stop(std::int64_t done = 0) const { return check(done) != StopCause::None; }
 
-  const std::optional<std::int64_t>& work_budget() const { return work_; }
   // The seconds the deadline was set for, if any (e.g. to give a share of it to a phase).
   const std::optional<double>& deadline_span_s() const { return span_s_; }
   const std::optional<CancelToken>& cancel_token() const { return token_; }
-  // Seconds until the deadline (infinite without one, 0 once past).
-  double seconds_left() const {
-    if (!deadline_) return std::numeric_limits<double>::infinity();
-    return std::max(0.0, std::chrono::duration<double>(*deadline_ - Clock::now()).count());
-  }
 
  private:
   std::optional<std::int64_t> work_;
