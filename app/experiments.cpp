@@ -60,11 +60,9 @@ RecordedTrials::RecordedTrials(db::Store* store, const ObjectModel& model,
 TrialHooks RecordedTrials::hooks() {
   TrialHooks h;
   h.begin = [this](int, std::uint64_t seed) -> EventSink& {
-    actions_.actions.clear();
-    if (!store_) return actions_;
+    if (!store_) return nobody_;
     recorder_ = std::make_unique<db::TrialRecorder>(*store_, model_, row_(seed));
-    sinks_ = std::make_unique<FanoutSink>(std::vector<EventSink*>{recorder_.get(), &actions_});
-    return *sinks_;
+    return *recorder_;
   };
   h.end = [this](int i, const EpisodeResult& r) {
     if (recorder_) recorder_->finish(r);
@@ -166,6 +164,17 @@ std::string scoring_text(const json& r) {
          format("undecided     %d (%.1f%%)\n", r["undecided"].get<int>(), 100 * r["undecided_rate"].get<double>()) +
          format("decided       accuracy %.3f  [%.3f, %.3f]\n", r["accuracy_decided"].get<double>(),
                 r["accuracy_decided_ci95"][0].get<double>(), r["accuracy_decided_ci95"][1].get<double>());
+}
+
+std::string sequences_text(const json& sequences, std::size_t top) {
+  std::string s = format("most frequent plans (%zu distinct)\n", sequences.size());
+  for (std::size_t i = 0; i < std::min(top, sequences.size()); ++i) {
+    const json& row = sequences[i];
+    const std::string plan = row["sequence"].get<std::string>();
+    s += format("%6d  %-8s %s\n", row["trials"].get<int>(), row["object"].get<std::string>().c_str(),
+                plan.empty() ? "(no action)" : plan.c_str());
+  }
+  return s;
 }
 
 std::string confusion_table(const json& conf) {

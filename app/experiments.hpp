@@ -41,23 +41,14 @@ class RecordedTrials {
   RecordedTrials(db::Store* store, const ObjectModel& model, std::function<db::NewTrial(std::uint64_t)> row,
                  std::function<void(int index, const RecognitionSummary& so_far)> after = {});
   TrialHooks hooks();
-  // The actions of the trial now running (or last run), in order.
-  const std::vector<std::size_t>& actions() const { return actions_.actions; }
 
  private:
-  struct ActionLog final : EventSink {
-    std::vector<std::size_t> actions;
-    void on_step(const Step& s) override {
-      if (s.action) actions.push_back(*s.action);
-    }
-  };
   db::Store* store_;
   const ObjectModel& model_;
   std::function<db::NewTrial(std::uint64_t)> row_;
   std::function<void(int, const RecognitionSummary&)> after_;
-  ActionLog actions_;
+  NullSink nobody_;
   std::unique_ptr<db::TrialRecorder> recorder_;
-  std::unique_ptr<FanoutSink> sinks_;
   RecognitionSummary running_;
 };
 
@@ -81,6 +72,8 @@ GoalSpec parse_goal(const ObjectModel& m, std::string goal);
 
 // printf into a string; a confusion matrix {truth: {recognised: n}} as a table.
 std::string format(const char* fmt, ...) __attribute__((format(printf, 1, 2)));
+// The `top` most frequent whole plans of a SequenceTally's JSON, one per line.
+std::string sequences_text(const nlohmann::json& sequences, std::size_t top = 6);
 std::string confusion_table(const nlohmann::json& confusion);
 // A recognition summary's scores: accuracy over all trials and over decided ones, with their
 // 95% intervals, and the undecided share.

@@ -24,6 +24,8 @@ add_library(aspectlab_core
   task/episode.cpp
   task/step_json.cpp
   experiment/recognition_experiment.cpp
+  experiment/sequence_tally.cpp
+  experiment/information_tally.cpp
   pomdp/pomdp.cpp
   pomdp/pomdp_format.cpp
   pomdp/belief_update.cpp

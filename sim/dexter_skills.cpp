@@ -165,8 +165,16 @@ SkillResult run_lift(Rig& rig, DexterState& state) {
   if (!state.holding) return out.ended(ControllerState::NoReference, "nothing grasped to lift");
   const Eigen::Vector3d up = rig.robot.hand(0) + Eigen::Vector3d(0, 0, kLiftHeight);
   move_hands(rig, {up}, 4.0, out.trajectory, {}, kSlowSpeed);
-  for (int k = 0; k < 50; ++k) tick(rig);  // hold it up for half a second
-  // The world decides: the object's lowest point is well above the table.
+  // Hold it up for half a second. What the robot feels over its last tenth (Eq. 3.1): the lift's
+  // reference is the load in its fingers; a grasp that slipped leaves nothing to lift, '-', which
+  // is what tells a head grasp from a handle grasp.
+  int loaded = 0;
+  for (int k = 0; k < 50; ++k) {
+    tick(rig);
+    if (k >= 40) loaded += holds(rig, *state.holding);
+  }
+  const bool held = 2 * loaded >= 10;
+  // The world decides whether it really rose: the object's lowest point well above the table.
   const double clearance = object_bounds(rig).min().z();
   const bool lifted = clearance > 0.05;
   const double tilt_deg =
@@ -175,10 +183,12 @@ SkillResult run_lift(Rig& rig, DexterState& state) {
   move_hands(rig, {up - Eigen::Vector3d(0, 0, kLiftHeight - 0.01)}, 4.0, out.trajectory, {}, kSlowSpeed);
   open_and_retreat(rig, state, out.trajectory);
   settle(rig, 1.5);
-  out.state = lifted ? ControllerState::Converged : ControllerState::Transient;
+  out.state = !held ? ControllerState::NoReference : lifted ? ControllerState::Converged : ControllerState::Transient;
   out.reason = lifted ? "the object rose " + std::to_string(int(std::lround(clearance * 100))) + " cm off the table"
-                      : "the object stayed on the table: it slipped from the fingers (tilted " +
-                            std::to_string(int(tilt_deg)) + " degrees)";
+               : !held
+                   ? "the load left the fingers: the object slipped and stayed on the table (tilted " +
+                         std::to_string(int(tilt_deg)) + " degrees)"
+                   : "held, but the object stayed on the table (tilted " + std::to_string(int(tilt_deg)) + " degrees)";
   return out;
 }
 

@@ -337,6 +337,18 @@ Scene parse_scene(const std::string& text, const std::string& source) {
       const Reader g = p.child("regions").child(name);
       s.placement.regions[name] = {g.range("x"), g.range("y")};
     }
+    if (p.has("presented_in")) {
+      for (std::size_t i = 0; i < p.count("presented_in"); ++i) {
+        const std::string f = "presented_in[" + std::to_string(i) + "]";
+        const json& e = p.raw("presented_in")[i];
+        if (!e.is_string() || !s.placement.regions.contains(e.get<std::string>()))
+          p.fail("expected the name of a region of \"regions\"", f);
+        s.placement.presented_in.push_back(e.get<std::string>());
+      }
+      if (s.placement.presented_in.empty()) p.fail("name at least one region, or leave the field out", "presented_in");
+    } else {
+      for (const auto& [name, _] : s.placement.regions) s.placement.presented_in.push_back(name);
+    }
     const json& o = p.raw("orientations");
     if (o.is_string()) {
       if (o.get<std::string>() != "cube-24")

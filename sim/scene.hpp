@@ -64,6 +64,9 @@ struct Region {
 
 struct Placement {
   std::map<std::string, Region> regions;
+  // Where an object is put when a presentation names no region, drawn uniformly: the regions of
+  // the experiments the scene models (the boxes of Sec. 4.4 start out of reach). All, if unset.
+  std::vector<std::string> presented_in;
   std::vector<Eigen::Quaterniond> orientations;  // stable poses on the table
   double yaw_jitter_rad = 0;
 };

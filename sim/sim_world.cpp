@@ -78,15 +78,14 @@ void SimWorld::build(std::uint64_t seed) {
 void SimWorld::place(Rng& rng, const Presentation& where) {
   const ObjectSpec& spec = scene_.object(model_.objects[object_].name);
   const auto& regions = scene_.placement.regions;
-  auto it = regions.begin();
-  const std::size_t drawn_region = std::uniform_int_distribution<std::size_t>(0, regions.size() - 1)(rng);
-  if (where.region) {
-    it = regions.find(*where.region);
-    if (it == regions.end())
-      throw SceneError("scene " + scene_.name + " has no placement region '" + *where.region + "'");
-  } else {
-    std::advance(it, drawn_region);
-  }
+  // A requested aspect may be shown in any region; otherwise the scene's presentation regions.
+  std::vector<std::string> presented_in = where.aspect ? std::vector<std::string>{} : scene_.placement.presented_in;
+  if (presented_in.empty())
+    for (const auto& [name, _] : regions) presented_in.push_back(name);
+  const std::string drawn = presented_in[std::uniform_int_distribution<std::size_t>(0, presented_in.size() - 1)(rng)];
+  const auto it = regions.find(where.region ? *where.region : drawn);
+  if (it == regions.end())
+    throw SceneError("scene " + scene_.name + " has no placement region '" + *where.region + "'");
   const Region& r = it->second;
   std::uniform_real_distribution<double> ux(r.x[0], r.x[1]), uy(r.y[0], r.y[1]);
   std::uniform_real_distribution<double> jitter(-scene_.placement.yaw_jitter_rad, scene_.placement.yaw_jitter_rad);

@@ -45,6 +45,8 @@ aspectlab_test(core_tests
   core/plan/object_pomdp_test.cpp
   core/world/model_world_test.cpp
   core/task/episode_test.cpp
+  core/experiment/sequence_tally_test.cpp
+  core/experiment/information_tally_test.cpp
   core/pomdp/pomdp_format_test.cpp
   core/pomdp/hsvi_test.cpp
   core/pomdp/pomdp_fuzz_test.cpp

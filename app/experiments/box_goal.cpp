@@ -43,6 +43,7 @@ json run(const json& p, const ExperimentContext& ctx) {
   config.stop = ctx.stop;
   std::optional<std::int64_t> experiment_id;
   if (ctx.store) experiment_id = ctx.store->begin_experiment("box-goal", p);
+  SequenceTally sequences;
   int reached = 0;
   long steps_when_reached = 0;
   const int every = std::max(1, trials / 10);
@@ -57,6 +58,7 @@ json run(const json& p, const ExperimentContext& ctx) {
       ++reached;
       steps_when_reached += r.actions;
     }
+    sequences.add(r);
     record(i, r);
     if ((i + 1) % every == 0 || i + 1 == trials)
       ctx.progress({{"trials_done", i + 1}, {"trials", trials}, {"success_rate", double(reached) / (i + 1)}});
@@ -69,7 +71,8 @@ json run(const json& p, const ExperimentContext& ctx) {
               {"object", object_name},
               {"planner", planner_name},
               {"world", world_name},
-              {"seed", seed}};
+              {"seed", seed},
+              {"sequences", sequences.to_json(*model)}};
   finish_experiment(ctx.store, experiment_id, out);
   return out;
 }
@@ -96,11 +99,13 @@ const ExperimentRegistration registration{{
     .print =
         [](const json& r) {
           return format(
-              "box-goal  planner %s  goal %s  object %s  trials %d\nsuccess rate  %.3f\nmean steps    %.2f (successful "
-              "trials)\n",
-              r["planner"].get<std::string>().c_str(), r["goal"].get<std::string>().c_str(),
-              r["object"].get<std::string>().c_str(), r["trials"].get<int>(), r["success_rate"].get<double>(),
-              r["mean_steps"].get<double>());
+                     "box-goal  planner %s  goal %s  object %s  trials %d\nsuccess rate  %.3f\nmean steps    %.2f "
+                     "(successful "
+                     "trials)\n",
+                     r["planner"].get<std::string>().c_str(), r["goal"].get<std::string>().c_str(),
+                     r["object"].get<std::string>().c_str(), r["trials"].get<int>(), r["success_rate"].get<double>(),
+                     r["mean_steps"].get<double>()) +
+                 sequences_text(r["sequences"]);
         },
     .progress_line =
         [](const json& p) {

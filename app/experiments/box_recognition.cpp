@@ -53,7 +53,12 @@ std::string print(const json& r) {
   std::string s = format("box-recognition  planner %s  trials %d  seed %llu\n", r["planner"].get<std::string>().c_str(),
                          r["trials"].get<int>(), (unsigned long long)r["seed"].get<std::uint64_t>());
   s += scoring_text(r) + format("mean actions  %g\n", r["mean_actions"].get<double>());
-  return s + "confusion (rows: truth, columns: recognized)\n" + confusion_table(r["confusion"]);
+  if (const json& info = r["information"]; info.is_object())
+    s += format("told nothing  %d of %d actions (< %g bits about the object), longest run %d\n",
+                info["uninformative_actions"].get<int>(), info["actions"].get<int>(),
+                info["threshold_bits"].get<double>(), info["longest_uninformative_run"].get<int>());
+  return s + "confusion (rows: truth, columns: recognized)\n" + confusion_table(r["confusion"]) +
+         sequences_text(r["sequences"]);
 }
 
 const ExperimentRegistration registration{{

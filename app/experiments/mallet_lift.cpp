@@ -45,7 +45,7 @@ json run(const json& p, const ExperimentContext& ctx) {
   const auto record = hooks.end;
   hooks.end = [&](int i, const EpisodeResult& r) {
     json plan = json::array();
-    for (const std::size_t a : recorded.actions()) plan.push_back(model->programs[a].name);
+    for (const std::size_t a : r.sequence) plan.push_back(model->programs[a].name);
     // Lifted: LIFT read '+' and the world agrees (the skill converged with the mallet off the table).
     const bool lifted = r.goal_reached && world.last_skill().name == "LIFT" &&
                         world.last_skill().state == control::ControllerState::Converged;

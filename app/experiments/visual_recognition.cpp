@@ -54,7 +54,7 @@ json run(const json& p, const ExperimentContext& ctx) {
 
   for (const Condition& c : conditions) {
     if (ctx.stop.should_stop()) break;  // cancelled: no trial of the next condition starts
-    MiPlanner planner(model, InformationTarget::Object, c.allowed);
+    MiPlanner planner(model, InformationTarget::Object, c.allowed, 3, 2);  // as the registry's "mi"
     EpisodeConfig config;
     config.max_actions = c.budget;
     config.recognition_threshold = p["threshold"].get<double>();

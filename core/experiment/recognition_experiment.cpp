@@ -1,6 +1,7 @@
 #include "core/experiment/recognition_experiment.hpp"
 
 #include <cmath>
+#include <memory>
 #include <stdexcept>
 
 #include "core/model/object_model.hpp"
@@ -15,6 +16,7 @@ void RecognitionSummary::add(const EpisodeResult& r) {
   total_actions += r.actions;
   const std::size_t column = r.decided ? r.recognized : confusion[r.truth].size() - 1;
   confusion[r.truth][column] += 1;
+  sequences.add(r);
 }
 
 std::array<double, 2> wilson_interval(int successes, int n, double z) {
@@ -22,7 +24,8 @@ std::array<double, 2> wilson_interval(int successes, int n, double z) {
   const double p = double(successes) / n, z2 = z * z;
   const double centre = (p + z2 / (2.0 * n)) / (1.0 + z2 / n);
   const double half = z / (1.0 + z2 / n) * std::sqrt(p * (1 - p) / n + z2 / (4.0 * n * n));
-  return {std::max(0.0, centre - half), std::min(1.0, centre + half)};
+  // At p = 0 or 1 the interval ends at p itself; rounding must not put it just inside.
+  return {successes == 0 ? 0.0 : std::max(0.0, centre - half), successes == n ? 1.0 : std::min(1.0, centre + half)};
 }
 
 nlohmann::json RecognitionSummary::to_json(const ObjectModel& m) const {
@@ -39,7 +42,9 @@ nlohmann::json RecognitionSummary::to_json(const ObjectModel& m) const {
           {"accuracy_decided", accuracy_decided()},
           {"accuracy_decided_ci95", wilson_interval(correct, decided())},
           {"mean_actions", mean_actions()},
-          {"confusion", conf}};
+          {"confusion", conf},
+          {"sequences", sequences.to_json(m)},
+          {"information", information}};
 }
 
 RecognitionSummary run_recognition_experiment(const ObjectModel& model, World& world, const std::string& planner_name,
@@ -57,12 +62,21 @@ RecognitionSummary run_recognition_trials(const ObjectModel& model, World& world
                                           BeliefFilter& filter, int trials, std::uint64_t root_seed,
                                           const EpisodeConfig& config, const TrialHooks& hooks) {
   RecognitionSummary summary(model.num_objects());
+  InformationTally information(model);
+  std::unique_ptr<FanoutSink> both;
   TrialHooks scored = hooks;
+  scored.begin = [&](int i, std::uint64_t seed) -> EventSink& {
+    information.begin_trial();
+    if (!hooks.begin) return information;
+    both = std::make_unique<FanoutSink>(std::vector<EventSink*>{&information, &hooks.begin(i, seed)});
+    return *both;
+  };
   scored.end = [&](int i, const EpisodeResult& r) {
     summary.add(r);
     if (hooks.end) hooks.end(i, r);
   };
   run_trials(world, planner, filter, trials, root_seed, config, scored);
+  summary.information = information.to_json();
   return summary;
 }
 

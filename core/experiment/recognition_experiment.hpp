@@ -10,6 +10,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/experiment/information_tally.hpp"
+#include "core/experiment/sequence_tally.hpp"
 #include "core/plan/planner_registry.hpp"
 #include "core/task/episode.hpp"
 
@@ -26,6 +28,8 @@ struct RecognitionSummary {
   int undecided = 0;
   long total_actions = 0;
   std::vector<std::vector<int>> confusion;  // [truth][recognized], the last column undecided
+  SequenceTally sequences;                  // each trial's whole plan, per object shown
+  nlohmann::json information;               // InformationTally::to_json of the batch (null: not tallied)
 
   RecognitionSummary() = default;
   explicit RecognitionSummary(std::size_t objects) : confusion(objects, std::vector<int>(objects + 1, 0)) {}
@@ -54,7 +58,8 @@ struct TrialHooks {
 void run_trials(World& world, Planner& planner, BeliefFilter& filter, int trials, std::uint64_t root_seed,
                 const EpisodeConfig& config, const TrialHooks& hooks);
 
-// The trials themselves, with a planner and a filter the caller made, summarised.
+// The trials themselves, with a planner and a filter the caller made, summarised (with what
+// each chosen action told, InformationTally).
 RecognitionSummary run_recognition_trials(const ObjectModel& model, World& world, Planner& planner,
                                           BeliefFilter& filter, int trials, std::uint64_t root_seed,
                                           const EpisodeConfig& config, const TrialHooks& hooks);

@@ -8,13 +8,23 @@
 
 namespace aspectlab {
 
-MiPlanner::MiPlanner(const ObjectModel& model, InformationTarget target, std::vector<bool> allowed, int max_lookahead)
-    : model_(model), target_(target), allowed_(std::move(allowed)), max_lookahead_(std::max(1, max_lookahead)) {
+MiPlanner::MiPlanner(const ObjectModel& model, InformationTarget target, std::vector<bool> allowed, int max_lookahead,
+                     int horizon)
+    : model_(model),
+      target_(target),
+      allowed_(std::move(allowed)),
+      max_lookahead_(std::max(1, max_lookahead)),
+      horizon_(std::clamp(horizon, 1, max_lookahead_)) {
   if (allowed_.empty()) allowed_.assign(model.num_actions(), true);
   if (allowed_.size() != model.num_actions() || std::find(allowed_.begin(), allowed_.end(), true) == allowed_.end())
     throw std::invalid_argument("MiPlanner: the action mask must name at least one of the model's actions");
   tables_.reserve(model.num_actions());
   for (std::size_t a = 0; a < model.num_actions(); ++a) tables_.emplace_back(model, a);
+}
+
+std::string MiPlanner::name() const {
+  if (max_lookahead_ == 1) return "mi-greedy";
+  return target_ == InformationTarget::State ? "mi-state" : "mi";
 }
 
 std::vector<double> MiPlanner::scores(const Belief& b) const {
@@ -56,7 +66,8 @@ std::vector<double> MiPlanner::lookahead_scores(const Belief& b, int depth) cons
 
 Decision MiPlanner::select(const Belief& b, Rng& rng) {
   Decision d;
-  d.scores = scores(b);
+  last_depth_ = horizon_;
+  d.scores = horizon_ == 1 ? scores(b) : lookahead_scores(b, horizon_);
   // Stalled: every allowed score zero, or all of them equal. Then look one action further.
   const auto stalled = [&](const std::vector<double>& s) {
     double lo = std::numeric_limits<double>::infinity(), hi = -lo;
@@ -67,7 +78,6 @@ Decision MiPlanner::select(const Belief& b, Rng& rng) {
       }
     return hi <= kTie || hi - lo <= kTie;
   };
-  last_depth_ = 1;
   while (last_depth_ < max_lookahead_ && stalled(d.scores)) d.scores = lookahead_scores(b, ++last_depth_);
   double best = -std::numeric_limits<double>::infinity();
   for (std::size_t a = 0; a < d.scores.size(); ++a)

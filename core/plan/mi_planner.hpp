@@ -3,13 +3,16 @@
 // are broken at random from the trial's planner stream. An action mask restricts the choice
 // (e.g. to visual programs, Sec. 3.3.1) while every action's score is still reported.
 //
-// Beyond the dissertation: when one step tells nothing (every allowed score zero) or cannot
-// choose (all equal), the planner looks further, up to `max_lookahead` actions: the value of
-// a is what it tells plus what the best next action then tells, in expectation over a's outcomes,
+// Beyond the dissertation: the planner may look `horizon` actions ahead, and further (up to
+// `max_lookahead`) when that tells nothing (every allowed score zero) or cannot choose (all
+// equal): the value of a is what it tells plus what the best next action then tells, in
+// expectation over a's outcomes,
 //   V_1(b,a) = I(x'; z | a),   V_d(b,a) = V_1(b,a) + Σ_z Pr(z | a) max_a' V_{d-1}(b^{a,z}, a'),
-// and the reported scores are those V_d. Outcomes less likely than 1e-6 are left out of the
-// sum (they change V by at most that mass times the bits a step can give). With
-// max_lookahead 1 it is the dissertation's one-step planner ("mi-greedy").
+// and the reported scores are those V_d. A horizon of 2 sees what an action makes possible
+// (PULL tells nothing itself but brings the box where ROTATE-X can tell, Fig. 4.6), which one
+// step cannot. Outcomes less likely than 1e-6 are left out of the sum (they change V by at most
+// that mass times the bits a step can give). With horizon and max_lookahead 1 it is the
+// dissertation's one-step planner ("mi-greedy").
 #pragma once
 #include "core/plan/information.hpp"
 #include "core/plan/planner.hpp"
@@ -20,15 +23,15 @@ class MiPlanner final : public Planner {
  public:
   // `allowed[a]` false: never chosen; empty: every action may be.
   explicit MiPlanner(const ObjectModel& model, InformationTarget target = InformationTarget::State,
-                     std::vector<bool> allowed = {}, int max_lookahead = 3);
-  std::string name() const override { return max_lookahead_ > 1 ? "mi" : "mi-greedy"; }
+                     std::vector<bool> allowed = {}, int max_lookahead = 3, int horizon = 1);
+  std::string name() const override;
   Decision select(const Belief& b, Rng& rng) override;
 
   // I(x'; z | a) for every action a at belief b.
   std::vector<double> scores(const Belief& b) const;
   // V_depth(b, a) for every action a (allowed or not; the max inside is over allowed actions).
   std::vector<double> lookahead_scores(const Belief& b, int depth) const;
-  // How many actions the last select looked ahead (1: one step was enough).
+  // How many actions the last select looked ahead (the horizon, or more when that was stalled).
   int last_depth() const { return last_depth_; }
 
  private:
@@ -37,6 +40,7 @@ class MiPlanner final : public Planner {
   std::vector<bool> allowed_;
   std::vector<OutcomeTable> tables_;  // one per action; depends on the model only
   int max_lookahead_;
+  int horizon_;
   int last_depth_ = 1;
   double value(const Belief& b, std::size_t a, int depth) const;
 };

@@ -12,10 +12,10 @@ namespace aspectlab {
 const std::vector<NamedEntry>& planner_names() {
   static const std::vector<NamedEntry> names = {
       {"mi",
-       "greedy mutual information over the hidden state (Eqs. 4.6-4.10), looking up to 3 actions ahead "
-       "when one step tells nothing or cannot choose"},
-      {"mi-greedy", "the dissertation's one-step greedy mutual information (Eq. 4.10), ties at random"},
-      {"mi-object", "greedy mutual information over the object's identity only"},
+       "mutual information about the object (Eqs. 4.6-4.10) of the best two actions, the first executed; up to 3 "
+       "ahead when two tell nothing or cannot choose"},
+      {"mi-state", "as mi, with the information about the whole hidden state (object and aspect)"},
+      {"mi-greedy", "the dissertation's one-step greedy mutual information over the state (Eq. 4.10), ties at random"},
       {"random", "an action drawn uniformly at random (baseline)"},
       {"pomdp",
        "the recognition POMDP of Sec. 5.2.2 (reward Eq. 5.5, Sink Eq. 5.4) solved by HSVI2; recognises by its "
@@ -47,9 +47,9 @@ std::unique_ptr<Planner> make_planner(const std::string& name, const ObjectModel
     auto policy = policies ? policies(m, *task) : solve_policy(*task);
     return std::make_unique<PomdpPlanner>(std::move(task), std::move(policy));
   }
-  if (name == "mi") return std::make_unique<MiPlanner>(m, InformationTarget::State);
-  if (name == "mi-greedy") return std::make_unique<MiPlanner>(m, InformationTarget::State, std::vector<bool>{}, 1);
-  if (name == "mi-object") return std::make_unique<MiPlanner>(m, InformationTarget::Object);
+  if (name == "mi") return std::make_unique<MiPlanner>(m, InformationTarget::Object, std::vector<bool>{}, 3, 2);
+  if (name == "mi-state") return std::make_unique<MiPlanner>(m, InformationTarget::State, std::vector<bool>{}, 3, 2);
+  if (name == "mi-greedy") return std::make_unique<MiPlanner>(m, InformationTarget::State, std::vector<bool>{}, 1, 1);
   if (name == "random") return std::make_unique<RandomPlanner>(m.num_actions());
   return nullptr;
 }

@@ -89,6 +89,7 @@ EpisodeResult run_episode(World& world, BeliefFilter& filter, Planner& planner, 
       r.recognized = *d.recognize;
       r.confidence = filter.belief().objects()[Eigen::Index(*d.recognize)];
       r.reason = StopReason::Recognized;
+      r.named_by_planner = true;
       Step s = make_step(r.actions + 1, filter, world);
       s.recognized = d.recognize;
       s.scores = std::move(d.scores);
@@ -100,6 +101,7 @@ EpisodeResult run_episode(World& world, BeliefFilter& filter, Planner& planner, 
     z = world.execute(d.action);
     explained = filter.correct(z);
     ++r.actions;
+    r.sequence.push_back(d.action);
 
     Step s = make_step(r.actions, filter, world);
     s.action = d.action;

@@ -7,6 +7,7 @@
 // steps: recognition, goal, ATG and exploration tasks differ in planner and stop rule only.
 #pragma once
 #include <cstdint>
+#include <vector>
 
 #include "core/belief/belief_filter.hpp"
 #include "core/plan/planner.hpp"
@@ -35,6 +36,8 @@ struct EpisodeResult {
   bool decided = false;
   bool correct = false;  // decided, and the object named is the one shown
   int actions = 0;
+  std::vector<std::size_t> sequence;  // the actions executed, in order (`actions` of them)
+  bool named_by_planner = false;      // decided by the planner's RECOGNIZE, not the threshold
   StopReason reason = StopReason::BudgetSpent;
   bool goal_reached = false;  // the goal was observed (what stops the episode)
   bool goal_true = false;     // and the world really showed it then (for scoring)

@@ -63,9 +63,10 @@ TEST(Cli, BoxRecognitionWithMiIsAccurateAndBeatsRandomOnTheSameSeeds) {
   EXPECT_NE(mi.err.find("trial 200/200"), std::string::npos);  // progress goes to stderr
 }
 
-// Sec. 4.4 in the sim world: MI recognises the boxes and does not stall. Where one step tells
-// nothing it looks further, so no trial runs more than 2 actions of zero information in a row
-// (the one-step planner ran up to 14 on the model world, seed 1).
+// Sec. 4.4 in the sim world: MI recognises the boxes and does not stall. What each chosen action
+// told about the object (InformationTally, whatever the planner's own scores) never runs to more
+// than 2 actions of nothing in a row (the one-step planner ran up to 14 on the model world, seed 1);
+// the tally counts the actions the store holds.
 TEST(Cli, MiInTheSimWorldRecognisesWithoutStalling) {
   const TempDir dir("mi-sim");
   const std::string db = (dir.path / "mi.db").string();
@@ -74,20 +75,12 @@ TEST(Cli, MiInTheSimWorldRecognisesWithoutStalling) {
   const json j = json::parse(r.out);
   EXPECT_GE(j["accuracy"].get<double>(), 0.96);
   aspectlab::db::Store store(db);
-  int longest = 0, actions = 0;
-  for (const auto& t : experiment_trials(db, j)) {
-    int run = 0;
-    for (const auto& s : store.steps(t.id)) {
-      if (!s.action) continue;
-      ++actions;
-      const double score = s.data["scores"].value(*s.action, -1.0);
-      ASSERT_GE(score, 0.0) << "step " << s.index << " of trial " << t.id << " has no score for its action";
-      run = score <= 1e-9 ? run + 1 : 0;
-      longest = std::max(longest, run);
-    }
-  }
+  int actions = 0;
+  for (const auto& t : experiment_trials(db, j))
+    for (const auto& s : store.steps(t.id)) actions += s.action ? 1 : 0;
   EXPECT_GT(actions, 50);
-  EXPECT_LE(longest, 2);
+  EXPECT_EQ(j["information"]["actions"].get<int>(), actions);
+  EXPECT_LE(j["information"]["longest_uninformative_run"].get<int>(), 2);
 }
 
 TEST(Cli, BoxRecognitionStoresItsTrialsWhereTheServerReadsThem) {

@@ -265,11 +265,13 @@ TEST_F(WebSocket, ASlowClientIsToldItLostStaleBeliefsAndNeverBlocksOthers) {
   sync(fast);
 
   // Three long tasks: 3 x 1000 steps of ~4 KB each on the slow client's channels, more
-  // than its queue (4 MB) and the socket buffers hold.
+  // than its queue (4 MB) and the socket buffers hold. The random planner: what is tested is
+  // the transport, so the steps come as fast as the server can publish them.
   std::set<int> pending;
   for (int i = 0; i < 3; ++i)
     pending.insert(start({{"kind", "recognize"},
                           {"scenario", "two-boxes"},
+                          {"planner", "random"},
                           {"seed", 40 + i},
                           {"threshold", 1.0},
                           {"max_actions", 1000}})["id"]

@@ -48,7 +48,8 @@ TEST(DexterSkills, LiftAfterAHeadGraspSlips) {
   for (std::uint64_t seed = 1; seed <= 10; ++seed) {
     m.present("in-reach", 0, seed);
     ASSERT_EQ(m.run("GRASP-wood"), '1') << "seed " << seed << ": the head can be grasped";
-    EXPECT_NE(m.run("LIFT"), '1') << "seed " << seed;
+    // The load leaves the fingers: LIFT loses its reference, '-' (gamma -), unlike a lift that rose.
+    EXPECT_EQ(m.run("LIFT"), '-') << "seed " << seed << ": " << m.world.last_skill().reason;
     EXPECT_NE(m.world.last_skill().reason.find("slipped"), std::string::npos) << m.world.last_skill().reason;
   }
 }

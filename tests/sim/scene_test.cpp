@@ -52,7 +52,18 @@ TEST(Scene, ErrorsNameTheFileAndTheField) {
   j = scene_json();
   j["programs"] = nlohmann::json::array({{{"name", "TRACK-red"}, {"kind", "tactile"}}});
   EXPECT_EQ(error_of(j.dump()), "test.json: programs[0].kind: expected \"visual\" or \"manual\", got 'tactile'");
+  j = scene_json();
+  j["placement"]["presented_in"] = {"far", "behind"};
+  EXPECT_EQ(error_of(j.dump()), "test.json: placement.presented_in[1]: expected the name of a region of \"regions\"");
   EXPECT_NE(error_of("{\"format\": 3").find("test.json: not JSON"), std::string::npos);
+}
+
+TEST(Scene, ObjectsArePresentedWhereTheSceneSays) {
+  // Sec. 4.4: the boxes start out of reach (every plan of Figs. 4.6 and 4.7 begins with PULL).
+  EXPECT_EQ(load_scene(kScene).placement.presented_in, (std::vector<std::string>{"far"}));
+  auto j = scene_json();
+  j["placement"].erase("presented_in");
+  EXPECT_EQ(parse_scene(j.dump(), "test.json").placement.presented_in, (std::vector<std::string>{"far", "near"}));
 }
 
 TEST(Scene, FaceFramesAreRightHandedAndOutward) {

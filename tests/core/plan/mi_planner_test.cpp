@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "../../support/tiny_model.hpp"
 #include "core/belief/bayes_filter.hpp"
 #include "core/model/model_json.hpp"
@@ -139,6 +141,53 @@ TEST(RandomPlanner, DrawsEveryActionAndReportsNoScores) {
     seen.insert(d.action);
   }
   EXPECT_EQ(seen.size(), 4u);
+}
+
+// Fig. 4.6 in miniature: the box starts out of reach; PULL tells nothing itself, but brings it
+// where ROTATE shows the discriminating face; PEEK tells a little at once (0.55 against 0.45).
+ObjectModel out_of_reach() {
+  return model_from_json(nlohmann::json::parse(R"({
+    "format": "aspectlab.model/1", "name": "out-of-reach",
+    "programs": [{"name": "LOOK", "kind": "visual"}, {"name": "PULL", "kind": "manual"},
+                 {"name": "ROTATE", "kind": "manual"}, {"name": "PEEK", "kind": "manual"}],
+    "aspects": [
+      {"name": "far1", "p_plus": {"LOOK": 0.5, "PULL": 0.5, "ROTATE": 0.05, "PEEK": 0.55}},
+      {"name": "far2", "p_plus": {"LOOK": 0.5, "PULL": 0.5, "ROTATE": 0.05, "PEEK": 0.45}},
+      {"name": "near1", "p_plus": {"LOOK": 0.5, "PULL": 0.95, "ROTATE": 0.5, "PEEK": 0.5}},
+      {"name": "near2", "p_plus": {"LOOK": 0.5, "PULL": 0.95, "ROTATE": 0.5, "PEEK": 0.5}},
+      {"name": "face1", "p_plus": {"LOOK": 0.99, "PULL": 0.5, "ROTATE": 0.95, "PEEK": 0.5}},
+      {"name": "face2", "p_plus": {"LOOK": 0.01, "PULL": 0.5, "ROTATE": 0.95, "PEEK": 0.5}}],
+    "objects": [
+      {"name": "one", "prior": {"far1": 1},
+       "transitions": {"PULL": {"far1": {"near1": 1}}, "ROTATE": {"near1": {"face1": 1}}}},
+      {"name": "two", "prior": {"far2": 1},
+       "transitions": {"PULL": {"far2": {"near2": 1}}, "ROTATE": {"near2": {"face2": 1}}}}]
+  })"),
+                         "out-of-reach");
+}
+
+TEST(MiPlanner, AHorizonOfTwoSeesWhatAnActionMakesPossible) {
+  const ObjectModel m = out_of_reach();
+  const std::size_t pull = *m.find_program("PULL"), peek = *m.find_program("PEEK");
+  const Belief b = Belief::prior(m);
+  Rng rng(1);
+  MiPlanner one_step(m, InformationTarget::Object, {}, 1, 1);
+  const Decision g = one_step.select(b, rng);
+  EXPECT_EQ(g.action, peek);  // the little it tells at once beats nothing
+  EXPECT_NEAR(g.scores[pull], 0.0, 1e-12);
+  // I(o; z | PEEK) = 1 - H(0.5) over z... by hand: Pr(+) = 0.5; H(o | z) = H(0.55) for either z.
+  const double h55 = -(0.55 * std::log2(0.55) + 0.45 * std::log2(0.45));
+  EXPECT_NEAR(g.scores[peek], 1.0 - h55, 1e-12);
+
+  MiPlanner two_ahead(m, InformationTarget::Object, {}, 3, 2);
+  EXPECT_EQ(two_ahead.name(), "mi");
+  const Decision d = two_ahead.select(b, rng);
+  EXPECT_EQ(d.action, pull);
+  EXPECT_EQ(two_ahead.last_depth(), 2);
+  // PULL then ROTATE: LOOK reads the face, 0.99 against 0.01, so 1 - H(0.99) bits.
+  const double h99 = -(0.99 * std::log2(0.99) + 0.01 * std::log2(0.01));
+  EXPECT_NEAR(d.scores[pull], 1.0 - h99, 1e-12);
+  EXPECT_LT(d.scores[peek], d.scores[pull]);
 }
 
 }  // namespace
