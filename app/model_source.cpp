@@ -22,11 +22,14 @@ ResolvedModel resolve_model(const std::string& spec, const std::string& data_dir
     r.source = "store:" + spec;
     return r;
   }
+  // A file; else a name under models/ (the learned defaults), then under models/baselines/
+  // (hand-made and generated models, kept to compare with and as test fixtures).
   std::filesystem::path file = spec;
-  if (!std::filesystem::exists(file)) file = std::filesystem::path(data_dir) / "models" / (spec + ".json");
+  for (const char* dir : {"models", "models/baselines"})
+    if (!std::filesystem::exists(file)) file = std::filesystem::path(data_dir) / dir / (spec + ".json");
   if (!std::filesystem::exists(file))
-    throw std::invalid_argument("--model " + spec + ": not a file, a name under " + data_dir +
-                                "/models, or a stored model id");
+    throw std::invalid_argument("--model " + spec + ": not a file, a name under " + data_dir + "/models or " +
+                                data_dir + "/models/baselines, or a stored model id");
   r.model = std::make_shared<ObjectModel>(load_model(file));
   r.source = "file:" + file.string();
   if (store) r.id = store->put_model(r.model->name, r.source, model_to_json(*r.model));

@@ -26,9 +26,10 @@ std::filesystem::path scene_file(const std::string& data_dir, const std::string&
 ObjectModel scene_repertoire(const sim::Scene& scene, const std::string& data_dir) {
   ObjectModel m;
   m.name = scene.name;
-  m.programs = scene.programs.empty()
-                   ? load_model(std::filesystem::path(data_dir) / "models" / (scene.name + ".json")).programs
-                   : scene.programs;
+  if (scene.programs.empty())
+    throw std::invalid_argument("scene " + scene.name +
+                                " names no programs (its \"programs\" field): the robot's repertoire comes from there");
+  m.programs = scene.programs;
   for (const auto& obj : scene.objects) m.objects.push_back({obj.name, {}, {}});
   return m;
 }

@@ -17,7 +17,7 @@ bool is_world(const std::string& name);
 std::filesystem::path scene_file(const std::string& data_dir, const std::string& scene);
 
 // What a robot in a scene can do and be shown, names only (no aspects): the scene's "programs"
-// when it lists them, else the programs of data/models/<scene>.json; the scene's objects.
+// (throws if it lists none); the scene's objects.
 ObjectModel scene_repertoire(const sim::Scene& scene, const std::string& data_dir);
 
 std::unique_ptr<World> make_world(const std::string& name, const ObjectModel& model, const std::string& data_dir,

@@ -1,5 +1,6 @@
 #!/usr/bin/env python3
-"""Writes data/models/two-boxes.json: the uBot two-box model of Sec. 4.4 (Figs. 4.3-4.5, 5.4).
+"""Writes data/models/baselines/two-boxes-geometry.json: the uBot two-box model of Sec. 4.4
+(Figs. 4.3-4.5, 5.4) from geometry, a baseline to compare the learned data/models/two-boxes.json with.
 
 The model is written from the box geometry rather than typed number by number, so every
 probability can be traced to one of the assumptions below.
@@ -130,14 +131,14 @@ def main():
     aspects = [{"name": x, "p_plus": {p: p_plus(x, p) for p in VISUAL + MANUAL}} for x in sorted(names)]
     model = {
         "format": "aspectlab.model/1",
-        "name": "two-boxes",
-        "description": "uBot-5 two-box recognition (Sec. 4.4): boxes alike on five faces, tags 1 and 2 repeated, "
+        "name": "two-boxes-geometry",
+        "description": "Baseline, not learned: uBot-5 two-box recognition (Sec. 4.4): boxes alike on five faces, tags 1 and 2 repeated, "
                        "one discriminating face (tag 4 on box1, tag 5 on box2). Written by tools/make_two_boxes_model.py.",
         "programs": [{"name": p, "kind": "visual"} for p in VISUAL] + [{"name": p, "kind": "manual"} for p in MANUAL],
         "aspects": aspects,
         "objects": objects,
     }
-    out = os.path.join(os.path.dirname(__file__), "..", "data", "models", "two-boxes.json")
+    out = os.path.join(os.path.dirname(__file__), "..", "data", "models", "baselines", "two-boxes-geometry.json")
     with open(out, "w") as f:
         json.dump(model, f, indent=2)
         f.write("\n")

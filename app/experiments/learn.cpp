@@ -10,6 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "app/catalog.hpp"
 #include "app/worlds.hpp"
 #include "core/belief/no_belief.hpp"
 #include "core/experiment/recognition_experiment.hpp"
@@ -80,6 +81,26 @@ json run(const json& p, const ExperimentContext& ctx) {
   for (const auto& obj : skeleton.objects) objects.push_back(obj.name);
   LearnedModel learned =
       learn_object_model(p.value("name", scene.name + "-learned"), skeleton.programs, objects, records, lo);
+  // What reproduces it: `aspectlab learn` with these settings at this version.
+  learned.model.provenance = {
+      {"method", "learned"},
+      {"command",
+       format("aspectlab learn --scene %s --seed %llu --episodes %d --steps %d --name %s", scene.name.c_str(),
+              (unsigned long long)seed, episodes, p["steps"].get<int>(), learned.model.name.c_str())},
+      {"scene", scene.name},
+      {"seed", seed},
+      {"episodes", episodes},
+      {"steps_per_episode", p["steps"]},
+      {"observations", records.size()},
+      {"exploration", "uniformly random manual programs (RandomPlanner::exploring)"},
+      {"learner",
+       {{"algorithm", "Bernoulli mixture by EM, BIC over K, Baum-Welch over episodes, aspect splits by outcome"},
+        {"min_aspects", lo.min_aspects},
+        {"max_aspects", lo.max_aspects},
+        {"restarts", lo.restarts},
+        {"iterations", lo.iterations},
+        {"dirichlet", lo.dirichlet}}},
+      {"git_version", git_version()}};
   const json body = model_to_json(learned.model);
   std::optional<std::int64_t> id;
   if (ctx.store)

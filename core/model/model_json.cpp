@@ -84,12 +84,16 @@ ObjectModel model_from_json(const json& j, std::string_view source) {
   Validator v(source);
   ObjectModel m;
   v.expect_object(j, "(root)");
-  v.only_fields(j, "", {"format", "name", "description", "programs", "aspects", "objects"});
+  v.only_fields(j, "", {"format", "name", "description", "provenance", "programs", "aspects", "objects"});
 
   const json& format = v.member(j, "", "format");
   if (!format.is_string() || format.get<std::string>() != kModelFormat)
     v.fail("format", "expected \"" + std::string(kModelFormat) + "\", got " + format.dump());
   m.name = v.expect_name(v.member(j, "", "name"), "name");
+  if (auto pv = j.find("provenance"); pv != j.end()) {
+    if (!pv->is_object()) v.fail("provenance", "expected an object");
+    m.provenance = *pv;
+  }
   if (auto d = j.find("description"); d != j.end()) {
     if (!d->is_string()) v.fail("description", "expected a string");
     m.description = d->get<std::string>();
@@ -201,6 +205,7 @@ json model_to_json(const ObjectModel& m) {
   j["format"] = kModelFormat;
   j["name"] = m.name;
   if (!m.description.empty()) j["description"] = m.description;
+  if (!m.provenance.is_null()) j["provenance"] = m.provenance;
   j["programs"] = json::array();
   for (const Program& p : m.programs) j["programs"].push_back({{"name", p.name}, {"kind", to_string(p.kind)}});
   j["aspects"] = json::array();

@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "core/model/aspect.hpp"
 #include "core/model/program.hpp"
 
@@ -32,6 +34,9 @@ class ObjectModel {
  public:
   std::string name;
   std::string description;
+  // Where the model came from, kept with it: for a learned model the scene, seed, episodes,
+  // learner settings and version that reproduce it; null when the file says nothing.
+  nlohmann::json provenance;
   std::vector<Program> programs;
   std::vector<Aspect> aspects;
   std::vector<ObjectClass> objects;

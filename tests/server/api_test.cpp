@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <set>
+
 #include <map>
 
 #include "db/migrations.hpp"
@@ -146,8 +148,8 @@ TEST_F(Api, APomdpTaskSolvesOncePerModelAndRecognisesByItsRecognizeAction) {
 }
 
 TEST_F(Api, AnExperimentTaskRunsAndReturnsItsFindings) {
-  const HttpResult r =
-      http(port(), "POST", "/api/v1/tasks", R"({"kind": "experiment", "name": "mallet-lift", "seed": 1})");
+  const HttpResult r = http(port(), "POST", "/api/v1/tasks",
+                            R"({"kind": "experiment", "name": "mallet-lift", "model": "mallet-handmade", "seed": 1})");
   ASSERT_EQ(r.status, 202) << r.body;
   const json t = wait_task(port(), r.json()["id"]);
   ASSERT_EQ(t["status"], "SUCCEEDED") << t.dump();
@@ -217,11 +219,23 @@ TEST_F(Api, ServesTheAtgOfAStoredModel) {
   ASSERT_EQ(r.status, 200) << r.body;
   const json g = r.json();
   EXPECT_EQ(g["format"], "aspectlab.atg/1");
-  EXPECT_EQ(g["nodes"].size(), 5u);
-  bool grasp_then_lift = false;
-  for (const auto& e : g["edges"])
-    grasp_then_lift |= e["from"] == "in-reach" && e["action"] == "GRASP-red" && e["to"] == "held-by-handle";
-  EXPECT_TRUE(grasp_then_lift) << g.dump();
+  // The graph is the stored model's (the learned default): every edge between two of its nodes,
+  // weighted as the model's P(x' | x, a, o) says.
+  const json body = http(port(), "GET", "/api/v1/models/" + std::to_string(mallet)).json()["model"];
+  std::set<std::string> nodes;
+  for (const auto& n : g["nodes"]) nodes.insert(n["aspect"].get<std::string>());
+  EXPECT_FALSE(nodes.empty());
+  EXPECT_LE(nodes.size(), body["aspects"].size());
+  ASSERT_FALSE(g["edges"].empty());
+  const json& transitions = body["objects"][0]["transitions"];
+  for (const auto& e : g["edges"]) {
+    EXPECT_TRUE(nodes.count(e["from"].get<std::string>()) && nodes.count(e["to"].get<std::string>())) << e.dump();
+    const std::string a = e["action"], from = e["from"], to = e["to"];
+    const double p = from == to && !transitions.value(a, json::object()).contains(from)
+                         ? 1.0  // identity rows are left out of the file
+                         : transitions[a][from][to].get<double>();
+    EXPECT_NEAR(e["p"].get<double>(), p, 1e-12) << e.dump();
+  }
   // A higher threshold prunes more edges.
   const json pruned = http(port(), "GET", "/api/v1/models/" + std::to_string(mallet) + "/atg?min_percent=99").json();
   EXPECT_LT(pruned["edges"].size(), g["edges"].size());

@@ -277,7 +277,7 @@ TEST(Cli, BoxRecognitionRunsInTheSimWorld) {
 namespace {
 
 TEST(Cli, ModelShowAndAtgPrintAModelAndItsGraph) {
-  const CliRun show = run("model show two-boxes");
+  const CliRun show = run("model show two-boxes-geometry");  // a baseline, by its name under models/baselines
   ASSERT_EQ(show.status, 0) << show.err;
   EXPECT_NE(show.out.find("near:tag1+tag4"), std::string::npos);
   EXPECT_NE(show.out.find("-ROTATE-X->"), std::string::npos);
@@ -300,7 +300,8 @@ namespace {
 TEST(Cli, MalletLiftPlansOnTheAtgFromBothPresentations) {
   const auto db = std::filesystem::temp_directory_path() / ("aspectlab-mallet-" + std::to_string(getpid()) + ".db");
   std::filesystem::remove(db);
-  const CliRun r = run("experiment mallet-lift --seed 1 --json --db " + db.string());
+  // The hand-made baseline (Fig. 3.3 as drawn): what the ATG planner does with a model that is right.
+  const CliRun r = run("experiment mallet-lift --model mallet-handmade --seed 1 --json --db " + db.string());
   ASSERT_EQ(r.status, 0) << r.err;
   const json j = json::parse(r.out);
   ASSERT_EQ(j["runs"].size(), 2u);

@@ -45,8 +45,9 @@ TEST(SimWorld, ExecuteAddsTheSkillsOwnState) {
 }
 
 TEST(SimWorld, ResetShowsARequestedAspect) {
+  // The geometry baseline names its aspects as the sim does (region:tags).
   const Scene scene = load_scene(kData + "/scenes/two-boxes.json");
-  const ObjectModel model = load_model(kData + "/models/two-boxes.json");
+  const ObjectModel model = load_model(kData + "/models/baselines/two-boxes-geometry.json");
   SimWorld world(scene, model);
   const std::size_t aspect = model.find_aspect("near:tag1+tag4").value();
   world.reset({model.find_object("box1"), aspect}, 9);

@@ -141,10 +141,17 @@ async function runExperiment(ev: Event): Promise<void> {
   const name = ($("exp-name") as HTMLSelectElement).value;
   const seed = Number(($("exp-seed") as HTMLInputElement).value || 1);
   const trials = ($("exp-trials") as HTMLInputElement).value;
+  const model = ($("exp-model") as HTMLInputElement).value.trim();
   $("exp-result").innerHTML = "";
   delete $("exp-result").dataset.status;
   try {
-    const t = await api.startTask({ kind: "experiment", name, seed, ...(trials ? { trials: Number(trials) } : {}) });
+    const t = await api.startTask({
+      kind: "experiment",
+      name,
+      seed,
+      ...(trials ? { trials: Number(trials) } : {}),
+      ...(model ? { model } : {}),
+    });
     experimentTask = t.id;
     showExperimentStatus(t);
   } catch (e) {

@@ -9,7 +9,7 @@ namespace aspectlab {
 namespace {
 
 const ObjectModel& mallet() {
-  static const ObjectModel m = load_model(std::string(ASPECTLAB_SOURCE_DIR) + "/data/models/mallet.json");
+  static const ObjectModel m = load_model(std::string(ASPECTLAB_SOURCE_DIR) + "/data/models/baselines/mallet-handmade.json");
   return m;
 }
 
@@ -44,7 +44,7 @@ TEST(Atg, ExportsJsonAndDot) {
   EXPECT_EQ(j["edges"].size(), g.edges.size());
   EXPECT_EQ(j["nodes"][0]["states"].size(), mallet().num_programs());
   const std::string dot = atg_to_dot(mallet(), g);
-  EXPECT_EQ(dot.rfind("digraph \"ATG mallet/mallet\" {", 0), 0u);
+  EXPECT_EQ(dot.rfind("digraph \"ATG mallet-handmade/mallet\" {", 0), 0u);
   EXPECT_NE(dot.find("\"in-reach\" -> \"held-by-handle\" [label=\"GRASP-red 0.95\"];"), std::string::npos) << dot;
   EXPECT_EQ(dot.back(), '\n');
   EXPECT_NE(dot.find("}\n"), std::string::npos);
