@@ -14,6 +14,7 @@
 #include "app/experiments.hpp"
 #include "app/model_commands.hpp"
 #include "app/pomdp_commands.hpp"
+#include "app/report.hpp"
 #include "app/sim_commands.hpp"
 #include "app/worlds.hpp"
 #include "core/model/model_json.hpp"
@@ -179,6 +180,14 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(0.0, 1.0))
       ->capture_default_str();
 
+  ReportOptions ro;
+  ro.data_dir = default_data_dir().string();
+  auto* report_cmd = app.add_subcommand(
+      "report", "run every experiment behind a figure or table of the dissertation and write one Markdown page");
+  report_cmd->add_option("--out", ro.out, "the folder to write index.md, results.json and the plots into")->required();
+  report_cmd->add_flag("--quick", ro.quick, "a few trials per section: a check in minutes, not the numbers");
+  report_cmd->add_option("--data", ro.data_dir, "data directory")->capture_default_str();
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) { return app.exit(e); } catch (const CLI::CallForVersion& e) {
@@ -195,6 +204,12 @@ int main(int argc, char** argv) {
     if (sim_cmd->parsed()) return run_simulate(sim_o);
     if (learn_cmd.parsed()) return learn_cmd.run();
     if (show_cmd->parsed()) return run_model_show(mo);
+    if (report_cmd->parsed()) {
+      ro.progress = [](const std::string& line) { std::fprintf(stderr, "%s\n", line.c_str()); };
+      const nlohmann::json r = write_report(ro);
+      std::printf("wrote %s (%.0f s)\n", (ro.out / "index.md").c_str(), r["seconds"].get<double>());
+      return 0;
+    }
     if (atg_cmd->parsed()) return run_model_atg(mo);
     if (run_cmd->parsed()) {
       std::stringstream list_in(action_list);

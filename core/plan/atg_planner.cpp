@@ -43,9 +43,15 @@ std::optional<AtgPlan> most_probable_path(const Atg& g, std::size_t from,
 }
 
 AtgPlanner::AtgPlanner(const ObjectModel& m, std::size_t goal_program, std::size_t object)
-    : m_(m), goal_(goal_program), atg_(build_atg(m, object)) {}
+    : m_(m), goal_(goal_program), object_(object), atg_(build_atg(m, object)) {}
 
-bool AtgPlanner::affords(std::size_t x) const { return m_.aspects[x].p_plus[goal_] >= 0.5; }
+double affordance(const ObjectModel& m, std::size_t object, std::size_t program, std::size_t x) {
+  double plus = 0;
+  for (const Successor& s : m.successors(object, program, x)) plus += s.p * m.aspects[s.aspect].p_plus[program];
+  return plus;
+}
+
+bool AtgPlanner::affords(std::size_t x) const { return affordance(m_, object_, goal_, x) >= 0.5; }
 
 void AtgPlanner::begin_episode() {
   expected_.reset();

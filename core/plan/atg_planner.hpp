@@ -21,11 +21,16 @@ struct AtgPlan {
   double probability = 1;            // of every edge going as planned
 };
 
+// How surely running `program` from aspect x of `object` reads '+': Σ_x' P(x' | x, a, o) p(γ_a = + | x')
+// (a program's state is read after it runs, in the aspect it leads to).
+double affordance(const ObjectModel& m, std::size_t object, std::size_t program, std::size_t x);
+
 std::optional<AtgPlan> most_probable_path(const Atg& g, std::size_t from, const std::function<bool(std::size_t)>& goal);
 
 class AtgPlanner final : public Planner {
  public:
-  // Plans on the ATG of `object`; an aspect affords the goal where p(goal program = + | x) >= 0.5.
+  // Plans on the ATG of `object`; an aspect affords the goal program where its affordance (the
+  // chance that running it reads '+', as the filter and the model world read it) is >= 0.5.
   AtgPlanner(const ObjectModel& m, std::size_t goal_program, std::size_t object = 0);
   std::string name() const override { return "atg"; }
   void begin_episode() override;
@@ -41,6 +46,7 @@ class AtgPlanner final : public Planner {
 
   const ObjectModel& m_;
   std::size_t goal_;
+  std::size_t object_;
   Atg atg_;
   std::optional<std::size_t> expected_;  // the aspect the last edge should lead to
   bool goal_ran_ = false;

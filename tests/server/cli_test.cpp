@@ -469,3 +469,43 @@ TEST(Cli, SearchTrackStoresEachPresentationAsATrial) {
 }
 
 }  // namespace
+
+namespace {
+
+// `report --quick`: every section of the page is there, each with what the lab found, the
+// dissertation's result beside it, the command that reproduces it, and its plots written.
+TEST(Cli, TheQuickReportWritesEverySectionWithItsFindings) {
+  const TempDir dir("report");
+  const CliRun r = run("report --quick --out " + dir.path.string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  std::ifstream page_in(dir.path / "index.md");
+  const std::string page((std::istreambuf_iterator<char>(page_in)), std::istreambuf_iterator<char>());
+  const json results = json::parse(std::ifstream(dir.path / "results.json"));
+  EXPECT_EQ(results["quick"], true);
+  const std::vector<std::string> sections{"fig-2.1",      "figs-3.4-3.5", "table-3.1",    "figs-4.6-4.7",
+                                          "figs-5.5-5.6", "figs-5.2-5.3", "figs-3.8-3.11"};
+  ASSERT_EQ(results["sections"].size(), sections.size());
+  for (const std::string& id : sections) {
+    EXPECT_TRUE(results["sections"].contains(id)) << id;
+    const auto at = page.find("<a id=\"" + id + "\"></a>");
+    ASSERT_NE(at, std::string::npos) << id;
+    const auto next = page.find("<a id=", at + 1);
+    const std::string section = page.substr(at, next == std::string::npos ? std::string::npos : next - at);
+    EXPECT_NE(section.find("*Dissertation*"), std::string::npos) << id;
+    if (id != "figs-3.8-3.11") EXPECT_NE(section.find("./lab experiment "), std::string::npos) << id;
+  }
+  // What the page says is what the experiments found.
+  const json& mi = results["sections"]["figs-4.6-4.7"]["model_world"];
+  char accuracy[64];
+  std::snprintf(accuracy, sizeof accuracy, "Model world: accuracy %.3f", mi["accuracy"].get<double>());
+  EXPECT_NE(page.find(accuracy), std::string::npos) << accuracy;
+  for (const char* svg : {"figs-4.6-4.7-plans.svg", "figs-5.5-5.6-plans.svg", "figs-5.2-5.3-plans.svg"}) {
+    std::ifstream f(dir.path / svg);
+    std::string head(4, ' ');
+    ASSERT_TRUE(f.read(head.data(), 4)) << svg;
+    EXPECT_EQ(head, "<svg") << svg;
+    EXPECT_NE(page.find(std::string("](") + svg + ")"), std::string::npos) << svg;
+  }
+}
+
+}  // namespace

@@ -175,7 +175,7 @@ test("dashboard runs a recognition task live and shows the stored trial", async 
       [...s.options].find((o) => / mallet-handmade v/.test(o.textContent ?? ""))?.value);
     await page.selectOption("#atg-model", malletId);
     await page.waitForSelector(`#atg[data-model='${malletId}'] svg.atg`, { timeout: 10000 });
-    assert.equal(await page.locator("#atg svg .atg-node").count(), 5, "the mallet's five aspects");
+    assert.equal(await page.locator("#atg svg .atg-node").count(), 6, "the hand-made mallet's six aspects");
     assert.ok((await page.locator("#atg svg .atg-edge").count()) >= 5, "and its transitions");
     await page.screenshot({ path: path.join(outDir, "atg.png"), fullPage: true });
     assert.deepEqual(errors, [], "no script errors in the page");

@@ -9,15 +9,16 @@ namespace aspectlab {
 namespace {
 
 const ObjectModel& mallet() {
-  static const ObjectModel m = load_model(std::string(ASPECTLAB_SOURCE_DIR) + "/data/models/baselines/mallet-handmade.json");
+  static const ObjectModel m =
+      load_model(std::string(ASPECTLAB_SOURCE_DIR) + "/data/models/baselines/mallet-handmade.json");
   return m;
 }
 
 std::size_t aspect(const std::string& n) { return *mallet().find_aspect(n); }
 std::size_t action(const std::string& n) { return *mallet().find_program(n); }
 
-// The goal of the mallet task: an aspect that affords LIFT.
-bool affords_lift(std::size_t x) { return mallet().aspects[x].p_plus[action("LIFT")] >= 0.5; }
+// The goal of the mallet task: an aspect from which LIFT reads '+' (the planner's own test).
+bool affords_lift(std::size_t x) { return affordance(mallet(), 0, action("LIFT"), x) >= 0.5; }
 
 TEST(Atg, NodesAreTheAspectsAndEdgesTheActionsAboveTheThreshold) {
   const Atg g = build_atg(mallet(), 0, 0.05);
@@ -48,6 +49,15 @@ TEST(Atg, ExportsJsonAndDot) {
   EXPECT_NE(dot.find("\"in-reach\" -> \"held-by-handle\" [label=\"GRASP-red 0.95\"];"), std::string::npos) << dot;
   EXPECT_EQ(dot.back(), '\n');
   EXPECT_NE(dot.find("}\n"), std::string::npos);
+}
+
+// What running a program from an aspect reads, as the filter reads it: in the aspect it leads to.
+TEST(AtgPlanner, AnAspectAffordsWhatRunningTheProgramFromItReads) {
+  EXPECT_NEAR(affordance(mallet(), 0, action("LIFT"), aspect("held-by-handle")), 0.95, 1e-12);  // -> lifted
+  EXPECT_NEAR(affordance(mallet(), 0, action("LIFT"), aspect("held-by-head")), 0.05, 1e-12);    // slips: in-reach
+  EXPECT_NEAR(affordance(mallet(), 0, action("LIFT"), aspect("in-reach")), 0.05, 1e-12);        // nothing held
+  // GRASP-red from in-reach: 0.95 to held-by-handle (reads +), 0.05 stays (reads -).
+  EXPECT_NEAR(affordance(mallet(), 0, action("GRASP-red"), aspect("in-reach")), 0.95 * 0.95 + 0.05 * 0.05, 1e-12);
 }
 
 TEST(AtgPlanner, TakesTheMostProbablePath) {

@@ -1,0 +1,299 @@
+#include "app/report.hpp"
+
+#include <chrono>
+#include <fstream>
+#include <stdexcept>
+
+#include "app/catalog.hpp"
+#include "app/experiment_registry.hpp"
+#include "app/experiments.hpp"
+
+namespace aspectlab::app {
+namespace {
+
+using nlohmann::json;
+
+struct Run {
+  json findings;
+  std::string command;
+  double seconds = 0;
+};
+
+std::string command_line(const std::string& name, const json& given) {
+  std::string s = "./lab experiment " + name;
+  for (const auto& [k, v] : given.items()) {
+    std::string flag = k;
+    for (char& c : flag) c = c == '_' ? '-' : c;
+    s += " --" + flag + " " + (v.is_string() ? v.get<std::string>() : v.dump());
+  }
+  return s;
+}
+
+Run run_experiment(const std::string& name, const json& given, const ReportOptions& o) {
+  const ExperimentSpec* spec = ExperimentRegistry::instance().find(name);
+  if (!spec) throw std::logic_error("report: no experiment '" + name + "'");
+  const json params = ExperimentRegistry::read_parameters(*spec, given, false);
+  ExperimentContext ctx;
+  ctx.data_dir = o.data_dir;
+  ctx.stop = o.stop;
+  ctx.progress = [&](const json& p) {
+    if (spec->progress_line) o.progress(spec->progress_line(p));
+  };
+  const auto t0 = std::chrono::steady_clock::now();
+  Run r{spec->run(params, ctx), command_line(name, given), 0};
+  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return r;
+}
+
+// Trials whose whole plan was `sequence` (any object shown).
+int plans(const json& findings, const std::string& sequence) {
+  int n = 0;
+  for (const auto& row : findings["sequences"]) n += row["sequence"] == sequence ? row["trials"].get<int>() : 0;
+  return n;
+}
+
+std::string scoring(const json& r) {
+  return format(
+      "accuracy %.3f [%.3f, %.3f] over %d trials; undecided %.1f%%; accuracy when decided %.3f; mean "
+      "actions %.2f",
+      r["accuracy"].get<double>(), r["accuracy_ci95"][0].get<double>(), r["accuracy_ci95"][1].get<double>(),
+      r["trials"].get<int>(), 100 * r["undecided_rate"].get<double>(), r["accuracy_decided"].get<double>(),
+      r["mean_actions"].get<double>());
+}
+
+std::string reproduce(const Run& r) {
+  return format("\n```sh\n%s\n```\n(%.1f s here)\n", r.command.c_str(), r.seconds);
+}
+
+std::string confusion_markdown(const json& confusion) {
+  std::string s = "| truth |";
+  std::string rule = "|---|";
+  for (const auto& [column, _] : confusion.begin().value().items()) {
+    s += " " + column + " |";
+    rule += "---:|";
+  }
+  s += "\n" + rule + "\n";
+  for (const auto& [truth, row] : confusion.items()) {
+    s += "| " + truth + " |";
+    for (const auto& [_, n] : row.items()) s += " " + n.dump() + " |";
+    s += "\n";
+  }
+  return s;
+}
+
+// The most frequent plans drawn, written beside the page; returns the Markdown that shows it.
+std::string plans_chart(const ReportOptions& o, const std::string& file, const std::string& title, const json& seqs) {
+  std::vector<std::pair<std::string, int>> bars;
+  for (std::size_t i = 0; i < std::min<std::size_t>(8, seqs.size()); ++i) {
+    const std::string plan = seqs[i]["sequence"];
+    bars.emplace_back(seqs[i]["object"].get<std::string>() + ": " + (plan.empty() ? "(no action)" : plan),
+                      seqs[i]["trials"].get<int>());
+  }
+  std::ofstream(o.out / file) << bar_chart_svg(title, bars);
+  return "\n![" + title + "](" + file + ")\n";
+}
+
+struct Section {
+  std::string id, title, dissertation;
+  std::function<std::string(const ReportOptions&, json&)> body;  // Markdown; findings into the json
+};
+
+int n(const ReportOptions& o, int full, int quick) { return o.quick ? quick : full; }
+
+const std::vector<Section>& sections() {
+  static const std::vector<Section> all = {
+      {"fig-2.1", "Fig. 2.1: SEARCHTRACK on Dexter's head",
+       "SEARCH samples a new goal from states whose search state is X or 1; the distribution of Pr((u, v)) "
+       "concentrates where the cues appear after 50 presentations.",
+       [](const ReportOptions& o, json& found) {
+         const Run r = run_experiment("searchtrack", {{"trials", n(o, 25, 10)}, {"presentations", n(o, 50, 10)}}, o);
+         found = r.findings;
+         std::string s = "| state | action |\n|---|---|\n";
+         for (const auto& [state, action] : r.findings["policy"].items())
+           s += "| `" + state + "` | " + (action.is_string() ? action.get<std::string>() : action.dump()) + " |\n";
+         s += format(
+             "\nCue presentations tracked: %s; learned search mass within 0.15 rad of the cues: %.0f%% (the rest "
+             "is still the uniform prior's).\n",
+             r.findings["tracked"].dump().c_str(), 100 * r.findings["learned_mass_near_cues"].get<double>());
+         return s + reproduce(r);
+       }},
+      {"figs-3.4-3.5", "Figs. 3.4 and 3.5: lifting the mallet by planning on its ATG",
+       "In reach: GRASP the red feature, then LIFT (Fig. 3.4). Handle out of reach: grasp the wooden feature, PULL "
+       "the mallet closer, regrasp and LIFT (Fig. 3.5).",
+       [](const ReportOptions& o, json& found) {
+         std::string s = "| model | presentation | plan | lifted |\n|---|---|---|---|\n";
+         std::string commands;
+         for (const std::string model : {"mallet", "mallet-handmade"}) {
+           const Run r = run_experiment("mallet-lift", {{"model", model}}, o);
+           found[model] = r.findings;
+           for (const auto& run : r.findings["runs"]) {
+             std::string plan;
+             for (const auto& a : run["plan"]) plan += (plan.empty() ? "" : " → ") + a.get<std::string>();
+             s += "| " + model + (model == "mallet" ? " (learned)" : " (baseline, by hand)") + " | " +
+                  run["presentation"].get<std::string>() + " | " + (plan.empty() ? "(none)" : plan) + " | " +
+                  (run["lifted"].get<bool>() ? "yes" : "**no**") + " |\n";
+           }
+           commands += reproduce(r);
+         }
+         s += commands;
+         if (o.quick) return s + "\nLearning seeds (full report only): not run.\n";
+         // The bar: the mallet model learned from each of 5 seeds lifts in both presentations.
+         std::string rows = "| learning seed | in reach | handle out of reach |\n|---|---|---|\n";
+         int both = 0;
+         json seeds = json::array();
+         for (int seed = 1; seed <= 5; ++seed) {
+           const std::string file = (o.out / ("mallet-seed-" + std::to_string(seed) + ".json")).string();
+           run_experiment("learn", {{"scene", "mallet"}, {"seed", seed}, {"name", "mallet"}, {"out", file}}, o);
+           const Run r = run_experiment("mallet-lift", {{"model", file}}, o);
+           const json& runs = r.findings["runs"];
+           const bool a = runs[0]["lifted"], b = runs[1]["lifted"];
+           both += a && b;
+           seeds.push_back({{"seed", seed}, {"in_reach", a}, {"handle_out_of_reach", b}});
+           rows += format("| %d | %s | %s |\n", seed, a ? "lifted" : "**not lifted**", b ? "lifted" : "**not lifted**");
+         }
+         found["learning_seeds"] = seeds;
+         found["lifted_in_both"] = both;
+         return s +
+                format(
+                    "\nModels learned by `./lab learn --scene mallet --seed N` (240 episodes; the files are "
+                    "beside this page): %d of 5 lift in both presentations.\n\n",
+                    both) +
+                rows;
+       }},
+      {"table-3.1", "Table 3.1: recognising four objects by looking, and with manual actions",
+       "Looking only (visual features): 63.6% correct over the four objects.",
+       [](const ReportOptions& o, json& found) {
+         const Run r = run_experiment("visual-recognition", {{"trials", n(o, 140, 8)}}, o);
+         found = r.findings;
+         std::string s;
+         for (const char* c : {"visual", "manual"}) {
+           s += std::string("\n**") + (std::string(c) == "visual" ? "Looking only" : "Manual actions allowed") +
+                "**: " + scoring(r.findings[c]) + "\n\n" + confusion_markdown(r.findings[c]["confusion"]);
+         }
+         return s + reproduce(r);
+       }},
+      {"figs-4.6-4.7", "Figs. 4.6 and 4.7: MI recognises the two boxes",
+       "Plans PULL → ROTATE-X (Fig. 4.6) and PULL → ROTATE-Z → PULL → ROTATE-Z (Fig. 4.7) until the object is "
+       "known.",
+       [](const ReportOptions& o, json& found) {
+         const Run model = run_experiment("box-recognition", {{"planner", "mi"}, {"trials", n(o, 200, 40)}}, o);
+         const Run sim =
+             run_experiment("box-recognition", {{"planner", "mi"}, {"world", "sim"}, {"trials", n(o, 50, 10)}}, o);
+         found = {{"model_world", model.findings}, {"sim_world", sim.findings}};
+         std::string s = "Model world: " + scoring(model.findings) +
+                         format(". Longest run of actions that told nothing: %d.\n\n",
+                                model.findings["information"]["longest_uninformative_run"].get<int>()) +
+                         "Sim world: " + scoring(sim.findings) +
+                         format(". Longest run of actions that told nothing: %d.\n\n",
+                                sim.findings["information"]["longest_uninformative_run"].get<int>());
+         s += format(
+             "| plan | dissertation | trials here (model world) |\n|---|---|---:|\n"
+             "| PULL ROTATE-X | Fig. 4.6 | %d |\n| PULL ROTATE-Z PULL ROTATE-Z | Fig. 4.7 | %d |\n",
+             plans(model.findings, "PULL ROTATE-X"), plans(model.findings, "PULL ROTATE-Z PULL ROTATE-Z"));
+         s += plans_chart(o, "figs-4.6-4.7-plans.svg", "MI plans, model world", model.findings["sequences"]);
+         return s + reproduce(model) + reproduce(sim);
+       }},
+      {"figs-5.5-5.6", "Figs. 5.5 and 5.6: the recognition POMDP (Eq. 5.5, plain HSVI2)",
+       "Policy runs PULL-ROTATE-Z-PULL-ROTATE-Z-RECOGNIZE₁ (Fig. 5.5) and PULL-ROTATE-X-RECOGNIZE₂ (Fig. 5.6).",
+       [](const ReportOptions& o, json& found) {
+         const Run r = run_experiment("box-recognition", {{"planner", "pomdp"}, {"trials", n(o, 200, 40)}}, o);
+         found = r.findings;
+         std::string s = scoring(r.findings) + ".\n\n";
+         s += format(
+             "| plan | dissertation | trials here |\n|---|---|---:|\n"
+             "| PULL ROTATE-Z PULL ROTATE-Z RECOGNIZE-box1 | Fig. 5.5 | %d |\n"
+             "| PULL ROTATE-X RECOGNIZE-box2 | Fig. 5.6 | %d |\n",
+             plans(r.findings, "PULL ROTATE-Z PULL ROTATE-Z RECOGNIZE-box1"),
+             plans(r.findings, "PULL ROTATE-X RECOGNIZE-box2"));
+         s += plans_chart(o, "figs-5.5-5.6-plans.svg", "POMDP recognition plans", r.findings["sequences"]);
+         return s + reproduce(r);
+       }},
+      {"figs-5.2-5.3", "Figs. 5.2 and 5.3: the goal POMDP (Eq. 5.3): show tag 4",
+       "Policy runs PULL → ROTATE-X → PULL → ROTATE-X (Fig. 5.2) and ROTATE-Z → PULL → ROTATE-Z (Fig. 5.3) to the "
+       "goal.",
+       [](const ReportOptions& o, json& found) {
+         const Run r = run_experiment("box-goal", {{"trials", n(o, 100, 20)}}, o);
+         found = r.findings;
+         std::string s = format("Success rate %.3f over %d trials, %.2f actions when successful.\n\n",
+                                r.findings["success_rate"].get<double>(), r.findings["trials"].get<int>(),
+                                r.findings["mean_steps"].get<double>());
+         s += format(
+             "| plan | dissertation | trials here |\n|---|---|---:|\n"
+             "| PULL ROTATE-X PULL ROTATE-X | Fig. 5.2 | %d |\n| ROTATE-Z PULL ROTATE-Z | Fig. 5.3 | %d |\n",
+             plans(r.findings, "PULL ROTATE-X PULL ROTATE-X"), plans(r.findings, "ROTATE-Z PULL ROTATE-Z"));
+         s += plans_chart(o, "figs-5.2-5.3-plans.svg", "Goal POMDP plans", r.findings["sequences"]);
+         return s + reproduce(r);
+       }},
+      {"figs-3.8-3.11", "Figs. 3.8-3.11: grasp-and-place with the four objects (Sec. 3.3.2)",
+       "10 trials per object, planned on the learned ATGs.",
+       [](const ReportOptions&, json& found) {
+         found = {{"status", "not built"}};
+         return std::string("**Not built yet**: the lab has no place skill or grasp-and-place experiment.\n");
+       }},
+  };
+  return all;
+}
+
+}  // namespace
+
+const std::vector<std::string>& report_sections() {
+  static const std::vector<std::string> ids = [] {
+    std::vector<std::string> v;
+    for (const Section& s : sections()) v.push_back(s.id);
+    return v;
+  }();
+  return ids;
+}
+
+std::string bar_chart_svg(const std::string& title, const std::vector<std::pair<std::string, int>>& bars) {
+  const auto esc = [](const std::string& t) {
+    std::string o;
+    for (char c : t) o += c == '<' ? "&lt;" : c == '>' ? "&gt;" : c == '&' ? "&amp;" : std::string(1, c);
+    return o;
+  };
+  int most = 1;
+  for (const auto& [_, v] : bars) most = std::max(most, v);
+  const int label_w = 420, bar_w = 300, row = 22, top = 30;
+  const int height = top + row * int(bars.size()) + 10;
+  std::string s = format(
+      "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"%d\" height=\"%d\" font-family=\"sans-serif\" "
+      "font-size=\"12\">\n<text x=\"4\" y=\"18\" font-weight=\"bold\">%s</text>\n",
+      label_w + bar_w + 60, height, esc(title).c_str());
+  for (std::size_t i = 0; i < bars.size(); ++i) {
+    const int y = top + row * int(i);
+    const int w = std::max(1, bars[i].second * bar_w / most);
+    s += format("<text x=\"%d\" y=\"%d\" text-anchor=\"end\">%s</text>\n", label_w - 6, y + 15,
+                esc(bars[i].first).c_str());
+    s += format("<rect x=\"%d\" y=\"%d\" width=\"%d\" height=\"%d\" fill=\"#c0392b\"/>\n", label_w, y + 3, w, row - 6);
+    s += format("<text x=\"%d\" y=\"%d\">%d</text>\n", label_w + w + 4, y + 15, bars[i].second);
+  }
+  return s + "</svg>\n";
+}
+
+json write_report(const ReportOptions& o) {
+  std::filesystem::create_directories(o.out);
+  json results = {{"git_version", git_version()}, {"quick", o.quick}, {"sections", json::object()}};
+  std::string page = "# aspectlab: the dissertation's results, reproduced from learned models\n\n";
+  page += format(
+      "Version %s, %s run (`./lab report --out DIR%s`). Every model is the learned default of "
+      "`data/models` unless a row names a baseline; every number comes from a seeded run through the "
+      "experiment registry.\n",
+      git_version().c_str(), o.quick ? "quick" : "full", o.quick ? " --quick" : "");
+  const auto t0 = std::chrono::steady_clock::now();
+  for (const Section& sec : sections()) {
+    o.progress("report: " + sec.title);
+    json found;
+    const std::string body = sec.body(o, found);
+    results["sections"][sec.id] = found;
+    page += "\n<a id=\"" + sec.id + "\"></a>\n## " + sec.title + "\n\n*Dissertation*: " + sec.dissertation +
+            "\n\n*Here*: " + body;
+  }
+  const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  results["seconds"] = total;
+  page += format("\n---\nThe whole report took %.0f s on %s.\n", total, host_name().c_str());
+  std::ofstream(o.out / "index.md") << page;
+  std::ofstream(o.out / "results.json") << results.dump(1) << '\n';
+  return results;
+}
+
+}  // namespace aspectlab::app
