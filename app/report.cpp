@@ -286,7 +286,7 @@ json write_report(const ReportOptions& o) {
     const std::string body = sec.body(o, found);
     results["sections"][sec.id] = found;
     page += "\n<a id=\"" + sec.id + "\"></a>\n## " + sec.title + "\n\n*Dissertation*: " + sec.dissertation +
-            "\n\n*Here*: " + body;
+            "\n\n*Here*:\n\n" + body;
   }
   const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   results["seconds"] = total;
