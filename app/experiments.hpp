@@ -24,7 +24,7 @@ namespace aspectlab::app {
 struct ExperimentContext;
 struct Parameter;
 
-// The row of one trial of a batch experiment (its git version and host filled in).
+// The row of one trial (of a batch experiment, or none), its git version and host filled in.
 db::NewTrial batch_trial(std::optional<std::int64_t> experiment_id, std::optional<std::int64_t> model_id,
                          const std::string& scenario, const std::string& planner, const nlohmann::json& parameters,
                          std::uint64_t seed);

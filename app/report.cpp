@@ -106,15 +106,47 @@ const std::vector<Section>& sections() {
        "SEARCH samples a new goal from states whose search state is X or 1; the distribution of Pr((u, v)) "
        "concentrates where the cues appear after 50 presentations.",
        [](const ReportOptions& o, json& found) {
-         const Run r = run_experiment("searchtrack", {{"trials", n(o, 25, 10)}, {"presentations", n(o, 50, 10)}}, o);
+         const Run r = run_experiment("searchtrack", {{"trials", 25}, {"presentations", n(o, 50, 25)}}, o);
          found = r.findings;
-         std::string s = "| state | action |\n|---|---|\n";
-         for (const auto& [state, action] : r.findings["policy"].items())
-           s += "| `" + state + "` | " + (action.is_string() ? action.get<std::string>() : action.dump()) + " |\n";
+         std::string s =
+             "Policy after 25 learning trials (seed 1), every state:\n\n"
+             "| state | visits | greedy action | Q(S) | Q(S◁T) | Q(T) | Q(T◁S) |\n|---|---:|---|---:|---:|---:|---:|\n";
+         for (const auto& row : r.findings["policy_table"]) {
+           if (row["greedy"].is_null()) {
+             s += "| `" + row["state"].get<std::string>() + "` | 0 | *never visited* | | | | |\n";
+             continue;
+           }
+           s += format("| `%s` | %d | %s |", row["state"].get<std::string>().c_str(), row["visits"].get<int>(),
+                       row["greedy"].get<std::string>().c_str());
+           for (const auto& [_, q] : row["q"].items()) s += format(" %.3f |", q.get<double>());
+           s += "\n";
+         }
+         s += r.findings["matches_fig_2_1"].get<bool>()
+                  ? "\nThis policy is the one Fig. 2.1 describes.\n"
+                  : "\nThis policy differs from Fig. 2.1: " + r.findings["differs_from_fig_2_1"].get<std::string>() +
+                        ".\n";
          s += format(
-             "\nCue presentations tracked: %s; learned search mass within 0.15 rad of the cues: %.0f%% (the rest "
-             "is still the uniform prior's).\n",
-             r.findings["tracked"].dump().c_str(), 100 * r.findings["learned_mass_near_cues"].get<double>());
+             "\nSearch distribution after %d presentations: %.0f%% of the learned mass within 0.15 rad of the "
+             "cues, but %.0f%% of the whole distribution is still the uniform prior.\n",
+             r.findings["search_distribution"]["presentations"].get<int>(),
+             100 * r.findings["learned_mass_near_cues"].get<double>(), 100 * r.findings["prior_share"].get<double>());
+         // How often learning finds the dissertation's policy.
+         const int seeds = n(o, 10, 3);
+         int matching = 0;
+         std::string rows = "| seed | policy from [X X] | as Fig. 2.1 |\n|---|---|---|\n";
+         for (int seed = 1; seed <= seeds; ++seed) {
+           const Run k = run_experiment("searchtrack", {{"trials", 25}, {"presentations", 25}, {"seed", seed}}, o);
+           const bool m = k.findings["matches_fig_2_1"];
+           matching += m;
+           std::string start = "?";
+           for (const auto& row : k.findings["policy_table"])
+             if (row["state"] == "[X X]" && row["greedy"].is_string()) start = row["greedy"];
+           rows += format("| %d | %s | %s |\n", seed, start.c_str(),
+                          m ? "yes" : ("no: " + k.findings["differs_from_fig_2_1"].get<std::string>()).c_str());
+         }
+         found["seeds"] = seeds;
+         found["seeds_matching_fig_2_1"] = matching;
+         s += format("\nOver %d learning seeds, %d learn the policy Fig. 2.1 describes:\n\n", seeds, matching) + rows;
          return s + reproduce(r);
        }},
       {"figs-3.4-3.5", "Figs. 3.4 and 3.5: lifting the mallet by planning on its ATG",

@@ -4,6 +4,7 @@
 #include <random>
 #include <thread>
 
+#include "app/experiments.hpp"
 #include "app/policy_cache.hpp"
 #include "app/worlds.hpp"
 #include "core/plan/planner_registry.hpp"
@@ -192,16 +193,10 @@ TaskBody make_recognize_task(RecognizeRequest req, const Scenario& scenario, db:
     Presentation presentation;
     if (req.object) presentation.object = model->find_object(*req.object);
 
-    db::NewTrial t;
-    t.model_id = model_id;
-    t.scenario = req.scenario;
-    t.planner = req.planner;
-    t.parameters = req.to_json();
-    t.parameters["task_id"] = ctx.id();
-    t.root_seed = req.seed;
-    t.git_version = git_version();
-    t.host = host_name();
-    db::TrialRecorder recorder(store, *model, t);
+    json parameters = req.to_json();
+    parameters["task_id"] = ctx.id();
+    db::TrialRecorder recorder(store, *model,
+                               batch_trial(std::nullopt, model_id, req.scenario, req.planner, parameters, req.seed));
     ctx.set_trial(recorder.trial_id());
     hub.publish("/log", {{"level", "info"},
                          {"message", "task " + std::to_string(ctx.id()) + ": trial " +

@@ -22,7 +22,7 @@ json run(const json& p, const ExperimentContext& ctx) {
   skills::SearchTrackSchema schema(skills::SearchDistribution(c.pan_limits, c.tilt_limits, 20, 12));
   Rng rng = make_rng(seed, Stream::SearchTrack);
   json curve = json::array(), tracked = json::array();
-  json policy;
+  json policy, policy_table;
   const int total = std::max(trials, presentations);
   const json& parameters = p;
   std::optional<std::int64_t> experiment_id;
@@ -45,7 +45,10 @@ json run(const json& p, const ExperimentContext& ctx) {
                            {"samples", t.samples},
                            {"tracked", t.tracked},
                            {"end", std::string(1, control::to_char(t.end))}});
-    if (i + 1 == trials) policy = schema.policy_json();
+    if (i + 1 == trials) {
+      policy = schema.policy_json();
+      policy_table = schema.policy_table();
+    }
     if ((i + 1) % 5 == 0 || i + 1 == total)
       ctx.progress({{"presentation", i + 1}, {"presentations", total}, {"steps", t.steps}, {"tracked", t.tracked}});
   }
@@ -59,6 +62,7 @@ json run(const json& p, const ExperimentContext& ctx) {
     cues.push_back(
         {{"weight", k.weight}, {"table_xy", k.mean}, {"pan_tilt", angles}, {"learned_mass_within_0.15_rad", mass}});
   }
+  std::string why;
   json out = {{"experiment", "searchtrack"},
               {"seed", seed},
               {"trials", trials},
@@ -67,6 +71,10 @@ json run(const json& p, const ExperimentContext& ctx) {
               {"tracked", tracked},
               {"cues", cues},
               {"learned_mass_near_cues", near_total},
+              {"prior_share", schema.distribution().prior_share()},
+              {"policy_table", policy_table},
+              {"matches_fig_2_1", skills::matches_fig_2_1(policy_table, &why)},
+              {"differs_from_fig_2_1", why},
               {"search_distribution", schema.distribution().to_json()}};
   finish_experiment(store, experiment_id, out);
   return out;
@@ -74,14 +82,26 @@ json run(const json& p, const ExperimentContext& ctx) {
 
 std::string print(const json& out) {
   const json& curve = out["learning_curve"];
-  std::string s = format("SEARCHTRACK policy after %d trials:\n", out["trials"].get<int>());
-  for (const auto& [state, action] : out["policy"].items())
-    s += format("  %s -> %s\n", state.c_str(), action.get<std::string>().c_str());
+  std::string s =
+      format("SEARCHTRACK policy after %d trials (Q-values of S, S◁T, T, T◁S):\n", out["trials"].get<int>());
+  for (const auto& row : out["policy_table"]) {
+    if (row["greedy"].is_null()) {
+      s += format("  %s    never visited\n", row["state"].get<std::string>().c_str());
+      continue;
+    }
+    s += format("  %s -> %-5s %4d visits  Q", row["state"].get<std::string>().c_str(),
+                row["greedy"].get<std::string>().c_str(), row["visits"].get<int>());
+    for (const auto& [_, q] : row["q"].items()) s += format(" %6.3f", q.get<double>());
+    s += "\n";
+  }
+  s += out["matches_fig_2_1"].get<bool>() ? "as Fig. 2.1 describes it\n"
+                                          : "unlike Fig. 2.1: " + out["differs_from_fig_2_1"].get<std::string>() + "\n";
   s += "steps to track per presentation:";
   for (const auto& x : curve) s += format(" %d", x.get<int>());
   s += format(
-      "\nsearch distribution after %d presentations: %.0f%% of the learned mass within 0.15 rad of the cue positions\n",
-      int(curve.size()), 100 * out["learned_mass_near_cues"].get<double>());
+      "\nsearch distribution after %d presentations: %.0f%% of the learned mass within 0.15 rad of the cue positions; "
+      "%.0f%% of the distribution is still the uniform prior\n",
+      int(curve.size()), 100 * out["learned_mass_near_cues"].get<double>(), 100 * out["prior_share"].get<double>());
   return s;
 }
 

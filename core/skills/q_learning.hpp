@@ -17,6 +17,7 @@ class QLearner {
   void update(std::size_t state, std::size_t action, double reward, std::size_t next, bool absorbing);
   double q(std::size_t state, std::size_t action) const { return q_[state * actions_ + action]; }
   bool visited(std::size_t state) const { return visits_[state] > 0; }
+  int visits(std::size_t state) const { return visits_[state]; }  // updates made from it
 
  private:
   std::size_t states_, actions_;

@@ -21,6 +21,9 @@ class SearchDistribution {
   void add(std::array<double, 2> u);  // TRACK converged here
   double mass_within(std::array<double, 2> centre, double radius, bool learned_only) const;
   int presentations() const { return added_; }
+  // How much of the distribution is still the uniform prior (one count per bin) rather than
+  // learned: bins / (bins + presentations).
+  double prior_share() const { return double(counts_.size()) / (double(counts_.size()) + added_); }
   double bin_width_u() const { return (u_[1] - u_[0]) / u_bins_; }
   double bin_width_v() const { return (v_[1] - v_[0]) / v_bins_; }
   nlohmann::json to_json() const;  // ranges, bins and the counts, row by row (v major)

@@ -94,4 +94,50 @@ nlohmann::json SearchTrackSchema::policy_json() const {
   return p;
 }
 
+nlohmann::json SearchTrackSchema::policy_table() const {
+  nlohmann::json rows = nlohmann::json::array();
+  const ControllerState all[] = {ControllerState::Unknown, ControllerState::NoReference, ControllerState::Transient,
+                                 ControllerState::Converged};
+  for (const auto a : all)
+    for (const auto b : all) {
+      const StState s{a, b};
+      const int n = q_.visits(s.index());
+      nlohmann::json q = nlohmann::json::object();
+      if (n > 0)
+        for (std::size_t k = 0; k < kStActions; ++k) q[to_string(StAction(k))] = q_.q(s.index(), k);
+      rows.push_back({{"state", s.name()},
+                      {"visits", n},
+                      {"greedy", n > 0 ? nlohmann::json(to_string(greedy(s))) : nlohmann::json(nullptr)},
+                      {"q", q}});
+    }
+  return rows;
+}
+
+bool matches_fig_2_1(const nlohmann::json& table, std::string* why) {
+  const auto differs = [&](const std::string& state, const std::string& got, const std::string& want) {
+    if (why) *why = state + " takes " + got + ", the dissertation's policy " + want;
+    return false;
+  };
+  bool saw_start = false;
+  for (const auto& row : table) {
+    if (row["greedy"].is_null()) continue;
+    const std::string state = row["state"], a = row["greedy"];
+    const char track = state[3];  // "[S T]"
+    if (state == "[X X]") {
+      saw_start = true;
+      if (a != "S◁T") return differs(state, a, "S◁T");
+    } else if (track == '1' && a != "T" && a != "T◁S") {
+      return differs(state, a, "T (or T◁S)");
+    } else if (track == '-' && a != "S") {
+      return differs(state, a, "S");
+    }
+  }
+  if (!saw_start) {
+    if (why) *why = "[X X] never visited";
+    return false;
+  }
+  if (why) why->clear();
+  return true;
+}
+
 }  // namespace aspectlab::skills

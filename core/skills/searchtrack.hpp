@@ -52,12 +52,20 @@ struct SearchTrackTrial {
   control::ControllerState end = control::ControllerState::Unknown;  // '1' tracked, '-' absorbed, '0' out of time
 };
 
+// Fig. 2.1's policy as the dissertation describes it: from [X X] concurrently SEARCH and TRACK
+// (S◁T); where the cue is tracked (p_track 1) keep TRACK-ing (T, or T◁S, which tracks with SEARCH
+// in its nullspace); where no target is there (p_track -) SEARCH anew (S). Judged on the
+// visited states of a policy_table; `why` says which state differs.
+bool matches_fig_2_1(const nlohmann::json& policy_table, std::string* why = nullptr);
+
 class SearchTrackSchema {
  public:
   SearchTrackSchema(SearchDistribution search, SearchTrackOptions options = {});
   SearchTrackTrial run_trial(SearchTrackEnvironment& env, Rng& rng, bool learn = true);
   StAction greedy(const StState& s) const { return StAction(q_.greedy(s.index())); }
   nlohmann::json policy_json() const;  // the greedy action of every state the schema has visited
+  // Every state, visited or not: {"state", "visits", "greedy" (null if never visited), "q": {action: Q}}.
+  nlohmann::json policy_table() const;
   const SearchDistribution& distribution() const { return m_; }
   SearchDistribution& distribution() { return m_; }
 

@@ -126,5 +126,36 @@ TEST(HierarchicalProgram, ReportsItsStateLikeAController) {
   EXPECT_EQ(second.presented, before);
 }
 
+// Fig. 2.1's policy, judged on the visited states only: S◁T from [X X], T or T◁S while tracked, S
+// where no target is there; a state never visited says nothing.
+TEST(SearchTrack, APolicyIsJudgedAgainstFigure2_1OnTheStatesItVisited) {
+  const auto row = [](const std::string& state, const char* action) {
+    return nlohmann::json{{"state", state},
+                          {"visits", action ? 3 : 0},
+                          {"greedy", action ? nlohmann::json(action) : nlohmann::json(nullptr)},
+                          {"q", nlohmann::json::object()}};
+  };
+  nlohmann::json table = {row("[X X]", "S◁T"), row("[0 1]", "T◁S"), row("[X -]", "S"), row("[1 1]", nullptr)};
+  std::string why;
+  EXPECT_TRUE(matches_fig_2_1(table, &why)) << why;
+  table[0]["greedy"] = "T";
+  EXPECT_FALSE(matches_fig_2_1(table, &why));
+  EXPECT_EQ(why, "[X X] takes T, the dissertation's policy S◁T");
+  table[0]["greedy"] = "S◁T";
+  table[2]["greedy"] = "T";
+  EXPECT_FALSE(matches_fig_2_1(table, &why));
+  EXPECT_EQ(why, "[X -] takes T, the dissertation's policy S");
+  table = {row("[X X]", nullptr)};
+  EXPECT_FALSE(matches_fig_2_1(table, &why));
+  EXPECT_EQ(why, "[X X] never visited");
+}
+
+TEST(SearchDistribution, SaysHowMuchOfItIsStillThePrior) {
+  SearchDistribution d({-1, 1}, {-1, 1}, 20, 12);  // 240 bins, one prior count each
+  EXPECT_DOUBLE_EQ(d.prior_share(), 1.0);
+  for (int i = 0; i < 50; ++i) d.add({0.1, 0.1});
+  EXPECT_DOUBLE_EQ(d.prior_share(), 240.0 / 290.0);  // about 83% after 50 presentations
+}
+
 }  // namespace
 }  // namespace aspectlab::skills
