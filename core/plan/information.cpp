@@ -42,12 +42,13 @@ Observation OutcomeTable::outcome(std::size_t z) const {
 }
 
 double mutual_information(const OutcomeTable& table, const Belief& predicted, InformationTarget target) {
-  const Eigen::MatrixXd& lik = table.likelihood();                // Z × X
-  const Eigen::MatrixXd joint = lik * predicted.p().transpose();  // Z × O: Pr(z, o) summed over x'
-  const Eigen::VectorXd pz = joint.rowwise().sum();               // Eq. 4.7
+  const Eigen::MatrixXd& lik = table.likelihood();  // Z × X
   double mi = 0;
+  // The products are small (2^k × aspects × objects): lazily evaluated, without the packing a
+  // general matrix product spends on them, which took most of the planner's time.
   if (target == InformationTarget::State) {
     const Eigen::VectorXd px = predicted.aspects();
+    const Eigen::VectorXd pz = lik.lazyProduct(px);  // Eq. 4.7
     // Pr(z | x', a) does not depend on o, so Σ_o collapses to the aspect marginal.
     for (Eigen::Index x = 0; x < lik.cols(); ++x) {
       if (px[x] <= 0) continue;
@@ -57,6 +58,8 @@ double mutual_information(const OutcomeTable& table, const Belief& predicted, In
       }
     }
   } else {
+    const Eigen::MatrixXd joint = lik.lazyProduct(predicted.p().transpose());  // Z × O: Pr(z, o), Σ over x'
+    const Eigen::VectorXd pz = joint.rowwise().sum();                          // Eq. 4.7
     const Eigen::VectorXd po = predicted.objects();
     for (Eigen::Index o = 0; o < joint.cols(); ++o) {
       if (po[o] <= 0) continue;

@@ -20,6 +20,21 @@ MiPlanner::MiPlanner(const ObjectModel& model, InformationTarget target, std::ve
     throw std::invalid_argument("MiPlanner: the action mask must name at least one of the model's actions");
   tables_.reserve(model.num_actions());
   for (std::size_t a = 0; a < model.num_actions(); ++a) tables_.emplace_back(model, a);
+  // Actions that read the same programs and move every object alike (the visual programs, run as
+  // actions) have the same value at every belief: each is computed once, for the first of them.
+  alike_.resize(model.num_actions());
+  for (std::size_t a = 0; a < model.num_actions(); ++a) {
+    alike_[a] = a;
+    for (std::size_t r = 0; r < a; ++r) {
+      bool same = alike_[r] == r && model.observed_programs(r) == model.observed_programs(a);
+      for (std::size_t o = 0; same && o < model.num_objects(); ++o)
+        same = model.objects[o].transition[r] == model.objects[o].transition[a];
+      if (same) {
+        alike_[a] = r;
+        break;
+      }
+    }
+  }
 }
 
 std::string MiPlanner::name() const {
@@ -51,8 +66,13 @@ double MiPlanner::value(const Belief& b, std::size_t a, int depth) const {
     post /= pz;
     const Belief next(std::move(post));
     double best = 0;
-    for (std::size_t a2 = 0; a2 < model_.num_actions(); ++a2)
-      if (allowed_[a2]) best = std::max(best, value(next, a2, depth - 1));
+    std::vector<double> done(model_.num_actions(), -1.0);  // by the first of each alike group
+    for (std::size_t a2 = 0; a2 < model_.num_actions(); ++a2) {
+      if (!allowed_[a2]) continue;
+      double& va = done[alike_[a2]];
+      if (va < 0) va = value(next, alike_[a2], depth - 1);
+      best = std::max(best, va);
+    }
     v += pz * best;
   }
   return v;
@@ -60,7 +80,7 @@ double MiPlanner::value(const Belief& b, std::size_t a, int depth) const {
 
 std::vector<double> MiPlanner::lookahead_scores(const Belief& b, int depth) const {
   std::vector<double> s(model_.num_actions());
-  for (std::size_t a = 0; a < s.size(); ++a) s[a] = value(b, a, depth);
+  for (std::size_t a = 0; a < s.size(); ++a) s[a] = alike_[a] < a ? s[alike_[a]] : value(b, a, depth);
   return s;
 }
 

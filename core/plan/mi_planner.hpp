@@ -39,6 +39,7 @@ class MiPlanner final : public Planner {
   InformationTarget target_;
   std::vector<bool> allowed_;
   std::vector<OutcomeTable> tables_;  // one per action; depends on the model only
+  std::vector<std::size_t> alike_;    // [a]: the first action whose value is always a's
   int max_lookahead_;
   int horizon_;
   int last_depth_ = 1;
