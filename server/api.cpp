@@ -136,6 +136,7 @@ const std::map<std::string, std::string>& mime_types() {
                                                        {".js", "text/javascript; charset=utf-8"},
                                                        {".css", "text/css; charset=utf-8"},
                                                        {".json", "application/json"},
+                                                       {".md", "text/markdown; charset=utf-8"},
                                                        {".svg", "image/svg+xml"},
                                                        {".png", "image/png"},
                                                        {".ico", "image/x-icon"},
@@ -418,14 +419,21 @@ HttpResponse Api::route(const HttpRequest& req, const ParsedTarget& target) cons
 HttpResponse Api::static_file(const std::string& path, bool head) const {
   // Only plain segments: no "..", no hidden files, nothing outside the web root.
   std::string rel = path == "/" ? "index.html" : path.substr(1);
+  // /report/...: the latest report (index.md, its plots and results.json), beside the web app.
+  std::filesystem::path root = d_.web_root;
+  if (rel == "report" || rel.rfind("report/", 0) == 0) {
+    root = d_.report_root;
+    rel = rel.size() <= 7 ? "index.md" : rel.substr(7);
+    if (root.empty()) throw ApiError(404, "not_found", "this server serves no report");
+  }
   std::stringstream ss(rel);
   std::string seg;
   while (std::getline(ss, seg, '/'))
     if (seg.empty() || seg[0] == '.') throw ApiError(404, "not_found", "no file " + path);
-  const std::filesystem::path file = d_.web_root / rel;
+  const std::filesystem::path file = root / rel;
   std::ifstream in(file, std::ios::binary);
   if (!in || std::filesystem::is_directory(file)) {
-    if (rel == "index.html")
+    if (rel == "index.html" && root == d_.web_root)
       throw ApiError(404, "not_found",
                      "the web app is not built in " + d_.web_root.string() + " (./lab serve builds it)");
     throw ApiError(404, "not_found", "no file " + path);

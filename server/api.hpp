@@ -27,7 +27,8 @@ struct ApiDeps {
   TaskQueue& tasks;
   ChannelHub& hub;
   std::filesystem::path web_root;
-  std::filesystem::path data_dir;  // scenes and models, for the experiments the server runs
+  std::filesystem::path data_dir;          // scenes and models, for the experiments the server runs
+  std::filesystem::path report_root = {};  // the latest `aspectlab report`, served at /report/
 };
 
 class Api {

@@ -36,6 +36,7 @@ struct ServeOptions {
   std::string db = "var/aspectlab.db";
   std::string data = default_data_dir().string();
   std::string web = (default_data_dir().parent_path() / "web" / "dist").string();
+  std::string report = (default_data_dir().parent_path() / "docs" / "report").string();
   int workers = 2;
   int threads = 2;
 };
@@ -50,7 +51,7 @@ int serve(const ServeOptions& o) {
   const Catalog catalog = Catalog::load(o.data, store);
   ChannelHub hub(lab_channels());
   TaskQueue tasks(o.workers, 64, [&hub](const TaskInfo& t) { hub.publish("/task/status", t.to_json()); });
-  Api api({store, catalog, tasks, hub, o.web, o.data});
+  Api api({store, catalog, tasks, hub, o.web, o.data, o.report});
 
   NetConfig cfg;
   cfg.host = o.host;
@@ -84,6 +85,8 @@ int main(int argc, char** argv) {
   serve_cmd->add_option("--db", so.db, "SQLite store (created and migrated if needed)")->capture_default_str();
   serve_cmd->add_option("--data", so.data, "data directory (models/, scenes/)")->capture_default_str();
   serve_cmd->add_option("--web", so.web, "built web app to serve at /")->capture_default_str();
+  serve_cmd->add_option("--report", so.report, "the report (aspectlab report --out) to serve at /report/")
+      ->capture_default_str();
   serve_cmd->add_option("--workers", so.workers, "task worker threads")
       ->check(CLI::Range(1, 64))
       ->capture_default_str();

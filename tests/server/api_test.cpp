@@ -470,6 +470,21 @@ TEST_F(Api, ServesTheWebAppAndNothingOutsideIt) {
   expect_problem(http(port(), "POST", "/index.html", "{}"), 405, "method_not_allowed");
 }
 
+// The latest report (docs/report, what `aspectlab report` wrote) at /report/, and nothing outside it.
+TEST_F(Api, ServesTheLatestReport) {
+  const HttpResult page = http(port(), "GET", "/report/");
+  ASSERT_EQ(page.status, 200) << page.body;
+  EXPECT_EQ(page.header("content-type"), "text/markdown; charset=utf-8");
+  EXPECT_NE(page.body.find("<a id=\"figs-4.6-4.7\"></a>"), std::string::npos);
+  const HttpResult results = http(port(), "GET", "/report/results.json");
+  ASSERT_EQ(results.status, 200);
+  EXPECT_TRUE(results.json()["sections"].contains("figs-4.6-4.7"));
+  EXPECT_EQ(http(port(), "GET", "/report/figs-4.6-4.7-plans.svg").header("content-type"), "image/svg+xml");
+  expect_problem(http(port(), "GET", "/report/../lab.db"), 404, "not_found");
+  expect_problem(http(port(), "GET", "/report/.git"), 404, "not_found");
+  expect_problem(http(port(), "GET", "/report/missing.md"), 404, "not_found");
+}
+
 // A server killed with SIGKILL mid-trial: after a restart on the same file, the trial reads
 // FAILED (interrupted) and keeps the steps written before the kill.
 // A POMDP-planner task cancelled while it solves its policy (a fresh store: nothing cached)

@@ -178,6 +178,15 @@ test("dashboard runs a recognition task live and shows the stored trial", async 
     assert.equal(await page.locator("#atg svg .atg-node").count(), 6, "the hand-made mallet's six aspects");
     assert.ok((await page.locator("#atg svg .atg-edge").count()) >= 5, "and its transitions");
     await page.screenshot({ path: path.join(outDir, "atg.png"), fullPage: true });
+    // The latest report, rendered in its panel, its plots loaded from /report/.
+    await page.click("#report-details summary");
+    await page.waitForSelector("#report[data-loaded=true]", { timeout: 10000 });
+    assert.match(await page.textContent("#report"), /Figs\. 4\.6 and 4\.7/);
+    await page.waitForFunction(() => {
+      const img = document.querySelector("#report img[src='/report/figs-4.6-4.7-plans.svg']");
+      return img instanceof HTMLImageElement && img.complete && img.naturalWidth > 0;
+    }, null, { timeout: 10000 });
+    await page.screenshot({ path: path.join(outDir, "report.png"), fullPage: true });
     assert.deepEqual(errors, [], "no script errors in the page");
   } finally {
     await browser.close();

@@ -7,6 +7,7 @@ import { api, ApiError, type Scenario, type Step, type Task, type Trial, type Tr
 import { barChart, boundsChart, entropyChart, type SolverBounds } from "./charts";
 import { FoxgloveClient } from "./foxglove";
 import { atgSvg } from "./atg";
+import { reportHtml } from "./report";
 import {
   malletLiftHtml,
   searchTrackHtml,
@@ -131,6 +132,18 @@ function showCamera(m: CameraMessage): void {
   $("camera-panel").hidden = false;
   const tags = m.tags_detected.length ? m.tags_detected.map((t) => `tag ${t}`).join(", ") : "no tags";
   $("camera-info").textContent = `t = ${m.sim_time_s.toFixed(2)} s simulated — perception sees ${tags}`;
+}
+
+// ------------------------------------------------------------------ report
+async function loadReport(): Promise<void> {
+  const el = $("report");
+  const res = await fetch("/report/index.md");
+  if (!res.ok) {
+    el.textContent = `no report served (${res.status}): ./lab report --out docs/report writes one`;
+    return;
+  }
+  el.innerHTML = reportHtml(await res.text());
+  el.dataset.loaded = "true";
 }
 
 // ------------------------------------------------------------------ experiments
@@ -445,6 +458,7 @@ async function init(): Promise<void> {
   onScenarioChange();
   renderView();
   await Promise.all([loadTrials(), loadModels()]);
+  $("report-details").addEventListener("toggle", () => void loadReport(), { once: true });
 
   const wsUrl = `${location.protocol === "https:" ? "wss" : "ws"}://${location.host}/ws`;
   new FoxgloveClient(
