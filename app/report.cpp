@@ -19,13 +19,12 @@ struct Run {
   double seconds = 0;
 };
 
-std::string command_line(const std::string& name, const json& given) {
-  std::string s = "./lab experiment " + name;
-  for (const auto& [k, v] : given.items()) {
-    std::string flag = k;
-    for (char& c : flag) c = c == '_' ? '-' : c;
-    s += " --" + flag + " " + (v.is_string() ? v.get<std::string>() : v.dump());
-  }
+// The CLI line that runs the same: each given parameter under its declared option name.
+std::string command_line(const ExperimentSpec& spec, const json& given) {
+  std::string s = "./lab experiment " + spec.name;
+  for (const auto& [k, v] : given.items())
+    for (const Parameter& p : spec.parameters)
+      if (p.name == k) s += " " + p.cli_name() + " " + (v.is_string() ? v.get<std::string>() : v.dump());
   return s;
 }
 
@@ -40,7 +39,7 @@ Run run_experiment(const std::string& name, const json& given, const ReportOptio
     if (spec->progress_line) o.progress(spec->progress_line(p));
   };
   const auto t0 = std::chrono::steady_clock::now();
-  Run r{spec->run(params, ctx), command_line(name, given), 0};
+  Run r{spec->run(params, ctx), command_line(*spec, given), 0};
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return r;
 }

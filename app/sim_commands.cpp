@@ -31,7 +31,7 @@ json pose_json(const Eigen::Isometry3d& T) {
 
 int run_sim(const SimRunOptions& o) {
   const sim::Scene scene = sim::load_scene(scene_file(o.data_dir, o.scene));
-  const ObjectModel model = o.model ? load_model(*o.model) : scene_repertoire(scene, o.data_dir);
+  const ObjectModel model = o.model ? load_model(*o.model) : scene_repertoire(scene);
   std::vector<std::size_t> actions;
   for (const auto& a : o.actions) {
     const auto p = model.find_program(a);

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <stdexcept>
 
-#include "core/model/model_json.hpp"
 #include "core/world/model_world.hpp"
 
 namespace aspectlab::app {
@@ -23,7 +22,7 @@ std::filesystem::path scene_file(const std::string& data_dir, const std::string&
   return std::filesystem::path(data_dir) / "scenes" / (scene + ".json");
 }
 
-ObjectModel scene_repertoire(const sim::Scene& scene, const std::string& data_dir) {
+ObjectModel scene_repertoire(const sim::Scene& scene) {
   ObjectModel m;
   m.name = scene.name;
   if (scene.programs.empty())

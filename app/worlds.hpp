@@ -18,7 +18,7 @@ std::filesystem::path scene_file(const std::string& data_dir, const std::string&
 
 // What a robot in a scene can do and be shown, names only (no aspects): the scene's "programs"
 // (throws if it lists none); the scene's objects.
-ObjectModel scene_repertoire(const sim::Scene& scene, const std::string& data_dir);
+ObjectModel scene_repertoire(const sim::Scene& scene);
 
 std::unique_ptr<World> make_world(const std::string& name, const ObjectModel& model, const std::string& data_dir,
                                   const std::string& scene, sim::SimOptions options = {});

@@ -30,7 +30,7 @@ json run(const json& p, const ExperimentContext& ctx) {
   const int episodes = p["episodes"];
   const sim::Scene scene = sim::load_scene(scene_file(ctx.data_dir, p["scene"]));
   // The programs the robot has and the objects it is shown: names only, nothing of any model.
-  const ObjectModel skeleton = scene_repertoire(scene, ctx.data_dir);
+  const ObjectModel skeleton = scene_repertoire(scene);
   sim::SimOptions sim_options;
   sim_options.stop = ctx.stop;
   sim::SimWorld world(scene, skeleton, sim_options);

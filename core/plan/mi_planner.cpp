@@ -58,6 +58,7 @@ double MiPlanner::value(const Belief& b, std::size_t a, int depth) const {
   double v = mutual_information(tables_[a], predicted, target_);
   if (depth <= 1) return v;
   const Eigen::MatrixXd& lik = tables_[a].likelihood();  // outcomes × aspects
+  std::vector<double> done(model_.num_actions());        // V_{d-1} by the first of each alike group
   for (Eigen::Index z = 0; z < lik.rows(); ++z) {
     // b^{a,z}(o, x) ∝ b̄(o, x) Pr(z | x, a) (Eq. 4.2), and Pr(z | a) its normaliser (Eq. 4.7).
     Eigen::MatrixXd post = predicted.p().array().rowwise() * lik.row(z).array();
@@ -66,7 +67,7 @@ double MiPlanner::value(const Belief& b, std::size_t a, int depth) const {
     post /= pz;
     const Belief next(std::move(post));
     double best = 0;
-    std::vector<double> done(model_.num_actions(), -1.0);  // by the first of each alike group
+    std::fill(done.begin(), done.end(), -1.0);
     for (std::size_t a2 = 0; a2 < model_.num_actions(); ++a2) {
       if (!allowed_[a2]) continue;
       double& va = done[alike_[a2]];

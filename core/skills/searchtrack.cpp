@@ -84,13 +84,8 @@ SearchTrackTrial SearchTrackSchema::run_trial(SearchTrackEnvironment& env, Rng& 
 
 nlohmann::json SearchTrackSchema::policy_json() const {
   nlohmann::json p = nlohmann::json::object();
-  const ControllerState all[] = {ControllerState::Unknown, ControllerState::NoReference, ControllerState::Transient,
-                                 ControllerState::Converged};
-  for (const auto a : all)
-    for (const auto b : all) {
-      const StState s{a, b};
-      if (q_.visited(s.index())) p[s.name()] = to_string(greedy(s));
-    }
+  for (const auto& row : policy_table())
+    if (!row["greedy"].is_null()) p[row["state"].get<std::string>()] = row["greedy"];
   return p;
 }
 

@@ -28,6 +28,19 @@ inline nlohmann::json tiny_model_json() {
 
 inline ObjectModel tiny_model() { return model_from_json(tiny_model_json(), "tiny"); }
 
+// Two objects that look alike until PROBE, a manual program, is run: only PROBE informs
+// (0.95 against 0.05); WAVE tells nothing.
+inline ObjectModel probe_model() {
+  return model_from_json(nlohmann::json::parse(R"({
+    "format": "aspectlab.model/1", "name": "probe",
+    "programs": [{"name": "LOOK", "kind": "visual"}, {"name": "PROBE", "kind": "manual"}, {"name": "WAVE", "kind": "manual"}],
+    "aspects": [{"name": "a", "p_plus": {"LOOK": 0.9, "PROBE": 0.95, "WAVE": 0.5}},
+                {"name": "b", "p_plus": {"LOOK": 0.9, "PROBE": 0.05, "WAVE": 0.5}}],
+    "objects": [{"name": "one", "prior": {"a": 1}}, {"name": "two", "prior": {"b": 1}}]
+  })"),
+                         "probe");
+}
+
 inline std::string source_path(const std::string& rel) { return std::string(ASPECTLAB_SOURCE_DIR) + "/" + rel; }
 
 }  // namespace aspectlab::testing

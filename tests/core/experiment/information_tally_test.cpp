@@ -2,22 +2,10 @@
 
 #include <gtest/gtest.h>
 
-#include "core/model/model_json.hpp"
+#include "../../support/tiny_model.hpp"
 
 namespace aspectlab {
 namespace {
-
-// PROBE tells the two objects apart (0.95 against 0.05); WAVE tells nothing.
-ObjectModel probe_model() {
-  return model_from_json(nlohmann::json::parse(R"({
-    "format": "aspectlab.model/1", "name": "probe",
-    "programs": [{"name": "LOOK", "kind": "visual"}, {"name": "PROBE", "kind": "manual"}, {"name": "WAVE", "kind": "manual"}],
-    "aspects": [{"name": "a", "p_plus": {"LOOK": 0.9, "PROBE": 0.95, "WAVE": 0.5}},
-                {"name": "b", "p_plus": {"LOOK": 0.9, "PROBE": 0.05, "WAVE": 0.5}}],
-    "objects": [{"name": "one", "prior": {"a": 1}}, {"name": "two", "prior": {"b": 1}}]
-  })"),
-                         "probe");
-}
 
 Step step(std::optional<std::size_t> action, const Belief& b) {
   Step s;
@@ -27,7 +15,7 @@ Step step(std::optional<std::size_t> action, const Belief& b) {
 }
 
 TEST(InformationTally, CountsActionsThatToldNothingAndTheLongestRunOfThem) {
-  const ObjectModel m = probe_model();
+  const ObjectModel m = testing::probe_model();
   const std::size_t probe = 1, wave = 2;
   const Belief prior = Belief::prior(m);
   InformationTally t(m);

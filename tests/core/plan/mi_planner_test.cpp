@@ -12,20 +12,8 @@
 namespace aspectlab {
 namespace {
 
-// Two objects that look alike until PROBE, a manual program, is run: only PROBE informs.
-ObjectModel probe_model() {
-  return model_from_json(nlohmann::json::parse(R"({
-    "format": "aspectlab.model/1", "name": "probe",
-    "programs": [{"name": "LOOK", "kind": "visual"}, {"name": "PROBE", "kind": "manual"}, {"name": "WAVE", "kind": "manual"}],
-    "aspects": [{"name": "a", "p_plus": {"LOOK": 0.9, "PROBE": 0.95, "WAVE": 0.5}},
-                {"name": "b", "p_plus": {"LOOK": 0.9, "PROBE": 0.05, "WAVE": 0.5}}],
-    "objects": [{"name": "one", "prior": {"a": 1}}, {"name": "two", "prior": {"b": 1}}]
-  })"),
-                         "probe");
-}
-
 TEST(MiPlanner, ScoresEveryActionAndChoosesTheMostInformative) {
-  const ObjectModel m = probe_model();
+  const ObjectModel m = testing::probe_model();
   MiPlanner planner(m);
   Rng rng(1);
   const Decision d = planner.select(Belief::prior(m), rng);
@@ -37,7 +25,7 @@ TEST(MiPlanner, ScoresEveryActionAndChoosesTheMostInformative) {
 }
 
 TEST(MiPlanner, AnActionMaskRestrictsTheChoiceButEveryScoreIsReported) {
-  const ObjectModel m = probe_model();
+  const ObjectModel m = testing::probe_model();
   MiPlanner looking_only(m, InformationTarget::State, {true, false, true});
   Rng rng(1);
   for (int i = 0; i < 20; ++i) {
@@ -63,7 +51,7 @@ TEST(MiPlanner, ScoresUseTheBeliefPredictedThroughTheAction) {
 }
 
 TEST(MiPlanner, BreaksTiesWithTheSeededGenerator) {
-  const ObjectModel m = probe_model();
+  const ObjectModel m = testing::probe_model();
   Eigen::MatrixXd known(2, 2);
   known << 1, 0, 0, 0;  // nothing left to learn: every action ties at 0
   MiPlanner planner(m);
