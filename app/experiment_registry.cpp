@@ -5,6 +5,8 @@
 #include <regex>
 #include <set>
 
+#include "core/util/json_reader.hpp"
+
 namespace aspectlab::app {
 
 using nlohmann::json;
@@ -68,34 +70,27 @@ std::string range_text(const Parameter& p) {
   return "<= " + num(*p.max);
 }
 
-json check(const Parameter& p, const json& v, bool over_rest) {
-  const auto wrong = [&](const char* expected) {
-    throw ParameterError::about_field(p.name, "wrong_type",
-                                      std::string("must be ") + expected + ", got " + v.type_name());
-  };
-  const auto invalid = [&](const std::string& why) {
-    throw ParameterError::about_field(p.name, "invalid_value", why + ", got " + v.dump());
-  };
+// One declared parameter read with the lab's strict reader: its type, then its range, choices or pattern.
+json read_one(const Parameter& p, const JsonReader& r, bool over_rest) {
+  const json& v = r.raw(p.name);
+  const auto invalid = [&](const std::string& why) { r.invalid(why + ", got " + v.dump(), p.name); };
   switch (p.type) {
     case Parameter::Type::Integer: {
-      if (!v.is_number_integer()) wrong("an integer");
-      if (v.is_number_unsigned() && v.get<std::uint64_t>() > std::uint64_t(INT64_MAX)) invalid("is too large");
-      const double x = double(v.get<std::int64_t>());
+      // Declared bounds are doubles: past ±2^63 they mean "no bound".
+      const auto bound = [](std::optional<double> x, std::int64_t none) {
+        return !x || std::abs(*x) >= 9.2e18 ? none : std::int64_t(*x);
+      };
+      return r.integer(p.name, bound(p.min, INT64_MIN), bound(p.max, INT64_MAX));
+    }
+    case Parameter::Type::Number: {
+      const double x = r.number(p.name);
       if ((p.min && x < *p.min) || (p.max && x > *p.max)) invalid("must be " + range_text(p));
       return v;
     }
-    case Parameter::Type::Number: {
-      if (!v.is_number()) wrong("a number");
-      const double x = v.get<double>();
-      if (!std::isfinite(x) || (p.min && x < *p.min) || (p.max && x > *p.max)) invalid("must be " + range_text(p));
-      return v;
-    }
     case Parameter::Type::Flag:
-      if (!v.is_boolean()) wrong("a boolean");
-      return v;
+      return r.boolean(p.name);
     case Parameter::Type::String: {
-      if (!v.is_string()) wrong("a string");
-      const std::string s = v.get<std::string>();
+      const std::string s = r.string(p.name);
       if (!p.choices.empty() && std::find(p.choices.begin(), p.choices.end(), s) == p.choices.end()) {
         std::string known;
         for (const auto& c : p.choices) known += (known.empty() ? "" : ", ") + c;
@@ -114,22 +109,23 @@ json check(const Parameter& p, const json& v, bool over_rest) {
 json ExperimentRegistry::read_parameters(const ExperimentSpec& spec, const json& given, bool over_rest) {
   if (!given.is_object())
     throw ParameterError("", "wrong_type", std::string("parameters must be a JSON object, got ") + given.type_name());
-  json out = json::object();
-  std::set<std::string> known;
-  for (const Parameter& p : spec.parameters) {
-    if (over_rest && !p.rest) continue;
-    known.insert(p.name);
-    const auto it = given.find(p.name);
-    if (it == given.end() || it->is_null()) {
-      if (!p.default_value.is_null()) out[p.name] = p.default_value;
-      continue;
+  try {
+    const JsonReader r(given, "parameters of experiment " + spec.name);
+    json out = json::object();
+    for (const Parameter& p : spec.parameters) {
+      if (over_rest && !p.rest) continue;
+      if (r.has(p.name))
+        out[p.name] = read_one(p, r, over_rest);
+      else if (!p.default_value.is_null())
+        out[p.name] = p.default_value;
     }
-    out[p.name] = check(p, *it, over_rest);
+    r.done();
+    return out;
+  } catch (const JsonReadError& e) {
+    throw ParameterError::about_field(
+        e.path(), e.code(),
+        e.code() == "unknown_field" ? "is not a parameter of experiment '" + spec.name + "'" : e.message());
   }
-  for (const auto& [key, value] : given.items())
-    if (!known.count(key))
-      throw ParameterError::about_field(key, "unknown_field", "is not a parameter of experiment '" + spec.name + "'");
-  return out;
 }
 
 json ExperimentRegistry::openapi_request_schema() const {

@@ -1,6 +1,8 @@
 #include "app/worlds.hpp"
 
 #include <algorithm>
+#include <map>
+#include <mutex>
 #include <stdexcept>
 
 #include "core/world/model_world.hpp"
@@ -22,13 +24,31 @@ std::filesystem::path scene_file(const std::string& data_dir, const std::string&
   return std::filesystem::path(data_dir) / "scenes" / (scene + ".json");
 }
 
+std::shared_ptr<const sim::Scene> shared_scene(const std::string& data_dir, const std::string& scene) {
+  struct Loaded {
+    std::filesystem::file_time_type written;
+    std::shared_ptr<const sim::Scene> scene;
+  };
+  static std::mutex mutex;
+  static std::map<std::filesystem::path, Loaded> loaded;
+  const std::filesystem::path file = scene_file(data_dir, scene);
+  std::error_code ec;
+  const auto written = std::filesystem::last_write_time(file, ec);
+  const std::lock_guard lock(mutex);
+  if (const auto it = loaded.find(file); !ec && it != loaded.end() && it->second.written == written)
+    return it->second.scene;
+  auto s = std::make_shared<const sim::Scene>(sim::load_scene(file));  // throws naming the file
+  if (!ec) loaded[file] = {written, s};
+  return s;
+}
+
 ObjectModel scene_repertoire(const sim::Scene& scene) {
   ObjectModel m;
   m.name = scene.name;
   if (scene.programs.empty())
     throw std::invalid_argument("scene " + scene.name +
                                 " names no programs (its \"programs\" field): the robot's repertoire comes from there");
-  m.programs = scene.programs;
+  m.programs = scene.repertoire();
   for (const auto& obj : scene.objects) m.objects.push_back({obj.name, {}, {}});
   return m;
 }
@@ -36,8 +56,7 @@ ObjectModel scene_repertoire(const sim::Scene& scene) {
 std::unique_ptr<World> make_world(const std::string& name, const ObjectModel& model, const std::string& data_dir,
                                   const std::string& scene, sim::SimOptions options) {
   if (name == "model") return std::make_unique<ModelWorld>(model);
-  if (name == "sim")
-    return std::make_unique<sim::SimWorld>(sim::load_scene(scene_file(data_dir, scene)), model, std::move(options));
+  if (name == "sim") return std::make_unique<sim::SimWorld>(shared_scene(data_dir, scene), model, std::move(options));
   throw std::invalid_argument("no world '" + name + "'; known: model, sim");
 }
 

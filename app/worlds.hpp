@@ -15,6 +15,9 @@ namespace aspectlab::app {
 const std::vector<std::string>& world_names();
 bool is_world(const std::string& name);
 std::filesystem::path scene_file(const std::string& data_dir, const std::string& scene);
+// The scene, read once and shared read-only by every world made from it in this process (read
+// again only when the file changed); a scene name or a path to a .json file.
+std::shared_ptr<const sim::Scene> shared_scene(const std::string& data_dir, const std::string& scene);
 
 // What a robot in a scene can do and be shown, names only (no aspects): the scene's "programs"
 // (throws if it lists none); the scene's objects.

@@ -100,7 +100,9 @@ int main(int argc, char** argv) {
   {
     sim::SimWorld world(scene, model);
     double sim_s = 0, wall_s = 0;
-    for (const std::string& skill : sim::ubot_manual_skills()) {
+    for (const sim::ProgramSpec& program : scene.programs) {
+      if (program.program.kind != ProgramKind::Manual) continue;
+      const std::string& skill = program.program.name;
       std::vector<double> ms;
       for (int i = 0; i < reps; ++i) {
         world.reset({}, std::uint64_t(100 + i));

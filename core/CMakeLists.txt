@@ -8,6 +8,7 @@ add_library(aspectlab_core
   control/potential.cpp
   control/controller.cpp
   control/controller_state.cpp
+  util/json_reader.cpp
   skills/q_learning.cpp
   skills/search_distribution.cpp
   skills/searchtrack.cpp

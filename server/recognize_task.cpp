@@ -185,7 +185,7 @@ TaskBody make_recognize_task(RecognizeRequest req, const Scenario& scenario, db:
           hub.publish("/camera", compressed_image(f, task, t));
           hub.publish("/scene", scene_update(f, t));
         };
-      world_ptr = std::make_unique<sim::SimWorld>(*scene, *model, std::move(options));
+      world_ptr = std::make_unique<sim::SimWorld>(scene, *model, std::move(options));
     } else {
       world_ptr = std::make_unique<ModelWorld>(*model);
     }

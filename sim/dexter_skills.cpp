@@ -7,6 +7,7 @@
 #include "core/control/potential.hpp"
 #include "core/skills/hierarchical_program.hpp"
 #include "sim/searchtrack_world.hpp"
+#include "sim/skill_memory.hpp"
 
 namespace aspectlab::sim {
 namespace {
@@ -104,7 +105,7 @@ bool holds_over(Rig& rig, const std::string& hue, int periods = 10) {
   return 2 * n >= periods;
 }
 
-void open_and_retreat(Rig& rig, DexterState& state, std::string& trajectory) {
+void open_and_retreat(Rig& rig, RobotState& state, std::string& trajectory) {
   rig.robot.grip(0, false);
   for (int k = 0; k < 30; ++k) tick(rig);
   state.holding.reset();
@@ -112,7 +113,7 @@ void open_and_retreat(Rig& rig, DexterState& state, std::string& trajectory) {
   go_home(rig, trajectory, 2.5);
 }
 
-SkillResult run_grasp(Rig& rig, DexterState& state, const std::string& hue) {
+SkillResult run_grasp(Rig& rig, RobotState& state, const std::string& hue) {
   SkillResult out;
   out.name = "GRASP-" + hue;
   if (state.holding) open_and_retreat(rig, state, out.trajectory);
@@ -143,7 +144,7 @@ SkillResult run_grasp(Rig& rig, DexterState& state, const std::string& hue) {
   return out;
 }
 
-SkillResult run_pull(Rig& rig, DexterState& state) {
+SkillResult run_pull(Rig& rig, RobotState& state) {
   SkillResult out;
   out.name = "PULL";
   if (!state.holding) return out.ended(ControllerState::NoReference, "nothing grasped to pull");
@@ -159,7 +160,7 @@ SkillResult run_pull(Rig& rig, DexterState& state) {
   return out;
 }
 
-SkillResult run_lift(Rig& rig, DexterState& state) {
+SkillResult run_lift(Rig& rig, RobotState& state) {
   SkillResult out;
   out.name = "LIFT";
   if (!state.holding) return out.ended(ControllerState::NoReference, "nothing grasped to lift");
@@ -201,7 +202,7 @@ SkillResult run_lift(Rig& rig, DexterState& state) {
 class FingertipSearchTrack final : public skills::SearchTrackEnvironment {
  public:
   // `looked_at`: the point the head looks at, asked when the schema starts (after the visual one).
-  FingertipSearchTrack(Rig& rig, DexterState& state, std::string hue, std::size_t part,
+  FingertipSearchTrack(Rig& rig, RobotState& state, std::string hue, std::size_t part,
                        std::function<Eigen::Vector3d()> looked_at, std::string& trajectory)
       : rig_(rig),
         state_(state),
@@ -294,7 +295,7 @@ class FingertipSearchTrack final : public skills::SearchTrackEnvironment {
   }
 
   Rig& rig_;
-  DexterState& state_;
+  RobotState& state_;
   std::string hue_;
   std::size_t part_;
   std::function<Eigen::Vector3d()> looked_at_;
@@ -313,30 +314,7 @@ Eigen::Vector3d point_at_image_centre(const PinholeCamera& camera, double z) {
   return o + t * d;
 }
 
-}  // namespace
-
-const std::vector<std::string>& dexter_manual_skills() {
-  static const std::vector<std::string> names{"GRASP-red", "GRASP-wood", "PULL", "LIFT"};
-  return names;
-}
-
-SkillResult run_dexter_skill(const std::string& name, Rig& rig, DexterState& state) {
-  const double start = rig.world.time();
-  SkillResult r;
-  if (name.rfind("GRASP-", 0) == 0)
-    r = run_grasp(rig, state, name.substr(6));
-  else if (name == "PULL")
-    r = run_pull(rig, state);
-  else if (name == "LIFT")
-    r = run_lift(rig, state);
-  else
-    throw std::invalid_argument("no Dexter skill '" + name +
-                                "'; known: GRASP-<hue>, REACHGRASP-<hue>, PULL, LIFT, TRACK-<hue>");
-  r.duration_s = rig.world.time() - start;
-  return r;
-}
-
-SkillResult run_track_hue(const std::string& hue, PinholeCamera& camera, DexterState& state,
+SkillResult run_track_hue(const std::string& hue, PinholeCamera& camera, RobotState& state,
                           const std::function<Percept()>& look, const std::function<void()>& on_frame) {
   SkillResult out;
   out.name = "TRACK-" + hue;
@@ -377,6 +355,8 @@ SkillResult run_track_hue(const std::string& hue, PinholeCamera& camera, DexterS
   return out;
 }
 
+}  // namespace
+
 ReachGraspSchemas::ReachGraspSchemas(const CameraSpec& camera)
     : visual(skills::SearchDistribution(camera.pan_limits, camera.tilt_limits, 20, 12), visual_options()),
       force(skills::SearchDistribution({-1, 1}, {-0.5, 0.5}, 10, 5), force_options()) {}
@@ -395,7 +375,9 @@ skills::SearchTrackOptions ReachGraspSchemas::force_options() {
   return o;
 }
 
-SkillResult run_reach_grasp(const std::string& hue, Rig& rig, DexterState& state, PinholeCamera& camera,
+namespace {
+
+SkillResult run_reach_grasp(const std::string& hue, Rig& rig, RobotState& state, PinholeCamera& camera,
                             const std::function<Percept()>& look, ReachGraspSchemas& schemas, Rng& rng) {
   const double start = rig.world.time();
   SkillResult out;
@@ -431,6 +413,82 @@ SkillResult run_reach_grasp(const std::string& hue, Rig& rig, DexterState& state
   if (r.state != ControllerState::Converged) go_home(rig, out.trajectory, 2.5);
   out.duration_s = rig.world.time() - start;
   return out;
+}
+
+// Some part of the feature's hue faces the camera inside the image.
+Gamma hue_in_view(const ProgramSpec& p, const SkillTruth& t) {
+  for (const Part& part : t.object.parts) {
+    if (hue_of(t.scene.perception, part.colour) != p.feature) continue;
+    const Eigen::Vector3d c = t.camera.camera_from_world() * (t.pose * part.offset.translation());
+    if (c.z() <= 0.05) continue;
+    const Eigen::Vector2d px = t.camera.project(c);
+    if (px.x() >= 0 && px.y() >= 0 && px.x() < t.scene.camera.width && px.y() < t.scene.camera.height)
+      return Gamma::Plus;
+  }
+  return Gamma::Minus;
+}
+
+// A manual skill's run with its duration measured in simulated time.
+SkillResult timed(Rig& rig, const std::function<SkillResult()>& run) {
+  const double start = rig.world.time();
+  SkillResult r = run();
+  r.duration_s = rig.world.time() - start;
+  return r;
+}
+
+}  // namespace
+
+std::vector<SkillKind> dexter_skill_kinds() {
+  using A = SkillArgument;
+  std::vector<SkillKind> k;
+  k.push_back({"track-hue",
+               "servo the pan/tilt head until the feature's largest blob is centred (Eqs. 2.1-2.2)",
+               ProgramKind::Visual,
+               {A::Feature},
+               [](const ProgramSpec& p, SkillContext& c) {
+                 return run_track_hue(p.feature, c.camera, c.robot, c.look, c.on_frame);
+               },
+               [](const ProgramSpec& p, const Percept& seen) {
+                 return seen.largest_blob(p.feature) ? Gamma::Plus : Gamma::Minus;
+               },
+               hue_in_view});
+  k.push_back({"top-grasp",
+               "a top grasp on the object's part of the feature's hue; '1' when both fingers carry a load",
+               ProgramKind::Manual,
+               {A::Feature},
+               [](const ProgramSpec& p, SkillContext& c) {
+                 return timed(c.rig, [&] { return run_grasp(c.rig, c.robot, p.feature); });
+               },
+               {},
+               {}});
+  k.push_back(
+      {"draw-grasped",
+       "draw the grasped feature 15 cm toward the robot along the table, then let go",
+       ProgramKind::Manual,
+       {},
+       [](const ProgramSpec&, SkillContext& c) { return timed(c.rig, [&] { return run_pull(c.rig, c.robot); }); },
+       {},
+       {}});
+  k.push_back(
+      {"lift-grasped",
+       "raise the grasped feature 15 cm; '1' only if the object left the table",
+       ProgramKind::Manual,
+       {},
+       [](const ProgramSpec&, SkillContext& c) { return timed(c.rig, [&] { return run_lift(c.rig, c.robot); }); },
+       {},
+       {}});
+  k.push_back(
+      {"reach-grasp",
+       "REACHGRASP (Sec. 2.3.3.2): a visual and a force SEARCHTRACK schema that learn where to grasp the feature",
+       ProgramKind::Manual,
+       {A::Feature},
+       [](const ProgramSpec& p, SkillContext& c) {
+         return run_reach_grasp(p.feature, c.rig, c.robot, c.camera, c.look,
+                                c.memory.reach_grasp(p.feature, c.rig.scene.camera), c.rng);
+       },
+       {},
+       {}});
+  return k;
 }
 
 }  // namespace aspectlab::sim

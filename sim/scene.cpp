@@ -9,74 +9,40 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/util/json_reader.hpp"
+#include "sim/skill_registry.hpp"
+
 namespace aspectlab::sim {
 namespace {
 
 using json = nlohmann::json;
 
-// Reads fields of one JSON object, naming the path of whatever is wrong.
-class Reader {
+// The strict reader (core/util/json_reader.hpp) with the scene's value types: vectors, ranges, colours.
+class Reader : public JsonReader {
  public:
-  Reader(const json& j, std::string source, std::string path)
-      : j_(j), source_(std::move(source)), path_(std::move(path)) {
-    if (!j_.is_object()) fail("expected an object");
-  }
+  using JsonReader::JsonReader;
+  explicit Reader(JsonReader r) : JsonReader(std::move(r)) {}
 
-  [[noreturn]] void fail(const std::string& msg, const std::string& field = "") const {
-    throw SceneError(source_ + ": " + (field.empty() ? path_ : at(field)) + ": " + msg);
-  }
-  std::string at(const std::string& field) const { return path_.empty() ? field : path_ + "." + field; }
-  bool has(const std::string& f) const { return j_.contains(f); }
-  const json& raw(const std::string& f) const {
-    if (!j_.contains(f)) fail("missing", f);
-    return j_.at(f);
-  }
-  Reader child(const std::string& f) const { return {raw(f), source_, at(f)}; }
-  Reader element(const std::string& f, std::size_t i) const {
-    return {raw(f).at(i), source_, at(f) + "[" + std::to_string(i) + "]"};
-  }
-  std::size_t count(const std::string& f) const {
-    if (!raw(f).is_array()) fail("expected an array", f);
-    return raw(f).size();
-  }
+  [[noreturn]] void fail(const std::string& msg, const std::string& field = "") const { invalid(msg, field); }
+  Reader child(const std::string& f) const { return Reader(JsonReader::child(f)); }
+  Reader element(const std::string& f, std::size_t i) const { return Reader(JsonReader::element(f, i)); }
 
-  double number(const std::string& f, std::optional<double> fallback = std::nullopt) const {
-    if (!has(f) && fallback) return *fallback;
-    const json& v = raw(f);
-    if (!v.is_number()) fail("expected a number", f);
-    return v.get<double>();
-  }
-  double positive(const std::string& f, std::optional<double> fallback = std::nullopt) const {
-    const double v = number(f, fallback);
-    if (!(v > 0)) fail("must be positive, got " + std::to_string(v), f);
-    return v;
-  }
-  std::string string(const std::string& f, std::optional<std::string> fallback = std::nullopt) const {
-    if (!has(f) && fallback) return *fallback;
-    const json& v = raw(f);
-    if (!v.is_string()) fail("expected a string", f);
-    return v.get<std::string>();
-  }
-  Eigen::VectorXd numbers(const std::string& f, std::size_t n) const {
-    const json& v = raw(f);
-    if (!v.is_array() || v.size() != n || !std::all_of(v.begin(), v.end(), [](const json& x) { return x.is_number(); }))
-      fail("expected an array of " + std::to_string(n) + " numbers", f);
-    Eigen::VectorXd out(n);
-    for (std::size_t i = 0; i < n; ++i) out(Eigen::Index(i)) = v[i].get<double>();
-    return out;
+  Eigen::VectorXd vector(const std::string& f, std::size_t n) const {
+    const std::vector<double> v = numbers(f, n);
+    return Eigen::Map<const Eigen::VectorXd>(v.data(), Eigen::Index(v.size()));
   }
   Eigen::Vector3d vec3(const std::string& f, std::optional<Eigen::Vector3d> fallback = std::nullopt) const {
-    if (!has(f) && fallback) return *fallback;
-    return numbers(f, 3);
+    if (fallback && !has(f)) return *fallback;
+    return vector(f, 3);
   }
   std::array<double, 2> range(const std::string& f) const {
-    const Eigen::VectorXd r = numbers(f, 2);
+    const Eigen::VectorXd r = vector(f, 2);
     if (!(r(0) <= r(1))) fail("expected [low, high] with low <= high", f);
     return {r(0), r(1)};
   }
   Rgb colour(const std::string& f, Rgb fallback) const {
     if (!has(f)) return fallback;
-    const Eigen::VectorXd c = numbers(f, 3);
+    const Eigen::VectorXd c = vector(f, 3);
     Rgb out{};
     for (int i = 0; i < 3; ++i) {
       if (c(i) < 0 || c(i) > 255) fail("colour components are 0..255", f);
@@ -84,11 +50,6 @@ class Reader {
     }
     return out;
   }
-
- private:
-  const json& j_;
-  std::string source_;
-  std::string path_;
 };
 
 Eigen::Quaterniond rpy_deg(const Eigen::Vector3d& rpy) {
@@ -131,6 +92,7 @@ Part read_part(const Reader& r) {
   p.mass = r.positive("mass");
   p.friction = r.positive("friction", 0.5);
   p.colour = r.colour("colour", {200, 200, 200});
+  r.done();
   return p;
 }
 
@@ -155,8 +117,10 @@ ObjectSpec read_object(const Reader& r) {
       tag.size = t.positive("size");
       const FaceFrame f = face_frame(o.parts[tag.part].size, tag.face);
       if (tag.size > 2 * std::min(f.half_u, f.half_v) + 1e-9) t.fail("the tag is larger than its face", "size");
+      t.done();
       o.tags.push_back(tag);
     }
+  r.done();
   return o;
 }
 
@@ -173,6 +137,7 @@ ArmSpec read_arm(const Reader& r) {
     js.limits = j.range("limits");
     js.home = j.number("home", 0);
     if (js.home < js.limits[0] || js.home > js.limits[1]) j.fail("home is outside the limits", "home");
+    j.done();
     a.joints.push_back(js);
     const Reader l = r.element("links", i);
     LinkSpec ls;
@@ -181,6 +146,7 @@ ArmSpec read_arm(const Reader& r) {
     if (ls.length < 0) l.fail("must not be negative", "length");
     ls.width = l.positive("width", 0.05);
     ls.mass = l.positive("mass", 0.3);
+    l.done();
     a.links.push_back(ls);
   }
   a.hand_radius = r.positive("hand_radius", 0.03);
@@ -195,8 +161,10 @@ ArmSpec read_arm(const Reader& r) {
     gs.grip_force = g.positive("grip_force", gs.grip_force);
     gs.friction = g.positive("friction", gs.friction);
     gs.mass = g.positive("mass", gs.mass);
+    g.done();
     a.gripper = gs;
   }
+  r.done();
   return a;
 }
 
@@ -279,12 +247,52 @@ Eigen::AlignedBox3d world_bounds(const std::vector<Part>& parts, const Eigen::Is
   return box;
 }
 
-Scene parse_scene(const std::string& text, const std::string& source) {
-  json j;
-  try {
-    j = json::parse(text);
-  } catch (const json::parse_error& e) { throw SceneError(source + ": not JSON: " + e.what()); }
-  const Reader r(j, source, "");
+namespace {
+
+// A program bound to a registered skill kind with the arguments that kind takes, each checked
+// against the scene (a feature is one of its hues, a tag is on one of its objects).
+ProgramSpec read_program(const Reader& r, const Scene& scene) {
+  ProgramSpec p;
+  p.program.name = r.string("name");
+  if (p.program.name.empty()) r.fail("expected a non-empty name", "name");
+  const std::string kind = r.string("kind");
+  if (kind != "visual" && kind != "manual") r.fail("expected \"visual\" or \"manual\", got '" + kind + "'", "kind");
+  p.program.kind = kind == "visual" ? ProgramKind::Visual : ProgramKind::Manual;
+  p.skill = r.string("skill");
+  const SkillKind* skill = find_skill_kind(p.skill);
+  if (!skill) r.fail("no skill '" + p.skill + "'; registered: " + skill_kind_names(), "skill");
+  if (skill->kind != p.program.kind)
+    r.fail("skill '" + p.skill + "' gives a " + (skill->kind == ProgramKind::Visual ? "visual" : "manual") +
+               " program, but the program is " + kind,
+           "kind");
+  for (const SkillArgument a : skill->arguments) switch (a) {
+      case SkillArgument::Feature: {
+        p.feature = r.string("feature");
+        const auto& hues = scene.perception.hues;
+        if (std::none_of(hues.begin(), hues.end(), [&](const HueClass& h) { return h.name == p.feature; }))
+          r.fail("no hue '" + p.feature + "' in the scene's perception.hues", "feature");
+        break;
+      }
+      case SkillArgument::Tag: {
+        p.tag = int(r.integer("tag", 0, 586));
+        const std::vector<int> ids = scene.tag_ids();
+        if (std::find(ids.begin(), ids.end(), p.tag) == ids.end())
+          r.fail("no object in the scene carries tag " + std::to_string(p.tag), "tag");
+        break;
+      }
+      case SkillArgument::Axis: {
+        const std::string axis = r.string("axis");
+        if (axis != "x" && axis != "y" && axis != "z") r.fail("expected \"x\", \"y\" or \"z\"", "axis");
+        p.axis = Eigen::Vector3d::Unit(axis[0] - 'x');
+        break;
+      }
+    }
+  r.done();
+  return p;
+}
+
+Scene read_scene(const json& j, const std::string& source) {
+  const Reader r(j, source);
   if (r.string("format") != "aspectlab.scene/1") r.fail("expected \"aspectlab.scene/1\"", "format");
   Scene s;
   s.name = r.string("name");
@@ -293,13 +301,15 @@ Scene parse_scene(const std::string& text, const std::string& source) {
     const Reader p = r.child("physics");
     s.step_s = p.positive("step_s", 0.002);
     s.gravity = p.vec3("gravity", s.gravity);
+    p.done();
   }
   if (r.has("table")) {
     const Reader t = r.child("table");
     s.table.size = t.vec3("size");
-    s.table.center = t.numbers("center", 2);
+    s.table.center = t.vector("center", 2);
     s.table.friction = t.positive("friction", 0.5);
     s.table.colour = t.colour("colour", s.table.colour);
+    t.done();
   }
   {
     const Reader c = r.child("camera");
@@ -319,7 +329,9 @@ Scene parse_scene(const std::string& text, const std::string& source) {
       s.camera.pan_tilt = true;
       s.camera.pan_limits = pt.range("pan_limits");
       s.camera.tilt_limits = pt.range("tilt_limits");
+      pt.done();
     }
+    c.done();
   }
   s.light_direction = r.vec3("light_direction", s.light_direction).normalized();
   for (std::size_t i = 0; i < r.count("objects"); ++i) {
@@ -336,6 +348,7 @@ Scene parse_scene(const std::string& text, const std::string& source) {
     for (const auto& [name, _] : regions.items()) {
       const Reader g = p.child("regions").child(name);
       s.placement.regions[name] = {g.range("x"), g.range("y")};
+      g.done();
     }
     if (p.has("presented_in")) {
       for (std::size_t i = 0; i < p.count("presented_in"); ++i) {
@@ -364,6 +377,7 @@ Scene parse_scene(const std::string& text, const std::string& source) {
     }
     if (s.placement.orientations.empty()) p.fail("at least one stable orientation", "orientations");
     s.placement.yaw_jitter_rad = p.number("yaw_jitter_deg", 0) * std::numbers::pi / 180.0;
+    p.done();
   }
   if (r.has("perception")) {
     const Reader pc = r.child("perception");
@@ -372,15 +386,17 @@ Scene parse_scene(const std::string& text, const std::string& source) {
         const Reader h = pc.element("hues", i);
         HueClass c;
         c.name = h.string("name");
-        const auto range = h.numbers("hue", 2);
+        const auto range = h.vector("hue", 2);
         if ((range.array() < 0).any() || (range.array() > 180).any()) h.fail("OpenCV hues are 0..180", "hue");
         c.hue = {int(range(0)), int(range(1))};
         c.min_saturation = int(h.number("min_saturation", 100));
         c.min_value = int(h.number("min_value", 50));
+        h.done();
         s.perception.hues.push_back(c);
       }
     s.perception.min_blob_area_px = pc.positive("min_blob_area_px", s.perception.min_blob_area_px);
     s.perception.min_tag_margin = pc.positive("min_tag_margin", s.perception.min_tag_margin);
+    pc.done();
   }
   if (r.has("motion_cues")) {
     const Reader mc = r.child("motion_cues");
@@ -391,13 +407,15 @@ Scene parse_scene(const std::string& text, const std::string& source) {
       const Reader c = mc.element("mixture", i);
       MotionCue::Component k;
       k.weight = c.positive("weight");
-      const auto mean = c.numbers("mean", 2), sigma = c.numbers("sigma", 2);
+      const auto mean = c.vector("mean", 2), sigma = c.vector("sigma", 2);
       if ((sigma.array() <= 0).any()) c.fail("sigmas must be positive", "sigma");
       k.mean = {mean(0), mean(1)};
       k.sigma = {sigma(0), sigma(1)};
+      c.done();
       cue.mixture.push_back(k);
     }
     if (cue.mixture.empty()) mc.fail("at least one mixture component", "mixture");
+    mc.done();
     s.motion_cues = cue;
   }
   if (r.has("robot")) {
@@ -408,16 +426,43 @@ Scene parse_scene(const std::string& text, const std::string& source) {
     robot.max_joint_speed = rb.positive("max_joint_speed", robot.max_joint_speed);
     robot.max_torque = rb.positive("max_torque", robot.max_torque);
     robot.colour = rb.colour("colour", robot.colour);
+    rb.done();
     s.robot = std::move(robot);
   }
   if (r.has("programs"))
     for (std::size_t i = 0; i < r.count("programs"); ++i) {
-      const Reader e = r.element("programs", i);
-      const std::string kind = e.string("kind");
-      if (kind != "visual" && kind != "manual") e.fail("expected \"visual\" or \"manual\", got '" + kind + "'", "kind");
-      s.programs.push_back({e.string("name"), kind == "visual" ? ProgramKind::Visual : ProgramKind::Manual});
+      s.programs.push_back(read_program(r.element("programs", i), s));
+      for (std::size_t k = 0; k + 1 < s.programs.size(); ++k)
+        if (s.programs[k].program.name == s.programs.back().program.name)
+          r.fail("duplicate program name '" + s.programs.back().program.name + "'",
+                 "programs[" + std::to_string(i) + "].name");
     }
+  r.done();
   return s;
+}
+
+}  // namespace
+
+Scene parse_scene(const std::string& text, const std::string& source) {
+  json j;
+  try {
+    j = json::parse(text);
+  } catch (const json::parse_error& e) { throw SceneError(source + ": not JSON: " + e.what()); }
+  try {
+    return read_scene(j, source);
+  } catch (const JsonReadError& e) { throw SceneError(e.what()); }
+}
+
+const ProgramSpec* Scene::program(const std::string& name) const {
+  for (const ProgramSpec& p : programs)
+    if (p.program.name == name) return &p;
+  return nullptr;
+}
+
+std::vector<Program> Scene::repertoire() const {
+  std::vector<Program> out;
+  for (const ProgramSpec& p : programs) out.push_back(p.program);
+  return out;
 }
 
 Scene load_scene(const std::filesystem::path& file) {

@@ -151,6 +151,16 @@ struct MotionCue {
   std::vector<Component> mixture;
 };
 
+// One of the robot's programs as the scene binds it: the program, the registered skill kind that
+// runs it (sim/skill_registry.hpp) and that kind's arguments.
+struct ProgramSpec {
+  Program program;
+  std::string skill;
+  std::string feature;  // a hue class of the scene's perception, for skills on a colour feature
+  int tag = -1;         // a tag id, for skills on a tag
+  Eigen::Vector3d axis = Eigen::Vector3d::Zero();  // a world axis, for skills that turn the object
+};
+
 struct Scene {
   std::string name;
   std::string description;
@@ -164,11 +174,13 @@ struct Scene {
   std::optional<RobotSpec> robot;
   PerceptionSpec perception;
   std::optional<MotionCue> motion_cues;
-  // The robot's programs, when the scene names them (else a model under data/models does).
-  std::vector<Program> programs;
+  // The robot's programs and the skills that run them: its repertoire.
+  std::vector<ProgramSpec> programs;
 
   const ObjectSpec& object(const std::string& name) const;
-  std::vector<int> tag_ids() const;  // every tag on every object, sorted, unique
+  const ProgramSpec* program(const std::string& name) const;  // nullptr if the scene has no such program
+  std::vector<Program> repertoire() const;                    // the programs without their bindings
+  std::vector<int> tag_ids() const;                           // every tag on every object, sorted, unique
 };
 
 // "SOURCE: FIELD: message", as model files report errors.

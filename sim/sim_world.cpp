@@ -5,78 +5,58 @@
 #include <stdexcept>
 #include <thread>
 
-#include "sim/ubot_skills.hpp"
 #include "sim/visibility.hpp"
 
 namespace aspectlab::sim {
 namespace {
 
 constexpr int kRobotGroup = 1;
-constexpr std::string_view kTrackTag = "TRACK-tag";
 
-// TRACK-<hue>: a visual program on a colour feature.
-std::optional<std::string> tracked_hue(const Scene& scene, const std::string& program) {
-  if (program.rfind("TRACK-", 0) != 0) return std::nullopt;
-  const std::string hue = program.substr(6);
-  for (const auto& h : scene.perception.hues)
-    if (h.name == hue) return hue;
-  return std::nullopt;
-}
-
-bool is_dexter(const Scene& scene) { return scene.robot && scene.robot->name == "dexter"; }
-
-// GRASP-<hue> or REACHGRASP-<hue>: a grasp of a colour feature.
-std::optional<std::string> grasped_hue(const Scene& scene, const std::string& program) {
-  for (const std::string prefix : {"GRASP-", "REACHGRASP-"})
-    if (program.rfind(prefix, 0) == 0) return tracked_hue(scene, "TRACK-" + program.substr(prefix.size()));
-  return std::nullopt;
-}
-
-std::optional<int> tracked_tag(const std::string& program) {
-  if (program.rfind(kTrackTag, 0) != 0) return std::nullopt;
-  try {
-    return std::stoi(program.substr(kTrackTag.size()));
-  } catch (const std::exception&) { return std::nullopt; }
+std::string program_names(const Scene& scene) {
+  std::string names;
+  for (const ProgramSpec& p : scene.programs) names += (names.empty() ? "" : ", ") + p.program.name;
+  return names.empty() ? "none" : names;
 }
 
 }  // namespace
 
 SimWorld::SimWorld(Scene scene, const ObjectModel& model, SimOptions options)
-    : scene_(std::move(scene)),
+    : SimWorld(std::make_shared<const Scene>(std::move(scene)), model, std::move(options)) {}
+
+SimWorld::SimWorld(std::shared_ptr<const Scene> scene, const ObjectModel& model, SimOptions options)
+    : shared_scene_(std::move(scene)),
+      scene_(*shared_scene_),
       model_(model),
       options_(std::move(options)),
       renderer_(scene_, tags_),
       perception_(scene_, tags_) {
   if (!scene_.robot) throw SceneError("scene " + scene_.name + " has no robot to run skills with");
   for (const auto& o : model_.objects) scene_.object(o.name);  // throws naming the missing object
-  const auto& manual = is_dexter(scene_) ? dexter_manual_skills() : ubot_manual_skills();
-  for (const auto& p : model_.programs) {
-    const bool known = p.kind == ProgramKind::Visual
-                           ? tracked_tag(p.name).has_value() || tracked_hue(scene_, p.name).has_value()
-                           : std::find(manual.begin(), manual.end(), p.name) != manual.end() ||
-                                 (is_dexter(scene_) && grasped_hue(scene_, p.name).has_value());
-    if (!known) {
-      std::string names;
-      for (const auto& m : manual) names += (names.empty() ? "" : ", ") + m;
-      if (is_dexter(scene_)) names += ", GRASP-<hue>, REACHGRASP-<hue>";
-      throw SceneError("scene " + scene_.name + " cannot run program '" + p.name +
-                       "' (visual: TRACK-tag<k> or TRACK-<hue>; manual: " + names + ")");
-    }
+  for (const Program& p : model_.programs) {
+    const ProgramSpec* spec = scene_.program(p.name);
+    if (!spec)
+      throw SceneError("scene " + scene_.name + " cannot run program '" + p.name + "' of model " + model_.name +
+                       ": the scene's programs are " + program_names(scene_));
+    if (spec->program.kind != p.kind)
+      throw SceneError("program '" + p.name + "' is " + (p.kind == ProgramKind::Visual ? "visual" : "manual") +
+                       " in model " + model_.name + " but not in scene " + scene_.name);
+    bindings_.push_back({spec, find_skill_kind(spec->skill)});  // the scene reader checked the kind exists
   }
+  if (!options_.skills) options_.skills = std::make_shared<SkillMemory>(scene_.name + "-skills");
   table_parts_ = {table_part(scene_.table)};
 }
 
 SimWorld::~SimWorld() = default;
 
 void SimWorld::build(std::uint64_t seed) {
-  robot_.reset();
-  world_ = std::make_unique<PhysicsWorld>(stream_seed(seed, Stream::Physics), scene_.step_s, scene_.gravity);
-  world_->add_table(scene_.table);
-  robot_ = std::make_unique<Robot>(*world_, *scene_.robot, kRobotGroup);
+  t_.robot.reset();
+  t_.physics = std::make_unique<PhysicsWorld>(stream_seed(seed, Stream::Physics), scene_.step_s, scene_.gravity);
+  t_.physics->add_table(scene_.table);
+  t_.robot = std::make_unique<Robot>(*t_.physics, *scene_.robot, kRobotGroup);
 }
 
 void SimWorld::place(Rng& rng, const Presentation& where) {
-  const ObjectSpec& spec = scene_.object(model_.objects[object_].name);
+  const ObjectSpec& spec = object_spec();
   const auto& regions = scene_.placement.regions;
   // A requested aspect may be shown in any region; otherwise the scene's presentation regions.
   std::vector<std::string> presented_in = where.aspect ? std::vector<std::string>{} : scene_.placement.presented_in;
@@ -98,42 +78,42 @@ void SimWorld::place(Rng& rng, const Presentation& where) {
   const double x = ux(rng), y = uy(rng);
   const Eigen::AlignedBox3d b = world_bounds(spec.parts, pose);
   pose.translation() = Eigen::Vector3d(x, y, 0) - Eigen::Vector3d(b.center().x(), b.center().y(), b.min().z() - 0.002);
-  body_ = world_->add_body(spec.parts, pose);
+  t_.body = t_.physics->add_body(spec.parts, pose);
 }
 
 void SimWorld::reset(const Presentation& p, std::uint64_t seed) {
   Rng rng = make_rng(seed, Stream::World);
-  object_ = p.object ? *p.object : std::uniform_int_distribution<std::size_t>(0, model_.objects.size() - 1)(rng);
-  if (object_ >= model_.objects.size()) throw std::out_of_range("no object " + std::to_string(object_));
+  t_.object = p.object ? *p.object : std::uniform_int_distribution<std::size_t>(0, model_.objects.size() - 1)(rng);
+  if (t_.object >= model_.objects.size()) throw std::out_of_range("no object " + std::to_string(t_.object));
   // A requested aspect: draw placements until one shows it.
   for (int attempt = 0;; ++attempt) {
     build(seed + std::uint64_t(attempt));
     place(rng, p);
-    const ObjectSpec& spec = scene_.object(model_.objects[object_].name);
-    Rig rig{scene_, *world_, *robot_, body_, spec, {}};
+    const ObjectSpec& spec = object_spec();
+    Rig rig{scene_, *t_.physics, *t_.robot, t_.body, spec, {}};
     settle(rig, 1.0);
     if (!p.aspect || true_aspect() == model_.aspects.at(*p.aspect).name) break;
     if (attempt > 2000)
       throw std::runtime_error("no placement in scene " + scene_.name + " shows aspect " +
                                model_.aspects[*p.aspect].name);
   }
-  frame_counter_ = stream_seed(seed, Stream::ObservedFrames);
-  stream_counter_ = stream_seed(seed, Stream::WatchedFrames);
-  program_rng_ = make_rng(seed, Stream::Programs);
-  dexter_ = {};
+  t_.frame_counter = stream_seed(seed, Stream::ObservedFrames);
+  t_.stream_counter = stream_seed(seed, Stream::WatchedFrames);
+  t_.program_rng = make_rng(seed, Stream::Programs);
+  t_.robot_state = {};
   renderer_.camera().set_pan_tilt(0, 0);
-  next_frame_s_ = world_->time();
-  sim_start_s_ = world_->time();
-  wall_start_ = std::chrono::steady_clock::now();
-  skill_ = {};
-  percept_ = {};
+  t_.next_frame_s = t_.physics->time();
+  t_.sim_start_s = t_.physics->time();
+  t_.wall_start = std::chrono::steady_clock::now();
+  t_.skill = {};
+  t_.percept = {};
 }
 
 std::vector<Drawable> SimWorld::drawables() const {
-  const ObjectSpec& spec = scene_.object(model_.objects[object_].name);
+  const ObjectSpec& spec = object_spec();
   std::vector<Drawable> d{{&table_parts_, Eigen::Isometry3d::Identity(), nullptr},
-                          {&spec.parts, world_->pose(body_), &spec.tags}};
-  for (const auto& r : robot_->drawables()) d.push_back(r);
+                          {&spec.parts, t_.physics->pose(t_.body), &spec.tags}};
+  for (const auto& r : t_.robot->drawables()) d.push_back(r);
   return d;
 }
 
@@ -144,19 +124,19 @@ struct SkillInterrupted {};
 
 Percept SimWorld::look() {
   if (in_skill_ && options_.stop.should_stop()) throw SkillInterrupted{};
-  return perception_.perceive(renderer_.render(drawables(), ++frame_counter_));
+  return perception_.perceive(renderer_.render(drawables(), ++t_.frame_counter));
 }
 
 SimFrame SimWorld::frame(cv::Mat image) {
   SimFrame f;
-  f.time_s = world_->time() - sim_start_s_;
+  f.time_s = t_.physics->time() - t_.sim_start_s;
   f.image = std::move(image);
   f.percept = perception_.perceive(f.image);
   Perception::draw(f.image, f.percept);
-  const ObjectSpec& spec = scene_.object(model_.objects[object_].name);
-  f.bodies.push_back({spec.name, world_->pose(body_), &spec.parts});
+  const ObjectSpec& spec = object_spec();
+  f.bodies.push_back({spec.name, t_.physics->pose(t_.body), &spec.parts});
   f.bodies.push_back({"table", Eigen::Isometry3d::Identity(), &table_parts_});
-  const auto links = robot_->drawables();
+  const auto links = t_.robot->drawables();
   for (std::size_t i = 0; i < links.size(); ++i)
     f.bodies.push_back({scene_.robot->name + ":link" + std::to_string(i), links[i].pose, links[i].parts});
   return f;
@@ -164,18 +144,18 @@ SimFrame SimWorld::frame(cv::Mat image) {
 
 // Frames shown while a skill runs draw their noise from a stream of their own, so watching a
 // trial never changes what its observations see.
-void SimWorld::stream_frame() { options_.on_frame(frame(renderer_.render(drawables(), ++stream_counter_))); }
+void SimWorld::stream_frame() { options_.on_frame(frame(renderer_.render(drawables(), ++t_.stream_counter))); }
 
 void SimWorld::tick() {
   if (in_skill_ && options_.stop.should_stop()) throw SkillInterrupted{};
-  if (options_.on_frame && world_->time() >= next_frame_s_) {
+  if (options_.on_frame && t_.physics->time() >= t_.next_frame_s) {
     stream_frame();
-    next_frame_s_ += 1.0 / (options_.frame_rate > 0 ? options_.frame_rate : scene_.camera.frame_rate);
+    t_.next_frame_s += 1.0 / (options_.frame_rate > 0 ? options_.frame_rate : scene_.camera.frame_rate);
   }
   if (options_.real_time_factor > 0) {
     const auto due =
-        wall_start_ + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                          std::chrono::duration<double>((world_->time() - sim_start_s_) / options_.real_time_factor));
+        t_.wall_start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(
+                            (t_.physics->time() - t_.sim_start_s) / options_.real_time_factor));
     // In slices, so a stop is heard within 20 ms however slow the pacing asked for.
     while (!options_.stop.should_stop() && std::chrono::steady_clock::now() < due)
       std::this_thread::sleep_until(std::min(due, std::chrono::steady_clock::now() + std::chrono::milliseconds(20)));
@@ -210,22 +190,16 @@ std::optional<std::array<double, 2>> SimWorld::measure_position(const Percept& s
 
 Observation SimWorld::observe() {
   if (options_.on_frame) {  // one rendering serves the observation and the frame shown
-    SimFrame f = frame(renderer_.render(drawables(), ++frame_counter_));
-    percept_ = f.percept;
+    SimFrame f = frame(renderer_.render(drawables(), ++t_.frame_counter));
+    t_.percept = f.percept;
     options_.on_frame(f);
   } else {
-    percept_ = look();
+    t_.percept = look();
   }
   Observation z;
-  z.object_xy = measure_position(percept_);
-  for (std::size_t j = 0; j < model_.programs.size(); ++j) {
-    const Program& p = model_.programs[j];
-    if (p.kind != ProgramKind::Visual) continue;
-    if (const auto tag = tracked_tag(p.name))
-      z.readings.push_back({j, percept_.sees_tag(*tag) ? Gamma::Plus : Gamma::Minus});
-    else if (const auto hue = tracked_hue(scene_, p.name))
-      z.readings.push_back({j, percept_.largest_blob(*hue) ? Gamma::Plus : Gamma::Minus});
-  }
+  z.object_xy = measure_position(t_.percept);
+  for (std::size_t j = 0; j < bindings_.size(); ++j)
+    if (bindings_[j].skill->read) z.readings.push_back({j, bindings_[j].skill->read(*bindings_[j].spec, t_.percept)});
   return z;
 }
 
@@ -241,59 +215,54 @@ Observation SimWorld::execute(std::size_t action) {
     const InSkill running(in_skill_);
     return run_program(action);
   } catch (const SkillInterrupted&) {
-    skill_ = {};
-    skill_.name = model_.programs.at(action).name;
-    skill_.state = control::ControllerState::Unknown;
-    skill_.trajectory = "X";
-    skill_.reason = "interrupted: the run was stopped";
+    t_.skill = {};
+    t_.skill.name = model_.programs.at(action).name;
+    t_.skill.state = control::ControllerState::Unknown;
+    t_.skill.trajectory = "X";
+    t_.skill.reason = "interrupted: the run was stopped";
     return {};
   }
 }
 
 Observation SimWorld::run_program(std::size_t action) {
-  const Program& program = model_.programs.at(action);
-  if (program.kind == ProgramKind::Visual && tracked_hue(scene_, program.name)) {
-    skill_ = run_track_hue(
-        *tracked_hue(scene_, program.name), renderer_.camera(), dexter_, [this] { return look(); },
-        [this] {
-          if (options_.on_frame) stream_frame();
-        });
+  const Binding& b = bindings_.at(action);
+  const std::string& name = model_.programs[action].name;
+  if (!b.skill->run) {
+    // A fixed camera's program: it only looks, and ends in the state its reading shows.
     Observation z = observe();
+    const bool seen = b.skill->read(*b.spec, t_.percept) == Gamma::Plus;
+    t_.skill = {};
+    t_.skill.name = name;
+    t_.skill.state = seen ? control::ControllerState::Converged : control::ControllerState::NoReference;
+    t_.skill.trajectory = std::string(1, control::to_char(t_.skill.state));
+    t_.skill.reason = seen ? "in view" : "not in view";
     return z;
   }
-  if (program.kind == ProgramKind::Visual) {
-    // A fixed camera: TRACK converges at once when the tag is in view, else its reference is missing.
-    Observation z = observe();
-    const int tag = *tracked_tag(program.name);
-    skill_ = {};
-    skill_.name = program.name;
-    skill_.state = percept_.sees_tag(tag) ? control::ControllerState::Converged : control::ControllerState::NoReference;
-    skill_.trajectory = std::string(1, control::to_char(skill_.state));
-    skill_.reason = percept_.sees_tag(tag) ? "tag detected" : "tag not detected";
-    return z;
-  }
-  const ObjectSpec& spec = scene_.object(model_.objects[object_].name);
-  Rig rig{scene_, *world_, *robot_, body_, spec, [this] { tick(); }};
-  if (is_dexter(scene_) && program.name.rfind("REACHGRASP-", 0) == 0) {
-    const std::string hue = *grasped_hue(scene_, program.name);
-    auto it = reach_grasp_.try_emplace(hue, scene_.camera).first;
-    skill_ = run_reach_grasp(
-        hue, rig, dexter_, renderer_.camera(), [this] { return look(); }, it->second, program_rng_);
-  } else {
-    skill_ = is_dexter(scene_) ? run_dexter_skill(program.name, rig, dexter_) : run_ubot_skill(program.name, rig);
-  }
+  Rig rig{scene_, *t_.physics, *t_.robot, t_.body, object_spec(), [this] { tick(); }};
+  SkillContext context{rig,
+                       t_.robot_state,
+                       renderer_.camera(),
+                       [this] { return look(); },
+                       [this] {
+                         if (options_.on_frame) stream_frame();
+                       },
+                       t_.program_rng,
+                       *options_.skills};
+  t_.skill = b.skill->run(*b.spec, context);
+  t_.skill.name = name;
   Observation z = observe();
-  z.readings.push_back({action, skill_.gamma()});
+  // A visual program's reading is in the observation already; a manual one's is how it ended.
+  if (b.spec->program.kind == ProgramKind::Manual) z.readings.push_back({action, t_.skill.gamma()});
   return z;
 }
 
-Eigen::Isometry3d SimWorld::object_pose() const { return world_->pose(body_); }
+Eigen::Isometry3d SimWorld::object_pose() const { return t_.physics->pose(t_.body); }
 
-double SimWorld::time_s() const { return world_->time() - sim_start_s_; }
+double SimWorld::time_s() const { return t_.physics->time() - t_.sim_start_s; }
 
 std::string SimWorld::region() const {
-  const ObjectSpec& spec = scene_.object(model_.objects[object_].name);
-  const Eigen::Vector3d c = world_bounds(spec.parts, world_->pose(body_)).center();
+  const ObjectSpec& spec = object_spec();
+  const Eigen::Vector3d c = world_bounds(spec.parts, t_.physics->pose(t_.body)).center();
   for (const auto& [name, r] : scene_.placement.regions)
     if (r.contains(c.x(), c.y())) return name;
   // Between regions: the nearest one by its centre's distance.
@@ -310,9 +279,9 @@ std::string SimWorld::region() const {
 }
 
 std::string SimWorld::true_aspect() const {
-  const ObjectSpec& spec = scene_.object(model_.objects[object_].name);
+  const ObjectSpec& spec = object_spec();
   std::vector<int> seen;
-  for (const auto& v : tag_visibility(renderer_.camera(), spec, world_->pose(body_)))
+  for (const auto& v : tag_visibility(renderer_.camera(), spec, t_.physics->pose(t_.body)))
     if (v.seen) seen.push_back(v.id);
   std::sort(seen.begin(), seen.end());
   seen.erase(std::unique(seen.begin(), seen.end()), seen.end());
@@ -322,26 +291,9 @@ std::string SimWorld::true_aspect() const {
 }
 
 std::optional<Gamma> SimWorld::true_state(std::size_t program) const {
-  if (const auto hue = tracked_hue(scene_, model_.programs.at(program).name)) {
-    // Some part of that hue faces the camera inside the image.
-    const ObjectSpec& spec = scene_.object(model_.objects[object_].name);
-    const Eigen::Isometry3d pose = world_->pose(body_);
-    for (const Part& p : spec.parts) {
-      if (hue_of(scene_.perception, p.colour) != *hue) continue;
-      const Eigen::Vector3d c = renderer_.camera().camera_from_world() * (pose * p.offset.translation());
-      if (c.z() <= 0.05) continue;
-      const Eigen::Vector2d px = renderer_.camera().project(c);
-      if (px.x() >= 0 && px.y() >= 0 && px.x() < scene_.camera.width && px.y() < scene_.camera.height)
-        return Gamma::Plus;
-    }
-    return Gamma::Minus;
-  }
-  const auto tag = tracked_tag(model_.programs.at(program).name);
-  if (!tag) return std::nullopt;
-  const ObjectSpec& spec = scene_.object(model_.objects[object_].name);
-  for (const auto& v : tag_visibility(renderer_.camera(), spec, world_->pose(body_)))
-    if (v.id == *tag && v.seen) return Gamma::Plus;
-  return Gamma::Minus;
+  const Binding& b = bindings_.at(program);
+  if (!b.skill->truth) return std::nullopt;
+  return b.skill->truth(*b.spec, SkillTruth{scene_, renderer_.camera(), object_spec(), t_.physics->pose(t_.body)});
 }
 
 }  // namespace aspectlab::sim

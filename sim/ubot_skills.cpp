@@ -257,28 +257,42 @@ SkillResult run_rotate(Rig& rig, const std::string& name, const Eigen::Vector3d&
   return out;
 }
 
-}  // namespace
-
-const std::vector<std::string>& ubot_manual_skills() {
-  static const std::vector<std::string> names{"PULL", "GRASP", "ROTATE-X", "ROTATE-Z"};
-  return names;
-}
-
-SkillResult run_ubot_skill(const std::string& name, Rig& rig) {
+// A skill's run with its duration measured in simulated time.
+SkillResult timed(Rig& rig, const std::function<SkillResult()>& run) {
   const double start = rig.world.time();
-  SkillResult r;
-  if (name == "PULL")
-    r = run_pull(rig);
-  else if (name == "GRASP")
-    r = run_grasp(rig);
-  else if (name == "ROTATE-X")
-    r = run_rotate(rig, name, Eigen::Vector3d::UnitX());
-  else if (name == "ROTATE-Z")
-    r = run_rotate(rig, name, Eigen::Vector3d::UnitZ());
-  else
-    throw std::invalid_argument("no uBot skill '" + name + "'; known: PULL, GRASP, ROTATE-X, ROTATE-Z");
+  SkillResult r = run();
   r.duration_s = rig.world.time() - start;
   return r;
+}
+
+}  // namespace
+
+std::vector<SkillKind> ubot_skill_kinds() {
+  std::vector<SkillKind> k;
+  k.push_back({"press-and-draw",
+               "press on the box's top with both hands and draw it toward the robot by friction",
+               ProgramKind::Manual,
+               {},
+               [](const ProgramSpec&, SkillContext& c) { return timed(c.rig, [&] { return run_pull(c.rig); }); },
+               {},
+               {}});
+  k.push_back({"squeeze-two-handed",
+               "reach to both sides of the box and squeeze until both hands feel a load",
+               ProgramKind::Manual,
+               {},
+               [](const ProgramSpec&, SkillContext& c) { return timed(c.rig, [&] { return run_grasp(c.rig); }); },
+               {},
+               {}});
+  k.push_back({"rotate-two-handed",
+               "grasp the box and turn it 90 degrees counterclockwise about a world axis",
+               ProgramKind::Manual,
+               {SkillArgument::Axis},
+               [](const ProgramSpec& p, SkillContext& c) {
+                 return timed(c.rig, [&] { return run_rotate(c.rig, p.program.name, p.axis); });
+               },
+               {},
+               {}});
+  return k;
 }
 
 }  // namespace aspectlab::sim

@@ -34,6 +34,7 @@ endfunction()
 set(ASPECTLAB_TEST_LIBS aspectlab::core)
 aspectlab_test(core_tests
   core/model/model_json_test.cpp
+  core/util/json_reader_test.cpp
   core/model/atg_test.cpp
   core/model/aspect_learning_test.cpp
   core/control/controller_test.cpp

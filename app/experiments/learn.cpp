@@ -28,12 +28,13 @@ using nlohmann::json;
 json run(const json& p, const ExperimentContext& ctx) {
   const std::uint64_t seed = p["seed"];
   const int episodes = p["episodes"];
-  const sim::Scene scene = sim::load_scene(scene_file(ctx.data_dir, p["scene"]));
+  const auto shared = shared_scene(ctx.data_dir, p["scene"]);
+  const sim::Scene& scene = *shared;
   // The programs the robot has and the objects it is shown: names only, nothing of any model.
   const ObjectModel skeleton = scene_repertoire(scene);
   sim::SimOptions sim_options;
   sim_options.stop = ctx.stop;
-  sim::SimWorld world(scene, skeleton, sim_options);
+  sim::SimWorld world(shared, skeleton, sim_options);
   std::vector<std::size_t> manual;
   for (std::size_t j = 0; j < skeleton.programs.size(); ++j)
     if (skeleton.programs[j].kind == ProgramKind::Manual) manual.push_back(j);

@@ -23,7 +23,7 @@ json run(const json& p, const ExperimentContext& ctx) {
   AtgPlanner planner(*model, *lift);
   sim::SimOptions sim_options;
   sim_options.stop = ctx.stop;
-  sim::SimWorld world(sim::load_scene(scene_file(ctx.data_dir, p["scene"])), *model, sim_options);
+  sim::SimWorld world(shared_scene(ctx.data_dir, p["scene"]), *model, sim_options);
   auto filter = make_filter(p["filter"], *model);
   const auto model_id = resolved.id;
   std::optional<std::int64_t> experiment_id;

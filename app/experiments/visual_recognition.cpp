@@ -26,7 +26,7 @@ json run(const json& p, const ExperimentContext& ctx) {
   auto filter = make_filter(p["filter"], model);
   sim::SimOptions sim_options;
   sim_options.stop = ctx.stop;
-  sim::SimWorld world(sim::load_scene(scene_file(ctx.data_dir, p["scene"])), model, sim_options);
+  sim::SimWorld world(shared_scene(ctx.data_dir, p["scene"]), model, sim_options);
 
   std::vector<bool> visual(model.num_actions());
   for (std::size_t a = 0; a < model.num_actions(); ++a) visual[a] = model.programs[a].kind == ProgramKind::Visual;

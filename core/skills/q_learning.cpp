@@ -40,4 +40,17 @@ void QLearner::update(std::size_t s, std::size_t a, double r, std::size_t next, 
   ++visits_[s];
 }
 
+nlohmann::json QLearner::state_json() const { return {{"q", q_}, {"visits", visits_}}; }
+
+void QLearner::restore(const nlohmann::json& state) {
+  auto q = state.at("q").get<std::vector<double>>();
+  auto visits = state.at("visits").get<std::vector<int>>();
+  if (q.size() != q_.size() || visits.size() != visits_.size())
+    throw std::invalid_argument("a Q table of " + std::to_string(q.size()) + " values for " +
+                                std::to_string(visits.size()) + " states does not fit " + std::to_string(states_) +
+                                " states x " + std::to_string(actions_) + " actions");
+  q_ = std::move(q);
+  visits_ = std::move(visits);
+}
+
 }  // namespace aspectlab::skills

@@ -4,6 +4,8 @@
 #include <cstddef>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "core/util/rng.hpp"
 
 namespace aspectlab::skills {
@@ -18,6 +20,9 @@ class QLearner {
   double q(std::size_t state, std::size_t action) const { return q_[state * actions_ + action]; }
   bool visited(std::size_t state) const { return visits_[state] > 0; }
   int visits(std::size_t state) const { return visits_[state]; }  // updates made from it
+  // What it learned, to keep: {"q": [Q row-major by state], "visits": [...]}; restore checks sizes.
+  nlohmann::json state_json() const;
+  void restore(const nlohmann::json& state);
 
  private:
   std::size_t states_, actions_;

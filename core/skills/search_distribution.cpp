@@ -55,4 +55,20 @@ nlohmann::json SearchDistribution::to_json() const {
           {"presentations", added_}, {"counts", rows}};
 }
 
+void SearchDistribution::restore(const nlohmann::json& j) {
+  const auto bins = j.at("bins").get<std::array<int, 2>>();
+  const auto rows = j.at("counts").get<std::vector<std::vector<double>>>();
+  if (bins[0] != u_bins_ || bins[1] != v_bins_ || int(rows.size()) != v_bins_)
+    throw std::invalid_argument("a search distribution of " + std::to_string(bins[0]) + "x" + std::to_string(bins[1]) +
+                                " bins does not fit " + std::to_string(u_bins_) + "x" + std::to_string(v_bins_));
+  std::vector<double> counts;
+  for (const auto& row : rows) {
+    if (int(row.size()) != u_bins_)
+      throw std::invalid_argument("a row of the search distribution has the wrong length");
+    counts.insert(counts.end(), row.begin(), row.end());
+  }
+  counts_ = std::move(counts);
+  added_ = j.at("presentations").get<int>();
+}
+
 }  // namespace aspectlab::skills

@@ -26,7 +26,8 @@ class SearchDistribution {
   double prior_share() const { return double(counts_.size()) / (double(counts_.size()) + added_); }
   double bin_width_u() const { return (u_[1] - u_[0]) / u_bins_; }
   double bin_width_v() const { return (v_[1] - v_[0]) / v_bins_; }
-  nlohmann::json to_json() const;  // ranges, bins and the counts, row by row (v major)
+  nlohmann::json to_json() const;         // ranges, bins and the counts, row by row (v major)
+  void restore(const nlohmann::json& j);  // counts and presentations of to_json(), for the same bins
 
  private:
   std::array<double, 2> centre_of(int i, int j) const;

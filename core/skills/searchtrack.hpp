@@ -66,6 +66,12 @@ class SearchTrackSchema {
   nlohmann::json policy_json() const;  // the greedy action of every state the schema has visited
   // Every state, visited or not: {"state", "visits", "greedy" (null if never visited), "q": {action: Q}}.
   nlohmann::json policy_table() const;
+  // What it learned, to keep and restore: {"q": QLearner state, "distribution": M}.
+  nlohmann::json state_json() const { return {{"q", q_.state_json()}, {"distribution", m_.to_json()}}; }
+  void restore(const nlohmann::json& state) {
+    q_.restore(state.at("q"));
+    m_.restore(state.at("distribution"));
+  }
   const SearchDistribution& distribution() const { return m_; }
   SearchDistribution& distribution() { return m_; }
 

@@ -10,6 +10,7 @@
 
 #include "core/model/model_json.hpp"
 #include "sim/sim_world.hpp"
+#include "sim/skill_memory.hpp"
 
 namespace aspectlab::sim {
 namespace {
@@ -88,7 +89,7 @@ TEST(DexterSkills, TrackCentresTheHuesBlobWithThePanTiltHead) {
 TEST(DexterSkills, TheCrimperIsHeldByItsHandlesTheToysPegMostlyNot) {
   const Scene s = load_scene(kData + "/scenes/four-objects.json");
   ObjectModel m;
-  m.programs = s.programs;
+  m.programs = s.repertoire();
   for (const auto& o : s.objects) m.objects.push_back({o.name, {}, {}});
   SimWorld world(s, m);
   const std::size_t grasp = *m.find_program("GRASP-red");
@@ -107,12 +108,29 @@ TEST(DexterSkills, TheCrimperIsHeldByItsHandlesTheToysPegMostlyNot) {
 
 // REACHGRASP as one skill: a visual schema finds and centres the red handle, a force schema
 // closes on it around where the head looks. Its schemas learn across trials in one world.
+// The mallet scene with REACHGRASP-red bound to the reach-grasp skill, and a model that runs it.
+struct ReachGraspMallet {
+  Scene scene = [] {
+    Scene s = load_scene(kData + "/scenes/mallet.json");
+    ProgramSpec reach_grasp;
+    reach_grasp.program = {"REACHGRASP-red", ProgramKind::Manual};
+    reach_grasp.skill = "reach-grasp";
+    reach_grasp.feature = "red";
+    s.programs.push_back(reach_grasp);
+    return s;
+  }();
+  ObjectModel model = [] {
+    ObjectModel rg;
+    rg.programs = {
+        {"TRACK-red", ProgramKind::Visual}, {"REACHGRASP-red", ProgramKind::Manual}, {"LIFT", ProgramKind::Manual}};
+    rg.objects = {{"mallet", {}, {}}};
+    return rg;
+  }();
+};
+
 TEST(DexterSkills, ReachGraspIsOneSkillWhoseSchemasLearnToHoldTheHandle) {
-  Mallet m;
-  ObjectModel rg;
-  rg.programs = {
-      {"TRACK-red", ProgramKind::Visual}, {"REACHGRASP-red", ProgramKind::Manual}, {"LIFT", ProgramKind::Manual}};
-  rg.objects = {{"mallet", {}, {}}};
+  ReachGraspMallet m;
+  const ObjectModel& rg = m.model;
   SimWorld world(m.scene, rg);
   int held = 0, lifted = 0;
   const int trials = 16;
@@ -153,6 +171,50 @@ TEST(DexterSkills, TheFourObjectsShowTheirHueFeatures) {
     std::set<std::string> seen;
     for (const auto& blob : perception.perceive(renderer.render({{&o.parts, T, nullptr}})).blobs) seen.insert(blob.hue);
     EXPECT_EQ(seen, expected.at(o.name)) << o.name;
+  }
+}
+
+// What REACHGRASP learns lives in a SkillMemory its owner holds: worlds that share it learn
+// together, and a memory saved and restored carries on exactly where the original would.
+TEST(DexterSkills, WhatReachGraspLearnedIsKeptOutsideTheWorldAndRestores) {
+  ReachGraspMallet m;
+  auto memory = std::make_shared<SkillMemory>("mallet-skills");
+  SimOptions shared;
+  shared.skills = memory;
+  SimWorld first(m.scene, m.model, shared);
+  for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+    first.reset(Presentation{.region = "in-reach", .orientation = 0}, seed);
+    first.execute(1);
+  }
+  ASSERT_EQ(memory->size(), 1u);
+  const int learned = memory->reach_grasp("red", m.scene.camera).force.distribution().presentations();
+  EXPECT_GT(learned, 0);
+
+  SimWorld second(m.scene, m.model, shared);  // the same memory: what the first learned is there
+  EXPECT_EQ(&second.skills(), memory.get());
+
+  // Saved now and restored into a third world, the next trial goes as it does in the first.
+  const nlohmann::json saved = memory->to_json();
+  EXPECT_EQ(saved["name"], "mallet-skills");
+  SimOptions restored;
+  restored.skills = std::make_shared<SkillMemory>(SkillMemory::from_json(saved, m.scene.camera));
+  EXPECT_EQ(restored.skills->to_json(), saved);
+  SimWorld third(m.scene, m.model, restored);
+  for (SimWorld* w : {&first, &third}) {
+    w->reset(Presentation{.region = "in-reach", .orientation = 0}, 4);
+    w->execute(1);
+  }
+  EXPECT_EQ(first.last_skill().trajectory, third.last_skill().trajectory);
+  EXPECT_EQ(memory->to_json(), restored.skills->to_json());
+
+  // A memory that does not fit is refused, naming where.
+  nlohmann::json bad = saved;
+  bad["reach_grasp"]["red"]["force"]["q"]["q"] = {1, 2, 3};
+  try {
+    SkillMemory::from_json(bad, m.scene.camera);
+    FAIL() << "accepted a Q table of 3 values";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("reach_grasp.red.force: ", 0), 0u) << e.what();
   }
 }
 
