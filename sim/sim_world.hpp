@@ -96,7 +96,7 @@ class SimWorld final : public World {
     RobotState robot_state;
     Percept percept;
     SkillResult skill;
-    Rng program_rng{1};
+    Rng program_rng = make_rng(0, Stream::Programs);  // reset() seeds it from the trial
     std::uint64_t frame_counter = 0, stream_counter = 0;
     double next_frame_s = 0, sim_start_s = 0;
     std::chrono::steady_clock::time_point wall_start;
