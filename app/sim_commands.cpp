@@ -3,13 +3,17 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <functional>
 #include <iostream>
 #include <numbers>
 
 #include <nlohmann/json.hpp>
 
 #include "app/worlds.hpp"
+#include "core/belief/no_belief.hpp"
 #include "core/model/model_json.hpp"
+#include "core/plan/scripted_planner.hpp"
+#include "core/task/episode.hpp"
 #include "sim/image_codec.hpp"
 #include "sim/sim_world.hpp"
 
@@ -60,10 +64,14 @@ int run_sim(const SimRunOptions& o) {
   }
   sim::SimWorld world(scene, model, options);
   const auto wall = std::chrono::steady_clock::now();
-  world.reset(presentation, o.seed);
 
   json steps = json::array();
-  const auto record = [&](const Observation& z, std::optional<std::size_t> action) {
+  // Each step of the one loop, reported with what the world showed.
+  struct Report final : EventSink {
+    std::function<void(const Observation&, std::optional<std::size_t>)> record;
+    void on_step(const Step& s) override { record(s.observation, s.action); }
+  } report;
+  report.record = [&](const Observation& z, std::optional<std::size_t> action) {
     json tags = json::array();
     for (const auto& t : world.last_percept().tags) tags.push_back(t.detection.id);
     json gamma = json::object();
@@ -92,8 +100,11 @@ int run_sim(const SimRunOptions& o) {
     }
     std::fprintf(stderr, "sim run: step %zu/%zu\n", steps.size() - 1, actions.size());
   };
-  record(world.observe(), std::nullopt);
-  for (const std::size_t a : actions) record(world.execute(a), a);
+  ScriptedPlanner script(model.num_actions(), actions);
+  NoBelief no_belief(model.objects.size());
+  EpisodeConfig config;
+  config.max_actions = int(actions.size());
+  run_episode(world, no_belief, script, report, presentation, o.seed, config);
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall).count();
   if (o.json)
     std::cout << json{{"scene", scene.name},
