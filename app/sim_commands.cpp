@@ -14,6 +14,7 @@
 #include "core/model/model_json.hpp"
 #include "core/plan/scripted_planner.hpp"
 #include "core/task/episode.hpp"
+#include "db/store.hpp"
 #include "sim/image_codec.hpp"
 #include "sim/sim_world.hpp"
 
@@ -62,6 +63,14 @@ int run_sim(const SimRunOptions& o) {
       sim::write_png(std::filesystem::path(*o.out) / name, f.image);
     };
   }
+  std::optional<db::Store> store;
+  if (o.skills) {
+    if (!o.db) throw std::invalid_argument("--skills needs --db: the store that keeps what the skills learned");
+    store.emplace(*o.db);
+    const auto saved = store->latest_skill_memory(*o.skills);
+    options.skills = std::make_shared<sim::SkillMemory>(saved ? sim::SkillMemory::from_json(*saved, scene.camera)
+                                                              : sim::SkillMemory(*o.skills));
+  }
   sim::SimWorld world(scene, model, options);
   const auto wall = std::chrono::steady_clock::now();
 
@@ -106,6 +115,7 @@ int run_sim(const SimRunOptions& o) {
   config.max_actions = int(actions.size());
   run_episode(world, no_belief, script, report, presentation, o.seed, config);
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall).count();
+  if (store) store->put_skill_memory(*o.skills, options.skills->to_json());
   if (o.json)
     std::cout << json{{"scene", scene.name},
                       {"object", model.objects[world.true_object()].name},

@@ -72,6 +72,16 @@ CREATE TABLE policies (
   UNIQUE (model_id, task, solver)
 );
 )sql",
+      // 2 -> 3: what skills learned across trials (sim/skill_memory.hpp), one row per saved version.
+      R"sql(
+CREATE TABLE skill_memories (
+  id          INTEGER PRIMARY KEY,
+  name        TEXT NOT NULL,
+  body        TEXT NOT NULL CHECK (json_valid(body)),
+  created_at  TEXT NOT NULL
+);
+CREATE INDEX skill_memories_by_name ON skill_memories (name, id);
+)sql",
   };
   return m;
 }

@@ -208,7 +208,8 @@ std::optional<ModelRecord> Store::model(std::int64_t id) {
   return ModelRecord{q.int64(0), q.text(1), int(q.int64(2)), q.text(3), q.text(4), json::parse(q.text(5))};
 }
 
-std::optional<Store::PolicyRecord> Store::policy(std::int64_t model_id, const std::string& task, const std::string& solver) {
+std::optional<Store::PolicyRecord> Store::policy(std::int64_t model_id, const std::string& task,
+                                                 const std::string& solver) {
   std::lock_guard lock(mutex_);
   Statement q(c_, "SELECT id, lower, upper, body FROM policies WHERE model_id = ? AND task = ? AND solver = ?");
   q.bind(1, model_id).bind(2, task).bind(3, solver);
@@ -230,6 +231,32 @@ void Store::put_policy(std::int64_t model_id, const std::string& task, const std
       .bind(6, body.dump())
       .bind(7, utc_now_iso8601())
       .run();
+}
+
+std::int64_t Store::put_skill_memory(const std::string& name, const json& body) {
+  std::lock_guard lock(mutex_);
+  Statement(c_, "INSERT INTO skill_memories (name, body, created_at) VALUES (?, ?, ?)")
+      .bind(1, name)
+      .bind(2, body.dump())
+      .bind(3, utc_now_iso8601())
+      .run();
+  return c_.last_insert_id();
+}
+
+std::optional<json> Store::latest_skill_memory(const std::string& name) {
+  std::lock_guard lock(mutex_);
+  Statement q(c_, "SELECT body FROM skill_memories WHERE name = ? ORDER BY id DESC LIMIT 1");
+  q.bind(1, name);
+  if (!q.step()) return std::nullopt;
+  return json::parse(q.text(0));
+}
+
+int Store::skill_memory_versions(const std::string& name) {
+  std::lock_guard lock(mutex_);
+  Statement q(c_, "SELECT COUNT(*) FROM skill_memories WHERE name = ?");
+  q.bind(1, name);
+  q.step();
+  return int(q.int64(0));
 }
 
 std::int64_t Store::begin_experiment(const std::string& name, const json& parameters) {

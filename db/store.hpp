@@ -102,6 +102,11 @@ class Store {
   void put_policy(std::int64_t model_id, const std::string& task, const std::string& solver, double lower, double upper,
                   const nlohmann::json& body);
 
+  // What skills learned (a SkillMemory's JSON): every save is a new version; the latest is read.
+  std::int64_t put_skill_memory(const std::string& name, const nlohmann::json& body);
+  std::optional<nlohmann::json> latest_skill_memory(const std::string& name);
+  int skill_memory_versions(const std::string& name);
+
   std::int64_t begin_experiment(const std::string& name, const nlohmann::json& parameters);
   void finish_experiment(std::int64_t id, RunStatus status, const nlohmann::json& summary);
 

@@ -158,6 +158,10 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--model", run_o.model, "model file naming the programs (default: the scene's)");
   run_cmd->add_option("--out", run_o.out, "write every camera frame here as PNG, detections drawn");
   run_cmd->add_option("--data", run_o.data_dir, "data directory")->capture_default_str();
+  run_cmd->add_option("--skills", run_o.skills,
+                      "what skills learned (REACHGRASP's schemas): read the latest version of this name from --db "
+                      "before, store a new one after");
+  run_cmd->add_option("--db", run_o.db, "the SQLite store that keeps --skills");
   run_cmd->add_flag("--json", run_o.json, "print one JSON object");
 
   // `aspectlab learn` is the registered experiment "learn" under its own, shorter name.

@@ -74,6 +74,21 @@ TEST_F(StoreTest, ModelsAreImmutableVersions) {
   EXPECT_FALSE(s.model(999));
 }
 
+// What skills learned is kept by name, every save a version; reopened, the latest is there.
+TEST_F(StoreTest, SkillMemoriesKeepEveryVersionAndReadTheLatest) {
+  {
+    Store s(file_);
+    EXPECT_FALSE(s.latest_skill_memory("mallet-skills"));
+    s.put_skill_memory("mallet-skills", {{"v", 1}});
+    s.put_skill_memory("other", {{"v", 9}});
+    s.put_skill_memory("mallet-skills", {{"v", 2}});
+  }
+  Store s(file_);
+  EXPECT_EQ(s.latest_skill_memory("mallet-skills"), json({{"v", 2}}));
+  EXPECT_EQ(s.skill_memory_versions("mallet-skills"), 2);
+  EXPECT_EQ(s.latest_skill_memory("other"), json({{"v", 9}}));
+}
+
 TEST_F(StoreTest, RecordsATrialWithItsStepsAndResult) {
   Store s(file_);
   const auto id = s.begin_trial(trial());

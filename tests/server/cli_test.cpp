@@ -245,6 +245,44 @@ TEST(Cli, SimRunReportsEveryStepAndWritesAnnotatedFrames) {
   std::filesystem::remove_all(out);
 }
 
+// REACHGRASP's schemas learn across runs of `sim run` through the store: the second run starts
+// from what the first learned (a scene file binds REACHGRASP-red to the reach-grasp skill).
+TEST(Cli, SimRunKeepsWhatTheSkillsLearnedInTheStore) {
+  const auto dir = std::filesystem::temp_directory_path() / ("aspectlab-skills-" + std::to_string(getpid()));
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  json scene = json::parse(std::ifstream(std::string(ASPECTLAB_SOURCE_DIR) + "/data/scenes/mallet.json"));
+  scene["programs"].push_back(
+      {{"name", "REACHGRASP-red"}, {"kind", "manual"}, {"skill", "reach-grasp"}, {"feature", "red"}});
+  std::ofstream(dir / "mallet-rg.json") << scene.dump();
+  const std::string db_file = (dir / "lab.db").string();
+  const auto run_once = [&](int seed) {
+    const CliRun r = run("sim run --scene " + (dir / "mallet-rg.json").string() + " --seed " + std::to_string(seed) +
+                         " --actions REACHGRASP-red --skills mallet-skills --db " + db_file + " --json");
+    EXPECT_EQ(r.status, 0) << r.err;
+  };
+  run_once(1);
+  aspectlab::db::Store store(db_file);
+  const json first = *store.latest_skill_memory("mallet-skills");
+  run_once(2);
+  const json second = *store.latest_skill_memory("mallet-skills");
+  EXPECT_EQ(store.skill_memory_versions("mallet-skills"), 2);
+  // The visual schema's Q-values changed from where the first run left them, not from nothing:
+  // its visit counts only grew.
+  const auto visits = [](const json& m) { return m["reach_grasp"]["red"]["visual"]["q"]["visits"]; };
+  ASSERT_EQ(visits(first).size(), visits(second).size());
+  int more = 0;
+  for (std::size_t i = 0; i < visits(first).size(); ++i) {
+    EXPECT_GE(visits(second)[i].get<int>(), visits(first)[i].get<int>());
+    more += visits(second)[i].get<int>() > visits(first)[i].get<int>();
+  }
+  EXPECT_GT(more, 0);
+  const CliRun no_db = run("sim run --scene mallet --actions LIFT --skills mallet-skills");
+  EXPECT_EQ(no_db.status, 2);
+  EXPECT_NE(no_db.err.find("--skills needs --db"), std::string::npos) << no_db.err;
+  std::filesystem::remove_all(dir);
+}
+
 TEST(Cli, SimRunRefusesAnUnknownSkillWithStatusTwo) {
   const CliRun r = run("sim run --scene two-boxes --actions PULL,JUMP");
   EXPECT_EQ(r.status, 2);
