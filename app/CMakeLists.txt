@@ -5,7 +5,7 @@
 # whoever links the library takes every object of it (WHOLE_ARCHIVE), so none is dropped.
 file(GLOB EXPERIMENT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/experiments/*.cpp)
 add_library(aspectlab_app STATIC
-  catalog.cpp model_source.cpp policy_cache.cpp worlds.cpp experiments.cpp
+  catalog.cpp model_source.cpp policy_cache.cpp worlds.cpp experiments.cpp atg_goal.cpp
   pomdp_commands.cpp model_commands.cpp sim_commands.cpp experiment_registry.cpp report.cpp
   ${EXPERIMENT_SOURCES})
 add_library(aspectlab::app ALIAS aspectlab_app)

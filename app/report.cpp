@@ -255,11 +255,29 @@ const std::vector<Section>& sections() {
          s += plans_chart(o, "figs-5.2-5.3-plans.svg", "Goal POMDP plans", r.findings["sequences"]);
          return s + reproduce(r);
        }},
-      {"figs-3.8-3.11", "Figs. 3.8-3.11: grasp-and-place with the four objects (Sec. 3.3.2)",
-       "10 trials per object, planned on the learned ATGs.",
-       [](const ReportOptions&, json& found) {
-         found = {{"status", "not built"}};
-         return std::string("**Not built yet**: the lab has no place skill or grasp-and-place experiment.\n");
+      {"figs-3.8-3.11", "Figs. 3.8-3.11: grasp-and-place (Sec. 3.3.2)",
+       "Ten trials per object in a variety of poses. In reach: a top grasp, then place on the goal (Figs. 3.8, "
+       "3.10). Out of reach: PULL the object nearer, grasp it again, place it (Figs. 3.9, 3.11). The dissertation "
+       "shows a mallet and an emergency light.",
+       [](const ReportOptions& o, json& found) {
+         const Run r = run_experiment("grasp-and-place", {{"trials", n(o, 10, 2)}}, o);
+         found = r.findings;
+         std::string s =
+             "The mallet scene only: the lab has no emergency light, and its four-objects scene presents the "
+             "objects either in reach or wholly out of the arm's workspace, where no grasp, and so no PULL, can "
+             "start. Model: the learned default `mallet` (PLACE is one of the programs it explored).\n\n"
+             "| presentation | placed | runs | the plan of the first run |\n|---|---:|---:|---|\n";
+         for (const auto& [name, row] : r.findings["by_presentation"].items()) {
+           std::string plan;
+           for (const auto& run : r.findings["runs"])
+             if (run["presentation"] == name) {
+               for (const auto& a : run["plan"]) plan += (plan.empty() ? "" : " → ") + a.get<std::string>();
+               break;
+             }
+           s += format("| %s | %d | %d | %s |\n", name.c_str(), row["placed"].get<int>(), row["runs"].get<int>(),
+                       plan.empty() ? "(none)" : plan.c_str());
+         }
+         return s + reproduce(r);
        }},
   };
   return all;

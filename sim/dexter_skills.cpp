@@ -193,6 +193,45 @@ SkillResult run_lift(Rig& rig, RobotState& state) {
   return out;
 }
 
+// PLACE: carry what is held, raised, until the object's centre is over the region's, lower it
+// onto the table and let go. '-' when nothing is held or the load leaves the fingers on the way
+// (a head grasp slips, as on LIFT); '1' when the object comes to rest inside the region.
+SkillResult run_place(Rig& rig, RobotState& state, const std::string& region_name) {
+  SkillResult out;
+  if (!state.holding) return out.ended(ControllerState::NoReference, "nothing grasped to place");
+  const Region& goal = rig.scene.placement.regions.at(region_name);
+  const Eigen::Vector3d centre(0.5 * (goal.x[0] + goal.x[1]), 0.5 * (goal.y[0] + goal.y[1]), 0);
+  const Eigen::Vector3d hand = rig.robot.hand(0), object = object_bounds(rig).center();
+  const Eigen::Vector3d shift(centre.x() - object.x(), centre.y() - object.y(), 0);
+  const Eigen::Vector3d up = hand + Eigen::Vector3d(0, 0, kLiftHeight), over = up + shift, down = hand + shift;
+  if (!in_workspace(rig, 0, over) || !in_workspace(rig, 0, down))
+    return out.ended(ControllerState::NoReference, "the " + region_name + " region is outside the arm's workspace");
+  // The reference is the load in the fingers (Eq. 3.1): lost on the way, there is nothing to place.
+  int loaded = 0, checked = 0;
+  const auto carry = [&](const Eigen::Vector3d& to) {
+    move_hands(rig, {to}, 5.0, out.trajectory, {}, kSlowSpeed);
+    for (int k = 0; k < 10; ++k, ++checked) {
+      tick(rig);
+      loaded += holds(rig, *state.holding);
+    }
+  };
+  carry(up);
+  carry(over);
+  const bool held = 2 * loaded >= checked;
+  move_hands(rig, {down + Eigen::Vector3d(0, 0, 0.01)}, 4.0, out.trajectory, {}, kSlowSpeed);
+  open_and_retreat(rig, state, out.trajectory);
+  settle(rig, 1.5);
+  const Eigen::Vector3d at = object_bounds(rig).center();
+  const bool inside = goal.contains(at.x(), at.y());
+  out.state = !held ? ControllerState::NoReference : inside ? ControllerState::Converged : ControllerState::Transient;
+  const std::string where = "(" + std::to_string(int(std::lround(at.x() * 100))) + ", " +
+                            std::to_string(int(std::lround(at.y() * 100))) + ") cm";
+  out.reason = !held    ? "the load left the fingers on the way: the object slipped, now at " + where
+               : inside ? "placed in the " + region_name + " region at " + where
+                        : "let go outside the " + region_name + " region, at " + where;
+  return out;
+}
+
 // REACHGRASP's force schema at the fingertips. Its effector reference u = (s, yaw): where along
 // the feature the fingers close (s in [-1, 1] of the reachable half-length, around the point the
 // head looks at) and how far the hand turns from the grasp's natural closing direction. SEARCH
@@ -477,6 +516,15 @@ std::vector<SkillKind> dexter_skill_kinds() {
        [](const ProgramSpec&, SkillContext& c) { return timed(c.rig, [&] { return run_lift(c.rig, c.robot); }); },
        {},
        {}});
+  k.push_back({"place-grasped",
+               "carry the grasped object over the scene region, lower it and let go; '1' when it rests inside",
+               ProgramKind::Manual,
+               {A::Region},
+               [](const ProgramSpec& p, SkillContext& c) {
+                 return timed(c.rig, [&] { return run_place(c.rig, c.robot, p.region); });
+               },
+               {},
+               {}});
   k.push_back(
       {"reach-grasp",
        "REACHGRASP (Sec. 2.3.3.2): a visual and a force SEARCHTRACK schema that learn where to grasp the feature",

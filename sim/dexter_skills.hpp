@@ -12,6 +12,9 @@
 //   draw-grasped draw the grasped feature 15 cm toward the robot along the table, then let go.
 //   lift-grasped raise the grasped feature 15 cm; '1' only if the object left the table. A head
 //                grasp slips: the fingers' friction on varnished wood cannot carry the mallet.
+//   place-grasped carry the grasped object, raised, over a placement region of the scene (the
+//                skill's "region"), lower it and let go; '1' when it rests inside the region,
+//                '-' when the load left the fingers on the way (a head grasp slips, as on LIFT).
 //   reach-grasp  the hierarchical program of Sec. 2.3.3.2 (Fig. 2.2): a visual SEARCHTRACK
 //                schema on the head (find the hue's blob, centre it), then a force SEARCHTRACK
 //                schema at the fingertips around the point the head looks at (sample where along

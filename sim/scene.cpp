@@ -286,6 +286,12 @@ ProgramSpec read_program(const Reader& r, const Scene& scene) {
         p.axis = Eigen::Vector3d::Unit(axis[0] - 'x');
         break;
       }
+      case SkillArgument::Region: {
+        p.region = r.string("region");
+        if (!scene.placement.regions.contains(p.region))
+          r.fail("no region '" + p.region + "' in the scene's placement.regions", "region");
+        break;
+      }
     }
   r.done();
   return p;

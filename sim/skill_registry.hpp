@@ -47,7 +47,7 @@ struct SkillTruth {
   Eigen::Isometry3d pose;
 };
 
-enum class SkillArgument { Feature, Tag, Axis };  // ProgramSpec's feature, tag and axis
+enum class SkillArgument { Feature, Tag, Axis, Region };  // ProgramSpec's feature, tag, axis and region
 
 struct SkillKind {
   std::string name;

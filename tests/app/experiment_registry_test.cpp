@@ -58,8 +58,8 @@ struct ToyRegistered : ::testing::Test {
 TEST(ExperimentRegistry, HoldsTheLabsExperimentsInNameOrder) {
   std::vector<std::string> names;
   for (const auto& s : ExperimentRegistry::instance().all()) names.push_back(s.name);
-  EXPECT_EQ(names, (std::vector<std::string>{"box-goal", "box-recognition", "learn", "mallet-lift", "searchtrack",
-                                             "visual-recognition"}));
+  EXPECT_EQ(names, (std::vector<std::string>{"box-goal", "box-recognition", "grasp-and-place", "learn", "mallet-lift",
+                                             "searchtrack", "visual-recognition"}));
   EXPECT_THROW(ExperimentRegistry::instance().add({.name = "box-goal"}), std::logic_error);
 }
 

@@ -530,8 +530,13 @@ TEST(Cli, TheQuickReportWritesEverySectionWithItsFindings) {
     const auto next = page.find("<a id=", at + 1);
     const std::string section = page.substr(at, next == std::string::npos ? std::string::npos : next - at);
     EXPECT_NE(section.find("*Dissertation*"), std::string::npos) << id;
-    if (id != "figs-3.8-3.11") EXPECT_NE(section.find("./lab experiment "), std::string::npos) << id;
+    EXPECT_NE(section.find("./lab experiment "), std::string::npos) << id;
   }
+  // Grasp-and-place ran both presentations (Figs. 3.10 and 3.11).
+  const json& place = results["sections"]["figs-3.8-3.11"]["by_presentation"];
+  EXPECT_EQ(place["in-reach"]["runs"], 1);
+  EXPECT_EQ(place["in-reach"]["placed"], 1);  // the learned model plans GRASP-red PLACE (measured 5 of 5)
+  EXPECT_EQ(place["handle-out-of-reach"]["runs"], 1);
   // What the page says is what the experiments found.
   const json& mi = results["sections"]["figs-4.6-4.7"]["model_world"];
   char accuracy[64];

@@ -55,6 +55,30 @@ TEST(DexterSkills, LiftAfterAHeadGraspSlips) {
   }
 }
 
+// PLACE (Sec. 3.3.2) carries what a grasp holds to the scene's goal region: from a handle grasp
+// the mallet arrives and rests there; from a head grasp it slips on the way, as on LIFT.
+TEST(DexterSkills, PlaceCarriesAHandleGraspToTheGoalAndAHeadGraspSlips) {
+  Scene scene = load_scene(kData + "/scenes/mallet.json");
+  ObjectModel model;
+  model.programs = scene.repertoire();
+  model.objects = {{"mallet", {}, {}}};
+  SimWorld world(scene, model);
+  const auto run = [&](const char* program) {
+    world.execute(*model.find_program(program));
+    return control::to_char(world.last_skill().state);
+  };
+  for (std::uint64_t seed = 1; seed <= 4; ++seed) {
+    world.reset(Presentation{.region = "in-reach", .orientation = 0}, seed);
+    EXPECT_EQ(run("PLACE"), '-') << "nothing held";
+    ASSERT_EQ(run("GRASP-red"), '1') << world.last_skill().reason;
+    EXPECT_EQ(run("PLACE"), '1') << "seed " << seed << ": " << world.last_skill().reason;
+    EXPECT_EQ(world.region(), "goal");  // the object's centre is inside the region
+    world.reset(Presentation{.region = "in-reach", .orientation = 0}, seed);
+    ASSERT_EQ(run("GRASP-wood"), '1');
+    EXPECT_EQ(run("PLACE"), '-') << "seed " << seed << ": " << world.last_skill().reason;
+  }
+}
+
 TEST(DexterSkills, AHandleOutOfReachIsReachedByPullingTheHead) {
   Mallet& m = mallet();
   for (std::uint64_t seed = 1; seed <= 5; ++seed) {

@@ -105,6 +105,8 @@ TEST(Scene, ProgramsAreBoundToRegisteredSkills) {
             "test.json: programs[0].feature: no hue 'teal' in the scene's perception.hues");
   EXPECT_EQ(with_program({{"name", "X"}, {"kind", "manual"}, {"skill", "rotate-two-handed"}, {"axis", "w"}}),
             "test.json: programs[0].axis: expected \"x\", \"y\" or \"z\"");
+  EXPECT_EQ(with_program({{"name", "X"}, {"kind", "manual"}, {"skill", "place-grasped"}, {"region", "moon"}}),
+            "test.json: programs[0].region: no region 'moon' in the scene's placement.regions");
   // An argument the skill does not take is refused too.
   EXPECT_EQ(with_program({{"name", "X"}, {"kind", "manual"}, {"skill", "press-and-draw"}, {"axis", "x"}})
                 .rfind("test.json: programs[0].axis: unknown field", 0),
