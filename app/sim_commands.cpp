@@ -83,11 +83,15 @@ int run_sim(const SimRunOptions& o) {
   report.record = [&](const Observation& z, std::optional<std::size_t> action) {
     json tags = json::array();
     for (const auto& t : world.last_percept().tags) tags.push_back(t.detection.id);
+    json blobs = json::array();
+    for (const auto& b : world.last_percept().blobs)
+      blobs.push_back({{"hue", b.hue}, {"area_px", b.area_px}, {"eccentricity", b.eccentricity}});
     json gamma = json::object();
     for (const auto& r : z.readings) gamma[model.programs[r.program].name] = std::string(1, to_char(r.gamma));
     json step = {{"action", action ? json(model.programs[*action].name) : json(nullptr)},
                  {"state", action ? json(std::string(1, control::to_char(world.last_skill().state))) : json(nullptr)},
                  {"tags_detected", tags},
+                 {"blobs", blobs},
                  {"gamma", gamma},
                  {"object_pose", pose_json(world.object_pose())},
                  {"region", world.region()},

@@ -467,14 +467,6 @@ Gamma hue_in_view(const ProgramSpec& p, const SkillTruth& t) {
   return Gamma::Minus;
 }
 
-// A manual skill's run with its duration measured in simulated time.
-SkillResult timed(Rig& rig, const std::function<SkillResult()>& run) {
-  const double start = rig.world.time();
-  SkillResult r = run();
-  r.duration_s = rig.world.time() - start;
-  return r;
-}
-
 }  // namespace
 
 std::vector<SkillKind> dexter_skill_kinds() {

@@ -159,7 +159,7 @@ struct ProgramSpec {
   std::string feature;  // a hue class of the scene's perception, for skills on a colour feature
   int tag = -1;         // a tag id, for skills on a tag
   Eigen::Vector3d axis = Eigen::Vector3d::Zero();  // a world axis, for skills that turn the object
-  std::string region;  // a placement region, for skills that put the object somewhere
+  std::string region;                              // a placement region, for skills that put the object somewhere
 };
 
 struct Scene {

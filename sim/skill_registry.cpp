@@ -8,6 +8,13 @@
 
 namespace aspectlab::sim {
 
+SkillResult timed(Rig& rig, const std::function<SkillResult()>& run) {
+  const double start = rig.world.time();
+  SkillResult r = run();
+  r.duration_s = rig.world.time() - start;
+  return r;
+}
+
 const std::vector<SkillKind>& skill_kinds() {
   static const std::vector<SkillKind> kinds = [] {
     std::vector<SkillKind> all;

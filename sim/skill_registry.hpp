@@ -62,6 +62,9 @@ struct SkillKind {
   std::function<Gamma(const ProgramSpec&, const SkillTruth&)> truth;
 };
 
+// Runs a skill and stamps its duration in simulated time.
+SkillResult timed(Rig& rig, const std::function<SkillResult()>& run);
+
 const std::vector<SkillKind>& skill_kinds();  // every registered kind, by name
 const SkillKind* find_skill_kind(std::string_view name);
 std::string skill_kind_names();  // "draw-grasped, lift-grasped, ..." for messages

@@ -257,14 +257,6 @@ SkillResult run_rotate(Rig& rig, const std::string& name, const Eigen::Vector3d&
   return out;
 }
 
-// A skill's run with its duration measured in simulated time.
-SkillResult timed(Rig& rig, const std::function<SkillResult()>& run) {
-  const double start = rig.world.time();
-  SkillResult r = run();
-  r.duration_s = rig.world.time() - start;
-  return r;
-}
-
 }  // namespace
 
 std::vector<SkillKind> ubot_skill_kinds() {
