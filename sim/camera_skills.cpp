@@ -17,7 +17,20 @@ std::vector<SkillKind> camera_skill_kinds() {
           if (v.id == p.tag && v.seen) return Gamma::Plus;
         return Gamma::Minus;
       }};
-  return {track_tag};
+  SkillKind track_blob{"track-blob",
+                       "the feature's largest blob, if its eccentricity and area are the program's: '+'",
+                       ProgramKind::Visual,
+                       {SkillArgument::Feature, SkillArgument::BlobShape},
+                       {},
+                       [](const ProgramSpec& p, const Percept& seen) {
+                         const HueBlob* b = seen.largest_blob(p.feature);
+                         return b && b->eccentricity >= p.eccentricity[0] && b->eccentricity <= p.eccentricity[1] &&
+                                        b->area_px >= p.min_area_px
+                                    ? Gamma::Plus
+                                    : Gamma::Minus;
+                       },
+                       {}};  // no truth but what perception sees: a blob's shape is the image's
+  return {track_tag, track_blob};
 }
 
 }  // namespace aspectlab::sim

@@ -286,6 +286,15 @@ ProgramSpec read_program(const Reader& r, const Scene& scene) {
         p.axis = Eigen::Vector3d::Unit(axis[0] - 'x');
         break;
       }
+      case SkillArgument::BlobShape: {
+        if (r.has("eccentricity")) {
+          p.eccentricity = r.range("eccentricity");
+          if (p.eccentricity[0] < 0 || p.eccentricity[1] > 1) r.fail("eccentricities are 0..1", "eccentricity");
+        }
+        p.min_area_px = r.number("min_area_px", 0);
+        if (p.min_area_px < 0) r.fail("must not be negative", "min_area_px");
+        break;
+      }
       case SkillArgument::Region: {
         p.region = r.string("region");
         if (!scene.placement.regions.contains(p.region))

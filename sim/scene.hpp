@@ -160,6 +160,10 @@ struct ProgramSpec {
   int tag = -1;         // a tag id, for skills on a tag
   Eigen::Vector3d axis = Eigen::Vector3d::Zero();  // a world axis, for skills that turn the object
   std::string region;                              // a placement region, for skills that put the object somewhere
+  // A blob's shape, for skills on blobs of a kind (Sec. 3.3.1): its eccentricity within a range
+  // (0 a disc, toward 1 a line) and at least an area in the image.
+  std::array<double, 2> eccentricity{0, 1};
+  double min_area_px = 0;
 };
 
 struct Scene {

@@ -47,7 +47,8 @@ struct SkillTruth {
   Eigen::Isometry3d pose;
 };
 
-enum class SkillArgument { Feature, Tag, Axis, Region };  // ProgramSpec's feature, tag, axis and region
+// ProgramSpec's feature, tag, axis, region, and blob shape (eccentricity and min_area_px, each optional).
+enum class SkillArgument { Feature, Tag, Axis, Region, BlobShape };
 
 struct SkillKind {
   std::string name;

@@ -97,7 +97,10 @@ JsonReader JsonReader::element(const std::string& field, std::size_t i) const {
   if (!v.is_array() || i >= v.size())
     fail("wrong_type", "expected an array with an element " + std::to_string(i), field);
   std::vector<std::string> t = tokens_of(field);
-  t.push_back("[" + std::to_string(i) + "]");
+  std::string index = "[";  // built in steps: GCC 12 warns falsely (-Wrestrict) on "[" + s + "]"
+  index += std::to_string(i);
+  index += ']';
+  t.push_back(std::move(index));
   return {v[i], source_, std::move(t)};
 }
 

@@ -198,6 +198,29 @@ TEST(DexterSkills, TheFourObjectsShowTheirHueFeatures) {
   }
 }
 
+// Blobs of a kind (Sec. 3.3.1) tell apart what hue alone does not: the crimper's two handles make
+// a large red blob, the toy's peg a small one; the mallet's handle and the hammer's shaft are long.
+TEST(DexterSkills, BlobShapesTellTheFourObjectsApartByLooking) {
+  const Scene s = load_scene(kData + "/scenes/four-objects.json");
+  ObjectModel m;
+  m.programs = s.repertoire();
+  for (const auto& o : s.objects) m.objects.push_back({o.name, {}, {}});
+  SimWorld world(s, m);
+  // + for TRACK-red-large, TRACK-red-long, TRACK-wood-long, in that order.
+  const std::map<std::string, std::string> expected{
+      {"crimper", "+--"}, {"mallet", "++-"}, {"hammer", "--+"}, {"toy", "---"}};
+  for (const auto& [object, signature] : expected)
+    for (std::uint64_t seed = 1; seed <= 4; ++seed) {
+      world.reset(Presentation{.object = m.find_object(object)}, seed);
+      const Observation z = world.observe();
+      std::string read;
+      for (const char* program : {"TRACK-red-large", "TRACK-red-long", "TRACK-wood-long"})
+        for (const Reading& r : z.readings)
+          if (r.program == *m.find_program(program)) read += r.gamma == Gamma::Plus ? '+' : '-';
+      EXPECT_EQ(read, signature) << object << ", seed " << seed << " (" << world.region() << ")";
+    }
+}
+
 // What REACHGRASP learns lives in a SkillMemory its owner holds: worlds that share it learn
 // together, and a memory saved and restored carries on exactly where the original would.
 TEST(DexterSkills, WhatReachGraspLearnedIsKeptOutsideTheWorldAndRestores) {

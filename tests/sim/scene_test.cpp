@@ -107,6 +107,15 @@ TEST(Scene, ProgramsAreBoundToRegisteredSkills) {
             "test.json: programs[0].axis: expected \"x\", \"y\" or \"z\"");
   EXPECT_EQ(with_program({{"name", "X"}, {"kind", "manual"}, {"skill", "place-grasped"}, {"region", "moon"}}),
             "test.json: programs[0].region: no region 'moon' in the scene's placement.regions");
+  {
+    auto mallet = nlohmann::json::parse(std::ifstream(std::string(ASPECTLAB_SOURCE_DIR) + "/data/scenes/mallet.json"));
+    mallet["programs"] = nlohmann::json::array({{{"name", "X"},
+                                                 {"kind", "visual"},
+                                                 {"skill", "track-blob"},
+                                                 {"feature", "red"},
+                                                 {"eccentricity", {0.2, 1.5}}}});
+    EXPECT_EQ(error_of(mallet.dump()), "test.json: programs[0].eccentricity: eccentricities are 0..1");
+  }
   // An argument the skill does not take is refused too.
   EXPECT_EQ(with_program({{"name", "X"}, {"kind", "manual"}, {"skill", "press-and-draw"}, {"axis", "x"}})
                 .rfind("test.json: programs[0].axis: unknown field", 0),
