@@ -192,14 +192,28 @@ const std::vector<Section>& sections() {
                 rows;
        }},
       {"table-3.1", "Table 3.1: recognising four objects by looking, and with manual actions",
-       "Looking only (visual features): 63.6% correct over the four objects.",
+       "Looking only (colour features and blobs of various eccentricities), the object inferred from the "
+       "observation: 63.6% correct over the four objects (89 of 140). Rows truth, columns recognised: crimper "
+       "19/0/0/16 (crimper, hammer, mallet, toy), hammer 0/35/0/0, mallet 0/9/14/12, toy 0/6/8/21.",
        [](const ReportOptions& o, json& found) {
          const Run r = run_experiment("visual-recognition", {{"trials", n(o, 140, 8)}}, o);
          found = r.findings;
-         std::string s;
+         std::string s =
+             "The visual programs are TRACK on the red and wooden features and three blobs of a kind "
+             "(`track-blob`: the red blob long or large, the wooden blob long). Each condition is scored twice: "
+             "decided only when the belief reaches the threshold (accuracy over all trials, undecided apart), and "
+             "by the most probable object when the trial ends, as Table 3.1 infers it (a tie at the top counts "
+             "undecided).\n";
          for (const char* c : {"visual", "manual"}) {
+           const json& k = r.findings[c];
            s += std::string("\n**") + (std::string(c) == "visual" ? "Looking only" : "Manual actions allowed") +
-                "**: " + scoring(r.findings[c]) + "\n\n" + confusion_markdown(r.findings[c]["confusion"]);
+                "**: " + scoring(k) + "\n\n" + confusion_markdown(k["confusion"]) +
+                format("\nThe most probable object at the end: accuracy %.3f [%.3f, %.3f]%s\n\n",
+                       k["most_probable"]["accuracy"].get<double>(),
+                       k["most_probable"]["accuracy_ci95"][0].get<double>(),
+                       k["most_probable"]["accuracy_ci95"][1].get<double>(),
+                       std::string(c) == "visual" ? " (the dissertation: 0.636)" : "") +
+                confusion_markdown(k["most_probable"]["confusion"]);
          }
          return s + reproduce(r);
        }},

@@ -78,8 +78,35 @@ json run(const json& p, const ExperimentContext& ctx) {
     TrialHooks hooks = recorded.hooks();
     // Balanced, as in Table 3.1 (35 presentations of each object in 140), the pose from the seed.
     hooks.present = [&](int i) { return Presentation{std::size_t(i) % model.num_objects(), std::nullopt}; };
+    // Table 3.1's inference (Sec. 3.3.1: "using the observation to infer the object"): the most
+    // probable object once the robot has looked, a tie where two share the top mass. Reported
+    // beside the thresholded decision, never in place of it.
+    std::vector<std::vector<int>> most_probable(model.num_objects(), std::vector<int>(model.num_objects() + 1, 0));
+    const auto end = hooks.end;
+    hooks.end = [&](int i, const EpisodeResult& r) {
+      if (end) end(i, r);
+      const Eigen::VectorXd p = filter->belief().objects();
+      Eigen::Index top = 0;
+      const double best = p.maxCoeff(&top);
+      int at_top = 0;
+      for (Eigen::Index o = 0; o < p.size(); ++o) at_top += best - p[o] < 1e-9;
+      ++most_probable[r.truth][at_top > 1 ? model.num_objects() : std::size_t(top)];
+    };
     const RecognitionSummary s = run_recognition_trials(model, world, planner, *filter, trials, seed, config, hooks);
     out[c.name] = s.to_json(model);
+    json confusion = json::object();
+    int right = 0, total = 0;
+    for (std::size_t t = 0; t < model.num_objects(); ++t) {
+      json row = json::object();
+      for (std::size_t o = 0; o < model.num_objects(); ++o) row[model.objects[o].name] = most_probable[t][o];
+      row["undecided"] = most_probable[t][model.num_objects()];  // a tie at the top
+      confusion[model.objects[t].name] = row;
+      right += most_probable[t][t];
+      for (int n : most_probable[t]) total += n;
+    }
+    const auto ci = wilson_interval(right, total);
+    out[c.name]["most_probable"] = {
+        {"confusion", confusion}, {"accuracy", total ? double(right) / total : 0.0}, {"accuracy_ci95", {ci[0], ci[1]}}};
     out[c.name]["actions_allowed"] = c.name == "visual" ? "visual programs only" : "visual and manual programs";
   }
   finish_experiment(store, experiment_id, out);
@@ -93,7 +120,10 @@ std::string print(const json& out) {
     s += format("%s (%s): mean actions %.2f; rows truth, columns recognised\n", c,
                 r["actions_allowed"].get<std::string>().c_str(), r["mean_actions"].get<double>());
     s += scoring_text(r);
-    s += confusion_table(r["confusion"]) + "\n";
+    s += confusion_table(r["confusion"]);
+    s += format("the most probable object at the end (Table 3.1's inference; a tie apart): accuracy %.3f\n",
+                r["most_probable"]["accuracy"].get<double>());
+    s += confusion_table(r["most_probable"]["confusion"]) + "\n";
   }
   return s;
 }

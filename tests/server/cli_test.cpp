@@ -430,19 +430,25 @@ TEST(Cli, ALearnedTwoBoxModelRecognisesTheBoxesInTheSimWorld) {
 namespace {
 
 // Table 3.1 in the sim world with the learned four-object model (data/models/four-objects.json):
-// looking alone cannot tell the crimper from the toy (both show only red to Dexter's trackers);
-// the mallet and the hammer look like nothing else. Every trial of both conditions is stored.
-TEST(Cli, VisualRecognitionLeavesTheCrimperAndTheToyConfusedByLooking) {
+// the blob programs tell the crimper (a large red blob) from the toy (a small one), so the most
+// probable object after looking is right; but looking never reaches the 0.99 threshold, as the
+// learned model keeps some of every aspect's mass on each other object. Every trial is stored.
+TEST(Cli, VisualRecognitionNamesTheMostProbableObjectByLookingButDecidesNothingAtTheThreshold) {
   const TempDir dir("visual");
   const std::string db = (dir.path / "vr.db").string();
   const CliRun r = run("experiment visual-recognition --trials 16 --seed 1 --json --db " + db);
   ASSERT_EQ(r.status, 0) << r.err;
   const json j = json::parse(r.out);
   const json& seen = j["visual"]["confusion"];
-  // Of the 8 crimper and toy trials, at least 3 are confused or undecided: not recognition.
-  const int crimper_toy = seen["crimper"]["toy"].get<int>() + seen["toy"]["crimper"].get<int>() +
-                          seen["crimper"]["undecided"].get<int>() + seen["toy"]["undecided"].get<int>();
-  EXPECT_GE(crimper_toy, 3) << seen.dump();
+  int undecided = 0;
+  for (const auto& [truth, row] : seen.items()) undecided += row["undecided"].get<int>();
+  EXPECT_EQ(undecided, 16) << seen.dump();  // measured 140 of 140
+  // Table 3.1's inference, the most probable object: the crimper and the toy apart too.
+  const json& most = j["visual"]["most_probable"]["confusion"];
+  int right = 0;
+  for (const auto& [truth, row] : most.items()) right += row[truth].get<int>();
+  EXPECT_GE(right, 15) << most.dump();  // measured 16 of 16 (140 of 140 over 140 trials)
+  EXPECT_EQ(most["crimper"]["toy"].get<int>() + most["toy"]["crimper"].get<int>(), 0) << most.dump();
   // Looking never names a wrong object: every visual trial is right or undecided.
   for (const auto& [truth, row] : seen.items())
     for (const auto& [named, n] : row.items())
