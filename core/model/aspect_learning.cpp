@@ -20,15 +20,33 @@ struct Mixture {
 
 constexpr double kFloor = 1e-3;  // keeps θ off 0 and 1 so one odd reading never zeroes a likelihood
 
-double log_p(const Mixture& m, std::size_t k, const std::vector<int>& g) {
-  double l = std::log(m.weight[k]);
+// The mixture's logarithms, taken once per EM iteration rather than once per record: the same
+// values summed in the same order, so the same responsibilities, bit for bit.
+struct MixtureLogs {
+  std::vector<double> weight;                    // log π_k
+  std::vector<std::vector<double>> plus, minus;  // log θ_kj, log (1 - θ_kj)
+  explicit MixtureLogs(const Mixture& m) {
+    for (std::size_t k = 0; k < m.weight.size(); ++k) {
+      weight.push_back(std::log(m.weight[k]));
+      plus.emplace_back();
+      minus.emplace_back();
+      for (const double t : m.theta[k]) {
+        plus.back().push_back(std::log(t));
+        minus.back().push_back(std::log(1 - t));
+      }
+    }
+  }
+};
+
+double log_p(const MixtureLogs& m, std::size_t k, const std::vector<int>& g) {
+  double l = m.weight[k];
   for (std::size_t j = 0; j < g.size(); ++j)
-    if (g[j] >= 0) l += std::log(g[j] ? m.theta[k][j] : 1 - m.theta[k][j]);
+    if (g[j] >= 0) l += g[j] ? m.plus[k][j] : m.minus[k][j];
   return l;
 }
 
 // Responsibilities r_nk of one record, by the log-sum-exp trick; returns its log likelihood.
-double responsibilities(const Mixture& m, const std::vector<int>& g, std::vector<double>& r) {
+double responsibilities(const MixtureLogs& m, const std::vector<int>& g, std::vector<double>& r) {
   const std::size_t K = m.weight.size();
   r.resize(K);
   double top = -std::numeric_limits<double>::infinity();
@@ -69,8 +87,9 @@ Mixture fit(const std::vector<std::vector<int>>& data, std::size_t J, int K, int
     std::vector<std::vector<double>> plus(std::size_t(K), std::vector<double>(J, 0.0)),
         seen(std::size_t(K), std::vector<double>(J, 0.0));
     double ll = 0;
+    const MixtureLogs logs(m);
     for (const auto& g : data) {
-      ll += responsibilities(m, g, r);
+      ll += responsibilities(logs, g, r);
       for (std::size_t k = 0; k < std::size_t(K); ++k) {
         nk[k] += r[k];
         for (std::size_t j = 0; j < J; ++j)
