@@ -163,10 +163,22 @@ test("dashboard runs a recognition task live and shows the stored trial", async 
     await page.click("#exp-run");
     await page.waitForSelector("#exp-result[data-status=SUCCEEDED] .exp-visual-recognition", { timeout: 120000 });
     for (const condition of ["visual", "manual"]) {
-      const rows = page.locator(`#exp-result [data-condition=${condition}] table.confusion tbody tr`);
-      assert.equal(await rows.count(), 4, `${condition}: one row per object`);
+      // Two matrices per condition: thresholded, then the most probable object.
+      const tables = page.locator(`#exp-result [data-condition=${condition}] table.confusion`);
+      assert.equal(await tables.count(), 2, `${condition}: two confusion matrices`);
+      for (const k of [0, 1])
+        assert.equal(await tables.nth(k).locator("tbody tr").count(), 4, `${condition}: one row per object`);
     }
+    // Beside the thresholded score, the most probable object (Table 3.1's inference), per condition.
+    assert.equal(await page.locator("#exp-result .exp-most-probable").count(), 2);
     await page.screenshot({ path: path.join(outDir, "visual-recognition.png"), fullPage: true });
+    // grasp-and-place with the learned default: in reach it grasps the handle and places the mallet.
+    await page.selectOption("#exp-name", "grasp-and-place");
+    await page.fill("#exp-trials", "2");
+    await page.click("#exp-run");
+    await page.waitForSelector("#exp-result[data-status=SUCCEEDED] .exp-runs", { timeout: 60000 });
+    assert.match(await page.textContent("#exp-result"), /in-reach: GRASP-red → PLACE — placed ✓/);
+    assert.equal(await page.locator("#exp-result li[data-presentation=handle-out-of-reach]").count(), 1);
 
     // The ATG of a stored model, drawn: the hand-made mallet's, stored by mallet-lift.
     await page.waitForFunction(() =>

@@ -1,29 +1,36 @@
-// Pictures of an experiment's findings: the mallet's plans as chains of skills, SEARCHTRACK's
-// learned policy, its learning curve and its search distribution as a heat map over pan/tilt;
-// the visual recognition experiment as two confusion matrices (looking only, touching allowed).
+// Pictures of an experiment's findings: the ATG goal tasks' plans (mallet-lift, grasp-and-place)
+// as chains of skills, SEARCHTRACK's learned policy, its learning curve and its search
+// distribution as a heat map over pan/tilt; the visual recognition experiment as confusion
+// matrices (looking only, touching allowed; each thresholded and by the most probable object).
 import { esc } from "./html";
 
-export interface MalletRun {
+// A run of an ATG goal task (mallet-lift: "lifted"; grasp-and-place: "placed").
+export interface AtgGoalRun {
   presentation: string;
   plan: string[];
-  lifted: boolean;
   replans: number;
+  lifted?: boolean;
+  placed?: boolean;
 }
 
-export function malletLiftHtml(result: { runs: MalletRun[] }): string {
+export function atgGoalHtml(result: { runs: AtgGoalRun[] }, success: "lifted" | "placed"): string {
   return (
     `<ul class="exp-runs">` +
     result.runs
-      .map(
-        (r) =>
-          `<li data-presentation="${esc(r.presentation)}" data-lifted="${r.lifted}"><b>${esc(r.presentation)}</b>: ` +
-          `${r.plan.map(esc).join(" → ")} — ${r.lifted ? "lifted ✓" : "not lifted ✗"}` +
-          `${r.replans ? ` (replanned ${r.replans}×)` : ""}</li>`,
-      )
+      .map((r) => {
+        const ok = r[success] === true;
+        return (
+          `<li data-presentation="${esc(r.presentation)}" data-${success}="${ok}"><b>${esc(r.presentation)}</b>: ` +
+          `${r.plan.map(esc).join(" → ")} — ${ok ? `${success} ✓` : `not ${success} ✗`}` +
+          `${r.replans ? ` (replanned ${r.replans}×)` : ""}</li>`
+        );
+      })
       .join("") +
     `</ul>`
   );
 }
+
+export const malletLiftHtml = (result: { runs: AtgGoalRun[] }): string => atgGoalHtml(result, "lifted");
 
 // A polyline of steps per presentation, y from 0 to the largest.
 export function curveSvg(values: number[], width = 300, height = 100): string {
@@ -107,6 +114,8 @@ export interface RecognitionCondition {
   mean_actions: number;
   actions_allowed: string;
   confusion: Record<string, Record<string, number>>;
+  // Table 3.1's inference: the most probable object when the trial ends (a tie counts undecided).
+  most_probable?: { accuracy: number; confusion: Record<string, Record<string, number>> };
 }
 
 export function visualRecognitionHtml(r: { model: string; visual: RecognitionCondition; manual: RecognitionCondition }): string {
@@ -115,6 +124,11 @@ export function visualRecognitionHtml(r: { model: string; visual: RecognitionCon
     `<figcaption>${esc(c.actions_allowed)}: accuracy ${c.accuracy.toFixed(3)}` +
     (c.accuracy_ci95 ? ` [${c.accuracy_ci95[0].toFixed(2)}, ${c.accuracy_ci95[1].toFixed(2)}]` : "") +
     ` over ${c.trials} trials${c.undecided !== undefined ? ` (${c.undecided} undecided)` : ""}, ` +
-    `${c.mean_actions.toFixed(2)} actions on average</figcaption>${confusionHtml(c.confusion)}</figure>`;
+    `${c.mean_actions.toFixed(2)} actions on average</figcaption>${confusionHtml(c.confusion)}` +
+    (c.most_probable
+      ? `<p class="exp-most-probable" data-accuracy="${c.most_probable.accuracy}">the most probable object at the end ` +
+        `(Table 3.1's inference): accuracy ${c.most_probable.accuracy.toFixed(3)}</p>${confusionHtml(c.most_probable.confusion)}`
+      : "") +
+    `</figure>`;
   return `<div class="exp-visual-recognition">${part("visual", r.visual)}${part("manual", r.manual)}<p>model ${esc(r.model)}</p></div>`;
 }

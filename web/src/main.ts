@@ -9,10 +9,10 @@ import { FoxgloveClient } from "./foxglove";
 import { atgSvg } from "./atg";
 import { reportHtml } from "./report";
 import {
-  malletLiftHtml,
+  atgGoalHtml,
   searchTrackHtml,
   visualRecognitionHtml,
-  type MalletRun,
+  type AtgGoalRun,
   type RecognitionCondition,
   type SearchTrackResult,
 } from "./experiments";
@@ -195,8 +195,8 @@ async function showExperimentResult(id: number): Promise<void> {
   }
   const result = (t as Task & { result: unknown }).result;
   el.innerHTML =
-    t.request.name === "mallet-lift"
-      ? malletLiftHtml(result as { runs: MalletRun[] })
+    t.request.name === "mallet-lift" || t.request.name === "grasp-and-place"
+      ? atgGoalHtml(result as { runs: AtgGoalRun[] }, t.request.name === "mallet-lift" ? "lifted" : "placed")
       : t.request.name === "visual-recognition"
         ? visualRecognitionHtml(result as { model: string; visual: RecognitionCondition; manual: RecognitionCondition })
         : searchTrackHtml(result as SearchTrackResult);

@@ -1,5 +1,5 @@
 import { describe, expect, it } from "vitest";
-import { confusionHtml, curveSvg, heatmapSvg, malletLiftHtml, searchTrackHtml, visualRecognitionHtml } from "../src/experiments";
+import { atgGoalHtml, confusionHtml, curveSvg, heatmapSvg, malletLiftHtml, searchTrackHtml, visualRecognitionHtml } from "../src/experiments";
 
 describe("experiment pictures", () => {
   it("writes each mallet plan as a chain of skills", () => {
@@ -12,6 +12,17 @@ describe("experiment pictures", () => {
     expect(html).toContain("GRASP-red → LIFT — lifted ✓");
     expect(html).toContain('data-lifted="false"');
     expect(html).toContain("replanned 1×");
+  });
+
+  it("says of a grasp-and-place run whether the mallet was placed", () => {
+    const html = atgGoalHtml(
+      { runs: [{ presentation: "in-reach", plan: ["GRASP-red", "PLACE"], placed: true, replans: 0 },
+               { presentation: "handle-out-of-reach", plan: ["GRASP-red"], placed: false, replans: 1 }] },
+      "placed",
+    );
+    expect(html).toContain("GRASP-red → PLACE — placed ✓");
+    expect(html).toContain('data-placed="false"');
+    expect(html).toContain("not placed ✗");
   });
 
   it("draws the learning curve and the heat map to scale", () => {
@@ -65,5 +76,10 @@ describe("experiment pictures", () => {
     const html = visualRecognitionHtml({ model: "four-objects", visual: c(0.75, "visual programs only"), manual: c(1, "visual and manual programs") });
     expect(html).toContain('data-condition="visual" data-accuracy="0.75"');
     expect(html).toContain("visual and manual programs: accuracy 1.000 over 4 trials");
+    expect(html).not.toContain("exp-most-probable");
+    const looked = { ...c(0, "visual programs only"), most_probable: { accuracy: 1, confusion: { a: { a: 2, b: 0 }, b: { a: 0, b: 2 } } } };
+    const both = visualRecognitionHtml({ model: "four-objects", visual: looked, manual: c(1, "visual and manual programs") });
+    expect(both).toContain('class="exp-most-probable" data-accuracy="1"');
+    expect(both.match(/<table class="confusion">/g)?.length).toBe(3);
   });
 });
