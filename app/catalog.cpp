@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cstdlib>
 
+#include "app/worlds.hpp"
 #include "core/model/model_json.hpp"
 
 #ifndef ASPECTLAB_SOURCE_DIR
@@ -27,8 +28,8 @@ Catalog Catalog::load(const std::filesystem::path& data_dir, db::Store& store) {
     auto model = std::make_shared<ObjectModel>(load_model(f));
     const std::int64_t id = store.put_model(model->name, "file:" + f.filename().string(), model_to_json(*model));
     std::shared_ptr<const sim::Scene> scene;
-    const auto scene_file = data_dir / "scenes" / (model->name + ".json");
-    if (std::filesystem::exists(scene_file)) scene = std::make_shared<sim::Scene>(sim::load_scene(scene_file));
+    if (std::filesystem::exists(scene_file(data_dir.string(), model->name)))
+      scene = shared_scene(data_dir.string(), model->name);
     c.scenarios_.push_back({model->name, f, std::move(model), id, std::move(scene)});
   }
   return c;

@@ -1,5 +1,6 @@
 #include "app/report.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <fstream>
 #include <stdexcept>
@@ -58,6 +59,13 @@ std::string scoring(const json& r) {
       r["accuracy"].get<double>(), r["accuracy_ci95"][0].get<double>(), r["accuracy_ci95"][1].get<double>(),
       r["trials"].get<int>(), 100 * r["undecided_rate"].get<double>(), r["accuracy_decided"].get<double>(),
       r["mean_actions"].get<double>());
+}
+
+// An ATG goal run's plan as a chain of skills.
+std::string plan_text(const json& plan) {
+  std::string s;
+  for (const auto& a : plan) s += (s.empty() ? "" : " → ") + a.get<std::string>();
+  return s.empty() ? "(none)" : s;
 }
 
 std::string reproduce(const Run& r) {
@@ -158,10 +166,8 @@ const std::vector<Section>& sections() {
            const Run r = run_experiment("mallet-lift", {{"model", model}}, o);
            found[model] = r.findings;
            for (const auto& run : r.findings["runs"]) {
-             std::string plan;
-             for (const auto& a : run["plan"]) plan += (plan.empty() ? "" : " → ") + a.get<std::string>();
              s += "| " + model + (model == "mallet" ? " (learned)" : " (baseline, by hand)") + " | " +
-                  run["presentation"].get<std::string>() + " | " + (plan.empty() ? "(none)" : plan) + " | " +
+                  run["presentation"].get<std::string>() + " | " + plan_text(run["plan"]) + " | " +
                   (run["lifted"].get<bool>() ? "yes" : "**no**") + " |\n";
            }
            commands += reproduce(r);
@@ -282,14 +288,10 @@ const std::vector<Section>& sections() {
              "start. Model: the learned default `mallet` (PLACE is one of the programs it explored).\n\n"
              "| presentation | placed | runs | the plan of the first run |\n|---|---:|---:|---|\n";
          for (const auto& [name, row] : r.findings["by_presentation"].items()) {
-           std::string plan;
-           for (const auto& run : r.findings["runs"])
-             if (run["presentation"] == name) {
-               for (const auto& a : run["plan"]) plan += (plan.empty() ? "" : " → ") + a.get<std::string>();
-               break;
-             }
+           const auto first = std::find_if(r.findings["runs"].begin(), r.findings["runs"].end(),
+                                           [&](const json& run) { return run["presentation"] == name; });
            s += format("| %s | %d | %d | %s |\n", name.c_str(), row["placed"].get<int>(), row["runs"].get<int>(),
-                       plan.empty() ? "(none)" : plan.c_str());
+                       plan_text((*first)["plan"]).c_str());
          }
          return s + reproduce(r);
        }},

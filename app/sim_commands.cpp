@@ -35,7 +35,8 @@ json pose_json(const Eigen::Isometry3d& T) {
 }  // namespace
 
 int run_sim(const SimRunOptions& o) {
-  const sim::Scene scene = sim::load_scene(scene_file(o.data_dir, o.scene));
+  const auto shared = shared_scene(o.data_dir, o.scene);
+  const sim::Scene& scene = *shared;
   const ObjectModel model = o.model ? load_model(*o.model) : scene_repertoire(scene);
   std::vector<std::size_t> actions;
   for (const auto& a : o.actions) {
@@ -71,7 +72,7 @@ int run_sim(const SimRunOptions& o) {
     options.skills = std::make_shared<sim::SkillMemory>(saved ? sim::SkillMemory::from_json(*saved, scene.camera)
                                                               : sim::SkillMemory(*o.skills));
   }
-  sim::SimWorld world(scene, model, options);
+  sim::SimWorld world(shared, model, options);
   const auto wall = std::chrono::steady_clock::now();
 
   json steps = json::array();

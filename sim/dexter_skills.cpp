@@ -115,7 +115,6 @@ void open_and_retreat(Rig& rig, RobotState& state, std::string& trajectory) {
 
 SkillResult run_grasp(Rig& rig, RobotState& state, const std::string& hue) {
   SkillResult out;
-  out.name = "GRASP-" + hue;
   if (state.holding) open_and_retreat(rig, state, out.trajectory);
   const auto part = feature_part(rig, hue);
   if (!part) return out.ended(ControllerState::NoReference, "the object has no " + hue + " feature");
@@ -146,7 +145,6 @@ SkillResult run_grasp(Rig& rig, RobotState& state, const std::string& hue) {
 
 SkillResult run_pull(Rig& rig, RobotState& state) {
   SkillResult out;
-  out.name = "PULL";
   if (!state.holding) return out.ended(ControllerState::NoReference, "nothing grasped to pull");
   const Eigen::Vector3d start = rig.world.pose(rig.object).translation();
   const Eigen::Vector3d toward = Eigen::Vector3d(0, -kPullDistance, 0);
@@ -162,7 +160,6 @@ SkillResult run_pull(Rig& rig, RobotState& state) {
 
 SkillResult run_lift(Rig& rig, RobotState& state) {
   SkillResult out;
-  out.name = "LIFT";
   if (!state.holding) return out.ended(ControllerState::NoReference, "nothing grasped to lift");
   const Eigen::Vector3d up = rig.robot.hand(0) + Eigen::Vector3d(0, 0, kLiftHeight);
   move_hands(rig, {up}, 4.0, out.trajectory, {}, kSlowSpeed);
@@ -356,7 +353,6 @@ Eigen::Vector3d point_at_image_centre(const PinholeCamera& camera, double z) {
 SkillResult run_track_hue(const std::string& hue, PinholeCamera& camera, RobotState& state,
                           const std::function<Percept()>& look, const std::function<void()>& on_frame) {
   SkillResult out;
-  out.name = "TRACK-" + hue;
   const CameraSpec& c = camera.spec();
   // φ = ½|(centroid - centre)/scale|² over (pan, tilt); at small angles ∂(u,v)/∂(pan,tilt) = diag(-fx, fy).
   const control::Controller track(control::image_centroid({c.cx, c.cy}, 0.25 * c.width), "blob:" + hue, {0, 1}, 0.5);
@@ -420,7 +416,6 @@ SkillResult run_reach_grasp(const std::string& hue, Rig& rig, RobotState& state,
                             const std::function<Percept()>& look, ReachGraspSchemas& schemas, Rng& rng) {
   const double start = rig.world.time();
   SkillResult out;
-  out.name = "REACHGRASP-" + hue;
   if (state.holding) open_and_retreat(rig, state, out.trajectory);
   HeadSearchTrack head(camera.spec(), hue, [&](double pan, double tilt) {
     camera.set_pan_tilt(pan, tilt);

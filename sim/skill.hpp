@@ -10,7 +10,7 @@
 namespace aspectlab::sim {
 
 struct SkillResult {
-  std::string name;
+  std::string name;  // the program that ran (SimWorld sets it)
   control::ControllerState state = control::ControllerState::Unknown;
   std::string trajectory;  // p after each control period: a string of X - 0 1
   double duration_s = 0;   // simulated time

@@ -100,7 +100,6 @@ void release_grasp(Rig& rig, SkillResult& out) {
 
 SkillResult run_grasp(Rig& rig) {
   SkillResult out;
-  out.name = "GRASP";
   out.state = grasp(rig, out);
   if (out.state != ControllerState::NoReference || !out.trajectory.empty()) release_grasp(rig, out);
   return out;
@@ -115,7 +114,6 @@ double pull_goal_y(const Rig& rig, const Eigen::AlignedBox3d& b) {
 
 SkillResult run_pull(Rig& rig) {
   SkillResult out;
-  out.name = "PULL";
   const Eigen::AlignedBox3d start = object_bounds(rig);
   const double goal_y = pull_goal_y(rig, start);
   const double asked = std::max(0.0, start.center().y() - goal_y);
@@ -194,9 +192,8 @@ double angle_about(const Eigen::Matrix3d& R, const Eigen::Vector3d& axis) {
   return aa.angle() * (aa.axis().dot(axis) >= 0 ? 1.0 : -1.0);
 }
 
-SkillResult run_rotate(Rig& rig, const std::string& name, const Eigen::Vector3d& axis) {
+SkillResult run_rotate(Rig& rig, const Eigen::Vector3d& axis) {
   SkillResult out;
-  out.name = name;
   const ControllerState g = grasp(rig, out);
   if (g != ControllerState::Converged) {
     out.state = g;
@@ -275,15 +272,14 @@ std::vector<SkillKind> ubot_skill_kinds() {
                [](const ProgramSpec&, SkillContext& c) { return timed(c.rig, [&] { return run_grasp(c.rig); }); },
                {},
                {}});
-  k.push_back({"rotate-two-handed",
-               "grasp the box and turn it 90 degrees counterclockwise about a world axis",
-               ProgramKind::Manual,
-               {SkillArgument::Axis},
-               [](const ProgramSpec& p, SkillContext& c) {
-                 return timed(c.rig, [&] { return run_rotate(c.rig, p.program.name, p.axis); });
-               },
-               {},
-               {}});
+  k.push_back(
+      {"rotate-two-handed",
+       "grasp the box and turn it 90 degrees counterclockwise about a world axis",
+       ProgramKind::Manual,
+       {SkillArgument::Axis},
+       [](const ProgramSpec& p, SkillContext& c) { return timed(c.rig, [&] { return run_rotate(c.rig, p.axis); }); },
+       {},
+       {}});
   return k;
 }
 

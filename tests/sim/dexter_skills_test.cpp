@@ -30,6 +30,15 @@ struct Mallet {
   }
 };
 
+// What the scene's robot can run and be shown, names only (as app::scene_repertoire, which sim
+// tests cannot reach).
+ObjectModel repertoire_of(const Scene& s) {
+  ObjectModel m;
+  m.programs = s.repertoire();
+  for (const auto& o : s.objects) m.objects.push_back({o.name, {}, {}});
+  return m;
+}
+
 Mallet& mallet() {
   static Mallet m;
   return m;
@@ -59,9 +68,7 @@ TEST(DexterSkills, LiftAfterAHeadGraspSlips) {
 // the mallet arrives and rests there; from a head grasp it slips on the way, as on LIFT.
 TEST(DexterSkills, PlaceCarriesAHandleGraspToTheGoalAndAHeadGraspSlips) {
   Scene scene = load_scene(kData + "/scenes/mallet.json");
-  ObjectModel model;
-  model.programs = scene.repertoire();
-  model.objects = {{"mallet", {}, {}}};
+  const ObjectModel model = repertoire_of(scene);
   SimWorld world(scene, model);
   const auto run = [&](const char* program) {
     world.execute(*model.find_program(program));
@@ -112,9 +119,7 @@ TEST(DexterSkills, TrackCentresTheHuesBlobWithThePanTiltHead) {
 // the fingers close on it only where the toy's turn leaves them room.
 TEST(DexterSkills, TheCrimperIsHeldByItsHandlesTheToysPegMostlyNot) {
   const Scene s = load_scene(kData + "/scenes/four-objects.json");
-  ObjectModel m;
-  m.programs = s.repertoire();
-  for (const auto& o : s.objects) m.objects.push_back({o.name, {}, {}});
+  const ObjectModel m = repertoire_of(s);
   SimWorld world(s, m);
   const std::size_t grasp = *m.find_program("GRASP-red");
   int crimper = 0, toy = 0;
@@ -202,9 +207,7 @@ TEST(DexterSkills, TheFourObjectsShowTheirHueFeatures) {
 // a large red blob, the toy's peg a small one; the mallet's handle and the hammer's shaft are long.
 TEST(DexterSkills, BlobShapesTellTheFourObjectsApartByLooking) {
   const Scene s = load_scene(kData + "/scenes/four-objects.json");
-  ObjectModel m;
-  m.programs = s.repertoire();
-  for (const auto& o : s.objects) m.objects.push_back({o.name, {}, {}});
+  const ObjectModel m = repertoire_of(s);
   SimWorld world(s, m);
   // + for TRACK-red-large, TRACK-red-long, TRACK-wood-long, in that order.
   const std::map<std::string, std::string> expected{
