@@ -113,17 +113,25 @@ void open_and_retreat(Rig& rig, RobotState& state, std::string& trajectory) {
   go_home(rig, trajectory, 2.5);
 }
 
+// The top grasp's reference on a feature (Eq. 3.1): its pose, when the object has the feature
+// and the wrist's place for it lies in the arm's workspace; none otherwise.
+std::optional<GraspPose> grasp_reference(const Rig& rig, const std::string& hue) {
+  const auto part = feature_part(rig, hue);
+  if (!part) return std::nullopt;
+  const GraspPose g = grasp_pose(rig, *part);
+  if (!in_workspace(rig, 0, wrist_for(rig, g.point))) return std::nullopt;
+  return g;
+}
+
 SkillResult run_grasp(Rig& rig, RobotState& state, const std::string& hue) {
   SkillResult out;
   if (state.holding) open_and_retreat(rig, state, out.trajectory);
-  const auto part = feature_part(rig, hue);
-  if (!part) return out.ended(ControllerState::NoReference, "the object has no " + hue + " feature");
-  const GraspPose g = grasp_pose(rig, *part);
-  const Eigen::Vector3d at = wrist_for(rig, g.point), above = at + Eigen::Vector3d(0, 0, 0.12);
-  if (!in_workspace(rig, 0, at))
-    return out.ended(ControllerState::NoReference, "the " + hue + " feature is outside the arm's workspace");
+  if (!feature_part(rig, hue)) return out.ended(ControllerState::NoReference, "the object has no " + hue + " feature");
+  const auto g = grasp_reference(rig, hue);
+  if (!g) return out.ended(ControllerState::NoReference, "the " + hue + " feature is outside the arm's workspace");
+  const Eigen::Vector3d at = wrist_for(rig, g->point), above = at + Eigen::Vector3d(0, 0, 0.12);
   rig.robot.grip(0, false);
-  rig.robot.set_palm_target(0, g.palm);
+  rig.robot.set_palm_target(0, g->palm);
   if (move_hands(rig, {above}, 4.0, out.trajectory) == MotionEnd::TimedOut ||
       move_hands(rig, {at}, 2.0, out.trajectory, {}, kSlowSpeed) == MotionEnd::TimedOut) {
     open_and_retreat(rig, state, out.trajectory);
@@ -474,10 +482,29 @@ std::vector<SkillKind> dexter_skill_kinds() {
                [](const ProgramSpec& p, SkillContext& c) {
                  return run_track_hue(p.feature, c.camera, c.robot, c.look, c.on_frame);
                },
-               [](const ProgramSpec& p, const Percept& seen) {
+               [](const ProgramSpec& p, const Percept& seen, const Rig&) {
                  return seen.largest_blob(p.feature) ? Gamma::Plus : Gamma::Minus;
                },
                hue_in_view});
+  k.push_back({"reachable-hue",
+               "the top grasp's reference on the feature: '+' when its blob is in view and the grasp lies in the "
+               "arm's workspace, as top-grasp would find it before moving",
+               ProgramKind::Visual,
+               {A::Feature},
+               {},  // nothing moves: the program is its reading
+               [](const ProgramSpec& p, const Percept& seen, const Rig& rig) {
+                 return seen.largest_blob(p.feature) && grasp_reference(rig, p.feature) ? Gamma::Plus : Gamma::Minus;
+               },
+               {}});
+  k.push_back({"holding-hue",
+               "the top grasp's force schema on the feature: '+' while both fingers carry a load on it",
+               ProgramKind::Visual,
+               {A::Feature},
+               {},  // nothing moves: the program is its reading
+               [](const ProgramSpec& p, const Percept&, const Rig& rig) {
+                 return holds(rig, p.feature) ? Gamma::Plus : Gamma::Minus;
+               },
+               {}});
   k.push_back({"top-grasp",
                "a top grasp on the object's part of the feature's hue; '1' when both fingers carry a load",
                ProgramKind::Manual,

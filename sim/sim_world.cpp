@@ -198,8 +198,10 @@ Observation SimWorld::observe() {
   }
   Observation z;
   z.object_xy = measure_position(t_.percept);
+  const Rig r = rig();
   for (std::size_t j = 0; j < bindings_.size(); ++j)
-    if (bindings_[j].skill->read) z.readings.push_back({j, bindings_[j].skill->read(*bindings_[j].spec, t_.percept)});
+    if (bindings_[j].skill->read)
+      z.readings.push_back({j, bindings_[j].skill->read(*bindings_[j].spec, t_.percept, r)});
   return z;
 }
 
@@ -230,7 +232,7 @@ Observation SimWorld::run_program(std::size_t action) {
   if (!b.skill->run) {
     // A fixed camera's program: it only looks, and ends in the state its reading shows.
     Observation z = observe();
-    const bool seen = b.skill->read(*b.spec, t_.percept) == Gamma::Plus;
+    const bool seen = b.skill->read(*b.spec, t_.percept, rig()) == Gamma::Plus;
     t_.skill = {};
     t_.skill.name = name;
     t_.skill.state = seen ? control::ControllerState::Converged : control::ControllerState::NoReference;
@@ -238,8 +240,8 @@ Observation SimWorld::run_program(std::size_t action) {
     t_.skill.reason = seen ? "in view" : "not in view";
     return z;
   }
-  Rig rig{scene_, *t_.physics, *t_.robot, t_.body, object_spec(), [this] { tick(); }};
-  SkillContext context{rig,
+  Rig r = rig();
+  SkillContext context{r,
                        t_.robot_state,
                        renderer_.camera(),
                        [this] { return look(); },
@@ -254,6 +256,10 @@ Observation SimWorld::run_program(std::size_t action) {
   // A visual program's reading is in the observation already; a manual one's is how it ended.
   if (b.spec->program.kind == ProgramKind::Manual) z.readings.push_back({action, t_.skill.gamma()});
   return z;
+}
+
+Rig SimWorld::rig() {
+  return Rig{scene_, *t_.physics, *t_.robot, t_.body, object_spec(), [this] { tick(); }};
 }
 
 Eigen::Isometry3d SimWorld::object_pose() const { return t_.physics->pose(t_.body); }

@@ -106,6 +106,7 @@ class SimWorld final : public World {
   void place(Rng& rng, const Presentation& where);
   Observation run_program(std::size_t action);  // execute() without the stop's interruption
   void tick();
+  Rig rig();  // the trial's world as skills act in it
   std::vector<Drawable> drawables() const;
   SimFrame frame(cv::Mat image);  // perceive the rendered image, annotate it, list the bodies
   void stream_frame();

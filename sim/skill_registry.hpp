@@ -58,8 +58,9 @@ struct SkillKind {
   // Runs the program. A visual kind without it is a fixed camera's: running the program only
   // looks, and it ends in the state its reading shows.
   std::function<SkillResult(const ProgramSpec&, SkillContext&)> run;
-  // Visual kinds: the program's reading in a percept, and its true state.
-  std::function<Gamma(const ProgramSpec&, const Percept&)> read;
+  // Visual kinds: the program's reading in a percept (with the rig, for a reference's reach),
+  // and its true state.
+  std::function<Gamma(const ProgramSpec&, const Percept&, const Rig&)> read;
   std::function<Gamma(const ProgramSpec&, const SkillTruth&)> truth;
 };
 

@@ -25,6 +25,20 @@ namespace {
 
 using nlohmann::json;
 
+// What the robot saw, one JSON object per line: the object shown, the episode, the action before
+// the observation (null at an episode's start) and every program's state (1 +, 0 -, -1 not read).
+void write_records(const std::string& path, const std::vector<InteractionRecord>& records) {
+  std::ofstream f(path);
+  if (!f) throw std::runtime_error(path + ": cannot write the records");
+  for (const InteractionRecord& r : records)
+    f << json{{"object", r.object},
+              {"episode", r.episode},
+              {"action", r.action ? json(*r.action) : json(nullptr)},
+              {"gamma", r.gamma}}
+             .dump()
+      << '\n';
+}
+
 json run(const json& p, const ExperimentContext& ctx) {
   const std::uint64_t seed = p["seed"];
   const int episodes = p["episodes"];
@@ -75,6 +89,7 @@ json run(const json& p, const ExperimentContext& ctx) {
   run_trials(world, explore, no_belief, episodes, seed, config, hooks);
   if (ctx.stop.should_stop()) return json{{"cancelled", true}, {"observations", recorder.records.size()}};
   const std::vector<InteractionRecord>& records = recorder.records;
+  if (p.contains("records")) write_records(p["records"], records);
   AspectLearningOptions lo;
   lo.seed = seed;
   lo.progress = [&](const std::string& s) { ctx.progress({{"learning", s}}); };
@@ -95,7 +110,10 @@ json run(const json& p, const ExperimentContext& ctx) {
       {"observations", records.size()},
       {"exploration", "uniformly random manual programs (RandomPlanner::exploring)"},
       {"learner",
-       {{"algorithm", "Bernoulli mixture by EM, BIC over K, Baum-Welch over episodes, aspect splits by outcome"},
+       {{"algorithm",
+         "two starts, a Bernoulli mixture by EM (BIC over K) and one aspect per frequent snapshot of the visual "
+         "programs, each refined by Baum-Welch over episodes with aspect splits by readings and outcomes; the HMM's "
+         "BIC keeps one"},
         {"min_aspects", lo.min_aspects},
         {"max_aspects", lo.max_aspects},
         {"restarts", lo.restarts},
@@ -138,6 +156,11 @@ const ExperimentRegistration registration{{
                    {.name = "out",
                     .type = Parameter::Type::String,
                     .description = "write the learned model file here",
+                    .rest = false},
+                   {.name = "records",
+                    .type = Parameter::Type::String,
+                    .description =
+                        "write what the robot saw here, one JSON object per line (object, episode, action, gamma)",
                     .rest = false}},
     .run = run,
     .print =

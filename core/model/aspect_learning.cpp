@@ -57,6 +57,78 @@ double responsibilities(const MixtureLogs& m, const std::vector<int>& g, std::ve
   return top + std::log(sum);
 }
 
+// EM from the mixture m's start, to convergence or `iterations`.
+Mixture em(const std::vector<std::vector<int>>& data, Mixture m, int iterations) {
+  const std::size_t K = m.weight.size(), J = m.theta.front().size();
+  std::vector<double> r;
+  for (int it = 0; it < iterations; ++it) {
+    std::vector<double> nk(K, 0.0);
+    std::vector<std::vector<double>> plus(K, std::vector<double>(J, 0.0)), seen(K, std::vector<double>(J, 0.0));
+    double ll = 0;
+    const MixtureLogs logs(m);
+    for (const auto& g : data) {
+      ll += responsibilities(logs, g, r);
+      for (std::size_t k = 0; k < K; ++k) {
+        nk[k] += r[k];
+        for (std::size_t j = 0; j < J; ++j)
+          if (g[j] >= 0) {
+            seen[k][j] += r[k];
+            plus[k][j] += r[k] * g[j];
+          }
+      }
+    }
+    for (std::size_t k = 0; k < K; ++k) {
+      m.weight[k] = std::max(nk[k] / double(data.size()), 1e-9);
+      for (std::size_t j = 0; j < J; ++j)  // Beta(1, 1) smoothing; unobserved stays 0.5
+        m.theta[k][j] = std::clamp((plus[k][j] + 1) / (seen[k][j] + 2), kFloor, 1 - kFloor);
+    }
+    const bool converged = std::abs(ll - m.log_likelihood) < 1e-6 * std::abs(ll);
+    m.log_likelihood = ll;
+    if (converged) break;
+  }
+  return m;
+}
+
+// The snapshots of what is read at every observation (Sec. 3.1.1: the features simultaneously
+// accessible), most frequent first: each pattern of the visual programs' states with the mean
+// of every other program's readings among its records. A start for EM that no random draw
+// beats to a small pattern seen often (the mallet held by its head, the arm hiding both hues).
+std::vector<std::pair<std::vector<double>, int>> frequent_patterns(const std::vector<std::vector<int>>& data,
+                                                                   const std::vector<Program>& programs) {
+  const std::size_t J = programs.size();
+  struct Tally {
+    int count = 0;
+    std::vector<double> plus, seen;
+  };
+  std::map<std::vector<int>, Tally> tally;
+  for (const auto& g : data) {
+    std::vector<int> key(J, -1);
+    for (std::size_t j = 0; j < J; ++j)
+      if (programs[j].kind == ProgramKind::Visual) key[j] = g[j];
+    Tally& t = tally[key];
+    t.plus.resize(J);
+    t.seen.resize(J);
+    ++t.count;
+    for (std::size_t j = 0; j < J; ++j)
+      if (key[j] < 0 && g[j] >= 0) {
+        t.plus[j] += g[j];
+        t.seen[j] += 1;
+      }
+  }
+  std::vector<std::pair<const std::vector<int>*, const Tally*>> order;
+  for (const auto& [key, t] : tally) order.emplace_back(&key, &t);
+  std::stable_sort(order.begin(), order.end(),
+                   [](const auto& a, const auto& b) { return a.second->count > b.second->count; });
+  std::vector<std::pair<std::vector<double>, int>> out;
+  for (const auto& [key, t] : order) {
+    std::vector<double> theta(J);
+    for (std::size_t j = 0; j < J; ++j)
+      theta[j] = (*key)[j] >= 0 ? ((*key)[j] ? 0.9 : 0.1) : (t->plus[j] + 1) / (t->seen[j] + 2);
+    out.emplace_back(theta, t->count);
+  }
+  return out;
+}
+
 Mixture fit(const std::vector<std::vector<int>>& data, std::size_t J, int K, int iterations, Rng& rng) {
   Mixture m;
   m.weight.assign(std::size_t(K), 1.0 / K);
@@ -81,34 +153,7 @@ Mixture fit(const std::vector<std::vector<int>>& data, std::size_t J, int K, int
     for (std::size_t j = 0; j < J; ++j) t[j] = data[s][j] < 0 ? 0.5 : (data[s][j] ? 0.9 : 0.1);
     m.theta.push_back(t);
   }
-  std::vector<double> r;
-  for (int it = 0; it < iterations; ++it) {
-    std::vector<double> nk(std::size_t(K), 0.0);
-    std::vector<std::vector<double>> plus(std::size_t(K), std::vector<double>(J, 0.0)),
-        seen(std::size_t(K), std::vector<double>(J, 0.0));
-    double ll = 0;
-    const MixtureLogs logs(m);
-    for (const auto& g : data) {
-      ll += responsibilities(logs, g, r);
-      for (std::size_t k = 0; k < std::size_t(K); ++k) {
-        nk[k] += r[k];
-        for (std::size_t j = 0; j < J; ++j)
-          if (g[j] >= 0) {
-            seen[k][j] += r[k];
-            plus[k][j] += r[k] * g[j];
-          }
-      }
-    }
-    for (std::size_t k = 0; k < std::size_t(K); ++k) {
-      m.weight[k] = std::max(nk[k] / double(data.size()), 1e-9);
-      for (std::size_t j = 0; j < J; ++j)  // Beta(1, 1) smoothing; unobserved stays 0.5
-        m.theta[k][j] = std::clamp((plus[k][j] + 1) / (seen[k][j] + 2), kFloor, 1 - kFloor);
-    }
-    const bool converged = std::abs(ll - m.log_likelihood) < 1e-6 * std::abs(ll);
-    m.log_likelihood = ll;
-    if (converged) break;
-  }
-  return m;
+  return em(data, std::move(m), iterations);
 }
 
 std::string aspect_name(const std::vector<Program>& programs, const std::vector<double>& theta, int k) {
@@ -300,6 +345,21 @@ Hmm baum_welch(const std::vector<std::vector<const InteractionRecord*>>& episode
   return h;
 }
 
+// BIC of a fitted HMM: its emissions, priors, and the transitions it uses (cells above 0.01 past
+// the first of each row; a row never acted on keeps its smoothing's self-loop and counts none).
+double hmm_bic(const Hmm& h, double log_n) {
+  const std::size_t X = h.theta.size(), J = h.theta.front().size();
+  double k = double(X * J) + double(h.pi.size()) * double(X - 1);
+  for (const auto& per_object : h.T)
+    for (const auto& per_action : per_object)
+      for (const auto& row : per_action) {
+        int used = 0;
+        for (const double p : row) used += p > 0.01;
+        k += std::max(0, used - 1);
+      }
+  return -2 * h.log_likelihood + k * log_n;
+}
+
 }  // namespace
 
 LearnedModel learn_object_model(std::string name, std::vector<Program> programs_, std::vector<std::string> objects,
@@ -346,49 +406,77 @@ LearnedModel learn_object_model(std::string name, std::vector<Program> programs_
   std::vector<std::vector<double>> theta;
   for (std::size_t k = 0; k < best.weight.size(); ++k)
     if (best.weight[k] * double(data.size()) >= 1.0) theta.push_back(best.theta[k]);
-  Hmm chosen = baum_welch(episodes, init_hmm(theta, O, A), o);
   // Split again while it pays: an aspect split once may still hide another manual distinction,
   // in what its programs read (emissions) or in what an action does from it (outcomes).
   // BIC's penalty: a split by readings adds an aspect's J emission parameters; a split by
   // outcomes copies the emissions and makes the mixed row deterministic on each copy, so what is
   // free is where the aspect's mass goes — one parameter.
   const double log_n = std::log(double(data.size()));
-  const auto accept = [&](Hmm candidate, const char* why, double penalty) {
-    const std::size_t before = chosen.theta.size(), after = candidate.theta.size();
-    if (after == before) return false;
-    Hmm refined = baum_welch(episodes, std::move(candidate), o);
-    if (o.progress)
-      o.progress("split by " + std::string(why) + " " + std::to_string(before) + " -> " + std::to_string(after) +
-                 " aspects: log likelihood " + std::to_string(chosen.log_likelihood) + " -> " +
-                 std::to_string(refined.log_likelihood));
-    if (refined.log_likelihood - chosen.log_likelihood <= penalty * double(after - before)) return false;
-    chosen = std::move(refined);
-    return true;
-  };
-  while (chosen.theta.size() < std::size_t(o.max_aspects)) {
-    std::vector<std::vector<double>> split;
-    for (const auto& t : chosen.theta) {
-      bool mixed = false;
-      std::vector<double> hi = t, lo = t;
-      for (std::size_t j = 0; j < J; ++j)
-        if (programs_[j].kind == ProgramKind::Manual && t[j] > 0.2 && t[j] < 0.8) {
-          mixed = true;
-          hi[j] = 0.9;
-          lo[j] = 0.1;
-        }
-      split.push_back(hi);
-      if (mixed && split.size() < std::size_t(o.max_aspects)) split.push_back(lo);
+  const auto refine = [&](const std::vector<std::vector<double>>& start, const std::string& from) {
+    Hmm chosen = baum_welch(episodes, init_hmm(start, O, A), o);
+    const auto accept = [&](Hmm candidate, const char* why, double penalty) {
+      const std::size_t before = chosen.theta.size(), after = candidate.theta.size();
+      if (after == before) return false;
+      Hmm refined = baum_welch(episodes, std::move(candidate), o);
+      if (o.progress)
+        o.progress(from + ": split by " + std::string(why) + " " + std::to_string(before) + " -> " +
+                   std::to_string(after) + " aspects: log likelihood " + std::to_string(chosen.log_likelihood) +
+                   " -> " + std::to_string(refined.log_likelihood));
+      if (refined.log_likelihood - chosen.log_likelihood <= penalty * double(after - before)) return false;
+      chosen = std::move(refined);
+      return true;
+    };
+    while (chosen.theta.size() < std::size_t(o.max_aspects)) {
+      std::vector<std::vector<double>> split;
+      for (const auto& t : chosen.theta) {
+        bool mixed = false;
+        std::vector<double> hi = t, lo = t;
+        for (std::size_t j = 0; j < J; ++j)
+          if (programs_[j].kind == ProgramKind::Manual && t[j] > 0.2 && t[j] < 0.8) {
+            mixed = true;
+            hi[j] = 0.9;
+            lo[j] = 0.1;
+          }
+        split.push_back(hi);
+        if (mixed && split.size() < std::size_t(o.max_aspects)) split.push_back(lo);
+      }
+      if (accept(init_hmm(split, O, A), "readings", 0.5 * double(J) * log_n)) continue;
+      if (!accept(split_by_outcome(chosen, 0.15, std::size_t(o.max_aspects)), "outcomes", 0.5 * log_n)) break;
     }
-    if (accept(init_hmm(split, O, A), "readings", 0.5 * double(J) * log_n)) continue;
-    if (!accept(split_by_outcome(chosen, 0.15, std::size_t(o.max_aspects)), "outcomes", 0.5 * log_n)) break;
+    return chosen;
+  };
+  // Two starts, each refined: the mixture's components, and the snapshots of what is read at
+  // every observation seen at least min_count times. The mixture judges records one at a time,
+  // so it may pool snapshots that only the sequence tells apart (what an action does from them);
+  // the HMM's own BIC, counting the transitions it uses, chooses between the two.
+  Hmm chosen = refine(theta, "mixture");
+  std::string start = "a Bernoulli mixture by EM (" + std::to_string(theta.size()) + " components by BIC)";
+  const double chosen_bic = hmm_bic(chosen, log_n);
+  std::vector<std::vector<double>> snapshots;
+  const auto patterns = frequent_patterns(data, programs);
+  const int min_count = std::max(5, int(0.005 * double(data.size())));
+  for (const auto& [t, count] : patterns)
+    if (count >= min_count && snapshots.size() < std::size_t(o.max_aspects)) snapshots.push_back(t);
+  if (snapshots.size() >= 2) {
+    Hmm from_snapshots = refine(snapshots, "snapshots");
+    const double bic = hmm_bic(from_snapshots, log_n);
+    if (o.progress)
+      o.progress("BIC of the refined model: from the mixture " + std::to_string(chosen_bic) + " (" +
+                 std::to_string(chosen.theta.size()) + " aspects), from the snapshots " + std::to_string(bic) + " (" +
+                 std::to_string(from_snapshots.theta.size()) + " aspects)");
+    if (bic < chosen_bic) {
+      chosen = std::move(from_snapshots);
+      start = std::to_string(snapshots.size()) +
+              " snapshots of the visual programs (the HMM's BIC preferred them to a " + std::to_string(theta.size()) +
+              "-component mixture)";
+    }
   }
   const std::size_t X = chosen.theta.size();
 
   ObjectModel m;
   m.name = std::move(name);
-  m.description = "learned from " + std::to_string(records.size()) + " observations: a Bernoulli mixture by EM (" +
-                  std::to_string(theta.size()) + " components by BIC), refined by Baum-Welch over the episodes to " +
-                  std::to_string(X) + " aspects";
+  m.description = "learned from " + std::to_string(records.size()) + " observations: " + start +
+                  ", refined by Baum-Welch over the episodes to " + std::to_string(X) + " aspects";
   m.programs = std::move(programs_);
   for (std::size_t i = 0; i < X; ++i)
     m.aspects.push_back({aspect_name(m.programs, chosen.theta[i], int(i)), chosen.theta[i]});

@@ -5,8 +5,10 @@
 // over each exploration episode then refines it (the DBN of Fig. 3.2 as an HMM with known
 // object and actions): components whose manual readings are mixed are split when the emission
 // BIC allows, and P(x | o) and P(x' | x, a, o) come out Dirichlet-smoothed (the pseudo-count of a
-// transition row on "nothing changes"). The result is an ordinary ObjectModel: every planner
-// runs on it unchanged.
+// transition row on "nothing changes"). A second start is refined the same way: one aspect per
+// snapshot of the programs read at every observation (Sec. 3.1.1) seen often enough; the HMM's
+// BIC, counting the transitions it uses, keeps the better. The result is an ordinary
+// ObjectModel: every planner runs on it unchanged.
 #pragma once
 #include <cstdint>
 #include <functional>

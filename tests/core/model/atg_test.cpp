@@ -17,9 +17,6 @@ const ObjectModel& mallet() {
 std::size_t aspect(const std::string& n) { return *mallet().find_aspect(n); }
 std::size_t action(const std::string& n) { return *mallet().find_program(n); }
 
-// The goal of the mallet task: an aspect from which LIFT reads '+' (the planner's own test).
-bool affords_lift(std::size_t x) { return affordance(mallet(), 0, action("LIFT"), x) >= 0.5; }
-
 TEST(Atg, NodesAreTheAspectsAndEdgesTheActionsAboveTheThreshold) {
   const Atg g = build_atg(mallet(), 0, 0.05);
   EXPECT_TRUE(g.has_node(aspect("in-reach")));
@@ -60,15 +57,59 @@ TEST(AtgPlanner, AnAspectAffordsWhatRunningTheProgramFromItReads) {
   EXPECT_NEAR(affordance(mallet(), 0, action("GRASP-red"), aspect("in-reach")), 0.95 * 0.95 + 0.05 * 0.05, 1e-12);
 }
 
-TEST(AtgPlanner, TakesTheMostProbablePath) {
-  const Atg g = build_atg(mallet(), 0);
-  const auto direct = most_probable_path(g, aspect("in-reach"), affords_lift);
+// V(x) = max(aff(x), γ max_a Σ P(x'|x,a) V(x')), worked by hand on the hand-made mallet.
+TEST(AtgPlanner, ValuesAreTheDiscountedChanceOfTheGoalReadingPlus) {
+  const AtgValues v = atg_values(mallet(), 0, action("LIFT"), 0.9);
+  const double held = affordance(mallet(), 0, action("LIFT"), aspect("held-by-handle"));
+  EXPECT_NEAR(v.value[aspect("held-by-handle")], held, 1e-9);  // LIFT at once
+  // From in-reach, GRASP-red leads to held-by-handle with 0.95 and stays with 0.05.
+  const double in_reach = v.value[aspect("in-reach")];
+  EXPECT_NEAR(in_reach, 0.9 * (0.95 * held + 0.05 * in_reach), 1e-6);
+  EXPECT_NEAR(v.action[aspect("in-reach")][action("GRASP-red")], in_reach, 1e-9);
+  // Every step away from the goal costs: the far presentation is worth less than in-reach.
+  EXPECT_LT(v.value[aspect("handle-out-of-reach")], in_reach);
+}
+
+TEST(AtgPlanner, ThePlanFollowsTheBestActionAlongItsMostProbableSuccessor) {
+  const AtgValues v = atg_values(mallet(), 0, action("LIFT"));
+  const auto direct = atg_plan(mallet(), v, 0, aspect("in-reach"));
   ASSERT_TRUE(direct);
-  EXPECT_EQ(direct->actions, std::vector<std::size_t>{action("GRASP-red")});
-  EXPECT_NEAR(direct->probability, 0.95, 1e-9);
-  const auto around = most_probable_path(g, aspect("handle-out-of-reach"), affords_lift);
-  ASSERT_TRUE(around);
-  EXPECT_EQ(around->actions, (std::vector<std::size_t>{action("GRASP-wood"), action("PULL"), action("GRASP-red")}));
+  EXPECT_EQ(direct->actions, (std::vector<std::size_t>{action("GRASP-red"), action("LIFT")}));  // Fig. 3.4
+  EXPECT_EQ(direct->aspects, std::vector<std::size_t>{aspect("held-by-handle")});
+  const auto around = atg_plan(mallet(), v, 0, aspect("handle-out-of-reach"));
+  ASSERT_TRUE(around);  // Fig. 3.5
+  EXPECT_EQ(around->actions,
+            (std::vector<std::size_t>{action("GRASP-wood"), action("PULL"), action("GRASP-red"), action("LIFT")}));
+}
+
+// An outcome the model spreads over two aspects counts both: a path whose first edge is split
+// 0.5/0.5 between two aspects that each afford the goal beats a surer-looking detour.
+TEST(AtgPlanner, CountsEveryAspectAnOutcomeIsSpreadOver) {
+  ObjectModel m;
+  m.programs = {{"GRASP", ProgramKind::Manual}, {"NUDGE", ProgramKind::Manual}, {"LIFT", ProgramKind::Manual}};
+  const auto pattern = [](double lift) { return std::vector<double>{0.5, 0.5, lift}; };
+  m.aspects = {{"start", pattern(0.01)},
+               {"held-seen", pattern(0.99)},
+               {"held-hidden", pattern(0.99)},
+               {"nudged", pattern(0.01)},
+               {"lifted", pattern(0.99)}};
+  ObjectClass c;
+  c.name = "thing";
+  c.prior = {1, 0, 0, 0, 0};
+  c.transition.assign(3, std::vector<TransitionRow>(5));
+  for (std::size_t a = 0; a < 3; ++a)
+    for (std::size_t x = 0; x < 5; ++x) c.transition[a][x] = {{x, 1.0}};
+  c.transition[0][0] = {{1, 0.5}, {2, 0.5}};  // GRASP: the arm hides the feature half the time
+  c.transition[1][0] = {{3, 1.0}};            // NUDGE, then GRASP surely: one step longer
+  c.transition[0][3] = {{1, 0.6}, {0, 0.4}};
+  c.transition[2][1] = {{4, 1.0}};
+  c.transition[2][2] = {{4, 1.0}};
+  m.objects = {c};
+  const AtgValues v = atg_values(m, 0, 2);
+  EXPECT_NEAR(v.action[0][0], 0.9 * 0.99, 1e-9);  // both halves lift
+  const auto plan = atg_plan(m, v, 0, 0);
+  ASSERT_TRUE(plan);
+  EXPECT_EQ(plan->actions, (std::vector<std::size_t>{0, 2}));
 }
 
 // A belief certain of the mallet in aspect x: what the planner takes as observed.
@@ -113,12 +154,10 @@ TEST(AtgPlanner, ReplansWhenAnEdgeFailsThenRunsTheGoalProgramAndIsDone) {
 }
 
 TEST(AtgPlanner, SaysWhenNoPathIsLeft) {
-  const Atg g = build_atg(mallet(), 0);
-  const auto none = most_probable_path(g, aspect("in-reach"), [](std::size_t) { return false; });
-  EXPECT_FALSE(none);
-  // A mallet no aspect of which affords LIFT: the planner is done at once, without acting.
+  // A mallet no aspect of which affords LIFT: no plan, and the planner is done at once.
   ObjectModel unliftable = mallet();
   for (auto& x : unliftable.aspects) x.p_plus[action("LIFT")] = 0;
+  EXPECT_FALSE(atg_plan(unliftable, atg_values(unliftable, 0, action("LIFT")), 0, aspect("in-reach")));
   AtgPlanner planner(unliftable, action("LIFT"));
   planner.begin_episode();
   Rng rng(1);
