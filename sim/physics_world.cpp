@@ -13,9 +13,22 @@
 namespace aspectlab::sim {
 namespace {
 
-void init_ode_once() {
+// ODE's state outside its worlds, so that worlds step on several threads at once (a server's
+// workers): the library is initialised once, and each thread gets its own collision data the
+// first time it touches a world.
+void ode_for_this_thread() {
   static std::once_flag once;
   std::call_once(once, [] { dInitODE2(0); });
+  thread_local const bool allocated = dAllocateODEDataForThread(dAllocateMaskAll) != 0;
+  if (!allocated) throw std::runtime_error("ODE could not allocate its data for this thread");
+}
+
+// quickStep reorders its constraints with ODE's one process-wide random generator: each world
+// keeps its own generator state and lends it to ODE for its step, so what a seed gives does not
+// depend on what other worlds step meanwhile.
+std::mutex& ode_random_mutex() {
+  static std::mutex m;
+  return m;
 }
 
 Eigen::Quaterniond to_eigen(const dReal* q) { return {q[0], q[1], q[2], q[3]}; }
@@ -42,6 +55,10 @@ struct GeomInfo {
 
 struct PhysicsWorld::Impl {
   dWorldID world = nullptr;
+  // Its own threading implementation: ODE's default one is shared by every world in the process
+  // and aborts (ReleaseAJob / WaitWakeup) when two threads step at once.
+  dThreadingImplementationID threading = nullptr;
+  unsigned long random_seed = 0;  // this world's state of quickStep's generator
   dSpaceID space = nullptr;
   dJointGroupID contacts = nullptr;
   std::vector<BodyInfo> bodies;
@@ -116,9 +133,12 @@ struct PhysicsWorld::Impl {
 
 PhysicsWorld::PhysicsWorld(std::uint64_t seed, double step_s, Eigen::Vector3d gravity)
     : impl_(std::make_unique<Impl>()), step_s_(step_s) {
-  init_ode_once();
-  dRandSetSeed(static_cast<unsigned long>(seed));  // quickStep's global generator (notes)
+  ode_for_this_thread();
+  impl_->random_seed = static_cast<unsigned long>(seed);  // quickStep's generator (notes)
   impl_->world = dWorldCreate();
+  impl_->threading = dThreadingAllocateSelfThreadedImplementation();
+  dWorldSetStepThreadingImplementation(impl_->world, dThreadingImplementationGetFunctions(impl_->threading),
+                                       impl_->threading);
   dWorldSetGravity(impl_->world, gravity.x(), gravity.y(), gravity.z());
   dWorldSetContactSurfaceLayer(impl_->world, 0.001);
   dWorldSetQuickStepNumIterations(impl_->world, 20);
@@ -132,6 +152,8 @@ PhysicsWorld::~PhysicsWorld() {
   dJointGroupDestroy(impl_->contacts);
   dSpaceDestroy(impl_->space);
   dWorldDestroy(impl_->world);
+  dThreadingImplementationShutdownProcessing(impl_->threading);
+  dThreadingFreeImplementation(impl_->threading);
 }
 
 void PhysicsWorld::add_table(const TableSpec& t) {
@@ -366,11 +388,17 @@ double PhysicsWorld::contact_force(int a, int b) const {
 }
 
 void PhysicsWorld::step(int n) {
+  ode_for_this_thread();
   for (int i = 0; i < n; ++i) {
     impl_->feedback.clear();
     impl_->feedback_pairs.clear();
     dSpaceCollide(impl_->space, impl_.get(), &Impl::near_callback);
-    dWorldQuickStep(impl_->world, step_s_);
+    {
+      const std::lock_guard<std::mutex> lock(ode_random_mutex());
+      dRandSetSeed(impl_->random_seed);
+      dWorldQuickStep(impl_->world, step_s_);
+      impl_->random_seed = dRandGetSeed();
+    }
     impl_->forces.clear();
     impl_->part_forces.clear();
     for (std::size_t k = 0; k < impl_->feedback.size(); ++k) {

@@ -117,6 +117,32 @@ TEST_F(Api, ARecognitionTaskRunsToAStoredTrialWithItsResult) {
   EXPECT_GE(tasks["tasks"].size(), 2u);
 }
 
+// Two sim-world tasks at once, on the server's two workers: both finish, each the trial its seed
+// gives alone (the server aborted in ODE before each world had its own threading).
+TEST_F(Api, TwoSimTasksAtOnceEachRunTheTrialTheirSeedGives) {
+  const auto sim_task = [](int seed) {
+    return json{{"kind", "recognize"}, {"scenario", "two-boxes"}, {"world", "sim"}, {"object", "box1"},
+                {"seed", seed},        {"real_time_factor", 0}};
+  };
+  const auto steps_of = [&](const json& task) {
+    EXPECT_EQ(task["status"], "SUCCEEDED") << task.dump();
+    json steps =
+        http(port(), "GET", "/api/v1/trials/" + std::to_string(task["trial_id"].get<int>()) + "/steps").json()["steps"];
+    for (auto& s : steps) s.erase("t_ms");  // when it ran, not what it did
+    return steps;
+  };
+  const json alone = steps_of(wait_task(port(), start(sim_task(21))["id"], std::chrono::seconds(60)));
+  ASSERT_FALSE(alone.empty());
+  for (int round = 0; round < 3; ++round) {
+    const json a = start(sim_task(21)), b = start(sim_task(22));
+    const json ta = wait_task(port(), a["id"], std::chrono::seconds(60)),
+               tb = wait_task(port(), b["id"], std::chrono::seconds(60));
+    EXPECT_EQ(steps_of(ta), alone) << "round " << round;
+    EXPECT_FALSE(steps_of(tb).empty());
+  }
+  EXPECT_EQ(http(port(), "GET", "/healthz").status, 200);
+}
+
 TEST_F(Api, APomdpTaskSolvesOncePerModelAndRecognisesByItsRecognizeAction) {
   const json first = wait_task(port(),
                                start({{"kind", "recognize"},

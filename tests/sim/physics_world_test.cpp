@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <thread>
+#include <vector>
+
 namespace aspectlab::sim {
 namespace {
 
@@ -40,6 +43,30 @@ TEST(PhysicsWorld, TheSameSeedGivesTheSameRun) {
     return w.pose(a).matrix();
   };
   EXPECT_EQ(run(4), run(4));
+}
+
+// A server steps worlds on two workers at once: each gives what it gives alone, and nothing
+// aborts (ODE's shared threading and its one random generator did, or mixed the runs).
+TEST(PhysicsWorld, WorldsSteppedOnSeveralThreadsAtOnceEachGiveWhatTheyGiveAlone) {
+  auto run = [](std::uint64_t seed) {
+    PhysicsWorld w(seed);
+    w.add_table({});
+    std::vector<int> ids;
+    for (int k = 0; k < 4; ++k) ids.push_back(w.add_body({cube(0.1, 0.3)}, at(0.02 * k, 0.3, 0.3 + 0.15 * k)));
+    w.step(1500);
+    std::vector<Eigen::Matrix4d> poses;
+    for (const int id : ids) poses.push_back(w.pose(id).matrix());
+    return poses;
+  };
+  const auto alone_a = run(5), alone_b = run(6);
+  for (int round = 0; round < 3; ++round) {
+    std::vector<Eigen::Matrix4d> a, b;
+    std::thread ta([&] { a = run(5); }), tb([&] { b = run(6); });
+    ta.join();
+    tb.join();
+    EXPECT_EQ(a, alone_a) << "round " << round;
+    EXPECT_EQ(b, alone_b) << "round " << round;
+  }
 }
 
 TEST(PhysicsWorld, ACompositeBodyKeepsItsFrameAwayFromItsCentreOfMass) {
