@@ -1,5 +1,6 @@
 #include "server/api.hpp"
 
+#include <algorithm>
 #include <fstream>
 #include <map>
 #include <set>
@@ -426,13 +427,23 @@ HttpResponse Api::static_file(const std::string& path, bool head) const {
     rel = rel.size() <= 7 ? "index.md" : rel.substr(7);
     if (root.empty()) throw ApiError(404, "not_found", "this server serves no report");
   }
+  for (const char ch : rel)  // a NUL would end the name the file system sees, not the one we check
+    if (static_cast<unsigned char>(ch) < 0x20 || ch == '\\')
+      throw ApiError(400, "bad_request", "a file path may not hold control characters or backslashes");
   std::stringstream ss(rel);
   std::string seg;
   while (std::getline(ss, seg, '/'))
     if (seg.empty() || seg[0] == '.') throw ApiError(404, "not_found", "no file " + path);
   const std::filesystem::path file = root / rel;
-  std::ifstream in(file, std::ios::binary);
-  if (!in || std::filesystem::is_directory(file)) {
+  // Only real paths inside the root: a symbolic link that leads out of it is not served.
+  std::error_code ec;
+  const std::filesystem::path real = std::filesystem::canonical(file, ec);
+  const std::filesystem::path real_root = ec ? std::filesystem::path{} : std::filesystem::canonical(root, ec);
+  const bool inside =
+      !ec && std::mismatch(real_root.begin(), real_root.end(), real.begin(), real.end()).first == real_root.end();
+  std::ifstream in;
+  if (inside) in.open(real, std::ios::binary);
+  if (!inside || !in || std::filesystem::is_directory(real)) {
     if (rel == "index.html" && root == d_.web_root)
       throw ApiError(404, "not_found",
                      "the web app is not built in " + d_.web_root.string() + " (./lab serve builds it)");

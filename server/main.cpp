@@ -23,6 +23,7 @@
 #include "server/api.hpp"
 #include "server/experiment_command.hpp"
 #include "server/net.hpp"
+#include "server/site_policy.hpp"
 
 using namespace aspectlab;
 using namespace aspectlab::app;
@@ -39,6 +40,7 @@ struct ServeOptions {
   std::string report = (default_data_dir().parent_path() / "docs" / "report").string();
   int workers = 2;
   int threads = 2;
+  std::vector<std::string> allowed_hosts;
 };
 
 int serve(const ServeOptions& o) {
@@ -57,6 +59,14 @@ int serve(const ServeOptions& o) {
   cfg.host = o.host;
   cfg.port = std::uint16_t(o.port);
   cfg.threads = o.threads;
+  cfg.allowed_hosts = o.allowed_hosts;
+  const SitePolicy policy = SitePolicy::for_bind(o.host, o.allowed_hosts);
+  if (o.host != "127.0.0.1" && o.host != "localhost" && o.host != "::1")
+    spdlog::warn("bound to {}: anyone who can reach it may start and cancel tasks (there is no authentication)",
+                 o.host);
+  std::string names;
+  for (const std::string& h : policy.hosts()) names += (names.empty() ? "" : ", ") + h;
+  spdlog::info("answering to the host names {} (--allow-host adds one)", names);
   NetServer net(cfg, api, hub);
   net.run([&](std::uint16_t port) {
     // This line is what scripts wait for; keep its form.
@@ -91,6 +101,9 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(1, 64))
       ->capture_default_str();
   serve_cmd->add_option("--threads", so.threads, "network threads")->check(CLI::Range(1, 64))->capture_default_str();
+  serve_cmd->add_option("--allow-host", so.allowed_hosts,
+                        "a host name the server also answers to (Host and Origin), beyond the loopback names and "
+                        "the bound address; repeatable");
 
   bool list = false;
   auto* exp_cmd = app.add_subcommand("experiment", "run a batch experiment");

@@ -17,6 +17,7 @@
 #include "server/channel_hub.hpp"
 #include "server/foxglove.hpp"
 #include "server/problem.hpp"
+#include "server/site_policy.hpp"
 #include "server/wire_json.hpp"
 
 namespace aspectlab::server {
@@ -165,8 +166,8 @@ class WsSession final : public WsClient, public std::enable_shared_from_this<WsS
 // ---------------------------------------------------------------- HTTP session
 class HttpSession : public std::enable_shared_from_this<HttpSession> {
  public:
-  HttpSession(tcp::socket&& socket, const Api& api, ChannelHub& hub, const NetConfig& cfg)
-      : stream_(std::move(socket)), api_(api), hub_(hub), cfg_(cfg) {}
+  HttpSession(tcp::socket&& socket, const Api& api, ChannelHub& hub, const NetConfig& cfg, const SitePolicy& policy)
+      : stream_(std::move(socket)), api_(api), hub_(hub), cfg_(cfg), policy_(policy) {}
 
   void run() {
     net::dispatch(stream_.get_executor(), beast::bind_front_handler(&HttpSession::do_read, shared_from_this()));
@@ -195,6 +196,14 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
     }
     if (ec) { return send(problem(400, "bad_request", "malformed HTTP request: " + ec.message()), 11, false); }
     auto req = parser_->release();
+    RequestHead head{std::string(req.method_string()),
+                     req.version(),
+                     std::string(req[http::field::host]),
+                     std::string(req[http::field::origin]),
+                     std::string(req[http::field::content_type]),
+                     !req.body().empty(),
+                     websocket::is_upgrade(req)};
+    if (auto refused = policy_.refusal(head)) return send(*refused, req.version(), false);
 
     if (websocket::is_upgrade(req)) {
       if (req.target() != "/ws")
@@ -255,6 +264,7 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
   const Api& api_;
   ChannelHub& hub_;
   const NetConfig& cfg_;
+  const SitePolicy& policy_;
 };
 
 }  // namespace
@@ -267,12 +277,15 @@ struct NetServer::Impl {
   tcp::acceptor acceptor{ioc};
   net::signal_set signals{ioc, SIGINT, SIGTERM};
 
-  Impl(const NetConfig& c, const Api& a, ChannelHub& h) : cfg(c), api(a), hub(h), ioc(std::max(1, c.threads)) {}
+  SitePolicy policy;
+
+  Impl(const NetConfig& c, const Api& a, ChannelHub& h)
+      : cfg(c), api(a), hub(h), ioc(std::max(1, c.threads)), policy(SitePolicy::for_bind(c.host, c.allowed_hosts)) {}
 
   void do_accept() {
     acceptor.async_accept(net::make_strand(ioc), [this](beast::error_code ec, tcp::socket socket) {
       if (!acceptor.is_open()) return;
-      if (!ec) std::make_shared<HttpSession>(std::move(socket), api, hub, cfg)->run();
+      if (!ec) std::make_shared<HttpSession>(std::move(socket), api, hub, cfg, policy)->run();
       do_accept();
     });
   }

@@ -6,6 +6,7 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <vector>
 
 namespace aspectlab::server {
 
@@ -19,6 +20,7 @@ struct NetConfig {
   std::size_t body_limit = 64 * 1024;
   std::size_t client_queue_frames = 256;
   std::size_t client_queue_bytes = 4 * 1024 * 1024;
+  std::vector<std::string> allowed_hosts;  // beyond the loopback names and the bound address (server/site_policy.hpp)
 };
 
 class NetServer {

@@ -28,6 +28,9 @@ const std::map<std::string, std::string>& problem_titles() {
       {"bad_request", "Bad request"},
       {"task_not_cancellable", "The task has already ended"},
       {"queue_full", "Too many tasks are waiting"},
+      {"missing_host", "The request has no Host header"},
+      {"misdirected_request", "The request names another host"},
+      {"origin_not_allowed", "Requests from another site are refused"},
       {"internal_error", "Internal server error"},
   };
   return titles;

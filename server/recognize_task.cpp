@@ -72,6 +72,10 @@ RecognizeRequest parse_recognize_request(const json& body, const Catalog& catalo
   r.step_delay_ms = int(f.integer("step_delay_ms", 0, 10000).value_or(0));
   r.frame_rate = f.number("frame_rate", 0, 30).value_or(10);
   r.real_time_factor = f.number("real_time_factor", 0, 100).value_or(1);
+  // Slower than a hundredth of real time a trial would outlast anyone watching it (1e-6 is 11 days
+  // per simulated second): 0 (flat out) or from 0.01.
+  if (r.real_time_factor > 0 && r.real_time_factor < 0.01)
+    throw ApiError(422, "invalid_value", "field 'real_time_factor' must be 0 or from 0.01 to 100", "/real_time_factor");
   f.no_other_fields();
 
   const Scenario* s = catalog.find(r.scenario);

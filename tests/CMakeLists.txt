@@ -71,6 +71,7 @@ aspectlab_test(server_tests
   server/api_fuzz_test.cpp
   server/websocket_test.cpp
   server/send_queue_test.cpp
+  server/site_policy_test.cpp
   server/openapi_test.cpp
   server/cli_test.cpp
 )
