@@ -80,3 +80,7 @@ set(ASPECTLAB_TEST_LIBS nlohmann_json::nlohmann_json Threads::Threads)
 set(ASPECTLAB_TEST_PROPERTIES RUN_SERIAL TRUE)
 aspectlab_test(load_tests server/load_test.cpp)
 unset(ASPECTLAB_TEST_PROPERTIES)
+
+# ./lab itself: run from another folder, it reads and writes there.
+add_test(NAME Lab.RunsWhereTheCallerStands
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/lab/runs_where_the_caller_stands.sh ${PROJECT_SOURCE_DIR}/lab)
