@@ -7,6 +7,7 @@
 #include <deque>
 #include <fstream>
 #include <optional>
+#include <set>
 #include <sstream>
 #include <unordered_map>
 
@@ -109,11 +110,14 @@ std::optional<long> to_integer(std::string_view s) {
 // One sparse row under construction: later writes override earlier ones; zeros erase.
 struct RowBuild {
   std::vector<std::pair<int, double>> entries;  // sorted by index
-  int line = 0, col = 0;                         // where it was last written
+  int line = 0, col = 0;                        // where it was last written
   void set(int i, double p) {
     auto it = std::lower_bound(entries.begin(), entries.end(), i, [](auto& e, int k) { return e.first < k; });
     if (it != entries.end() && it->first == i) {
-      if (p == 0.0) entries.erase(it); else it->second = p;
+      if (p == 0.0)
+        entries.erase(it);
+      else
+        it->second = p;
     } else if (p != 0.0) {
       entries.insert(it, {i, p});
     }
@@ -157,7 +161,9 @@ class RewardRules {
  private:
   using Key = unsigned __int128;
   struct Hash {
-    std::size_t operator()(Key k) const { return std::hash<std::uint64_t>()(std::uint64_t(k) ^ std::uint64_t(k >> 64) * 0x9e3779b97f4a7c15ULL); }
+    std::size_t operator()(Key k) const {
+      return std::hash<std::uint64_t>()(std::uint64_t(k) ^ std::uint64_t(k >> 64) * 0x9e3779b97f4a7c15ULL);
+    }
   };
   Key key(int a, int s, int sp, int o) const {
     // Mixed radix with one extra digit per position for '*'.
@@ -185,8 +191,8 @@ class Parser {
 
  private:
   static bool is_keyword(std::string_view w) {
-    return w == "discount" || w == "values" || w == "states" || w == "actions" || w == "observations" ||
-           w == "start" || w == "T" || w == "O" || w == "R";
+    return w == "discount" || w == "values" || w == "states" || w == "actions" || w == "observations" || w == "start" ||
+           w == "T" || w == "O" || w == "R";
   }
   // A new section starts at "keyword :" (or "start include:" / "start exclude:").
   bool at_section() {
@@ -194,7 +200,8 @@ class Parser {
     if (t.kind == Token::End) return true;
     if (t.kind != Token::Word || !is_keyword(t.text)) return false;
     const Token& u = lex_.peek(1);
-    return u.kind == Token::Colon || (t.text == "start" && u.kind == Token::Word && (u.text == "include" || u.text == "exclude"));
+    return u.kind == Token::Colon ||
+           (t.text == "start" && u.kind == Token::Word && (u.text == "include" || u.text == "exclude"));
   }
   void colon() {
     const std::string after(lex_.last().text);
@@ -217,7 +224,8 @@ class Parser {
   double probability() {
     const double p = number("a probability");
     if (p < 0.0) lex_.fail(last_number_, "negative probability " + std::string(last_number_.text));
-    if (p > 1.0 + kRowTolerance) lex_.fail(last_number_, "probability " + std::string(last_number_.text) + " is above 1");
+    if (p > 1.0 + kRowTolerance)
+      lex_.fail(last_number_, "probability " + std::string(last_number_.text) + " is above 1");
     return p;
   }
 
@@ -234,9 +242,12 @@ class Parser {
       if (*discount_ < 0.0 || *discount_ > 1.0) lex_.fail(last_number_, "discount must be in [0, 1]");
     } else if (w == "values") {
       Token v = word("'reward' or 'cost'");
-      if (v.text == "reward") cost_ = false;
-      else if (v.text == "cost") cost_ = true;
-      else lex_.fail(v, "expected 'reward' or 'cost' after 'values:', got '" + std::string(v.text) + "'");
+      if (v.text == "reward")
+        cost_ = false;
+      else if (v.text == "cost")
+        cost_ = true;
+      else
+        lex_.fail(v, "expected 'reward' or 'cost' after 'values:', got '" + std::string(v.text) + "'");
     } else if (w == "states") {
       declare(Dimension::States, k);
     } else if (w == "actions") {
@@ -255,7 +266,8 @@ class Parser {
     int& count = count_of(d);
     if (count > 0) lex_.fail(k, "'" + std::string(k.text) + "' declared twice");
     const Token& first = lex_.peek();
-    if (first.kind == Token::Word && to_integer(first.text) && (lex_.peek(1).kind == Token::End || next_is_section(1))) {
+    if (first.kind == Token::Word && to_integer(first.text) &&
+        (lex_.peek(1).kind == Token::End || next_is_section(1))) {
       Token n = lex_.next();
       const long c = *to_integer(n.text);
       if (c <= 0) lex_.fail(n, "expected a positive count");
@@ -277,7 +289,8 @@ class Parser {
     const Token& t = lex_.peek(at);
     if (t.kind != Token::Word || !is_keyword(t.text)) return false;
     const Token& u = lex_.peek(at + 1);
-    return u.kind == Token::Colon || (t.text == "start" && u.kind == Token::Word && (u.text == "include" || u.text == "exclude"));
+    return u.kind == Token::Colon ||
+           (t.text == "start" && u.kind == Token::Word && (u.text == "include" || u.text == "exclude"));
   }
 
   std::vector<std::string>& names_of(Dimension d) {
@@ -299,7 +312,9 @@ class Parser {
     if (m_.num_observations == 0) lex_.fail(at, "'observations:' must come before '" + std::string(at.text) + "'");
     if (t_.empty()) {
       const std::size_t rows = std::size_t(m_.num_actions) * std::size_t(m_.num_states);
-      if (rows > 200'000'000) lex_.fail(at, std::to_string(m_.num_actions) + " actions x " + std::to_string(m_.num_states) + " states is too large");
+      if (rows > 200'000'000)
+        lex_.fail(at, std::to_string(m_.num_actions) + " actions x " + std::to_string(m_.num_states) +
+                          " states is too large");
       t_.resize(rows);
       z_.resize(rows);
       r_.set_sizes(m_.num_states, m_.num_observations);
@@ -316,18 +331,22 @@ class Parser {
     if (auto it = idx.find(std::string(t.text)); it != idx.end()) return it->second;
     if (auto i = to_integer(t.text)) {
       if (*i < 0 || *i >= n)
-        lex_.fail(t, std::string(noun(d)) + " index " + std::string(t.text) + " is out of range [0, " + std::to_string(n - 1) + "]");
+        lex_.fail(t, std::string(noun(d)) + " index " + std::string(t.text) + " is out of range [0, " +
+                         std::to_string(n - 1) + "]");
       return int(*i);
     }
     lex_.fail(t, std::string("unknown ") + noun(d) + " '" + std::string(t.text) + "'");
   }
   template <class F>
   static void each(int spec, int n, F f) {
-    if (spec >= 0) f(spec);
-    else for (int i = 0; i < n; ++i) f(i);
+    if (spec >= 0)
+      f(spec);
+    else
+      for (int i = 0; i < n; ++i) f(i);
   }
   void check_dense(std::size_t n, const Token& at) {
-    if (n > kMaxDenseEntries) lex_.fail(at, "this dense form would need " + std::to_string(n) + " entries; give the entries one by one");
+    if (n > kMaxDenseEntries)
+      lex_.fail(at, "this dense form would need " + std::to_string(n) + " entries; give the entries one by one");
   }
 
   RowBuild& trow(int a, int s) { return t_[std::size_t(a) * std::size_t(m_.num_states) + std::size_t(s)]; }
@@ -355,8 +374,10 @@ class Parser {
               RowBuild& r = row(aa, s);
               r.clear();
               touch(r, f);
-              if (f.text == "identity") r.set(s, 1.0);
-              else for (int c = 0; c < cols; ++c) r.set(c, 1.0 / cols);
+              if (f.text == "identity")
+                r.set(s, 1.0);
+              else
+                for (int c = 0; c < cols; ++c) r.set(c, 1.0 / cols);
             }
           });
           return;
@@ -454,7 +475,9 @@ class Parser {
                 "'start:' needs " + std::to_string(S) + " probabilities, got " + std::to_string(items.size()));
     for (int i = 0; i < S; ++i) {
       auto v = to_number(items[std::size_t(i)].text);
-      if (!v) lex_.fail(items[std::size_t(i)], "expected a probability, got '" + std::string(items[std::size_t(i)].text) + "'");
+      if (!v)
+        lex_.fail(items[std::size_t(i)],
+                  "expected a probability, got '" + std::string(items[std::size_t(i)].text) + "'");
       if (*v < 0) lex_.fail(items[std::size_t(i)], "negative probability " + std::string(items[std::size_t(i)].text));
       (*start_)[i] = *v;
     }
@@ -513,7 +536,9 @@ class Parser {
 
   Pomdp finish() {
     const Token end = lex_.peek();
-    auto missing = [&](const char* what) { throw FormatError(source_, end.line, end.col, std::string("missing '") + what + ":' section"); };
+    auto missing = [&](const char* what) {
+      throw FormatError(source_, end.line, end.col, std::string("missing '") + what + ":' section");
+    };
     if (!discount_) missing("discount");
     if (m_.num_states == 0) missing("states");
     if (m_.num_actions == 0) missing("actions");
@@ -576,9 +601,7 @@ class Parser {
 Pomdp parse_pomdp(std::string_view text, const std::string& source) {
   try {
     return Parser(text, source).run();
-  } catch (const std::bad_alloc&) {
-    throw FormatError(source, 1, 1, "the model is too large for memory");
-  }
+  } catch (const std::bad_alloc&) { throw FormatError(source, 1, 1, "the model is too large for memory"); }
 }
 
 Pomdp load_pomdp(const std::filesystem::path& file) {
@@ -613,20 +636,53 @@ void put_names(std::string& out, const char* key, int count, const std::vector<s
 
 }  // namespace
 
+bool is_cassandra_name(std::string_view n) {
+  const auto letter = [](char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z'); };
+  if (n.empty() || !letter(n.front())) return false;
+  for (const char c : n)
+    if (!letter(c) && !(c >= '0' && c <= '9') && c != '_' && c != '-') return false;
+  return true;
+}
+
 std::string format_pomdp(const Pomdp& m) {
-  for (const auto* names : {&m.state_names, &m.action_names, &m.observation_names})
-    for (const std::string& n : *names)
-      if (n.empty() || n.find_first_of(": \t\r\n#*") != std::string::npos || to_integer(n))
-        throw std::invalid_argument("the name '" + n + "' cannot be written in the .pomdp format");
+  // Legal and unique names, the changed ones listed with what they were.
+  std::set<std::string> used;
+  std::string renamed;
+  const auto legal = [&](const std::vector<std::string>& names, const char* kind, const char* prefix) {
+    std::vector<std::string> out;
+    for (std::size_t i = 0; i < names.size(); ++i) {
+      std::string n = names[i];
+      for (char& c : n)
+        if (!is_cassandra_name(std::string("a") + c)) c = '_';
+      if (!is_cassandra_name(n)) n = prefix + n;
+      const std::string base = n;
+      for (int k = 2; !used.insert(n).second; ++k) n = base + "_" + std::to_string(k);
+      if (n != names[i])
+        renamed += std::string("# ") + kind + " " + std::to_string(i) + " '" + names[i] + "' is " + n + "\n";
+      out.push_back(std::move(n));
+    }
+    return out;
+  };
+  struct {
+    std::vector<std::string> state_names, action_names, observation_names;
+    static std::string at(const std::vector<std::string>& v, int i) {
+      return v.empty() ? std::to_string(i) : v[std::size_t(i)];
+    }
+    std::string state_name(int s) const { return at(state_names, s); }
+    std::string action_name(int a) const { return at(action_names, a); }
+    std::string observation_name(int o) const { return at(observation_names, o); }
+  } named{legal(m.state_names, "state", "s_"), legal(m.action_names, "action", "a_"),
+          legal(m.observation_names, "observation", "o_")};
   std::string out;
   out.reserve(64 * (m.T.empty() ? 1 : m.T[0].nonzeros() * std::size_t(m.num_actions) * 2));
   out += "# written by aspectlab\n";
+  out += renamed;
   out += "discount: ";
   put_number(out, m.discount);
   out += "\nvalues: reward\n";
-  put_names(out, "states", m.num_states, m.state_names);
-  put_names(out, "actions", m.num_actions, m.action_names);
-  put_names(out, "observations", m.num_observations, m.observation_names);
+  put_names(out, "states", m.num_states, named.state_names);
+  put_names(out, "actions", m.num_actions, named.action_names);
+  put_names(out, "observations", m.num_observations, named.observation_names);
   out += "start:";
   for (int s = 0; s < m.num_states; ++s) {
     out += ' ';
@@ -634,24 +690,24 @@ std::string format_pomdp(const Pomdp& m) {
   }
   out += "\n\n";
   for (int a = 0; a < m.num_actions; ++a) {
-    const std::string an = m.action_name(a);
+    const std::string an = named.action_name(a);
     const SparseMatrix& T = m.T[std::size_t(a)];
     for (int s = 0; s < m.num_states; ++s)
       for (int k = T.row_begin(s); k < T.row_end(s); ++k) {
-        out += "T: " + an + " : " + m.state_name(s) + " : " + m.state_name(T.index[std::size_t(k)]) + ' ';
+        out += "T: " + an + " : " + named.state_name(s) + " : " + named.state_name(T.index[std::size_t(k)]) + ' ';
         put_number(out, T.value[std::size_t(k)]);
         out += '\n';
       }
     const SparseMatrix& Z = m.Z[std::size_t(a)];
     for (int s = 0; s < m.num_states; ++s)
       for (int k = Z.row_begin(s); k < Z.row_end(s); ++k) {
-        out += "O: " + an + " : " + m.state_name(s) + " : " + m.observation_name(Z.index[std::size_t(k)]) + ' ';
+        out += "O: " + an + " : " + named.state_name(s) + " : " + named.observation_name(Z.index[std::size_t(k)]) + ' ';
         put_number(out, Z.value[std::size_t(k)]);
         out += '\n';
       }
     for (int s = 0; s < m.num_states; ++s)
       if (m.R(s, a) != 0.0) {
-        out += "R: " + an + " : " + m.state_name(s) + " : * : * ";
+        out += "R: " + an + " : " + named.state_name(s) + " : * : * ";
         put_number(out, m.R(s, a));
         out += '\n';
       }

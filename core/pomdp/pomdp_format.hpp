@@ -32,8 +32,16 @@ class FormatError : public std::runtime_error {
 Pomdp parse_pomdp(std::string_view text, const std::string& source);
 Pomdp load_pomdp(const std::filesystem::path& file);
 
+// A name as Cassandra's grammar has it, which SARSOP and pomdp-solve enforce: a letter, then
+// letters, digits, '_' and '-'.
+bool is_cassandra_name(std::string_view name);
+
 // Writes every entry explicitly (sparse T and O entries, R(s,a) with wildcards over s' and o),
-// with enough digits that reading it back gives the same model.
+// with enough digits that reading it back gives the same model. Names are written legal and
+// unique across states, actions and observations (SARSOP refuses a name used twice): an illegal
+// character becomes '_', a name that starts otherwise than with a letter gets "s_", "a_" or
+// "o_" before it, a repeat gets "_2", "_3", ...; each name so changed is listed in a comment
+// with the original.
 std::string format_pomdp(const Pomdp& m);
 void save_pomdp(const Pomdp& m, const std::filesystem::path& file);
 

@@ -5,7 +5,17 @@
 #pragma once
 #include <filesystem>
 
+#include "core/pomdp/pomdp.hpp"
+
 namespace aspectlab::testing {
+
+// The model without its names: what a file written with legal names must still say.
+inline pomdp::Pomdp unnamed(pomdp::Pomdp m) {
+  m.state_names.clear();
+  m.action_names.clear();
+  m.observation_names.clear();
+  return m;
+}
 
 // Cassandra's tiger problem, by names, with matrix, identity and uniform forms.
 inline constexpr const char* kTigerPomdp = R"(# the tiger problem

@@ -1,5 +1,8 @@
 #include "core/plan/object_pomdp.hpp"
 
+#include <set>
+#include <sstream>
+
 #include <gtest/gtest.h>
 
 #include "../../support/tiny_model.hpp"
@@ -7,6 +10,7 @@
 #include "core/experiment/recognition_experiment.hpp"
 #include "core/plan/planner_registry.hpp"
 #include "core/plan/pomdp_planner.hpp"
+#include "core/pomdp/hsvi.hpp"
 #include "core/pomdp/pomdp_format.hpp"
 #include "core/world/model_world.hpp"
 
@@ -52,10 +56,68 @@ TEST(ObjectPomdp, GoalRewardIsTheProbabilityOfTheGoalObservation) {
   EXPECT_NEAR(task.pomdp().R(task.state(1, 1), 0), 0.2, 1e-12);
 }
 
+// The names of every line that declares them: legal under Cassandra's grammar (as SARSOP reads
+// it) and unique across states, actions and observations.
+void expect_strict_names(const std::string& text, const std::string& what) {
+  std::set<std::string> seen;
+  std::istringstream lines(text);
+  std::string line;
+  int declared = 0;
+  while (std::getline(lines, line)) {
+    for (const char* key : {"states:", "actions:", "observations:"}) {
+      if (line.rfind(key, 0) != 0) continue;
+      ++declared;
+      std::istringstream names(line.substr(std::string(key).size()));
+      for (std::string n; names >> n;) {
+        if (n.find_first_not_of("0123456789") == std::string::npos) continue;  // a count, not names
+        EXPECT_TRUE(pomdp::is_cassandra_name(n)) << what << ": " << n;
+        EXPECT_TRUE(seen.insert(n).second) << what << ": '" << n << "' is declared twice";
+      }
+    }
+  }
+  EXPECT_EQ(declared, 3) << what;
+}
+
+// Every task of every shipped model: the file SARSOP would read, read back as the same model
+// (its names apart), and solved to the same bounds as the model itself with the same work.
 TEST(ObjectPomdp, ExportsAFileThatReadsBackAsTheSameModel) {
   const ObjectPomdp task = ObjectPomdp::recognition(two_boxes());
-  const pomdp::Pomdp back = pomdp::parse_pomdp(pomdp::format_pomdp(task.pomdp()), "exported.pomdp");
+  pomdp::Pomdp back = pomdp::parse_pomdp(pomdp::format_pomdp(task.pomdp()), "exported.pomdp");
+  back.state_names = task.pomdp().state_names;  // written legal: box1.far_tag1+tag2 as box1_far_tag1_tag2
+  back.observation_names = task.pomdp().observation_names;
   EXPECT_TRUE(back == task.pomdp());
+}
+
+TEST(ObjectPomdp, EveryShippedModelExportsUnderTheStrictGrammarAndSolvesTheSame) {
+  int exported = 0;
+  for (const char* file :
+       {"data/models/two-boxes.json", "data/models/mallet.json", "data/models/four-objects.json",
+        "data/models/baselines/mallet-handmade.json", "data/models/baselines/two-boxes-geometry.json"}) {
+    const ObjectModel m = load_model(testing::source_path(file));
+    std::vector<ObjectPomdp> tasks{ObjectPomdp::recognition(m)};
+    for (std::size_t j = 0; j < m.num_programs(); ++j)
+      if (m.programs[j].kind == ProgramKind::Manual) {  // the last manual program as a goal
+        tasks.erase(tasks.begin() + 1, tasks.end());
+        tasks.push_back(ObjectPomdp::goal(m, {j, Gamma::Plus, 0.95}));
+      }
+    for (const ObjectPomdp& task : tasks) {
+      const std::string what = std::string(file) + " " + task.key();
+      const std::string text = pomdp::format_pomdp(task.pomdp());
+      expect_strict_names(text, what);
+      pomdp::Pomdp back = pomdp::parse_pomdp(text, what);
+      back.state_names = task.pomdp().state_names;
+      back.action_names = task.pomdp().action_names;
+      back.observation_names = task.pomdp().observation_names;
+      EXPECT_TRUE(back == task.pomdp()) << what;
+      pomdp::SolverOptions o;
+      o.stop = Termination::work(40);
+      const auto direct = pomdp::solve_hsvi(task.pomdp(), o), read = pomdp::solve_hsvi(back, o);
+      EXPECT_EQ(direct.final.lower, read.final.lower) << what;
+      EXPECT_EQ(direct.final.upper, read.final.upper) << what;
+      ++exported;
+    }
+  }
+  EXPECT_EQ(exported, 10);
 }
 
 TEST(ObjectPomdp, ObservationsIndexTheProgramsReadAfterTheAction) {

@@ -17,13 +17,12 @@ Pomdp parse(const std::string& text) { return parse_pomdp(text, "test.pomdp"); }
 std::string error_of(const std::string& text) {
   try {
     parse(text);
-  } catch (const FormatError& e) {
-    return e.what();
-  }
+  } catch (const FormatError& e) { return e.what(); }
   return "(accepted)";
 }
 
 using testing::kTigerPomdp;
+using testing::unnamed;
 
 TEST(PomdpFormat, ReadsTigerWithNamesMatricesIdentityAndUniform) {
   const Pomdp m = parse(kTigerPomdp);
@@ -66,8 +65,8 @@ TEST(PomdpFormat, RowFormsAndRewardsOnNextStateAndObservationAreFolded) {
   const Pomdp m = parse(std::string(kHead) +
                         "T: a : 0\n0.5 0.5 0\nT: a : 1\nuniform\nT: a : 2 : 2 1\nT: b identity\n"
                         "O: a\n1 0\n0 1\n0.5 0.5\nO: b uniform\n"
-                        "R: a : * : 1 : * 10\n"   // reward for reaching state 1
-                        "R: a : 0 : 0\n2 4\n");   // row over observations for s=0, s'=0
+                        "R: a : * : 1 : * 10\n"  // reward for reaching state 1
+                        "R: a : 0 : 0\n2 4\n");  // row over observations for s=0, s'=0
   // R(0,a) = 0.5 * (1*2 + 0*4) + 0.5 * 10 = 6
   EXPECT_NEAR(m.R(0, 0), 6.0, 1e-12);
   EXPECT_NEAR(m.R(1, 0), 10.0 / 3.0, 1e-12);
@@ -75,7 +74,9 @@ TEST(PomdpFormat, RowFormsAndRewardsOnNextStateAndObservationAreFolded) {
 }
 
 TEST(PomdpFormat, CostsAreNegatedIntoRewards) {
-  const Pomdp m = parse("discount: 0.9\nvalues: cost\nstates: 1\nactions: 1\nobservations: 1\nT: * identity\nO: * uniform\nR: 0 : 0 : * : * 3\n");
+  const Pomdp m = parse(
+      "discount: 0.9\nvalues: cost\nstates: 1\nactions: 1\nobservations: 1\nT: * identity\nO: * uniform\nR: 0 : 0 : * "
+      ": * 3\n");
   EXPECT_DOUBLE_EQ(m.R(0, 0), -3);
 }
 
@@ -105,8 +106,10 @@ TEST(PomdpFormat, EachErrorNamesFileLineAndColumn) {
       {std::string(kHead) + "T: * identity\nT: a : 0 : 1 0.5\nO: * uniform\n",
        "test.pomdp:7:14: T(. | 0, a) sums to 1.5, expected 1 (within 1e-5)"},
       {std::string(kHead) + "T: * identity\n", "O(. | 0, a) is never given"},
-      {"values: reward\nstates: 2\nactions: 1\nobservations: 1\n" + ok_tail, "test.pomdp:7:1: missing 'discount:' section"},
-      {"discount: 0.9\nvalues: rewards\n", "test.pomdp:2:9: expected 'reward' or 'cost' after 'values:', got 'rewards'"},
+      {"values: reward\nstates: 2\nactions: 1\nobservations: 1\n" + ok_tail,
+       "test.pomdp:7:1: missing 'discount:' section"},
+      {"discount: 0.9\nvalues: rewards\n",
+       "test.pomdp:2:9: expected 'reward' or 'cost' after 'values:', got 'rewards'"},
       {"discount: 0.9\nT: 0 identity\n", "test.pomdp:2:1: 'states:' must come before 'T'"},
       {"discount: 0.9\nstates: 2\nactions: 1\nobservations: 1\nstart: 0.5 0.25\n" + ok_tail,
        "test.pomdp:5:1: 'start:' sums to 0.750000, expected 1"},
@@ -125,11 +128,38 @@ TEST(PomdpFormat, EachErrorNamesFileLineAndColumn) {
 TEST(PomdpFormat, WritesWhatItReadsBack) {
   const Pomdp m = parse(kTigerPomdp);
   const Pomdp again = parse_pomdp(format_pomdp(m), "written.pomdp");
-  EXPECT_EQ(again, m);
+  EXPECT_EQ(unnamed(again), unnamed(m));
+  EXPECT_EQ(again.state_names, m.state_names);
+  EXPECT_EQ(again.action_names, m.action_names);
+  // Tiger's observations share the states' names: written unique across the three lists.
+  EXPECT_EQ(again.observation_names, (std::vector<std::string>{"tiger-left_2", "tiger-right_2"}));
+}
+
+// Names SARSOP refuses ('.', '+', a leading digit, one name for a state and an observation) are
+// written legal and unique, each listed with its original; the model reads back the same.
+TEST(PomdpFormat, WritesLegalUniqueNamesAndListsTheOriginals) {
+  const Pomdp m = parse(
+      "discount: 0.9\nvalues: reward\nstates: box1.far mallet x+y\nactions: 3x go\nobservations: mallet seen\n"
+      "T: * identity\nO: * uniform\nR: go : box1.far : * : * 1\n");
+  const std::string text = format_pomdp(m);
+  EXPECT_NE(text.find("states: box1_far mallet x_y\n"), std::string::npos) << text;
+  EXPECT_NE(text.find("actions: a_3x go\n"), std::string::npos) << text;
+  EXPECT_NE(text.find("observations: mallet_2 seen\n"), std::string::npos) << text;
+  EXPECT_NE(text.find("# state 0 'box1.far' is box1_far\n"), std::string::npos) << text;
+  EXPECT_NE(text.find("# observation 0 'mallet' is mallet_2\n"), std::string::npos) << text;
+  EXPECT_TRUE(is_cassandra_name("mallet_2"));
+  EXPECT_FALSE(is_cassandra_name("box1.far"));
+  EXPECT_FALSE(is_cassandra_name("3x"));
+  EXPECT_FALSE(is_cassandra_name(""));
+  const Pomdp back = parse_pomdp(text, "written.pomdp");
+  EXPECT_EQ(back.state_names, (std::vector<std::string>{"box1_far", "mallet", "x_y"}));
+  EXPECT_EQ(unnamed(back), unnamed(m));
 }
 
 TEST(PomdpFormat, TerminalStatesAreZeroRewardAbsorbing) {
-  const Pomdp m = parse("discount: 0.9\nstates: 2\nactions: 1\nobservations: 1\nT: 0 : 0 : 1 1\nT: 0 : 1 : 1 1\nO: * uniform\nR: 0 : 0 : * : * 1\n");
+  const Pomdp m = parse(
+      "discount: 0.9\nstates: 2\nactions: 1\nobservations: 1\nT: 0 : 0 : 1 1\nT: 0 : 1 : 1 1\nO: * uniform\nR: 0 : 0 : "
+      "* : * 1\n");
   EXPECT_EQ(m.terminal_states(), (std::vector<bool>{false, true}));
 }
 
@@ -146,7 +176,9 @@ TEST(PomdpFormat, EverySharedBenchmarkFileLoadsAndRoundTrips) {
         load_pomdp(e.path());
         ADD_FAILURE() << "ejs4 has 'values: rewards' and must be refused";
       } catch (const FormatError& err) {
-        EXPECT_NE(std::string(err.what()).find("expected 'reward' or 'cost' after 'values:', got 'rewards'"), std::string::npos) << err.what();
+        EXPECT_NE(std::string(err.what()).find("expected 'reward' or 'cost' after 'values:', got 'rewards'"),
+                  std::string::npos)
+            << err.what();
       }
       continue;
     }
@@ -154,7 +186,7 @@ TEST(PomdpFormat, EverySharedBenchmarkFileLoadsAndRoundTrips) {
     const Pomdp m = load_pomdp(e.path());
     EXPECT_GT(m.num_states, 0);
     const Pomdp back = parse_pomdp(format_pomdp(m), name + " (written)");
-    EXPECT_TRUE(back == m) << name << " does not round-trip";
+    EXPECT_TRUE(unnamed(back) == unnamed(m)) << name << " does not round-trip";
     ++loaded;
   }
   EXPECT_GE(loaded, 30);

@@ -26,24 +26,35 @@ std::string read(const fs::path& p) {
 }
 
 std::string mutate(std::string text, std::mt19937_64& rng) {
-  static const std::vector<std::string> pieces = {":", "*", "#", "\n", " ", "-", "1e308", "0", "1", "-1", "nan",
-                                                  "inf", "999999999", "T:", "O:", "R:", "start:", "uniform",
-                                                  "identity", "include:", "exclude:", "states:", "actions:", "0.5"};
+  static const std::vector<std::string> pieces = {":",         "*",        "#",        "\n",      " ",        "-",
+                                                  "1e308",     "0",        "1",        "-1",      "nan",      "inf",
+                                                  "999999999", "T:",       "O:",       "R:",      "start:",   "uniform",
+                                                  "identity",  "include:", "exclude:", "states:", "actions:", "0.5"};
   const int edits = 1 + int(rng() % 4);
   for (int e = 0; e < edits && !text.empty(); ++e) {
     const std::size_t at = rng() % text.size();
     switch (rng() % 6) {
-      case 0: text.erase(at, 1 + rng() % 8); break;                                      // delete
-      case 1: text.insert(at, pieces[rng() % pieces.size()]); break;                     // insert a token
-      case 2: text[at] = char(32 + rng() % 95); break;                                    // replace a byte
-      case 3: text.resize(at); break;                                                      // truncate
-      case 4: {                                                                            // duplicate a line
+      case 0:
+        text.erase(at, 1 + rng() % 8);
+        break;  // delete
+      case 1:
+        text.insert(at, pieces[rng() % pieces.size()]);
+        break;  // insert a token
+      case 2:
+        text[at] = char(32 + rng() % 95);
+        break;  // replace a byte
+      case 3:
+        text.resize(at);
+        break;   // truncate
+      case 4: {  // duplicate a line
         const auto b = text.rfind('\n', at), f = text.find('\n', at);
         const std::size_t start = b == std::string::npos ? 0 : b + 1;
         text.insert(start, text.substr(start, (f == std::string::npos ? text.size() : f) - start) + "\n");
         break;
       }
-      default: text[at] = char(rng() % 256); break;                                        // any byte
+      default:
+        text[at] = char(rng() % 256);
+        break;  // any byte
     }
   }
   return text;
@@ -69,13 +80,9 @@ TEST(PomdpFuzz, CorruptedFilesAreReadOrRefusedNeverCrash) {
       try {
         const Pomdp m = parse_pomdp(text, "fuzz.pomdp");
         ++accepted;
-        std::string written;
-        try {
-          written = format_pomdp(m);
-        } catch (const std::invalid_argument&) {
-          continue;  // a name the format cannot write (e.g. one that reads as a number)
-        }
-        ASSERT_TRUE(parse_pomdp(written, "fuzz-written.pomdp") == m) << text;
+        // Written with legal names, it reads back as the same model.
+        const std::string written = format_pomdp(m);
+        ASSERT_TRUE(testing::unnamed(parse_pomdp(written, "fuzz-written.pomdp")) == testing::unnamed(m)) << text;
       } catch (const FormatError& e) {
         ++refused;
         ASSERT_EQ(std::string(e.what()).rfind("fuzz.pomdp:", 0), 0u) << e.what();
