@@ -2,6 +2,8 @@
 
 #include <atomic>
 #include <chrono>
+#include <cstdio>
+#include <random>
 #include <thread>
 #include <utility>  // before Asio: Boost 1.74 awaitable.hpp uses std::exchange
 #include <vector>
@@ -50,7 +52,10 @@ HttpResponse problem(int status, const std::string& code, const std::string& det
 class WsSession final : public WsClient, public std::enable_shared_from_this<WsSession> {
  public:
   WsSession(tcp::socket&& socket, ChannelHub& hub, const NetConfig& cfg)
-      : ws_(std::move(socket)), hub_(hub), queue_(cfg.client_queue_frames, cfg.client_queue_bytes) {}
+      : ws_(std::move(socket)),
+        hub_(hub),
+        queue_(cfg.client_queue_frames, cfg.client_queue_bytes),
+        session_id_(cfg.session_id) {}
 
   ~WsSession() override = default;
 
@@ -73,8 +78,6 @@ class WsSession final : public WsClient, public std::enable_shared_from_this<WsS
  private:
   void on_accept(beast::error_code ec) {
     if (ec) return;
-    static std::atomic<int> sessions{0};
-    session_id_ = "ws-" + std::to_string(++sessions);
     enqueue({wire_json(foxglove::server_info(session_id_)), false, false, 0});
     enqueue({wire_json(foxglove::advertise(hub_.channels())), false, false, 0});
     do_read();
@@ -160,7 +163,7 @@ class WsSession final : public WsClient, public std::enable_shared_from_this<WsS
   bool writing_ = false;
   std::size_t dropped_ = 0;
   std::chrono::steady_clock::time_point last_drop_notice_{};
-  std::string session_id_;
+  const std::string& session_id_;  // the server run's: a client that reconnects can keep its data
 };
 
 // ---------------------------------------------------------------- HTTP session
@@ -280,7 +283,20 @@ struct NetServer::Impl {
   SitePolicy policy;
 
   Impl(const NetConfig& c, const Api& a, ChannelHub& h)
-      : cfg(c), api(a), hub(h), ioc(std::max(1, c.threads)), policy(SitePolicy::for_bind(c.host, c.allowed_hosts)) {}
+      : cfg(c), api(a), hub(h), ioc(std::max(1, c.threads)), policy(SitePolicy::for_bind(c.host, c.allowed_hosts)) {
+    if (cfg.session_id.empty()) cfg.session_id = new_session_id();
+  }
+
+  // One per server run (Foxglove's sessionId): when it started and a random part.
+  static std::string new_session_id() {
+    const auto ms =
+        std::chrono::duration_cast<std::chrono::milliseconds>(std::chrono::system_clock::now().time_since_epoch())
+            .count();
+    std::random_device rd;
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "aspectlab-%llx-%08x", static_cast<unsigned long long>(ms), unsigned(rd()));
+    return buf;
+  }
 
   void do_accept() {
     acceptor.async_accept(net::make_strand(ioc), [this](beast::error_code ec, tcp::socket socket) {

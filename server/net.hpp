@@ -20,7 +20,9 @@ struct NetConfig {
   std::size_t body_limit = 64 * 1024;
   std::size_t client_queue_frames = 256;
   std::size_t client_queue_bytes = 4 * 1024 * 1024;
-  std::vector<std::string> allowed_hosts;  // beyond the loopback names and the bound address (server/site_policy.hpp)
+  std::vector<std::string> allowed_hosts;
+  std::string session_id;  // Foxglove's sessionId, one per server run; made at start when empty  // beyond the loopback
+                           // names and the bound address (server/site_policy.hpp)
 };
 
 class NetServer {

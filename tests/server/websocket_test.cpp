@@ -41,6 +41,23 @@ class WebSocket : public SharedServerTest<WebSocket> {
   }
 };
 
+// Foxglove's sessionId names the server run: a client that reconnects to the same server keeps
+// what it has; a client that sees a new one knows the server restarted.
+TEST_F(WebSocket, TheSessionIdIsTheServerRunsAcrossReconnects) {
+  std::set<std::string> ids;
+  for (int k = 0; k < 3; ++k) {
+    WsTestClient c(port(), {"foxglove.websocket.v1"});
+    const json info = c.read_json();
+    ASSERT_EQ(info["op"], "serverInfo");
+    ids.insert(info["sessionId"].get<std::string>());
+  }
+  EXPECT_EQ(ids.size(), 1u);
+  EXPECT_EQ(ids.begin()->rfind("aspectlab-", 0), 0u) << *ids.begin();
+  ServerProcess other;  // another run, another session
+  WsTestClient c(other.port(), {"foxglove.websocket.v1"});
+  EXPECT_NE(c.read_json()["sessionId"].get<std::string>(), *ids.begin());
+}
+
 TEST_F(WebSocket, HandshakeEchoesTheOfferedSubprotocolAndAdvertisesTheChannels) {
   WsTestClient c(port(), {"foxglove.websocket.v1"});
   EXPECT_EQ(c.subprotocol(), "foxglove.websocket.v1");
