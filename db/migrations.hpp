@@ -82,6 +82,23 @@ CREATE TABLE skill_memories (
 );
 CREATE INDEX skill_memories_by_name ON skill_memories (name, id);
 )sql",
+      // 3 -> 4: the server's tasks, kept from the moment they are accepted; AUTOINCREMENT so an
+      // id is never given twice, even after the newest task is gone.
+      R"sql(
+CREATE TABLE tasks (
+  id          INTEGER PRIMARY KEY AUTOINCREMENT,
+  kind        TEXT NOT NULL,
+  request     TEXT NOT NULL CHECK (json_valid(request)),
+  status      TEXT NOT NULL CHECK (status IN ('QUEUED','RUNNING','SUCCEEDED','FAILED','CANCELLED')),
+  trial_id    INTEGER,
+  progress    TEXT NOT NULL CHECK (json_valid(progress)),
+  error       TEXT NOT NULL CHECK (json_valid(error)),
+  result      TEXT NOT NULL CHECK (json_valid(result)),
+  created_at  TEXT NOT NULL,
+  started_at  TEXT,
+  ended_at    TEXT
+);
+)sql",
   };
   return m;
 }

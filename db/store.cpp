@@ -373,4 +373,90 @@ std::vector<StepRecord> Store::steps(std::int64_t trial_id) {
   return out;
 }
 
+namespace {
+
+TaskRow task_row(const Statement& q) {
+  TaskRow t;
+  t.id = q.int64(0);
+  t.kind = q.text(1);
+  t.request = json::parse(q.text(2));
+  t.status = q.text(3);
+  if (!q.is_null(4)) t.trial_id = q.int64(4);
+  t.progress = json::parse(q.text(5));
+  t.error = json::parse(q.text(6));
+  t.result = json::parse(q.text(7));
+  t.created_at = q.text(8);
+  if (!q.is_null(9)) t.started_at = q.text(9);
+  if (!q.is_null(10)) t.ended_at = q.text(10);
+  return t;
+}
+
+constexpr const char* kTaskColumns =
+    "SELECT id, kind, request, status, trial_id, progress, error, result, created_at, started_at, ended_at FROM tasks ";
+
+}  // namespace
+
+std::int64_t Store::add_task(const TaskRow& t) {
+  std::lock_guard lock(mutex_);
+  Statement(c_,
+            "INSERT INTO tasks (kind, request, status, progress, error, result, created_at) "
+            "VALUES (?, ?, ?, ?, ?, ?, ?)")
+      .bind(1, t.kind)
+      .bind(2, t.request.dump())
+      .bind(3, t.status)
+      .bind(4, t.progress.dump())
+      .bind(5, t.error.dump())
+      .bind(6, t.result.dump())
+      .bind(7, t.created_at)
+      .run();
+  return c_.last_insert_id();
+}
+
+void Store::update_task(const TaskRow& t) {
+  std::lock_guard lock(mutex_);
+  Statement q(c_,
+              "UPDATE tasks SET status = ?, trial_id = ?, progress = ?, error = ?, result = ?, started_at = ?, "
+              "ended_at = ? WHERE id = ?");
+  q.bind(1, t.status);
+  if (t.trial_id)
+    q.bind(2, *t.trial_id);
+  else
+    q.bind(2, nullptr);
+  q.bind(3, t.progress.dump()).bind(4, t.error.dump()).bind(5, t.result.dump());
+  q.bind(6, t.started_at).bind(7, t.ended_at).bind(8, t.id).run();
+}
+
+std::optional<TaskRow> Store::task(std::int64_t id) {
+  std::lock_guard lock(mutex_);
+  Statement q(c_, std::string(kTaskColumns) + "WHERE id = ?");
+  q.bind(1, id);
+  if (!q.step()) return std::nullopt;
+  return task_row(q);
+}
+
+std::vector<TaskRow> Store::tasks(int limit) {
+  std::lock_guard lock(mutex_);
+  Statement q(c_, std::string(kTaskColumns) + "ORDER BY id DESC LIMIT ?");
+  q.bind(1, limit);
+  std::vector<TaskRow> out;
+  while (q.step()) out.push_back(task_row(q));
+  return out;
+}
+
+std::vector<TaskRow> Store::recover_tasks(const json& error) {
+  std::lock_guard lock(mutex_);
+  Transaction tx(c_);
+  Statement(c_, "UPDATE tasks SET status = 'FAILED', error = ?, ended_at = ? WHERE status = 'RUNNING'")
+      .bind(1, error.dump())
+      .bind(2, utc_now_iso8601())
+      .run();
+  std::vector<TaskRow> queued;
+  {
+    Statement q(c_, std::string(kTaskColumns) + "WHERE status = 'QUEUED' ORDER BY id");
+    while (q.step()) queued.push_back(task_row(q));
+  }
+  tx.commit();
+  return queued;
+}
+
 }  // namespace aspectlab::db

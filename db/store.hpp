@@ -75,6 +75,18 @@ struct StepRecord {
   std::string created_at;
 };
 
+// A server task as the store keeps it (the server's TaskInfo, without the server's types).
+struct TaskRow {
+  std::int64_t id = 0;
+  std::string kind;
+  nlohmann::json request;
+  std::string status;  // QUEUED, RUNNING, SUCCEEDED, FAILED, CANCELLED
+  std::optional<std::int64_t> trial_id;
+  nlohmann::json progress = nlohmann::json::object(), error, result;
+  std::string created_at;
+  std::optional<std::string> started_at, ended_at;
+};
+
 class InvalidPageToken : public std::invalid_argument {
  public:
   using std::invalid_argument::invalid_argument;
@@ -119,6 +131,15 @@ class Store {
   // Newest first; page_token is the opaque next_page_token of the page before.
   TrialPage trials(const TrialFilter& filter, int page_size, const std::optional<std::string>& page_token);
   std::vector<StepRecord> steps(std::int64_t trial_id);
+
+  // Tasks: stored when accepted (the store numbers them), rewritten on every change.
+  std::int64_t add_task(const TaskRow& t);
+  void update_task(const TaskRow& t);
+  std::optional<TaskRow> task(std::int64_t id);
+  std::vector<TaskRow> tasks(int limit);  // newest first
+  // After a restart: tasks left RUNNING are marked FAILED (interrupted, with `error`); those
+  // still QUEUED are returned, oldest first, for the server to run.
+  std::vector<TaskRow> recover_tasks(const nlohmann::json& error);
 
  private:
   void migrate();

@@ -203,6 +203,30 @@ HttpResponse list_tasks(const ApiDeps& d, const Call& c) {
   return json_response(200, {{"tasks", list}});
 }
 
+struct ParsedTask {
+  std::string kind;
+  json request;  // as stored: every field resolved (the seed drawn)
+  TaskBody body;
+};
+
+// A task body of a POST, or of a stored request run again after a restart.
+ParsedTask parse_task(const ApiDeps& d, const json& body) {
+  auto kind = body.find("kind");
+  if (kind == body.end()) throw ApiError(422, "missing_field", "field 'kind' is required", "/kind");
+  if (!kind->is_string()) throw ApiError(422, "wrong_type", "field 'kind' must be a string", "/kind");
+  if (*kind == "experiment") {
+    ExperimentRequest er = parse_experiment_request(body);
+    json request = er.to_json();
+    return {"experiment", std::move(request), make_experiment_task(std::move(er), d.store, d.data_dir)};
+  }
+  if (*kind != "recognize")
+    throw ApiError(422, "unknown_kind", "no task kind " + kind->dump() + "; known: recognize, experiment", "/kind");
+  RecognizeRequest rr = parse_recognize_request(body, d.catalog);
+  const Scenario& scenario = *d.catalog.find(rr.scenario);
+  json request = rr.to_json();
+  return {"recognize", std::move(request), make_recognize_task(std::move(rr), scenario, d.store, d.hub)};
+}
+
 HttpResponse create_task(const ApiDeps& d, const Call& c) {
   QueryParams(c.target.query, {});
   const std::string ct = c.req.header("content-type");
@@ -213,28 +237,10 @@ HttpResponse create_task(const ApiDeps& d, const Call& c) {
   if (body.is_discarded()) throw ApiError(400, "malformed_json", "the request body is not valid JSON");
   if (!body.is_object())
     throw ApiError(422, "wrong_type", std::string("the body must be a JSON object, got ") + body.type_name());
-  auto kind = body.find("kind");
-  if (kind == body.end()) throw ApiError(422, "missing_field", "field 'kind' is required", "/kind");
-  if (!kind->is_string()) throw ApiError(422, "wrong_type", "field 'kind' must be a string", "/kind");
-  if (*kind == "experiment") {
-    ExperimentRequest er = parse_experiment_request(body);
-    std::int64_t id;
-    try {
-      json request = er.to_json();
-      id = d.tasks.submit("experiment", request, make_experiment_task(std::move(er), d.store, d.data_dir));
-    } catch (const QueueFull& e) { throw ApiError(503, "queue_full", e.what()); }
-    HttpResponse r = json_response(202, task_json(*d.tasks.get(id)));
-    r.headers.emplace_back("Location", "/api/v1/tasks/" + std::to_string(id));
-    return r;
-  }
-  if (*kind != "recognize")
-    throw ApiError(422, "unknown_kind", "no task kind " + kind->dump() + "; known: recognize, experiment", "/kind");
-  RecognizeRequest rr = parse_recognize_request(body, d.catalog);
-  const Scenario& scenario = *d.catalog.find(rr.scenario);
+  ParsedTask t = parse_task(d, body);
   std::int64_t id;
   try {
-    json request = rr.to_json();
-    id = d.tasks.submit("recognize", request, make_recognize_task(std::move(rr), scenario, d.store, d.hub));
+    id = d.tasks.submit(t.kind, std::move(t.request), std::move(t.body));
   } catch (const QueueFull& e) { throw ApiError(503, "queue_full", e.what()); }
   HttpResponse r = json_response(202, task_json(*d.tasks.get(id)));
   r.headers.emplace_back("Location", "/api/v1/tasks/" + std::to_string(id));
@@ -360,6 +366,12 @@ const std::vector<Route>& route_table() {
 }
 
 }  // namespace
+
+TaskBody Api::body_for(const TaskInfo& t) const {
+  json request = t.request;  // stored with nulls for what was absent
+  for (auto it = request.begin(); it != request.end();) it = it->is_null() ? request.erase(it) : std::next(it);
+  return parse_task(d_, request).body;
+}
 
 const std::vector<RouteSpec>& Api::routes() {
   static const std::vector<RouteSpec> r = [] {

@@ -35,6 +35,8 @@ class Api {
  public:
   explicit Api(ApiDeps deps) : d_(deps) {}
   HttpResponse handle(const HttpRequest& req) const;  // never throws
+  // What a stored task runs when a restarted server queues it again (TaskQueue::resume).
+  TaskBody body_for(const TaskInfo& t) const;
   static const std::vector<RouteSpec>& routes();
   static const std::string& openapi_document();  // the repo's server/openapi.json, built in
 

@@ -23,6 +23,7 @@
 #include "server/api.hpp"
 #include "server/experiment_command.hpp"
 #include "server/net.hpp"
+#include "server/problem.hpp"
 #include "server/site_policy.hpp"
 
 using namespace aspectlab;
@@ -52,8 +53,14 @@ int serve(const ServeOptions& o) {
                  store.interrupted_at_open());
   const Catalog catalog = Catalog::load(o.data, store);
   ChannelHub hub(lab_channels());
-  TaskQueue tasks(o.workers, 64, [&hub](const TaskInfo& t) { hub.publish("/task/status", t.to_json()); });
+  TaskQueue tasks(
+      o.workers, 64, [&hub](const TaskInfo& t) { hub.publish("/task/status", t.to_json()); }, &store);
   Api api({store, catalog, tasks, hub, o.web, o.data, o.report});
+  // What the last run left: a task that was running is over (interrupted), one still queued runs.
+  const auto queued = store.recover_tasks(
+      problem_json(500, "interrupted", "the server stopped while this task ran; start it again to rerun it"));
+  if (!queued.empty()) spdlog::info("{} task(s) left queued by the last run are queued again", queued.size());
+  tasks.resume(queued, [&api](const TaskInfo& t) { return api.body_for(t); });
 
   NetConfig cfg;
   cfg.host = o.host;

@@ -29,6 +29,7 @@ const std::map<std::string, std::string>& problem_titles() {
       {"task_not_cancellable", "The task has already ended"},
       {"queue_full", "Too many tasks are waiting"},
       {"missing_host", "The request has no Host header"},
+      {"interrupted", "The server stopped while the task ran"},
       {"misdirected_request", "The request names another host"},
       {"origin_not_allowed", "Requests from another site are refused"},
       {"internal_error", "Internal server error"},

@@ -38,6 +38,44 @@ json TaskInfo::to_json() const {
           {"ended_at", opt(ended_at)}};
 }
 
+namespace {
+
+db::TaskRow to_row(const TaskInfo& t) {
+  db::TaskRow r;
+  r.id = t.id;
+  r.kind = t.kind;
+  r.request = t.request;
+  r.status = std::string(to_string(t.status));
+  r.trial_id = t.trial_id;
+  r.progress = t.progress;
+  r.error = t.error;
+  r.result = t.result;
+  r.created_at = t.created_at;
+  if (!t.started_at.empty()) r.started_at = t.started_at;
+  if (!t.ended_at.empty()) r.ended_at = t.ended_at;
+  return r;
+}
+
+TaskInfo from_row(const db::TaskRow& r) {
+  TaskInfo t;
+  t.id = r.id;
+  t.kind = r.kind;
+  t.request = r.request;
+  for (TaskStatus s :
+       {TaskStatus::Queued, TaskStatus::Running, TaskStatus::Succeeded, TaskStatus::Failed, TaskStatus::Cancelled})
+    if (to_string(s) == r.status) t.status = s;
+  t.trial_id = r.trial_id;
+  t.progress = r.progress;
+  t.error = r.error;
+  t.result = r.result;
+  t.created_at = r.created_at;
+  t.started_at = r.started_at.value_or("");
+  t.ended_at = r.ended_at.value_or("");
+  return t;
+}
+
+}  // namespace
+
 struct TaskQueue::Entry {
   TaskInfo info;
   TaskBody body;
@@ -69,8 +107,9 @@ class TaskQueue::Context final : public TaskContext {
   Entry& e_;
 };
 
-TaskQueue::TaskQueue(int workers, std::size_t max_waiting, std::function<void(const TaskInfo&)> on_change)
-    : max_waiting_(max_waiting), on_change_(std::move(on_change)) {
+TaskQueue::TaskQueue(int workers, std::size_t max_waiting, std::function<void(const TaskInfo&)> on_change,
+                     db::Store* store)
+    : max_waiting_(max_waiting), on_change_(std::move(on_change)), store_(store) {
   for (int i = 0; i < std::max(1, workers); ++i) workers_.emplace_back([this] { work(); });
 }
 
@@ -90,6 +129,7 @@ void TaskQueue::changed(const Entry& e) {
     std::lock_guard lock(mutex_);
     copy = e.info;
   }
+  if (store_) store_->update_task(to_row(copy));
   if (on_change_) on_change_(copy);
 }
 
@@ -108,10 +148,10 @@ std::int64_t TaskQueue::submit(std::string kind, json request, TaskBody body) {
       else
         ++it;
     }
-    e->info.id = next_id_++;
     e->info.kind = std::move(kind);
     e->info.request = std::move(request);
     e->info.created_at = db::utc_now_iso8601();
+    e->info.id = store_ ? store_->add_task(to_row(e->info)) : next_id_++;
     e->body = std::move(body);
     tasks_[e->info.id] = e;
     waiting_.push_back(e);
@@ -122,17 +162,51 @@ std::int64_t TaskQueue::submit(std::string kind, json request, TaskBody body) {
 }
 
 std::optional<TaskInfo> TaskQueue::get(std::int64_t id) const {
-  std::lock_guard lock(mutex_);
-  auto it = tasks_.find(id);
-  if (it == tasks_.end()) return std::nullopt;
-  return it->second->info;
+  {
+    std::lock_guard lock(mutex_);
+    auto it = tasks_.find(id);
+    if (it != tasks_.end()) return it->second->info;
+  }
+  if (!store_) return std::nullopt;
+  const auto row = store_->task(id);
+  return row ? std::optional(from_row(*row)) : std::nullopt;
 }
 
 std::vector<TaskInfo> TaskQueue::list() const {
-  std::lock_guard lock(mutex_);
+  std::map<std::int64_t, TaskInfo> by_id;  // what the store keeps, overlaid by what runs here
+  if (store_)
+    for (const db::TaskRow& r : store_->tasks(1000)) by_id[r.id] = from_row(r);
+  {
+    std::lock_guard lock(mutex_);
+    for (const auto& [id, e] : tasks_) by_id[id] = e->info;
+  }
   std::vector<TaskInfo> out;
-  for (auto it = tasks_.rbegin(); it != tasks_.rend(); ++it) out.push_back(it->second->info);
+  for (auto it = by_id.rbegin(); it != by_id.rend() && out.size() < 1000; ++it) out.push_back(it->second);
   return out;
+}
+
+void TaskQueue::resume(const std::vector<db::TaskRow>& queued, const std::function<TaskBody(const TaskInfo&)>& make) {
+  for (const db::TaskRow& row : queued) {
+    auto e = std::make_shared<Entry>();
+    e->info = from_row(row);
+    try {
+      e->body = make(e->info);
+    } catch (const std::exception& ex) {
+      e->info.status = TaskStatus::Failed;
+      e->info.error =
+          problem_json(422, "invalid_value", std::string("the stored request no longer runs: ") + ex.what());
+      e->info.ended_at = db::utc_now_iso8601();
+      changed(*e);
+      continue;
+    }
+    {
+      std::lock_guard lock(mutex_);
+      tasks_[e->info.id] = e;
+      waiting_.push_back(e);
+    }
+    changed(*e);
+    cv_.notify_one();
+  }
 }
 
 CancelResult TaskQueue::cancel(std::int64_t id) {
@@ -141,7 +215,7 @@ CancelResult TaskQueue::cancel(std::int64_t id) {
   {
     std::lock_guard lock(mutex_);
     auto it = tasks_.find(id);
-    if (it == tasks_.end()) return CancelResult::NotFound;
+    if (it == tasks_.end()) return store_ && store_->task(id) ? CancelResult::AlreadyEnded : CancelResult::NotFound;
     e = it->second;
     switch (e->info.status) {
       case TaskStatus::Queued:

@@ -1,7 +1,10 @@
 // Long work off the I/O threads: a bounded queue of tasks run by a pool of worker threads.
 // A task is QUEUED, RUNNING, then SUCCEEDED, FAILED or CANCELLED; cancelling a queued task
 // ends it at once, a running one is asked through its cancel flag. Every change is reported
-// through the on_change callback (the server publishes it on /task/status).
+// through the on_change callback (the server publishes it on /task/status). With a store, a
+// task is kept from the moment it is accepted: the store numbers it (an id is never given
+// twice, across restarts), every change is written, and resume() runs again what a stopped
+// server left queued.
 #pragma once
 #include <atomic>
 #include <condition_variable>
@@ -19,6 +22,11 @@
 #include <nlohmann/json.hpp>
 
 #include "core/util/termination.hpp"
+
+namespace aspectlab::db {
+class Store;
+struct TaskRow;
+}  // namespace aspectlab::db
 
 namespace aspectlab::server {
 
@@ -66,15 +74,19 @@ enum class CancelResult { Cancelled, Requested, AlreadyEnded, NotFound };
 
 class TaskQueue {
  public:
-  TaskQueue(int workers, std::size_t max_waiting, std::function<void(const TaskInfo&)> on_change);
+  TaskQueue(int workers, std::size_t max_waiting, std::function<void(const TaskInfo&)> on_change,
+            db::Store* store = nullptr);
   ~TaskQueue();  // cancels what runs, drops what waits, joins the workers
   TaskQueue(const TaskQueue&) = delete;
   TaskQueue& operator=(const TaskQueue&) = delete;
 
   std::int64_t submit(std::string kind, nlohmann::json request, TaskBody body);  // throws QueueFull
-  std::optional<TaskInfo> get(std::int64_t id) const;
-  std::vector<TaskInfo> list() const;  // newest first
+  std::optional<TaskInfo> get(std::int64_t id) const;                            // from memory, or the store
+  std::vector<TaskInfo> list() const;                                            // newest first
   CancelResult cancel(std::int64_t id);
+  // Queues again tasks a stopped server left QUEUED (db::Store::recover_tasks), each with the
+  // body `make` builds from its kind and request; one it cannot build ends FAILED.
+  void resume(const std::vector<db::TaskRow>& queued, const std::function<TaskBody(const TaskInfo&)>& make);
 
  private:
   struct Entry;
@@ -90,6 +102,7 @@ class TaskQueue {
   bool stopping_ = false;
   std::size_t max_waiting_;
   std::function<void(const TaskInfo&)> on_change_;
+  db::Store* store_;
   std::vector<std::thread> workers_;
 };
 

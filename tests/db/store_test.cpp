@@ -89,6 +89,61 @@ TEST_F(StoreTest, SkillMemoriesKeepEveryVersionAndReadTheLatest) {
   EXPECT_EQ(s.latest_skill_memory("other"), json({{"v", 9}}));
 }
 
+TEST_F(StoreTest, TasksAreNumberedOnceAndRecoveredAfterARestart) {
+  std::int64_t running = 0, queued = 0, done = 0;
+  {
+    Store s(file_);
+    const auto add = [&](const char* status) {
+      TaskRow t;
+      t.kind = "recognize";
+      t.request = {{"seed", 1}};
+      t.status = status;
+      t.created_at = utc_now_iso8601();
+      t.id = s.add_task(t);
+      s.update_task(t);
+      return t.id;
+    };
+    done = add("SUCCEEDED");
+    running = add("RUNNING");
+    queued = add("QUEUED");
+    EXPECT_LT(done, running);
+    EXPECT_LT(running, queued);
+    TaskRow t = *s.task(running);
+    t.trial_id = 7;
+    t.progress = {{"step", 3}};
+    t.started_at = utc_now_iso8601();
+    s.update_task(t);
+    const TaskRow back = *s.task(running);
+    EXPECT_EQ(back.trial_id, 7);
+    EXPECT_EQ(back.progress["step"], 3);
+    EXPECT_TRUE(back.started_at.has_value());
+    EXPECT_FALSE(back.ended_at.has_value());
+  }
+  {
+    Connection c(file_.string());
+    Statement(c, "DELETE FROM tasks WHERE id = ?").bind(1, queued).run();  // the newest is gone
+  }
+  Store s(file_);
+  const auto again = [&] {
+    TaskRow t;
+    t.kind = "recognize";
+    t.request = json::object();
+    t.status = "QUEUED";
+    t.created_at = utc_now_iso8601();
+    return s.add_task(t);
+  };
+  const std::int64_t queued2 = again();
+  EXPECT_GT(queued2, queued);  // never the id of a task that is gone
+  const std::vector<TaskRow> back = s.recover_tasks({{"code", "interrupted"}});
+  ASSERT_EQ(back.size(), 1u);
+  EXPECT_EQ(back[0].id, queued2);
+  EXPECT_EQ(s.task(running)->status, "FAILED");
+  EXPECT_EQ(s.task(running)->error["code"], "interrupted");
+  EXPECT_TRUE(s.task(running)->ended_at.has_value());
+  EXPECT_EQ(s.task(done)->status, "SUCCEEDED");
+  EXPECT_EQ(s.tasks(10).front().id, queued2);  // newest first
+}
+
 TEST_F(StoreTest, RecordsATrialWithItsStepsAndResult) {
   Store s(file_);
   const auto id = s.begin_trial(trial());

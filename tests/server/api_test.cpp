@@ -614,5 +614,55 @@ TEST(ApiRestart, ATrialRunningWhenTheServerDiedShowsAsInterrupted) {
   std::filesystem::remove(db.string() + "-shm");
 }
 
+// Tasks outlive the server: killed with one task running and three queued behind it (one
+// worker), a restarted server marks the running one interrupted, runs the queued ones, and
+// numbers new tasks after every old one.
+TEST(ApiRestart, QueuedTasksComeBackAndNoIdIsGivenTwice) {
+  const auto db =
+      std::filesystem::temp_directory_path() / ("aspectlab-restart-tasks-" + std::to_string(getpid()) + ".db");
+  std::filesystem::remove(db);
+  std::vector<std::int64_t> queued;
+  std::int64_t running = 0;
+  {
+    ServerProcess a(db, {"--workers", "1"});
+    const auto post = [&](const std::string& body) {
+      const HttpResult r = http(a.port(), "POST", "/api/v1/tasks", body);
+      EXPECT_EQ(r.status, 202) << r.body;
+      return r.json()["id"].get<std::int64_t>();
+    };
+    running = post(
+        R"({"kind":"recognize","scenario":"two-boxes","seed":5,"threshold":1.0,"max_actions":1000,"step_delay_ms":50})");
+    for (int seed : {1, 2, 3})
+      queued.push_back(post(R"({"kind":"recognize","scenario":"two-boxes","seed":)" + std::to_string(seed) + "}"));
+    for (int i = 0;
+         i < 300 && http(a.port(), "GET", "/api/v1/tasks/" + std::to_string(running)).json()["status"] != "RUNNING";
+         ++i)
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    ASSERT_EQ(http(a.port(), "GET", "/api/v1/tasks/" + std::to_string(queued[0])).json()["status"], "QUEUED");
+    a.kill_hard();
+  }
+  ServerProcess b(db);
+  const json interrupted = http(b.port(), "GET", "/api/v1/tasks/" + std::to_string(running)).json();
+  EXPECT_EQ(interrupted["status"], "FAILED");
+  EXPECT_EQ(interrupted["error"]["code"], "interrupted");
+  for (const std::int64_t id : queued) {
+    const json t = wait_task(b.port(), id);
+    EXPECT_EQ(t["status"], "SUCCEEDED") << t.dump();
+    EXPECT_EQ(t["request"]["seed"], id - queued[0] + 1);  // the request it was accepted with
+  }
+  const HttpResult fresh = http(b.port(), "POST", "/api/v1/tasks", R"({"kind":"recognize","scenario":"two-boxes"})");
+  ASSERT_EQ(fresh.status, 202);
+  EXPECT_GT(fresh.json()["id"].get<std::int64_t>(), queued.back());
+  std::set<std::int64_t> listed;
+  const json all = http(b.port(), "GET", "/api/v1/tasks").json();
+  for (const auto& t : all["tasks"]) listed.insert(t["id"].get<std::int64_t>());
+  EXPECT_TRUE(listed.count(running) && listed.count(queued[0]) && listed.count(queued[2])) << all.dump();
+  expect_problem(http(b.port(), "POST", "/api/v1/tasks/" + std::to_string(running) + ":cancel"), 409,
+                 "task_not_cancellable");
+  std::filesystem::remove(db);
+  std::filesystem::remove(db.string() + "-wal");
+  std::filesystem::remove(db.string() + "-shm");
+}
+
 }  // namespace
 }  // namespace aspectlab::testing
