@@ -99,6 +99,11 @@ CREATE TABLE tasks (
   ended_at    TEXT
 );
 )sql",
+      // 4 -> 5: who runs a trial, beyond its pid (which a restarted container gives again): the
+      // boot, the pid and the process's start time (db/store.cpp, process_identity).
+      R"sql(
+ALTER TABLE trials ADD COLUMN runner TEXT;
+)sql",
   };
   return m;
 }

@@ -5,6 +5,8 @@
 #include <chrono>
 #include <csignal>
 #include <ctime>
+#include <fstream>
+#include <sstream>
 
 #include "db/migrations.hpp"
 
@@ -57,6 +59,29 @@ std::string this_host() {
 bool process_alive(std::int64_t pid) {
   if (pid <= 0) return false;
   return ::kill(pid_t(pid), 0) == 0 || errno == EPERM;
+}
+
+// A process as no other can be: this boot, its pid and when it started (/proc/PID/stat's 22nd
+// field, clock ticks since boot). A pid given again (PID 1 of a restarted container, a reused
+// number) names another process; empty when the process is gone or /proc is not there.
+std::string process_identity(std::int64_t pid) {
+  std::ifstream boot("/proc/sys/kernel/random/boot_id"), stat("/proc/" + std::to_string(pid) + "/stat");
+  std::string boot_id, line;
+  if (!std::getline(boot, boot_id) || !std::getline(stat, line)) return {};
+  const auto close = line.rfind(')');  // the command name may hold spaces and parentheses
+  if (close == std::string::npos) return {};
+  std::istringstream fields(line.substr(close + 2));
+  std::string field;
+  for (int k = 3; k <= 22 && fields >> field; ++k)  // fields 3.. follow the name
+    if (k == 22) return boot_id + ":" + std::to_string(pid) + ":" + field;
+  return {};
+}
+
+// Whether the runner a trial names is still running: by identity where it was recorded, by pid
+// for trials from before it was.
+bool runner_alive(std::int64_t pid, const std::optional<std::string>& runner) {
+  if (!runner) return process_alive(pid);
+  return !runner->empty() && process_identity(pid) == *runner;
 }
 
 std::optional<std::int64_t> opt_int(const Statement& s, int col) {
@@ -114,7 +139,12 @@ Store::Store(const std::filesystem::path& file) : c_(file.string()) {
   Statement(c_, "PRAGMA synchronous = NORMAL").run();  // WAL + NORMAL: a killed process loses no commit
   Statement(c_, "PRAGMA foreign_keys = ON").run();
   migrate();
-  interrupted_at_open_ = mark_interrupted();
+  interrupted_at_open_ = mark_interrupted(true);
+}
+
+int Store::mark_dead_runners() {
+  std::lock_guard lock(mutex_);
+  return mark_interrupted(false);
 }
 
 void Store::migrate() {
@@ -136,15 +166,15 @@ void Store::migrate() {
   tx.commit();
 }
 
-int Store::mark_interrupted() {
+int Store::mark_interrupted(bool other_hosts) {
   const std::string host = this_host();
   std::vector<std::int64_t> dead;
   {
-    Statement q(c_, "SELECT id, host, runner_pid FROM trials WHERE status = 'RUNNING'");
+    Statement q(c_, "SELECT id, host, runner_pid, runner FROM trials WHERE status = 'RUNNING'");
     while (q.step())
-      if (q.text(1) != host || !process_alive(q.int64(2))) dead.push_back(q.int64(0));
+      if (q.text(1) != host ? other_hosts : !runner_alive(q.int64(2), opt_text(q, 3))) dead.push_back(q.int64(0));
   }
-  // A trial from another host cannot be checked; it is marked too, since this file is local.
+  // A trial from another host cannot be checked; at open it is marked too, since this file is local.
   // (A dead runner's pid reused by a live process leaves its trial RUNNING until that one ends.)
   for (std::int64_t id : dead)
     Statement(c_,
@@ -284,7 +314,7 @@ std::int64_t Store::begin_trial(const NewTrial& t) {
   std::lock_guard lock(mutex_);
   Statement q(c_,
               "INSERT INTO trials (experiment_id, model_id, scenario, planner, parameters, root_seed, git_version, "
-              "host, runner_pid, status, started_at) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, 'RUNNING', ?)");
+              "host, runner_pid, runner, status, started_at) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, 'RUNNING', ?)");
   if (t.experiment_id)
     q.bind(1, *t.experiment_id);
   else
@@ -300,7 +330,8 @@ std::int64_t Store::begin_trial(const NewTrial& t) {
       .bind(7, t.git_version)
       .bind(8, t.host.empty() ? this_host() : t.host)
       .bind(9, std::int64_t(getpid()))
-      .bind(10, utc_now_iso8601());
+      .bind(10, process_identity(getpid()))
+      .bind(11, utc_now_iso8601());
   q.run();
   return c_.last_insert_id();
 }

@@ -98,6 +98,9 @@ class Store {
 
   int schema_version();
   int interrupted_at_open() const { return interrupted_at_open_; }
+  // Trials of this host whose runner is gone (a CLI experiment killed while the server runs)
+  // marked FAILED (interrupted); the count. The server calls it every few seconds.
+  int mark_dead_runners();
 
   // Models: a body equal to the latest version of that name is not stored again.
   std::int64_t put_model(const std::string& name, const std::string& source, const nlohmann::json& body);
@@ -143,7 +146,7 @@ class Store {
 
  private:
   void migrate();
-  int mark_interrupted();
+  int mark_interrupted(bool other_hosts);
 
   std::mutex mutex_;
   Connection c_;

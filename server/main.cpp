@@ -1,9 +1,13 @@
 // aspectlab: the command-line entry point — `serve` runs the lab server, `experiment`
 // runs batch experiments. Exit status 0 on success, 2 on bad usage or bad input.
+#include <condition_variable>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <mutex>
 #include <sstream>
+#include <stop_token>
+#include <thread>
 
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
@@ -75,6 +79,19 @@ int serve(const ServeOptions& o) {
   for (const std::string& h : policy.hosts()) names += (names.empty() ? "" : ", ") + h;
   spdlog::info("answering to the host names {} (--allow-host adds one)", names);
   NetServer net(cfg, api, hub);
+  // A CLI experiment killed while the server runs leaves its trial RUNNING: look for such every
+  // two seconds, not only when the store opens.
+  std::jthread reaper([&store](std::stop_token stop) {
+    std::mutex m;
+    std::condition_variable_any cv;
+    std::unique_lock lock(m);
+    for (;;) {
+      cv.wait_for(lock, stop, std::chrono::seconds(2), [] { return false; });
+      if (stop.stop_requested()) return;
+      if (const int n = store.mark_dead_runners())
+        spdlog::warn("{} trial(s) whose runner is gone marked FAILED (interrupted)", n);
+    }
+  });
   net.run([&](std::uint16_t port) {
     // This line is what scripts wait for; keep its form.
     std::printf("aspectlab serving on http://%s:%u (db %s, %zu scenario(s))\n", o.host.c_str(), unsigned(port),

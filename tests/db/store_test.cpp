@@ -2,6 +2,7 @@
 
 #include <sys/wait.h>
 #include <unistd.h>
+#include <algorithm>
 #include <csignal>
 #include <filesystem>
 
@@ -251,6 +252,53 @@ TEST_F(StoreTest, ATrialOfALiveProcessIsLeftRunningUntilThatProcessDies) {
   waitpid(child, nullptr, 0);
   Store s(file_);
   EXPECT_EQ(s.trial(1)->status, RunStatus::Failed);
+  close(ready[0]);
+  close(ready[1]);
+}
+
+// A runner is a process, not a pid: a container restarted after kill -9 runs its server as PID
+// 1 again, and the trial the old PID 1 left must not look alive to the new one.
+TEST_F(StoreTest, ATrialWhoseRunnerHadThisPidButStartedAtAnotherTimeIsInterrupted) {
+  {
+    Store s(file_);
+    s.begin_trial(trial());
+    Connection c(file_.string());
+    Statement q(c, "SELECT runner FROM trials WHERE id = 1");
+    ASSERT_TRUE(q.step());
+    const std::string runner = q.text(0);  // boot:pid:start of this very process
+    ASSERT_EQ(std::count(runner.begin(), runner.end(), ':'), 2) << runner;
+    EXPECT_NE(runner.find(":" + std::to_string(getpid()) + ":"), std::string::npos) << runner;
+    const std::string other_start = runner.substr(0, runner.rfind(':') + 1) + "1";
+    Statement(c, "UPDATE trials SET runner = ? WHERE id = 1").bind(1, other_start).run();
+  }
+  Store s(file_);
+  EXPECT_EQ(s.interrupted_at_open(), 1);
+  EXPECT_EQ(s.trial(1)->status_detail, "interrupted");
+}
+
+// A server that keeps its store open still sees a CLI experiment's trial end when that process
+// is killed: mark_dead_runners finds it without the store being opened again.
+TEST_F(StoreTest, AnOpenStoreFindsATrialWhoseRunnerDied) {
+  Store s(file_);
+  int ready[2];
+  ASSERT_EQ(pipe(ready), 0);
+  const pid_t child = fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    Store mine(file_);
+    mine.begin_trial(trial());
+    (void)!write(ready[1], "x", 1);
+    for (;;) pause();
+  }
+  char c;
+  ASSERT_EQ(read(ready[0], &c, 1), 1);
+  EXPECT_EQ(s.mark_dead_runners(), 0);  // alive
+  EXPECT_EQ(s.trial(1)->status, RunStatus::Running);
+  kill(child, SIGKILL);
+  waitpid(child, nullptr, 0);
+  EXPECT_EQ(s.mark_dead_runners(), 1);
+  EXPECT_EQ(s.trial(1)->status, RunStatus::Failed);
+  EXPECT_EQ(s.trial(1)->status_detail, "interrupted");
   close(ready[0]);
   close(ready[1]);
 }
