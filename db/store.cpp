@@ -126,6 +126,7 @@ std::int64_t decode_token(const std::string& tok) {
   std::int64_t v = 0;
   for (std::size_t i = 1; i < tok.size(); ++i) {
     if (tok[i] < '0' || tok[i] > '9') throw InvalidPageToken("page_token is not one this server issued");
+    if (v > (INT64_MAX - (tok[i] - '0')) / 10) throw InvalidPageToken("page_token is not one this server issued");
     v = v * 10 + (tok[i] - '0');
   }
   return v;

@@ -6,6 +6,7 @@
 #include <set>
 #include <sstream>
 
+#include "app/model_source.hpp"
 #include "core/model/atg.hpp"
 #include "core/model/model_json.hpp"
 #include "core/plan/planner_registry.hpp"
@@ -45,6 +46,8 @@ class QueryParams {
     for (const auto& [k, v] : q) {
       if (!allowed.count(k))
         throw ApiError(400, "unknown_parameter", "query parameter '" + k + "' is not accepted here");
+      if (v.empty())  // "?planner=" filters on nothing: say so rather than match no trial
+        throw ApiError(400, "invalid_parameter", "query parameter '" + k + "' is empty");
       if (!values_.emplace(k, v).second)
         throw ApiError(400, "invalid_parameter", "query parameter '" + k + "' is repeated");
     }
@@ -216,6 +219,14 @@ ParsedTask parse_task(const ApiDeps& d, const json& body) {
   if (!kind->is_string()) throw ApiError(422, "wrong_type", "field 'kind' must be a string", "/kind");
   if (*kind == "experiment") {
     ExperimentRequest er = parse_experiment_request(body);
+    if (const auto model = er.parameters.find("model"); model != er.parameters.end() && model->is_string()) try {
+        app::resolve_model(model->get<std::string>(), d.data_dir.string(), &d.store);
+      } catch (const std::exception&) {  // refused now, not a task that fails with a 500 later
+        throw ApiError(422, "unknown_model",
+                       "no model '" + model->get<std::string>() +
+                           "': not a name under data/models or data/models/baselines, nor a stored model id",
+                       "/model");
+      }
     json request = er.to_json();
     return {"experiment", std::move(request), make_experiment_task(std::move(er), d.store, d.data_dir)};
   }
@@ -233,6 +244,10 @@ HttpResponse create_task(const ApiDeps& d, const Call& c) {
   if (ct.rfind("application/json", 0) != 0)
     throw ApiError(415, "unsupported_media_type",
                    "Content-Type must be application/json, got '" + (ct.empty() ? "(none)" : ct) + "'");
+  // A NUL ends the JSON text for the parser, which would take what follows it unread.
+  if (c.req.body.find('\0') != std::string::npos)
+    throw ApiError(400, "malformed_json",
+                   "the request body holds a NUL byte at offset " + std::to_string(c.req.body.find('\0')));
   json body = json::parse(c.req.body, nullptr, false);
   if (body.is_discarded()) throw ApiError(400, "malformed_json", "the request body is not valid JSON");
   if (!body.is_object())

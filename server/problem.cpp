@@ -30,6 +30,7 @@ const std::map<std::string, std::string>& problem_titles() {
       {"queue_full", "Too many tasks are waiting"},
       {"missing_host", "The request has no Host header"},
       {"interrupted", "The server stopped while the task ran"},
+      {"unknown_model", "Unknown model"},
       {"misdirected_request", "The request names another host"},
       {"origin_not_allowed", "Requests from another site are refused"},
       {"internal_error", "Internal server error"},

@@ -197,12 +197,12 @@ TEST_F(Api, AnExperimentTaskRunsAndReturnsItsFindings) {
   // Every registered experiment is a task now, box-goal included, checked by its declaration.
   expect_problem(http(port(), "POST", "/api/v1/tasks", R"({"kind": "experiment", "name": "box-goal", "trials": 0})"),
                  422, "invalid_value", "/trials");
-  // A model that is not there fails the task with the reason, and the server carries on.
-  const json missing = wait_task(
-      port(),
-      start({{"kind", "experiment"}, {"name", "visual-recognition"}, {"model", "no-such-model"}, {"trials", 1}})["id"]);
-  EXPECT_EQ(missing["status"], "FAILED");
-  EXPECT_NE(missing["error"]["detail"].get<std::string>().find("no-such-model"), std::string::npos) << missing.dump();
+  // A model that is not there is refused when the task is asked for, naming it and no folder.
+  const HttpResult missing = http(port(), "POST", "/api/v1/tasks",
+                                  R"({"kind":"experiment","name":"visual-recognition","model":"no-such-model"})");
+  expect_problem(missing, 422, "unknown_model", "/model");
+  EXPECT_NE(missing.body.find("no-such-model"), std::string::npos) << missing.body;
+  EXPECT_EQ(missing.body.find(ASPECTLAB_SOURCE_DIR), std::string::npos) << missing.body;
 }
 
 TEST_F(Api, VisualRecognitionRunsAsATaskWithBothConfusionMatrices) {
@@ -448,6 +448,8 @@ INSTANTIATE_TEST_SUITE_P(
                 "unknown_object", "/object"},
         BadTask{"unknown_world", R"({"kind": "recognize", "scenario": "two-boxes", "world": "moon"})", 422,
                 "unknown_world", "/world"},
+        BadTask{"unknown_model", R"({"kind": "experiment", "name": "mallet-lift", "model": "nosuch"})", 422,
+                "unknown_model", "/model"},
         BadTask{"unknown_belief", R"({"kind": "recognize", "scenario": "two-boxes", "belief": "kalman"})", 422,
                 "unknown_filter", "/belief"},
         BadTask{"real_time_factor_too_slow",
@@ -457,6 +459,17 @@ INSTANTIATE_TEST_SUITE_P(
                 R"({"kind": "recognize", "scenario": "two-boxes", "world": "sim", "frame_rate": 500})", 422,
                 "invalid_value", "/frame_rate"}),
     [](const auto& info) { return info.param.name; });
+
+// The small ways a request could mean something it does not say.
+TEST_F(Api, ABodyWithANulAnEmptyFilterAndAnOverflowingTokenAreRefused) {
+  const std::string nul = std::string(R"({"kind":"recognize","scenario":"two-boxes"})") + '\0' + "garbage";
+  const auto before = http(port(), "GET", "/api/v1/tasks").json()["tasks"].size();
+  expect_problem(http(port(), "POST", "/api/v1/tasks", nul), 400, "malformed_json");
+  EXPECT_EQ(http(port(), "GET", "/api/v1/tasks").json()["tasks"].size(), before);
+  expect_problem(http(port(), "GET", "/api/v1/trials?planner="), 400, "invalid_parameter");
+  expect_problem(http(port(), "GET", "/api/v1/trials?page_token=t9223372036854775808"), 400, "invalid_page_token");
+  EXPECT_EQ(http(port(), "GET", "/api/v1/trials?page_token=t9223372036854775807").status, 200);  // the largest id
+}
 
 TEST_F(Api, ABodyThatIsNotJsonMediaTypeIsRefused) {
   expect_problem(http(port(), "POST", "/api/v1/tasks", R"({"kind":"recognize","scenario":"two-boxes"})", "text/plain"),
