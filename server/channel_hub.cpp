@@ -58,10 +58,15 @@ std::optional<std::string> ChannelHub::subscribe(const std::shared_ptr<WsClient>
   bool droppable = false;
   {
     std::lock_guard lock(mutex_);
+    std::size_t held = 0;
     for (const Channel& ch : channels_)
-      for (const Subscription& s : ch.subs)
-        if (s.key == c.get() && s.id == sub_id)
-          return "subscription id " + std::to_string(sub_id) + " is already in use";
+      for (const Subscription& s : ch.subs) {
+        if (s.key != c.get()) continue;
+        if (s.id == sub_id) return "subscription id " + std::to_string(sub_id) + " is already in use";
+        ++held;
+      }
+    if (held >= kMaxSubscriptionsPerClient)
+      return "a client may hold " + std::to_string(kMaxSubscriptionsPerClient) + " subscriptions; unsubscribe first";
     Channel* ch = find(channel_id);
     if (!ch) return "no channel with id " + std::to_string(channel_id);
     ch->subs.push_back({c, c.get(), sub_id});

@@ -30,6 +30,10 @@ struct ChannelSpec {
   bool droppable = false;  // only the newest message matters (e.g. /belief)
 };
 
+// A client subscribes to a handful of channels; a cap keeps one client from making every
+// publish (and every subscribe, which checks its ids) cost the others.
+inline constexpr std::size_t kMaxSubscriptionsPerClient = 64;
+
 class ChannelHub {
  public:
   explicit ChannelHub(const std::vector<ChannelSpec>& specs);

@@ -97,8 +97,17 @@ class WsSession final : public WsClient, public std::enable_shared_from_this<WsS
       try {
         const auto m = foxglove::parse_client_message(text);
         if (m.subscribe) {
+          // One status for what a message got wrong, however many subscriptions it asked for.
+          std::optional<std::string> first;
+          std::size_t refused = 0;
           for (auto [sub, channel] : m.subscribe->subscriptions)
-            if (auto err = hub_.subscribe(shared_from_this(), sub, channel)) status(foxglove::StatusLevel::Error, *err);
+            if (auto err = hub_.subscribe(shared_from_this(), sub, channel)) {
+              if (!first) first = *err;
+              ++refused;
+            }
+          if (first)
+            status(foxglove::StatusLevel::Error,
+                   *first + (refused > 1 ? " (and " + std::to_string(refused - 1) + " more refused)" : ""));
         } else if (m.unsubscribe) {
           for (auto sub : m.unsubscribe->subscription_ids) hub_.unsubscribe(this, sub);
         } else {

@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include "server/channel_hub.hpp"
 #include "test_client.hpp"
 
 namespace aspectlab::testing {
@@ -262,6 +263,46 @@ TEST_F(WebSocket, BadClientMessagesGetAnErrorStatusAndTheConnectionLives) {
     EXPECT_EQ(s["op"], "status");
     EXPECT_NE(s["message"].get<std::string>().find("already in use"), std::string::npos);
     break;
+  }
+}
+
+// One client cannot hold the hub with a flood of subscriptions: past the cap each is refused,
+// one status says so for the whole message, and the connection goes on working.
+TEST_F(WebSocket, ASubscriptionFloodIsCappedWithOneStatus) {
+  WsTestClient c(port(), {"foxglove.websocket.v1"});
+  auto ids = open(c);
+  json subs = json::array();
+  for (int k = 0; k < 1000; ++k) subs.push_back({{"id", 100 + k}, {"channelId", ids["/task/status"]}});
+  c.send_text(json({{"op", "subscribe"}, {"subscriptions", subs}}).dump());
+  int statuses = 0;
+  std::string message;
+  for (;;) {
+    const auto f = c.read(std::chrono::milliseconds(10000));
+    ASSERT_TRUE(f);
+    if (f->binary) continue;
+    const json s = json::parse(f->data);
+    ASSERT_EQ(s["op"], "status");
+    ++statuses;
+    message = s["message"];
+    break;
+  }
+  EXPECT_EQ(statuses, 1);
+  EXPECT_NE(message.find(std::to_string(server::kMaxSubscriptionsPerClient) + " subscriptions"), std::string::npos)
+      << message;
+  EXPECT_NE(message.find("and " + std::to_string(1000 - server::kMaxSubscriptionsPerClient - 1) + " more refused"),
+            std::string::npos)
+      << message;
+  // Unsubscribing frees room: one more subscription is taken.
+  c.send_text(json({{"op", "unsubscribe"}, {"subscriptionIds", {100}}}).dump());
+  c.send_text(json({{"op", "subscribe"}, {"subscriptions", {{{"id", 5000}, {"channelId", ids["/log"]}}}}}).dump());
+  c.send_text(json({{"op", "aspectlab.test.after-flood"}}).dump());
+  for (;;) {  // every answer up to the unsupported op's warning: no error among them
+    const auto f = c.read(std::chrono::milliseconds(10000));
+    ASSERT_TRUE(f);
+    if (f->binary) continue;  // the latched /log message of the new subscription
+    const json s = json::parse(f->data);
+    ASSERT_NE(s["level"], 2) << s.dump();
+    if (s["message"].get<std::string>().find("after-flood") != std::string::npos) break;
   }
 }
 
