@@ -24,8 +24,11 @@ SitePolicy SitePolicy::for_bind(const std::string& bind_host, const std::vector<
   const std::string bound = host_name(bind_host.find(':') != std::string::npos && bind_host.front() != '['
                                           ? "[" + bind_host + "]"  // a bare IPv6 literal
                                           : bind_host);
-  if (bound != "0.0.0.0" && bound != "::" && !bound.empty()) p.hosts_.push_back(bound);
-  for (const std::string& e : extra) p.hosts_.push_back(host_name(e));
+  const auto add = [&](const std::string& name) {
+    if (!name.empty() && !p.allowed(name)) p.hosts_.push_back(name);
+  };
+  if (bound != "0.0.0.0" && bound != "::") add(bound);
+  for (const std::string& e : extra) add(host_name(e));
   return p;
 }
 
