@@ -143,6 +143,46 @@ TEST_F(Api, TwoSimTasksAtOnceEachRunTheTrialTheirSeedGives) {
   EXPECT_EQ(http(port(), "GET", "/healthz").status, 200);
 }
 
+// The load: four sim tasks and two mallet-lift experiments at once on four workers,
+// ten rounds. Nothing aborts, every task succeeds, and each sim trial is the one its seed gives
+// alone (ODE's state is per world).
+TEST(ApiConcurrency, FourSimTasksAndTwoExperimentsAtOnceForTenRounds) {
+  ServerProcess server({}, {"--workers", "4"});
+  const auto post = [&](const json& body) {
+    const HttpResult r = http(server.port(), "POST", "/api/v1/tasks", body.dump());
+    EXPECT_EQ(r.status, 202) << r.body;
+    return r.json()["id"].get<std::int64_t>();
+  };
+  const auto sim = [](int seed) {
+    return json{{"kind", "recognize"}, {"scenario", "two-boxes"}, {"world", "sim"},
+                {"seed", seed},        {"real_time_factor", 0},   {"frame_rate", 0}};
+  };
+  const json lift = {{"kind", "experiment"}, {"name", "mallet-lift"}};
+  const auto actions_of = [&](std::int64_t id) {
+    const json t = wait_task(server.port(), id, std::chrono::seconds(120));
+    EXPECT_EQ(t["status"], "SUCCEEDED") << t.dump();
+    if (!t.contains("trial_id") || !t["trial_id"].is_number()) return json();
+    json actions = json::array();
+    const json steps =
+        http(server.port(), "GET", "/api/v1/trials/" + std::to_string(t["trial_id"].get<int>()) + "/steps").json();
+    for (const auto& s : steps["steps"]) actions.push_back(s["action"]);
+    return actions;
+  };
+  std::map<int, json> alone;
+  for (int seed = 1; seed <= 4; ++seed) alone[seed] = actions_of(post(sim(seed)));
+  for (int round = 0; round < 10; ++round) {
+    std::vector<std::int64_t> sims, lifts;
+    for (int seed = 1; seed <= 4; ++seed) sims.push_back(post(sim(seed)));
+    for (int k = 0; k < 2; ++k) lifts.push_back(post(lift));
+    for (int seed = 1; seed <= 4; ++seed) EXPECT_EQ(actions_of(sims[seed - 1]), alone[seed]) << "round " << round;
+    for (const std::int64_t id : lifts) {
+      const json t = wait_task(server.port(), id, std::chrono::seconds(120));
+      EXPECT_EQ(t["status"], "SUCCEEDED") << t.dump();
+    }
+    ASSERT_TRUE(server.alive()) << "round " << round;
+  }
+}
+
 TEST_F(Api, APomdpTaskSolvesOncePerModelAndRecognisesByItsRecognizeAction) {
   const json first = wait_task(port(),
                                start({{"kind", "recognize"},
