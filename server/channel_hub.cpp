@@ -48,8 +48,11 @@ void ChannelHub::publish(const std::string& topic, const json& message) {
     for (const Subscription& s : it->subs)
       if (auto c = s.client.lock()) targets.emplace_back(std::move(c), s.id);
   }
+  // The task a message belongs to keeps its stale frames apart from another task's.
+  const auto task = message.is_object() ? message.find("task_id") : message.end();
+  const std::int64_t stream = task != message.end() && task->is_number_integer() ? task->get<std::int64_t>() : 0;
   for (auto& [client, sub] : targets)
-    client->deliver({foxglove::message_data(sub, t, payload), true, droppable, channel_id});
+    client->deliver({foxglove::message_data(sub, t, payload), true, droppable, channel_id, stream});
 }
 
 std::optional<std::string> ChannelHub::subscribe(const std::shared_ptr<WsClient>& c, std::uint32_t sub_id,

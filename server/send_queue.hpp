@@ -1,6 +1,6 @@
 // One client's bounded outgoing queue. A slow client never grows server memory and never
 // blocks others: past the limits, stale frames of droppable channels (/belief: only the
-// newest matters) go first, then the oldest frames of any kind; the caller learns how many
+// newest of each task matters) go first, then the oldest frames of any kind; the caller learns how many
 // were dropped so it can tell the client with a status message.
 #pragma once
 #include <cstddef>
@@ -13,8 +13,9 @@ namespace aspectlab::server {
 struct OutFrame {
   std::string data;
   bool binary = false;
-  bool droppable = false;  // a newer frame of the same channel supersedes it
+  bool droppable = false;  // a newer frame of the same channel and stream supersedes it
   std::uint32_t channel = 0;
+  std::int64_t stream = 0;  // whose frames they are (a task's): two trials' beliefs never replace each other
 };
 
 class SendQueue {
@@ -42,7 +43,7 @@ inline std::size_t SendQueue::push(OutFrame f, bool front_in_flight) {
   const std::size_t first = front_in_flight ? 1 : 0;
   if (f.droppable) {  // a newer frame of this channel makes the queued ones stale
     for (std::size_t i = first; i < q_.size();) {
-      if (q_[i].droppable && q_[i].channel == f.channel) {
+      if (q_[i].droppable && q_[i].channel == f.channel && q_[i].stream == f.stream) {
         bytes_ -= q_[i].data.size();
         q_.erase(q_.begin() + std::ptrdiff_t(i));
         ++dropped;

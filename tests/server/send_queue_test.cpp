@@ -18,6 +18,19 @@ TEST(SendQueue, ANewerBeliefReplacesTheQueuedStaleOne) {
   EXPECT_EQ(q.front().channel, 3u);
 }
 
+// Two trials running at once: each one's newest belief stays queued; neither replaces the other's.
+TEST(SendQueue, ABeliefReplacesOnlyTheStaleOneOfItsOwnTask) {
+  SendQueue q(100, 1 << 20);
+  OutFrame a = frame(2, true), b = frame(2, true);
+  a.stream = 7;
+  b.stream = 8;
+  EXPECT_EQ(q.push(a, false), 0u);
+  EXPECT_EQ(q.push(b, false), 0u);  // another task's: kept
+  EXPECT_EQ(q.push(a, false), 1u);  // task 7's newer belief: its stale one goes
+  ASSERT_EQ(q.size(), 2u);
+  EXPECT_EQ(q.front().stream, 8);
+}
+
 TEST(SendQueue, TheFrameInFlightIsNeverDropped) {
   SendQueue q(100, 1 << 20);
   q.push(frame(2, true), false);
