@@ -32,7 +32,11 @@ ChannelHub::Channel* ChannelHub::find(std::uint32_t id) {
 }
 
 void ChannelHub::publish(const std::string& topic, const json& message) {
-  const std::string payload = wire_json(message);
+  // A field with nothing to say is left out: the schemas give each property one type.
+  json sent = message;
+  if (sent.is_object())
+    for (auto it = sent.begin(); it != sent.end();) it = it->is_null() ? sent.erase(it) : std::next(it);
+  const std::string payload = wire_json(sent);
   const std::uint64_t t = now_ns();
   std::vector<std::pair<std::shared_ptr<WsClient>, std::uint32_t>> targets;
   bool droppable = false;
@@ -93,7 +97,9 @@ void ChannelHub::remove(const WsClient* c) {
 
 std::vector<ChannelSpec> lab_channels() {
   const json prob_map = {{"type", "object"}, {"additionalProperties", {{"type", "number"}}}};
-  const json ids = {{"task_id", {{"type", "integer"}}}, {"trial_id", {{"type", json::array({"integer", "null"})}}}};
+  // Every property one type, as Foxglove Studio's and Lichtblick's schema parsers require: a
+  // field with nothing to say is left out of the message (publish drops top-level nulls).
+  const json ids = {{"task_id", {{"type", "integer"}}}, {"trial_id", {{"type", "integer"}}}};
   json belief_props = ids;
   belief_props["step"] = {{"type", "integer"}};
   belief_props["objects"] = prob_map;
@@ -103,10 +109,10 @@ std::vector<ChannelSpec> lab_channels() {
       {"properties", {{"object_bits", {{"type", "number"}}}, {"state_bits", {{"type", "number"}}}}}};
   json trace_props = ids;
   trace_props["scenario"] = {{"type", "string"}};
-  // A step of the trace, or null on the closing message that carries the result.
-  trace_props["step"] = {{"type", json::array({"object", "null"})},
+  // A step of the trace; the closing message has no step but the result.
+  trace_props["step"] = {{"type", "object"},
                          {"required", {"index", "action", "scores", "observation", "belief", "entropy"}}};
-  trace_props["result"] = {{"type", json::array({"object", "null"})}};
+  trace_props["result"] = {{"type", "object"}};
   return {
       {"/task/status",
        "aspectlab.TaskStatus",
@@ -115,8 +121,8 @@ std::vector<ChannelSpec> lab_channels() {
         {"properties",
          {{"id", {{"type", "integer"}}},
           {"kind", {{"type", "string"}}},
-          {"status", {{"enum", {"QUEUED", "RUNNING", "SUCCEEDED", "FAILED", "CANCELLED"}}}},
-          {"trial_id", {{"type", json::array({"integer", "null"})}}},
+          {"status", {{"type", "string"}, {"enum", {"QUEUED", "RUNNING", "SUCCEEDED", "FAILED", "CANCELLED"}}}},
+          {"trial_id", {{"type", "integer"}}},
           {"progress", {{"type", "object"}}}}}},
        false},
       {"/belief",
@@ -127,14 +133,15 @@ std::vector<ChannelSpec> lab_channels() {
        true},
       {"/plan/trace",
        "aspectlab.PlanTraceStep",
-       {{"type", "object"}, {"required", {"task_id", "step"}}, {"properties", trace_props}},
+       {{"type", "object"}, {"required", {"task_id"}}, {"properties", trace_props}},
        false},
       {"/log",
        "aspectlab.Log",
        {{"type", "object"},
         {"required", {"level", "message"}},
         {"properties",
-         {{"level", {{"enum", {"debug", "info", "warning", "error"}}}}, {"message", {{"type", "string"}}}}}},
+         {{"level", {{"type", "string"}, {"enum", {"debug", "info", "warning", "error"}}}},
+          {"message", {{"type", "string"}}}}}},
        false},
       {"/camera", "foxglove.CompressedImage", compressed_image_schema(), true},
       {"/scene", "foxglove.SceneUpdate", scene_update_schema(), true},

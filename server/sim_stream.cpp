@@ -88,7 +88,9 @@ json compressed_image_schema() {
 json scene_update_schema() {
   return {{"type", "object"},
           {"required", {"deletions", "entities"}},
-          {"properties", {{"deletions", {{"type", "array"}}}, {"entities", {{"type", "array"}}}}}};
+          {"properties",
+           {{"deletions", {{"type", "array"}, {"items", {{"type", "object"}}}}},
+            {"entities", {{"type", "array"}, {"items", {{"type", "object"}}}}}}}};
 }
 
 }  // namespace aspectlab::server

@@ -59,6 +59,77 @@ TEST_F(WebSocket, TheSessionIdIsTheServerRunsAcrossReconnects) {
   EXPECT_NE(c.read_json()["sessionId"].get<std::string>(), *ids.begin());
 }
 
+// The JSON Schema subset Foxglove Studio's and Lichtblick's parsers take: every property has one
+// type as a string, an array says its items, an enum says its type. Returns what breaks them.
+std::vector<std::string> schema_faults(const json& s, const std::string& at) {
+  std::vector<std::string> out;
+  if (!s.contains("type") || !s["type"].is_string()) out.push_back(at + ": no single type");
+  if (s.contains("enum") && !s.contains("type")) out.push_back(at + ": an enum without its type");
+  if (s.value("type", "") == "array" && !s.contains("items")) out.push_back(at + ": an array without items");
+  if (s.contains("items")) {
+    auto more = schema_faults(s["items"], at + "[]");
+    out.insert(out.end(), more.begin(), more.end());
+  }
+  if (s.contains("properties"))
+    for (const auto& [name, p] : s["properties"].items()) {
+      auto more = schema_faults(p, at + "." + name);
+      out.insert(out.end(), more.begin(), more.end());
+    }
+  return out;
+}
+
+// Whether a JSON value is of a JSON Schema type.
+bool of_type(const json& v, const std::string& type) {
+  if (type == "integer") return v.is_number_integer();
+  if (type == "number") return v.is_number();
+  if (type == "string") return v.is_string();
+  if (type == "object") return v.is_object();
+  if (type == "array") return v.is_array();
+  if (type == "boolean") return v.is_boolean();
+  return false;
+}
+
+// Every advertised schema follows those rules, and the messages of a task carry their required
+// fields and only fields of their declared type (a null would not be: it is left out).
+TEST_F(WebSocket, EveryChannelSchemaIsOneFoxgloveClientsParseAndMessagesFollowIt) {
+  WsTestClient c(port(), {"foxglove.websocket.v1"});
+  ASSERT_EQ(c.read_json()["op"], "serverInfo");
+  const json adv = c.read_json();
+  std::map<std::uint32_t, json> schema_of;
+  json subs = json::array();
+  for (const auto& ch : adv["channels"]) {
+    const json schema = json::parse(ch["schema"].get<std::string>());
+    const auto faults = schema_faults(schema, ch["topic"].get<std::string>());
+    EXPECT_TRUE(faults.empty()) << faults.front();
+    schema_of[ch["id"]] = schema;
+    subs.push_back({{"id", ch["id"]}, {"channelId", ch["id"]}});
+  }
+  EXPECT_EQ(schema_of.size(), 6u);
+  c.send_text(json({{"op", "subscribe"}, {"subscriptions", subs}}).dump());
+  sync(c);
+  const json task = start({{"kind", "recognize"}, {"scenario", "two-boxes"}, {"object", "box2"}, {"seed", 31}});
+  int checked = 0;
+  bool ended = false;
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(20);
+  while (!ended && std::chrono::steady_clock::now() < deadline) {
+    auto f = c.read();
+    ASSERT_TRUE(f);
+    if (!f->binary) continue;
+    const DataFrame d = decode_data(f->data);
+    const json& schema = schema_of.at(d.subscription);  // subscription id = channel id
+    for (const auto& r : schema.value("required", json::array()))
+      EXPECT_TRUE(d.payload.contains(r.get<std::string>())) << r << " missing in " << d.payload.dump();
+    for (const auto& [name, v] : d.payload.items())
+      if (schema["properties"].contains(name)) {
+        EXPECT_TRUE(of_type(v, schema["properties"][name]["type"])) << name << " in " << d.payload.dump();
+      }
+    ++checked;
+    ended = d.payload.value("id", -1) == task["id"] && d.payload.value("status", "") == "SUCCEEDED";
+  }
+  EXPECT_TRUE(ended);
+  EXPECT_GT(checked, 5);
+}
+
 TEST_F(WebSocket, HandshakeEchoesTheOfferedSubprotocolAndAdvertisesTheChannels) {
   WsTestClient c(port(), {"foxglove.websocket.v1"});
   EXPECT_EQ(c.subprotocol(), "foxglove.websocket.v1");
@@ -108,8 +179,8 @@ TEST_F(WebSocket, SubscribersReceiveEachStepOfATaskAsItHappens) {
     EXPECT_GT(d.time_ns, 1'600'000'000'000'000'000ULL);  // nanoseconds since the epoch
     if (d.payload.value("task_id", -1) != task["id"] && d.payload.value("id", -1) != task["id"]) continue;
     if (d.subscription == 11) {
-      if (!d.payload["step"].is_null()) trace_steps.push_back(d.payload["step"]["index"]);
-      if (!d.payload["result"].is_null()) result = d.payload["result"];
+      if (d.payload.contains("step")) trace_steps.push_back(d.payload["step"]["index"]);
+      if (d.payload.contains("result")) result = d.payload["result"];  // the closing message: no step
     } else if (d.subscription == 12) {
       belief_steps.push_back(d.payload["step"]);
       EXPECT_NEAR(d.payload["objects"]["box1"].get<double>() + d.payload["objects"]["box2"].get<double>(), 1.0, 1e-9);
@@ -164,7 +235,7 @@ TEST_F(WebSocket, ASimTaskStreamsCameraFramesAndTheSceneWhileItsSkillsRun) {
       for (const auto& e : d.payload["entities"]) has_box |= e["id"] == "box2" && !e["cubes"].empty();
       EXPECT_TRUE(has_box);
       ++scenes;
-    } else if (d.subscription == 23 && d.payload["task_id"] == task["id"] && !d.payload["result"].is_null()) {
+    } else if (d.subscription == 23 && d.payload["task_id"] == task["id"] && d.payload.contains("result")) {
       result = d.payload["result"];
     }
   }
