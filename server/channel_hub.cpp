@@ -32,11 +32,18 @@ ChannelHub::Channel* ChannelHub::find(std::uint32_t id) {
 }
 
 void ChannelHub::publish(const std::string& topic, const json& message) {
-  // A field with nothing to say is left out: the schemas give each property one type.
-  json sent = message;
-  if (sent.is_object())
+  // A field with nothing to say is left out: the schemas give each property one type. Copied
+  // only when there is one (a camera frame is large and has none).
+  const bool has_null =
+      message.is_object() && std::any_of(message.begin(), message.end(), [](const json& v) { return v.is_null(); });
+  std::string payload;
+  if (has_null) {
+    json sent = message;
     for (auto it = sent.begin(); it != sent.end();) it = it->is_null() ? sent.erase(it) : std::next(it);
-  const std::string payload = wire_json(sent);
+    payload = wire_json(sent);
+  } else {
+    payload = wire_json(message);
+  }
   const std::uint64_t t = now_ns();
   std::vector<std::pair<std::shared_ptr<WsClient>, std::uint32_t>> targets;
   bool droppable = false;

@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "core/model/atg.hpp"
+#include "core/model/object_model.hpp"
 #include "core/plan/planner.hpp"
 
 namespace aspectlab {

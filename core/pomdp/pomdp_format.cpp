@@ -636,12 +636,15 @@ void put_names(std::string& out, const char* key, int count, const std::vector<s
 
 }  // namespace
 
+namespace {
+
+bool name_letter(char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z'); }
+bool name_char(char c) { return name_letter(c) || (c >= '0' && c <= '9') || c == '_' || c == '-'; }
+
+}  // namespace
+
 bool is_cassandra_name(std::string_view n) {
-  const auto letter = [](char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z'); };
-  if (n.empty() || !letter(n.front())) return false;
-  for (const char c : n)
-    if (!letter(c) && !(c >= '0' && c <= '9') && c != '_' && c != '-') return false;
-  return true;
+  return !n.empty() && name_letter(n.front()) && std::all_of(n.begin(), n.end(), name_char);
 }
 
 std::string format_pomdp(const Pomdp& m) {
@@ -653,7 +656,7 @@ std::string format_pomdp(const Pomdp& m) {
     for (std::size_t i = 0; i < names.size(); ++i) {
       std::string n = names[i];
       for (char& c : n)
-        if (!is_cassandra_name(std::string("a") + c)) c = '_';
+        if (!name_char(c)) c = '_';
       if (!is_cassandra_name(n)) n = prefix + n;
       const std::string base = n;
       for (int k = 2; !used.insert(n).second; ++k) n = base + "_" + std::to_string(k);
@@ -663,16 +666,12 @@ std::string format_pomdp(const Pomdp& m) {
     }
     return out;
   };
-  struct {
-    std::vector<std::string> state_names, action_names, observation_names;
-    static std::string at(const std::vector<std::string>& v, int i) {
-      return v.empty() ? std::to_string(i) : v[std::size_t(i)];
-    }
-    std::string state_name(int s) const { return at(state_names, s); }
-    std::string action_name(int a) const { return at(action_names, a); }
-    std::string observation_name(int o) const { return at(observation_names, o); }
-  } named{legal(m.state_names, "state", "s_"), legal(m.action_names, "action", "a_"),
-          legal(m.observation_names, "observation", "o_")};
+  const std::vector<std::string> states = legal(m.state_names, "state", "s_"),
+                                 actions = legal(m.action_names, "action", "a_"),
+                                 observations = legal(m.observation_names, "observation", "o_");
+  const auto name = [](const std::vector<std::string>& v, int i) {
+    return v.empty() ? std::to_string(i) : v[std::size_t(i)];
+  };
   std::string out;
   out.reserve(64 * (m.T.empty() ? 1 : m.T[0].nonzeros() * std::size_t(m.num_actions) * 2));
   out += "# written by aspectlab\n";
@@ -680,9 +679,9 @@ std::string format_pomdp(const Pomdp& m) {
   out += "discount: ";
   put_number(out, m.discount);
   out += "\nvalues: reward\n";
-  put_names(out, "states", m.num_states, named.state_names);
-  put_names(out, "actions", m.num_actions, named.action_names);
-  put_names(out, "observations", m.num_observations, named.observation_names);
+  put_names(out, "states", m.num_states, states);
+  put_names(out, "actions", m.num_actions, actions);
+  put_names(out, "observations", m.num_observations, observations);
   out += "start:";
   for (int s = 0; s < m.num_states; ++s) {
     out += ' ';
@@ -690,24 +689,24 @@ std::string format_pomdp(const Pomdp& m) {
   }
   out += "\n\n";
   for (int a = 0; a < m.num_actions; ++a) {
-    const std::string an = named.action_name(a);
+    const std::string an = name(actions, a);
     const SparseMatrix& T = m.T[std::size_t(a)];
     for (int s = 0; s < m.num_states; ++s)
       for (int k = T.row_begin(s); k < T.row_end(s); ++k) {
-        out += "T: " + an + " : " + named.state_name(s) + " : " + named.state_name(T.index[std::size_t(k)]) + ' ';
+        out += "T: " + an + " : " + name(states, s) + " : " + name(states, T.index[std::size_t(k)]) + ' ';
         put_number(out, T.value[std::size_t(k)]);
         out += '\n';
       }
     const SparseMatrix& Z = m.Z[std::size_t(a)];
     for (int s = 0; s < m.num_states; ++s)
       for (int k = Z.row_begin(s); k < Z.row_end(s); ++k) {
-        out += "O: " + an + " : " + named.state_name(s) + " : " + named.observation_name(Z.index[std::size_t(k)]) + ' ';
+        out += "O: " + an + " : " + name(states, s) + " : " + name(observations, Z.index[std::size_t(k)]) + ' ';
         put_number(out, Z.value[std::size_t(k)]);
         out += '\n';
       }
     for (int s = 0; s < m.num_states; ++s)
       if (m.R(s, a) != 0.0) {
-        out += "R: " + an + " : " + named.state_name(s) + " : * : * ";
+        out += "R: " + an + " : " + name(states, s) + " : * : * ";
         put_number(out, m.R(s, a));
         out += '\n';
       }
