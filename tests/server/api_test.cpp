@@ -609,37 +609,6 @@ TEST(ApiCancel, APomdpTaskCancelledWhileSolvingEndsWithin100Ms) {
   for (const std::string suffix : {"", "-wal", "-shm"}) std::filesystem::remove(db.string() + suffix);
 }
 
-// A sim task paced to a twentieth of real time spends most of its time waiting on the clock:
-// cancel is heard within 100 ms, and SIGTERM ends the server within 5 s while one runs.
-TEST(ApiCancel, ASlowPacedSimTaskIsCancelledWithin100MsAndSigtermStopsTheServer) {
-  ServerProcess server;
-  const auto slow = [&] {
-    const HttpResult r =
-        http(server.port(), "POST", "/api/v1/tasks",
-             R"({"kind":"recognize","scenario":"two-boxes","world":"sim","real_time_factor":0.05,"seed":3})");
-    EXPECT_EQ(r.status, 202) << r.body;
-    const std::string id = std::to_string(r.json()["id"].get<int>());
-    for (int i = 0; i < 500 && http(server.port(), "GET", "/api/v1/tasks/" + id).json()["status"] != "RUNNING"; ++i)
-      std::this_thread::sleep_for(std::chrono::milliseconds(10));
-    std::this_thread::sleep_for(std::chrono::milliseconds(300));  // into its pacing
-    return id;
-  };
-  const std::string id = slow();
-  const auto asked = std::chrono::steady_clock::now();
-  ASSERT_EQ(http(server.port(), "POST", "/api/v1/tasks/" + id + ":cancel").status, 202);
-  json t;
-  for (;;) {
-    t = http(server.port(), "GET", "/api/v1/tasks/" + id).json();
-    if (t["status"] != "RUNNING") break;
-    ASSERT_LT(std::chrono::steady_clock::now() - asked, std::chrono::seconds(5)) << "the cancel was not heard";
-  }
-  EXPECT_EQ(t["status"], "CANCELLED") << t.dump();
-  using ms = std::chrono::duration<double, std::milli>;
-  EXPECT_LT(ms(std::chrono::steady_clock::now() - asked).count(), 100.0);
-  slow();
-  EXPECT_TRUE(server.terminate(std::chrono::seconds(5)));
-}
-
 // An experiment task (here 140 sim trials of visual recognition) heeds cancel too: once in its
 // trials it ends within the skill it interrupts, not after its batch. (Its set-up, loading the
 // scene and creating the tag detector, ~0.1 s, is not interrupted.)

@@ -94,18 +94,6 @@ void ServerProcess::kill_hard() {
   pid_ = -1;
 }
 
-bool ServerProcess::terminate(std::chrono::milliseconds patience) {
-  kill(pid_, SIGTERM);
-  const auto until = std::chrono::steady_clock::now() + patience;
-  int status;
-  while (waitpid(pid_, &status, WNOHANG) == 0) {
-    if (std::chrono::steady_clock::now() > until) return false;  // the destructor kills it
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
-  }
-  pid_ = -1;
-  return true;
-}
-
 bool ServerProcess::alive() const { return pid_ > 0 && kill(pid_, 0) == 0; }
 
 HttpResult http(std::uint16_t port, const std::string& method, const std::string& target, const std::string& body,

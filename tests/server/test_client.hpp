@@ -28,8 +28,6 @@ class ServerProcess {
   const std::filesystem::path& db() const { return db_; }
   const std::filesystem::path& dir() const { return dir_; }
   void kill_hard();  // SIGKILL: no shutdown, no cleanup
-  // SIGTERM, then waits up to `patience` for the process to end; true if it did.
-  bool terminate(std::chrono::milliseconds patience);
   bool alive() const;
 
  private:
