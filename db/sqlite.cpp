@@ -2,10 +2,17 @@
 
 #include <sqlite3.h>
 
+#include <mutex>
+
 namespace aspectlab::db {
 
-Connection::Connection(const std::string& path) : path_(path) {
-  const int flags = SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE | SQLITE_OPEN_FULLMUTEX;
+Connection::Connection(const std::string& path, Mode mode) : path_(path) {
+  // SQLite's memory statistics take one process-wide mutex per allocation, which readers on
+  // several threads then queue on; nothing here reads those statistics.
+  static std::once_flag configured;
+  std::call_once(configured, [] { sqlite3_config(SQLITE_CONFIG_MEMSTATUS, 0); });
+  const int flags = mode == Mode::ReadOnly ? SQLITE_OPEN_READONLY | SQLITE_OPEN_NOMUTEX
+                                           : SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE | SQLITE_OPEN_FULLMUTEX;
   if (sqlite3_open_v2(path.c_str(), &db_, flags, nullptr) != SQLITE_OK) {
     std::string msg = db_ ? sqlite3_errmsg(db_) : "out of memory";
     sqlite3_close(db_);

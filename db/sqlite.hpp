@@ -51,7 +51,8 @@ class Statement {
 
 class Connection {
  public:
-  explicit Connection(const std::string& path);
+  enum class Mode { ReadWrite, ReadOnly };  // ReadWrite creates the file; ReadOnly is for one thread at a time
+  explicit Connection(const std::string& path, Mode mode = Mode::ReadWrite);
   ~Connection();
   Connection(const Connection&) = delete;
   Connection& operator=(const Connection&) = delete;

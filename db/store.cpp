@@ -134,7 +134,33 @@ std::int64_t decode_token(const std::string& tok) {
 
 }  // namespace
 
-Store::Store(const std::filesystem::path& file) : c_(file.string()) {
+// A read-only connection taken from the pool for one query and given back after.
+class Store::Reader {
+ public:
+  explicit Reader(Store& s) : s_(s) {
+    {
+      std::lock_guard lock(s_.readers_mutex_);
+      if (!s_.readers_.empty()) {
+        c_ = std::move(s_.readers_.back());
+        s_.readers_.pop_back();
+      }
+    }
+    if (!c_) c_ = std::make_unique<Connection>(s_.file_.string(), Connection::Mode::ReadOnly);
+  }
+  ~Reader() {
+    std::lock_guard lock(s_.readers_mutex_);
+    s_.readers_.push_back(std::move(c_));
+  }
+  Reader(const Reader&) = delete;
+  Reader& operator=(const Reader&) = delete;
+  Connection& operator*() { return *c_; }
+
+ private:
+  Store& s_;
+  std::unique_ptr<Connection> c_;
+};
+
+Store::Store(const std::filesystem::path& file) : file_(file), c_(file.string()) {
   std::lock_guard lock(mutex_);
   Statement(c_, "PRAGMA journal_mode = WAL").run();
   Statement(c_, "PRAGMA synchronous = NORMAL").run();  // WAL + NORMAL: a killed process loses no commit
@@ -224,16 +250,18 @@ std::int64_t Store::put_model(const std::string& name, const std::string& source
 }
 
 std::vector<ModelRecord> Store::models() {
-  std::lock_guard lock(mutex_);
+  Reader reader(*this);  // a read connection of its own: reads run beside writes (WAL)
+  Connection& c = *reader;
   std::vector<ModelRecord> out;
-  Statement q(c_, "SELECT id, name, version, source, created_at FROM models ORDER BY name, version");
+  Statement q(c, "SELECT id, name, version, source, created_at FROM models ORDER BY name, version");
   while (q.step()) out.push_back({q.int64(0), q.text(1), int(q.int64(2)), q.text(3), q.text(4), nullptr});
   return out;
 }
 
 std::optional<ModelRecord> Store::model(std::int64_t id) {
-  std::lock_guard lock(mutex_);
-  Statement q(c_, "SELECT id, name, version, source, created_at, body FROM models WHERE id = ?");
+  Reader reader(*this);  // a read connection of its own: reads run beside writes (WAL)
+  Connection& c = *reader;
+  Statement q(c, "SELECT id, name, version, source, created_at, body FROM models WHERE id = ?");
   q.bind(1, id);
   if (!q.step()) return std::nullopt;
   return ModelRecord{q.int64(0), q.text(1), int(q.int64(2)), q.text(3), q.text(4), json::parse(q.text(5))};
@@ -361,8 +389,9 @@ void Store::finish_trial(std::int64_t trial_id, RunStatus status, const std::opt
 }
 
 std::optional<TrialRecord> Store::trial(std::int64_t id) {
-  std::lock_guard lock(mutex_);
-  Statement q(c_, std::string("SELECT ") + kTrialColumns + " FROM trials t WHERE t.id = ?");
+  Reader reader(*this);  // a read connection of its own: reads run beside writes (WAL)
+  Connection& c = *reader;
+  Statement q(c, std::string("SELECT ") + kTrialColumns + " FROM trials t WHERE t.id = ?");
   q.bind(1, id);
   if (!q.step()) return std::nullopt;
   return read_trial(q);
@@ -370,12 +399,13 @@ std::optional<TrialRecord> Store::trial(std::int64_t id) {
 
 TrialPage Store::trials(const TrialFilter& f, int page_size, const std::optional<std::string>& page_token) {
   const std::int64_t before = page_token ? decode_token(*page_token) : INT64_MAX;
-  std::lock_guard lock(mutex_);
+  Reader reader(*this);  // a read connection of its own: reads run beside writes (WAL)
+  Connection& c = *reader;
   // Optional filters as "(? IS NULL OR col = ?)": one fixed statement, every value bound.
-  Statement q(c_, std::string("SELECT ") + kTrialColumns +
-                      " FROM trials t WHERE t.id < ?1 AND (?2 IS NULL OR t.scenario = ?2) AND "
-                      "(?3 IS NULL OR t.planner = ?3) AND (?4 IS NULL OR t.status = ?4) AND "
-                      "(?5 IS NULL OR t.experiment_id = ?5) ORDER BY t.id DESC LIMIT ?6");
+  Statement q(c, std::string("SELECT ") + kTrialColumns +
+                     " FROM trials t WHERE t.id < ?1 AND (?2 IS NULL OR t.scenario = ?2) AND "
+                     "(?3 IS NULL OR t.planner = ?3) AND (?4 IS NULL OR t.status = ?4) AND "
+                     "(?5 IS NULL OR t.experiment_id = ?5) ORDER BY t.id DESC LIMIT ?6");
   q.bind(1, before).bind(2, f.scenario).bind(3, f.planner);
   if (f.status)
     q.bind(4, to_string(*f.status));
@@ -396,9 +426,9 @@ TrialPage Store::trials(const TrialFilter& f, int page_size, const std::optional
 }
 
 std::vector<StepRecord> Store::steps(std::int64_t trial_id) {
-  std::lock_guard lock(mutex_);
-  Statement q(c_,
-              "SELECT step_index, action, data, created_at FROM trial_steps WHERE trial_id = ? ORDER BY step_index");
+  Reader reader(*this);  // a read connection of its own: reads run beside writes (WAL)
+  Connection& c = *reader;
+  Statement q(c, "SELECT step_index, action, data, created_at FROM trial_steps WHERE trial_id = ? ORDER BY step_index");
   q.bind(1, trial_id);
   std::vector<StepRecord> out;
   while (q.step()) out.push_back({int(q.int64(0)), opt_text(q, 1), json::parse(q.text(2)), q.text(3)});
@@ -459,16 +489,18 @@ void Store::update_task(const TaskRow& t) {
 }
 
 std::optional<TaskRow> Store::task(std::int64_t id) {
-  std::lock_guard lock(mutex_);
-  Statement q(c_, std::string(kTaskColumns) + "WHERE id = ?");
+  Reader reader(*this);  // a read connection of its own: reads run beside writes (WAL)
+  Connection& c = *reader;
+  Statement q(c, std::string(kTaskColumns) + "WHERE id = ?");
   q.bind(1, id);
   if (!q.step()) return std::nullopt;
   return task_row(q);
 }
 
 std::vector<TaskRow> Store::tasks(int limit) {
-  std::lock_guard lock(mutex_);
-  Statement q(c_, std::string(kTaskColumns) + "ORDER BY id DESC LIMIT ?");
+  Reader reader(*this);  // a read connection of its own: reads run beside writes (WAL)
+  Connection& c = *reader;
+  Statement q(c, std::string(kTaskColumns) + "ORDER BY id DESC LIMIT ?");
   q.bind(1, limit);
   std::vector<TaskRow> out;
   while (q.step()) out.push_back(task_row(q));

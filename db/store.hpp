@@ -2,10 +2,12 @@
 // WAL journal, foreign keys on, schema migrated at open (db/migrations.hpp). Steps are
 // committed as they happen, so a killed process loses at most the step in flight; trials
 // left RUNNING by a process that no longer exists are marked FAILED ("interrupted") at open.
-// Thread-safe: one connection, one mutex.
+// Thread-safe: writes go through one connection under one mutex; reads (what REST serves) each
+// take a read-only connection from a pool, so they run beside one another and beside writes.
 #pragma once
 #include <cstdint>
 #include <filesystem>
+#include <memory>
 #include <mutex>
 #include <optional>
 #include <string>
@@ -148,8 +150,12 @@ class Store {
   void migrate();
   int mark_interrupted(bool other_hosts);
 
+  class Reader;
+  std::filesystem::path file_;
   std::mutex mutex_;
   Connection c_;
+  std::mutex readers_mutex_;
+  std::vector<std::unique_ptr<Connection>> readers_;  // idle read connections
   int interrupted_at_open_ = 0;
 };
 

@@ -11,7 +11,7 @@ configure_file(${CMAKE_CURRENT_BINARY_DIR}/openapi_document.cpp.in ${CMAKE_CURRE
 
 add_library(aspectlab_server
   http_types.cpp problem.cpp foxglove.cpp channel_hub.cpp task_queue.cpp
-  recognize_task.cpp api.cpp net.cpp site_policy.cpp sim_stream.cpp experiment_task.cpp experiment_command.cpp
+  recognize_task.cpp api.cpp net.cpp site_policy.cpp access_gate.cpp static_files.cpp sim_stream.cpp experiment_task.cpp experiment_command.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/openapi_document.cpp)
 add_library(aspectlab::server ALIAS aspectlab_server)
 target_include_directories(aspectlab_server PUBLIC ${PROJECT_SOURCE_DIR})
@@ -19,7 +19,7 @@ target_compile_definitions(aspectlab_server PRIVATE
   ASPECTLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}" ASPECTLAB_GIT_VERSION="${ASPECTLAB_GIT_VERSION}")
 target_link_libraries(aspectlab_server
   PUBLIC "$<LINK_LIBRARY:WHOLE_ARCHIVE,aspectlab::app>" aspectlab::core aspectlab::db aspectlab::sim nlohmann_json::nlohmann_json
-  PRIVATE Boost::headers Threads::Threads spdlog::spdlog CLI11::CLI11)
+  PRIVATE Boost::headers Threads::Threads spdlog::spdlog CLI11::CLI11 ZLIB::ZLIB)
 target_compile_options(aspectlab_server PRIVATE -Wall -Wextra)
 
 add_executable(aspectlab main.cpp)

@@ -71,27 +71,29 @@ class QueryParams {
   std::map<std::string, std::string> values_;
 };
 
-json trial_json(const db::TrialRecord& t) {
+// Built by moving the record's JSON in, not copying it: a page of trials is mostly that.
+json trial_json(db::TrialRecord t) {
   auto opt = [](const auto& o) { return o ? json(*o) : json(nullptr); };
-  return {{"id", t.id},
-          {"experiment_id", opt(t.experiment_id)},
-          {"model_id", opt(t.model_id)},
-          {"scenario", t.scenario},
-          {"planner", t.planner},
-          {"parameters", t.parameters},
-          {"root_seed", t.root_seed},
-          {"root_seed_text", std::to_string(t.root_seed)},  // exact where JSON numbers are doubles (JS)
-          {"git_version", t.git_version},
-          {"host", t.host},
-          {"status", db::to_string(t.status)},
-          {"status_detail", opt(t.status_detail)},
-          {"started_at", t.started_at},
-          {"ended_at", opt(t.ended_at)},
-          {"result", t.result},
-          {"steps", t.step_count},
-          {"links",
-           {{"self", "/api/v1/trials/" + std::to_string(t.id)},
-            {"steps", "/api/v1/trials/" + std::to_string(t.id) + "/steps"}}}};
+  const std::string self = "/api/v1/trials/" + std::to_string(t.id);
+  json j = json::object();
+  j["id"] = t.id;
+  j["experiment_id"] = opt(t.experiment_id);
+  j["model_id"] = opt(t.model_id);
+  j["scenario"] = std::move(t.scenario);
+  j["planner"] = std::move(t.planner);
+  j["parameters"] = std::move(t.parameters);
+  j["root_seed"] = t.root_seed;
+  j["root_seed_text"] = std::to_string(t.root_seed);  // exact where JSON numbers are doubles (JS)
+  j["git_version"] = std::move(t.git_version);
+  j["host"] = std::move(t.host);
+  j["status"] = db::to_string(t.status);
+  j["status_detail"] = opt(t.status_detail);
+  j["started_at"] = std::move(t.started_at);
+  j["ended_at"] = opt(t.ended_at);
+  j["result"] = std::move(t.result);
+  j["steps"] = t.step_count;
+  j["links"] = {{"self", self}, {"steps", self + "/steps"}};
+  return j;
 }
 
 json model_summary_json(const db::ModelRecord& m) {
@@ -133,21 +135,6 @@ bool match(const std::string& pattern, const std::string& path, Params& out) {
   }
   out = std::move(params);
   return true;
-}
-
-const std::map<std::string, std::string>& mime_types() {
-  static const std::map<std::string, std::string> m = {{".html", "text/html; charset=utf-8"},
-                                                       {".js", "text/javascript; charset=utf-8"},
-                                                       {".css", "text/css; charset=utf-8"},
-                                                       {".json", "application/json"},
-                                                       {".md", "text/markdown; charset=utf-8"},
-                                                       {".svg", "image/svg+xml"},
-                                                       {".png", "image/png"},
-                                                       {".ico", "image/x-icon"},
-                                                       {".map", "application/json"},
-                                                       {".txt", "text/plain; charset=utf-8"},
-                                                       {".woff2", "font/woff2"}};
-  return m;
 }
 
 // ------------------------------------------------------------------ handlers
@@ -300,17 +287,18 @@ HttpResponse list_trials(const ApiDeps& d, const Call& c) {
   if (auto e = q.get("experiment_id")) f.experiment_id = q.integer("experiment_id", 1, 999999999, 0);
   const int page_size = q.integer("page_size", 1, 200, 20);
   db::TrialPage page = d.store.trials(f, page_size, q.get("page_token"));
-  json list = json::array();
-  for (const auto& t : page.trials) list.push_back(trial_json(t));
-  return json_response(
-      200, {{"trials", list}, {"next_page_token", page.next_page_token ? json(*page.next_page_token) : json(nullptr)}});
+  json body = json::object();
+  json& list = body["trials"] = json::array();
+  for (auto& t : page.trials) list.push_back(trial_json(std::move(t)));
+  body["next_page_token"] = page.next_page_token ? json(*page.next_page_token) : json(nullptr);
+  return json_response(200, body);
 }
 
 HttpResponse get_trial(const ApiDeps& d, const Call& c) {
   QueryParams(c.target.query, {});
   auto t = d.store.trial(parse_id(c.params.at("id"), "trial"));
   if (!t) throw ApiError(404, "not_found", "no trial '" + c.params.at("id") + "'");
-  return json_response(200, trial_json(*t));
+  return json_response(200, trial_json(std::move(*t)));
 }
 
 HttpResponse get_trial_steps(const ApiDeps& d, const Call& c) {
@@ -415,7 +403,10 @@ HttpResponse Api::route(const HttpRequest& req, const ParsedTarget& target) cons
   const std::string method = req.method == "HEAD" ? "GET" : req.method;
 
   std::vector<std::string> allowed;
-  for (const Route& r : route_table()) {
+  // Everything else is a file: it need not be matched against every route.
+  static const std::vector<Route> no_routes;
+  const bool routed = path == "/healthz" || path.rfind("/api", 0) == 0;
+  for (const Route& r : routed ? route_table() : no_routes) {
     Params params;
     if (!match(r.spec.pattern, path, params)) continue;
     if (r.spec.method == method) {
@@ -441,50 +432,39 @@ HttpResponse Api::route(const HttpRequest& req, const ParsedTarget& target) cons
     r.headers.emplace_back("Allow", "GET");
     return r;
   }
-  return static_file(path, req.method == "HEAD");
+  return static_file(req, path);
 }
 
-HttpResponse Api::static_file(const std::string& path, bool head) const {
-  // Only plain segments: no "..", no hidden files, nothing outside the web root.
+HttpResponse Api::static_file(const HttpRequest& req, const std::string& path) const {
   std::string rel = path == "/" ? "index.html" : path.substr(1);
   // /report/...: the latest report (index.md, its plots and results.json), beside the web app.
-  std::filesystem::path root = d_.web_root;
+  const StaticFiles* files = &web_files_;
   if (rel == "report" || rel.rfind("report/", 0) == 0) {
-    root = d_.report_root;
+    files = &report_files_;
     rel = rel.size() <= 7 ? "index.md" : rel.substr(7);
-    if (root.empty()) throw ApiError(404, "not_found", "this server serves no report");
+    if (files->root().empty()) throw ApiError(404, "not_found", "this server serves no report");
   }
-  for (const char ch : rel)  // a NUL would end the name the file system sees, not the one we check
-    if (static_cast<unsigned char>(ch) < 0x20 || ch == '\\')
-      throw ApiError(400, "bad_request", "a file path may not hold control characters or backslashes");
-  std::stringstream ss(rel);
-  std::string seg;
-  while (std::getline(ss, seg, '/'))
-    if (seg.empty() || seg[0] == '.') throw ApiError(404, "not_found", "no file " + path);
-  const std::filesystem::path file = root / rel;
-  // Only real paths inside the root: a symbolic link that leads out of it is not served.
-  std::error_code ec;
-  const std::filesystem::path real = std::filesystem::canonical(file, ec);
-  const std::filesystem::path real_root = ec ? std::filesystem::path{} : std::filesystem::canonical(root, ec);
-  const bool inside =
-      !ec && std::mismatch(real_root.begin(), real_root.end(), real.begin(), real.end()).first == real_root.end();
-  std::ifstream in;
-  if (inside) in.open(real, std::ios::binary);
-  if (!inside || !in || std::filesystem::is_directory(real)) {
-    if (rel == "index.html" && root == d_.web_root)
+  const std::optional<StaticFile> file = files->find(rel);
+  if (!file) {
+    if (rel == "index.html" && files == &web_files_)
       throw ApiError(404, "not_found",
                      "the web app is not built in " + d_.web_root.string() + " (./lab serve builds it)");
     throw ApiError(404, "not_found", "no file " + path);
   }
   HttpResponse r;
-  std::ostringstream body;
-  body << in.rdbuf();
-  if (!head) r.body = body.str();
-  auto mt = mime_types().find(file.extension().string());
-  r.content_type = mt == mime_types().end() ? "application/octet-stream" : mt->second;
+  r.content_type = file->content_type;
   // Vite puts a content hash in asset names: those may be cached for good; index.html never.
   r.headers.emplace_back("Cache-Control",
                          rel.rfind("assets/", 0) == 0 ? "public, max-age=31536000, immutable" : "no-cache");
+  r.headers.emplace_back("ETag", file->etag);
+  if (file->gzip) r.headers.emplace_back("Vary", "Accept-Encoding");
+  if (req.header("if-none-match") == file->etag) {
+    r.status = 304;
+    return r;
+  }
+  const bool gzip = file->gzip && req.header("accept-encoding").find("gzip") != std::string::npos;
+  if (gzip) r.headers.emplace_back("Content-Encoding", "gzip");
+  if (req.method != "HEAD") r.shared_body = gzip ? file->gzip : file->body;
   return r;
 }
 

@@ -9,6 +9,7 @@
 #include "app/catalog.hpp"
 #include "server/channel_hub.hpp"
 #include "server/http_types.hpp"
+#include "server/static_files.hpp"
 #include "server/task_queue.hpp"
 
 namespace aspectlab::server {
@@ -33,7 +34,7 @@ struct ApiDeps {
 
 class Api {
  public:
-  explicit Api(ApiDeps deps) : d_(deps) {}
+  explicit Api(ApiDeps deps) : d_(deps), web_files_(deps.web_root), report_files_(deps.report_root) {}
   HttpResponse handle(const HttpRequest& req) const;  // never throws
   // What a stored task runs when a restarted server queues it again (TaskQueue::resume).
   TaskBody body_for(const TaskInfo& t) const;
@@ -42,8 +43,9 @@ class Api {
 
  private:
   HttpResponse route(const HttpRequest& req, const ParsedTarget& target) const;
-  HttpResponse static_file(const std::string& path, bool head) const;
+  HttpResponse static_file(const HttpRequest& req, const std::string& path) const;
   ApiDeps d_;
+  StaticFiles web_files_, report_files_;
 };
 
 }  // namespace aspectlab::server

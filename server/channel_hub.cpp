@@ -36,13 +36,13 @@ void ChannelHub::publish(const std::string& topic, const json& message) {
   // only when there is one (a camera frame is large and has none).
   const bool has_null =
       message.is_object() && std::any_of(message.begin(), message.end(), [](const json& v) { return v.is_null(); });
-  std::string payload;
+  std::shared_ptr<const std::string> payload;
   if (has_null) {
     json sent = message;
     for (auto it = sent.begin(); it != sent.end();) it = it->is_null() ? sent.erase(it) : std::next(it);
-    payload = wire_json(sent);
+    payload = std::make_shared<const std::string>(wire_json(sent));
   } else {
-    payload = wire_json(message);
+    payload = std::make_shared<const std::string>(wire_json(message));
   }
   const std::uint64_t t = now_ns();
   std::vector<std::pair<std::shared_ptr<WsClient>, std::uint32_t>> targets;
@@ -63,12 +63,12 @@ void ChannelHub::publish(const std::string& topic, const json& message) {
   const auto task = message.is_object() ? message.find("task_id") : message.end();
   const std::int64_t stream = task != message.end() && task->is_number_integer() ? task->get<std::int64_t>() : 0;
   for (auto& [client, sub] : targets)
-    client->deliver({foxglove::message_data(sub, t, payload), true, droppable, channel_id, stream});
+    client->deliver({foxglove::message_data_header(sub, t), payload, true, droppable, channel_id, stream});
 }
 
 std::optional<std::string> ChannelHub::subscribe(const std::shared_ptr<WsClient>& c, std::uint32_t sub_id,
                                                  std::uint32_t channel_id) {
-  std::optional<std::pair<std::uint64_t, std::string>> last;
+  std::optional<std::pair<std::uint64_t, std::shared_ptr<const std::string>>> last;
   bool droppable = false;
   {
     std::lock_guard lock(mutex_);
@@ -87,7 +87,7 @@ std::optional<std::string> ChannelHub::subscribe(const std::shared_ptr<WsClient>
     last = ch->last;
     droppable = ch->droppable;
   }
-  if (last) c->deliver({foxglove::message_data(sub_id, last->first, last->second), true, droppable, channel_id});
+  if (last) c->deliver({foxglove::message_data_header(sub_id, last->first), last->second, true, droppable, channel_id});
   return std::nullopt;
 }
 

@@ -56,7 +56,7 @@ class ChannelHub {
   struct Channel {
     foxglove::ChannelInfo info;
     bool droppable;
-    std::optional<std::pair<std::uint64_t, std::string>> last;  // time, payload
+    std::optional<std::pair<std::uint64_t, std::shared_ptr<const std::string>>> last;  // time, payload
     std::vector<Subscription> subs;
   };
   Channel* find(std::uint32_t id);

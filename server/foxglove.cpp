@@ -48,14 +48,16 @@ json status(StatusLevel level, const std::string& message, const std::string& id
   return j;
 }
 
-std::string message_data(std::uint32_t sub, std::uint64_t t, std::string_view payload) {
-  std::string out;
-  out.resize(13 + payload.size());
+std::string message_data_header(std::uint32_t sub, std::uint64_t t) {
+  std::string out(13, '\0');
   out[0] = char(kMessageData);
   for (int i = 0; i < 4; ++i) out[std::size_t(1 + i)] = char((sub >> (8 * i)) & 0xff);
   for (int i = 0; i < 8; ++i) out[std::size_t(5 + i)] = char((t >> (8 * i)) & 0xff);
-  std::copy(payload.begin(), payload.end(), out.begin() + 13);
   return out;
+}
+
+std::string message_data(std::uint32_t sub, std::uint64_t t, std::string_view payload) {
+  return message_data_header(sub, t).append(payload);
 }
 
 namespace {

@@ -2,6 +2,7 @@
 // test without Beast; only server/net.cpp converts to and from Beast's types.
 #pragma once
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -25,6 +26,9 @@ struct HttpResponse {
   std::string content_type = "application/json";
   std::vector<std::pair<std::string, std::string>> headers;
   std::string body;
+  // When set, the body instead of `body`: shared, not copied (a cached file).
+  std::shared_ptr<const std::string> shared_body;
+  std::size_t body_size() const { return shared_body ? shared_body->size() : body.size(); }
 };
 
 // Path and decoded query parameters of a target; throws std::invalid_argument on bad escapes

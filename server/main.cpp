@@ -1,5 +1,7 @@
 // aspectlab: the command-line entry point — `serve` runs the lab server, `experiment`
 // runs batch experiments. Exit status 0 on success, 2 on bad usage or bad input.
+#include <malloc.h>
+
 #include <condition_variable>
 #include <cstdio>
 #include <filesystem>
@@ -24,6 +26,7 @@
 #include "core/model/model_json.hpp"
 #include "core/pomdp/pomdp_format.hpp"
 #include "db/store.hpp"
+#include "server/access_gate.hpp"
 #include "server/api.hpp"
 #include "server/experiment_command.hpp"
 #include "server/net.hpp"
@@ -45,6 +48,10 @@ struct ServeOptions {
   std::string report = (default_data_dir().parent_path() / "docs" / "report").string();
   int workers = 2;
   int threads = 2;
+  int handler_threads = 0;
+  std::size_t max_connections = 0;
+  NetConfig limits;  // the WebSocket client limits, as given
+  std::string token;
   std::vector<std::string> allowed_hosts;
 };
 
@@ -66,15 +73,20 @@ int serve(const ServeOptions& o) {
   if (!queued.empty()) spdlog::info("{} task(s) left queued by the last run are queued again", queued.size());
   tasks.resume(queued, [&api](const TaskInfo& t) { return api.body_for(t); });
 
-  NetConfig cfg;
+  NetConfig cfg = o.limits;
   cfg.host = o.host;
   cfg.port = std::uint16_t(o.port);
   cfg.threads = o.threads;
+  cfg.handler_threads = o.handler_threads;
+  cfg.max_connections = o.max_connections;
   cfg.allowed_hosts = o.allowed_hosts;
   const SitePolicy policy = SitePolicy::for_bind(o.host, o.allowed_hosts);
-  if (o.host != "127.0.0.1" && o.host != "localhost" && o.host != "::1")
-    spdlog::warn("bound to {}: anyone who can reach it may start and cancel tasks (there is no authentication)",
-                 o.host);
+  const bool loopback = o.host == "127.0.0.1" || o.host == "localhost" || o.host == "::1";
+  cfg.token = o.token;
+  if (!loopback && cfg.token.empty()) cfg.token = AccessGate::random_secret();  // never open beyond this machine
+  if (!loopback)
+    spdlog::warn("bound to {}: reachable from other machines; every request but /healthz must carry the token{}",
+                 o.host, o.token.empty() ? " (generated; see the login link below)" : "");
   std::string names;
   for (const std::string& h : policy.hosts()) names += (names.empty() ? "" : ", ") + h;
   spdlog::info("answering to the host names {} (--allow-host adds one)", names);
@@ -90,12 +102,20 @@ int serve(const ServeOptions& o) {
       if (stop.stop_requested()) return;
       if (const int n = store.mark_dead_runners())
         spdlog::warn("{} trial(s) whose runner is gone marked FAILED (interrupted)", n);
+      // glibc keeps what was freed in its arenas: hand it back, so memory returns after a
+      // crowd of clients (and their queues) leaves.
+      malloc_trim(0);
     }
   });
   net.run([&](std::uint16_t port) {
     // This line is what scripts wait for; keep its form.
     std::printf("aspectlab serving on http://%s:%u (db %s, %zu scenario(s))\n", o.host.c_str(), unsigned(port),
                 o.db.c_str(), catalog.scenarios().size());
+    if (const std::string code = net.issue_login_code(); !code.empty()) {
+      const std::string at = o.host == "0.0.0.0" || o.host == "::" ? "THIS-HOST" : o.host;
+      std::printf("open once to log in: http://%s:%u/login?code=%s\n", at.c_str(), unsigned(port), code.c_str());
+      if (o.token.empty()) std::printf("access token (Authorization: Bearer): %s\n", cfg.token.c_str());
+    }
     std::fflush(stdout);
   });
   spdlog::info("shutting down");
@@ -125,6 +145,41 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(1, 64))
       ->capture_default_str();
   serve_cmd->add_option("--threads", so.threads, "network threads")->check(CLI::Range(1, 64))->capture_default_str();
+  serve_cmd
+      ->add_option("--handler-threads", so.handler_threads,
+                   "threads for REST handlers (store reads, JSON); 0: one per core")
+      ->check(CLI::Range(0, 64))
+      ->capture_default_str();
+  serve_cmd
+      ->add_option("--max-connections", so.max_connections,
+                   "open connections at most (0: the descriptor limit less a reserve)")
+      ->capture_default_str();
+  serve_cmd->add_option("--token", so.token,
+                        "require this token of every request but /healthz (bearer header, or the cookie of the "
+                        "login link printed at start); generated when --host is not a loopback address");
+  serve_cmd
+      ->add_option("--ws-queue-frames", so.limits.client_queue_frames,
+                   "frames queued for one WebSocket client at most (stale ones are dropped first)")
+      ->check(CLI::Range(std::size_t(4), std::size_t(1) << 20))
+      ->capture_default_str();
+  serve_cmd
+      ->add_option("--ws-queue-bytes", so.limits.client_queue_bytes, "bytes queued for one WebSocket client at most")
+      ->check(CLI::Range(std::size_t(64) << 10, std::size_t(1) << 30))
+      ->capture_default_str();
+  serve_cmd
+      ->add_option("--ws-slow-client-ms", so.limits.slow_client_timeout_ms,
+                   "close a WebSocket client that takes no message this long while its queue overflows")
+      ->check(CLI::Range(100, 3'600'000))
+      ->capture_default_str();
+  serve_cmd
+      ->add_option("--ws-message-burst", so.limits.client_message_burst, "messages a WebSocket client may send at once")
+      ->check(CLI::Range(1, 1'000'000))
+      ->capture_default_str();
+  serve_cmd
+      ->add_option("--ws-messages-per-second", so.limits.client_messages_per_second,
+                   "messages a WebSocket client may send a second, on average; beyond, it is closed")
+      ->check(CLI::Range(1, 1'000'000))
+      ->capture_default_str();
   serve_cmd->add_option("--allow-host", so.allowed_hosts,
                         "a host name the server also answers to (Host and Origin), beyond the loopback names and "
                         "the bound address; repeatable");

@@ -142,8 +142,7 @@ class LiveSink final : public EventSink {
  private:
   void pause() {
     using namespace std::chrono;
-    const auto until = steady_clock::now() + milliseconds(delay_ms_);
-    while (steady_clock::now() < until && !ctx_.cancelled()) std::this_thread::sleep_for(milliseconds(10));
+    ctx_.cancel_token().wait_until(steady_clock::now() + milliseconds(delay_ms_));
   }
 
   ChannelHub& hub_;

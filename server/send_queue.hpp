@@ -6,12 +6,15 @@
 #include <cstddef>
 #include <cstdint>
 #include <deque>
+#include <memory>
 #include <string>
 
 namespace aspectlab::server {
 
 struct OutFrame {
-  std::string data;
+  std::string data;                            // sent first (a whole text frame, or a binary header)
+  std::shared_ptr<const std::string> payload;  // then this, shared by every subscriber of a message
+  std::size_t size() const { return data.size() + (payload ? payload->size() : 0); }
   bool binary = false;
   bool droppable = false;  // a newer frame of the same channel and stream supersedes it
   std::uint32_t channel = 0;
@@ -44,7 +47,7 @@ inline std::size_t SendQueue::push(OutFrame f, bool front_in_flight) {
   if (f.droppable) {  // a newer frame of this channel makes the queued ones stale
     for (std::size_t i = first; i < q_.size();) {
       if (q_[i].droppable && q_[i].channel == f.channel && q_[i].stream == f.stream) {
-        bytes_ -= q_[i].data.size();
+        bytes_ -= q_[i].size();
         q_.erase(q_.begin() + std::ptrdiff_t(i));
         ++dropped;
       } else {
@@ -52,13 +55,13 @@ inline std::size_t SendQueue::push(OutFrame f, bool front_in_flight) {
       }
     }
   }
-  bytes_ += f.data.size();
+  bytes_ += f.size();
   q_.push_back(std::move(f));
   // Still too much: drop droppable frames oldest first, then anything oldest first.
   for (int pass = 0; pass < 2 && over(); ++pass)
     for (std::size_t i = first; i + 1 < q_.size() && over();) {
       if (pass == 1 || q_[i].droppable) {
-        bytes_ -= q_[i].data.size();
+        bytes_ -= q_[i].size();
         q_.erase(q_.begin() + std::ptrdiff_t(i));
         ++dropped;
       } else {
@@ -69,7 +72,7 @@ inline std::size_t SendQueue::push(OutFrame f, bool front_in_flight) {
 }
 
 inline void SendQueue::pop_front() {
-  bytes_ -= q_.front().data.size();
+  bytes_ -= q_.front().size();
   q_.pop_front();
 }
 

@@ -19,6 +19,7 @@ struct RequestHead {
   std::string host, origin, content_type;
   bool has_body = false;
   bool websocket = false;
+  std::string target, authorization, cookie;  // what the access gate reads (server/access_gate.hpp)
 };
 
 class SitePolicy {

@@ -156,9 +156,8 @@ void SimWorld::tick() {
     const auto due =
         t_.wall_start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(
                             (t_.physics->time() - t_.sim_start_s) / options_.real_time_factor));
-    // In slices, so a stop is heard within 20 ms however slow the pacing asked for.
-    while (!options_.stop.should_stop() && std::chrono::steady_clock::now() < due)
-      std::this_thread::sleep_until(std::min(due, std::chrono::steady_clock::now() + std::chrono::milliseconds(20)));
+    // On the cancel token: a stop wakes it at once however slow the pacing asked for.
+    options_.stop.sleep_until(due);
   }
 }
 

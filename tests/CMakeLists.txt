@@ -64,7 +64,7 @@ aspectlab_test(sim_tests sim/tag_family_test.cpp sim/physics_world_test.cpp sim/
 set(ASPECTLAB_TEST_LIBS "$<LINK_LIBRARY:WHOLE_ARCHIVE,aspectlab::app>")
 aspectlab_test(app_tests app/experiment_registry_test.cpp)
 
-set(ASPECTLAB_TEST_LIBS aspectlab::server Boost::headers Threads::Threads)
+set(ASPECTLAB_TEST_LIBS aspectlab::server Boost::headers Threads::Threads ZLIB::ZLIB)
 aspectlab_test(server_tests
   server/test_client.cpp
   server/api_test.cpp
@@ -72,6 +72,8 @@ aspectlab_test(server_tests
   server/websocket_test.cpp
   server/send_queue_test.cpp
   server/site_policy_test.cpp
+  server/access_gate_test.cpp
+  server/static_files_test.cpp
   server/openapi_test.cpp
   server/cli_test.cpp
 )
@@ -79,6 +81,9 @@ aspectlab_test(server_tests
 set(ASPECTLAB_TEST_LIBS nlohmann_json::nlohmann_json Threads::Threads)
 set(ASPECTLAB_TEST_PROPERTIES RUN_SERIAL TRUE)
 aspectlab_test(load_tests server/load_test.cpp)
+# Bounds in milliseconds (cancel, shutdown, a socket flood): alone, so no other test is the load.
+set(ASPECTLAB_TEST_LIBS aspectlab::server Boost::headers Threads::Threads)
+aspectlab_test(reliability_tests server/test_client.cpp server/reliability_test.cpp)
 unset(ASPECTLAB_TEST_PROPERTIES)
 
 # ./lab itself: run from another folder, it reads and writes there.

@@ -11,23 +11,44 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <condition_variable>
 #include <cstdint>
 #include <memory>
+#include <mutex>
 #include <optional>
 #include <string_view>
+#include <thread>
 
 namespace aspectlab {
 
 // A flag one party raises and any number of workers watch; shared, so it outlives whoever
-// raised it.
+// raised it. A worker that waits (pacing, a pause to watch) waits on the token, so a cancel
+// wakes it at once rather than at its next poll.
 class CancelToken {
  public:
-  CancelToken() : flag_(std::make_shared<std::atomic<bool>>(false)) {}
-  void cancel() const { flag_->store(true); }
-  bool cancelled() const { return flag_->load(std::memory_order_relaxed); }
+  CancelToken() : state_(std::make_shared<State>()) {}
+  void cancel() const {
+    {
+      std::lock_guard lock(state_->mutex);
+      state_->flag.store(true);
+    }
+    state_->woken.notify_all();
+  }
+  bool cancelled() const { return state_->flag.load(std::memory_order_relaxed); }
+  // Sleeps until `at` or a cancel, whichever comes first; true if cancelled.
+  template <class Clock, class Duration>
+  bool wait_until(const std::chrono::time_point<Clock, Duration>& at) const {
+    std::unique_lock lock(state_->mutex);
+    return state_->woken.wait_until(lock, at, [&] { return state_->flag.load(); });
+  }
 
  private:
-  std::shared_ptr<std::atomic<bool>> flag_;
+  struct State {
+    std::atomic<bool> flag{false};
+    std::mutex mutex;
+    std::condition_variable woken;
+  };
+  std::shared_ptr<State> state_;
 };
 
 enum class StopCause { None, WorkBudget, Deadline, Cancelled };
@@ -93,6 +114,16 @@ class Termination {
     return StopCause::None;
   }
   bool should_stop(std::int64_t done = 0) const { return check(done) != StopCause::None; }
+  // Sleeps until `at`, the deadline or a cancel, whichever comes first; true if it should stop.
+  bool sleep_until(Clock::time_point at) const {
+    if (deadline_) at = std::min(at, *deadline_);
+    if (token_) {
+      token_->wait_until(at);
+    } else if (Clock::now() < at) {
+      std::this_thread::sleep_until(at);
+    }
+    return should_stop();
+  }
 
   // The seconds the deadline was set for, if any (e.g. to give a share of it to a phase).
   const std::optional<double>& deadline_span_s() const { return span_s_; }

@@ -3,8 +3,11 @@
 #include <sys/wait.h>
 #include <unistd.h>
 #include <algorithm>
+#include <atomic>
 #include <csignal>
 #include <filesystem>
+#include <thread>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -313,6 +316,52 @@ TEST_F(StoreTest, ARecorderThatIsNotFinishedMarksItsTrialFailed) {
   }
   EXPECT_EQ(s.trial(id)->status, RunStatus::Failed);
   EXPECT_EQ(s.trial(id)->status_detail, "aborted before the episode ended");
+}
+
+}  // namespace
+}  // namespace aspectlab::db
+
+namespace aspectlab::db {
+namespace {
+
+// Reads take read connections of their own: readers on four threads while a writer appends
+// trials all succeed, never see a trial half written, and see every trial once it is finished.
+TEST(StoreReaders, ReadersOnSeveralThreadsRunBesideAWriter) {
+  const fs::path dir = fs::temp_directory_path() / ("aspectlab-store-readers-" + std::to_string(getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  {
+    Store store(dir / "lab.db");
+    std::atomic<bool> done{false};
+    std::atomic<int> reads{0}, bad{0};
+    std::vector<std::thread> readers;
+    for (int r = 0; r < 4; ++r)
+      readers.emplace_back([&] {
+        while (!done) {
+          const TrialPage page = store.trials({}, 20, std::nullopt);
+          for (const TrialRecord& t : page.trials)
+            if (t.status == RunStatus::Succeeded && t.result["n"] != t.id) ++bad;
+          ++reads;
+        }
+      });
+    for (int i = 0; i < 200; ++i) {
+      NewTrial t;
+      t.scenario = "two-boxes";
+      t.planner = "mi";
+      const std::int64_t id = store.begin_trial(t);
+      store.append_step(id, 0, std::string("PULL"), {{"i", i}});
+      store.finish_trial(id, RunStatus::Succeeded, std::nullopt, {{"n", id}});
+    }
+    done = true;
+    for (auto& t : readers) t.join();
+    EXPECT_EQ(bad, 0);
+    EXPECT_GT(reads, 4);
+    const TrialPage last = store.trials({}, 1, std::nullopt);
+    ASSERT_EQ(last.trials.size(), 1u);
+    EXPECT_EQ(last.trials[0].result["n"], last.trials[0].id);
+    EXPECT_EQ(store.steps(last.trials[0].id).size(), 1u);
+  }
+  fs::remove_all(dir);
 }
 
 }  // namespace

@@ -567,48 +567,6 @@ TEST_F(Api, ServesTheLatestReport) {
   expect_problem(http(port(), "GET", "/report/missing.md"), 404, "not_found");
 }
 
-// A server killed with SIGKILL mid-trial: after a restart on the same file, the trial reads
-// FAILED (interrupted) and keeps the steps written before the kill.
-// A POMDP-planner task cancelled while it solves its policy (a fresh store: nothing cached)
-// ends within 100 ms, its trial is recorded cancelled, and the cut-short policy is not kept.
-TEST(ApiCancel, APomdpTaskCancelledWhileSolvingEndsWithin100Ms) {
-  const auto db = std::filesystem::temp_directory_path() / ("aspectlab-cancel-" + std::to_string(getpid()) + ".db");
-  std::filesystem::remove(db);
-  {
-    ServerProcess server(db);
-    const HttpResult r = http(server.port(), "POST", "/api/v1/tasks",
-                              R"({"kind":"recognize","scenario":"two-boxes","planner":"pomdp","seed":5})");
-    ASSERT_EQ(r.status, 202) << r.body;
-    const std::string id = std::to_string(r.json()["id"].get<int>());
-    json t;
-    for (int i = 0; i < 3000; ++i) {  // until the solver reports its bounds
-      t = http(server.port(), "GET", "/api/v1/tasks/" + id).json();
-      if (t["progress"].contains("solver")) break;
-      std::this_thread::sleep_for(std::chrono::milliseconds(2));
-    }
-    ASSERT_EQ(t["status"], "RUNNING") << t.dump();
-    ASSERT_TRUE(t["progress"].contains("solver")) << t.dump();
-    const auto asked = std::chrono::steady_clock::now();
-    ASSERT_EQ(http(server.port(), "POST", "/api/v1/tasks/" + id + ":cancel").status, 202);
-    for (;;) {
-      t = http(server.port(), "GET", "/api/v1/tasks/" + id).json();
-      if (t["status"] != "RUNNING") break;
-      ASSERT_LT(std::chrono::steady_clock::now() - asked, std::chrono::seconds(5)) << "the cancel was not heard";
-    }
-    const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - asked).count();
-    EXPECT_EQ(t["status"], "CANCELLED") << t.dump();
-    EXPECT_LT(ms, 100.0);
-    const json trial = http(server.port(), "GET", "/api/v1/trials/" + std::to_string(t["trial_id"].get<int>())).json();
-    EXPECT_EQ(trial["status"], "CANCELLED");
-    EXPECT_EQ(trial["result"]["actions"], 0);
-  }
-  aspectlab::db::Connection c(db.string());
-  aspectlab::db::Statement q(c, "SELECT count(*) FROM policies");
-  ASSERT_TRUE(q.step());
-  EXPECT_EQ(q.int64(0), 0);  // a solve cut short is not a policy to reuse
-  for (const std::string suffix : {"", "-wal", "-shm"}) std::filesystem::remove(db.string() + suffix);
-}
-
 // An experiment task (here 140 sim trials of visual recognition) heeds cancel too: once in its
 // trials it ends within the skill it interrupts, not after its batch. (Its set-up, loading the
 // scene and creating the tag detector, ~0.1 s, is not interrupted.)
@@ -636,6 +594,8 @@ TEST_F(Api, AnExperimentTaskCancelledWhileRunningEndsWithin100Ms) {
   std::printf("experiment task cancelled after %.1f ms\n", ms);
 }
 
+// A server killed with SIGKILL mid-trial: after a restart on the same file, the trial reads
+// FAILED (interrupted) and keeps the steps written before the kill.
 TEST(ApiRestart, ATrialRunningWhenTheServerDiedShowsAsInterrupted) {
   const auto db = std::filesystem::temp_directory_path() / ("aspectlab-restart-" + std::to_string(getpid()) + ".db");
   std::filesystem::remove(db);

@@ -6,7 +6,7 @@ namespace aspectlab::server {
 namespace {
 
 OutFrame frame(std::uint32_t channel, bool droppable, std::size_t bytes = 10) {
-  return {std::string(bytes, 'x'), true, droppable, channel};
+  return {std::string(bytes, 'x'), nullptr, true, droppable, channel};
 }
 
 TEST(SendQueue, ANewerBeliefReplacesTheQueuedStaleOne) {

@@ -131,5 +131,29 @@ TEST_F(SiteOverLoopback, OnlyRealFilesInsideTheWebRootAreServed) {
   EXPECT_EQ(status_of(raw_http(port(), get("/"))), 200);
 }
 
+// A file comes gzipped to a client that takes it, with an ETag that a revalidation answers with
+// 304 and no body.
+TEST_F(SiteOverLoopback, FilesComeGzippedWhenAskedAndRevalidateWith304) {
+  std::string css;
+  for (int i = 0; i < 200; ++i) css += ".c" + std::to_string(i) + " { color: red; }\n";
+  std::ofstream(server_->dir() / "web" / "assets" / "app-2.css") << css;
+  const HttpResult plain = http(port(), "GET", "/assets/app-2.css");
+  ASSERT_EQ(plain.status, 200);
+  EXPECT_EQ(plain.body, css);
+  EXPECT_EQ(plain.header("content-encoding"), "");
+  EXPECT_EQ(plain.header("vary"), "Accept-Encoding");
+  const std::string etag = plain.header("etag");
+  ASSERT_FALSE(etag.empty());
+  const std::string zipped = raw_http(port(),
+                                      "GET /assets/app-2.css HTTP/1.1\r\nHost: 127.0.0.1\r\n"
+                                      "Accept-Encoding: gzip, br\r\nConnection: close\r\n\r\n");
+  EXPECT_NE(zipped.find("Content-Encoding: gzip"), std::string::npos) << zipped.substr(0, 400);
+  EXPECT_LT(zipped.size(), css.size() / 2);
+  const std::string again =
+      raw_http(port(), "GET /assets/app-2.css HTTP/1.1\r\nHost: 127.0.0.1\r\nIf-None-Match: " + etag +
+                           "\r\nConnection: close\r\n\r\n");
+  EXPECT_EQ(status_of(again), 304) << again;
+}
+
 }  // namespace
 }  // namespace aspectlab::testing

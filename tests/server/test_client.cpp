@@ -1,7 +1,9 @@
 #include "test_client.hpp"
 
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
+#include <algorithm>
 #include <csignal>
 #include <cstdio>
 #include <stdexcept>
@@ -22,7 +24,7 @@ namespace net = boost::asio;
 using tcp = net::ip::tcp;
 namespace fs = std::filesystem;
 
-ServerProcess::ServerProcess(fs::path db, std::vector<std::string> extra) {
+ServerProcess::ServerProcess(fs::path db, std::vector<std::string> extra, int max_open_files) {
   static int counter = 0;
   dir_ = fs::temp_directory_path() /
          ("aspectlab-server-test-" + std::to_string(getpid()) + "-" + std::to_string(++counter));
@@ -50,6 +52,10 @@ ServerProcess::ServerProcess(fs::path db, std::vector<std::string> extra) {
   args.insert(args.end(), extra.begin(), extra.end());
   pid_ = fork();
   if (pid_ == 0) {
+    if (max_open_files > 0) {
+      const rlimit r{rlim_t(max_open_files), rlim_t(max_open_files)};
+      setrlimit(RLIMIT_NOFILE, &r);
+    }
     dup2(out[1], STDOUT_FILENO);
     close(out[0]);
     std::vector<char*> argv;
@@ -66,6 +72,13 @@ ServerProcess::ServerProcess(fs::path db, std::vector<std::string> extra) {
   while (std::chrono::steady_clock::now() < deadline && read(out[0], &c, 1) == 1) {
     if (c == '\n') break;
     line += c;
+  }
+  // With a token, a login link follows on the next line: read it before closing the pipe.
+  if (std::find(extra.begin(), extra.end(), "--token") != extra.end()) {
+    std::string next;
+    while (std::chrono::steady_clock::now() < deadline && read(out[0], &c, 1) == 1 && c != '\n') next += c;
+    const auto at = next.find("/login?code=");
+    if (at != std::string::npos) login_path_ = next.substr(at);
   }
   close(out[0]);
   const auto p = line.find("http://127.0.0.1:");
@@ -92,6 +105,18 @@ void ServerProcess::kill_hard() {
   kill(pid_, SIGKILL);
   waitpid(pid_, nullptr, 0);
   pid_ = -1;
+}
+
+bool ServerProcess::terminate(std::chrono::milliseconds patience) {
+  kill(pid_, SIGTERM);
+  const auto until = std::chrono::steady_clock::now() + patience;
+  int status;
+  while (waitpid(pid_, &status, WNOHANG) == 0) {
+    if (std::chrono::steady_clock::now() > until) return false;  // the destructor kills it
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  pid_ = -1;
+  return true;
 }
 
 bool ServerProcess::alive() const { return pid_ > 0 && kill(pid_, 0) == 0; }

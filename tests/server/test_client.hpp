@@ -18,8 +18,10 @@ namespace aspectlab::testing {
 
 class ServerProcess {
  public:
-  // Starts the server on the given database (a fresh temporary one if empty).
-  explicit ServerProcess(std::filesystem::path db = {}, std::vector<std::string> extra_args = {});
+  // Starts the server on the given database (a fresh temporary one if empty); with
+  // `max_open_files`, under that descriptor limit (as `ulimit -n`).
+  explicit ServerProcess(std::filesystem::path db = {}, std::vector<std::string> extra_args = {},
+                         int max_open_files = 0);
   ~ServerProcess();
   ServerProcess(const ServerProcess&) = delete;
   ServerProcess& operator=(const ServerProcess&) = delete;
@@ -28,13 +30,18 @@ class ServerProcess {
   const std::filesystem::path& db() const { return db_; }
   const std::filesystem::path& dir() const { return dir_; }
   void kill_hard();  // SIGKILL: no shutdown, no cleanup
+  // SIGTERM, then waits up to `patience` for the process to end; true if it did.
+  bool terminate(std::chrono::milliseconds patience);
   bool alive() const;
+  int pid() const { return pid_; }
+  const std::string& login_path() const { return login_path_; }  // "/login?code=..." with --token
 
  private:
   std::filesystem::path dir_, db_;
   int pid_ = -1;
   std::uint16_t port_ = 0;
   bool own_dir_ = false;
+  std::string login_path_;
 };
 
 struct HttpResult {

@@ -377,15 +377,39 @@ TEST_F(WebSocket, ASubscriptionFloodIsCappedWithOneStatus) {
   }
 }
 
-// A client that never reads: the server drops its stale frames and tells it, while a client
-// that reads keeps receiving every task's result on time.
-TEST_F(WebSocket, ASlowClientIsToldItLostStaleBeliefsAndNeverBlocksOthers) {
+// Two sim tasks streaming camera frames (tens of KB each) as fast as the physics runs: far more
+// than the socket buffers hold, so a client that does not read falls behind.
+std::set<int> start_streaming_sim_tasks(std::uint16_t port) {
+  std::set<int> ids;
+  for (int seed : {41, 42}) {
+    const HttpResult r = http(port, "POST", "/api/v1/tasks",
+                              json({{"kind", "recognize"},
+                                    {"scenario", "two-boxes"},
+                                    {"world", "sim"},
+                                    {"seed", seed},
+                                    {"real_time_factor", 0},
+                                    {"frame_rate", 30}})
+                                  .dump());
+    EXPECT_EQ(r.status, 202) << r.body;
+    ids.insert(r.json()["id"].get<int>());
+  }
+  return ids;
+}
+
+void subscribe_to_streams(WsTestClient& c, const std::map<std::string, std::uint32_t>& ids) {
+  c.send_text(json({{"op", "subscribe"},
+                    {"subscriptions",
+                     {{{"id", 1}, {"channelId", ids.at("/camera")}},
+                      {{"id", 2}, {"channelId", ids.at("/belief")}},
+                      {{"id", 3}, {"channelId", ids.at("/plan/trace")}}}}})
+                  .dump());
+}
+
+// A client that stops reading: the server drops its stale frames and tells it, while a client
+// that reads keeps receiving every task's status on time.
+TEST_F(WebSocket, ASlowClientIsToldItLostStaleFramesAndNeverBlocksOthers) {
   WsTestClient slow(port(), {"foxglove.websocket.v1"}, 4096);
-  auto ids = open(slow);
-  slow.send_text(json({{"op", "subscribe"},
-                       {"subscriptions",
-                        {{{"id", 1}, {"channelId", ids["/belief"]}}, {{"id", 2}, {"channelId", ids["/plan/trace"]}}}}})
-                     .dump());
+  subscribe_to_streams(slow, open(slow));
   WsTestClient fast(port(), {"foxglove.websocket.v1"});
   auto fids = open(fast);
   fast.send_text(
@@ -393,18 +417,7 @@ TEST_F(WebSocket, ASlowClientIsToldItLostStaleBeliefsAndNeverBlocksOthers) {
   sync(slow);
   sync(fast);
 
-  // Three long tasks: 3 x 1000 steps of ~4 KB each on the slow client's channels, more
-  // than its queue (4 MB) and the socket buffers hold. The random planner: what is tested is
-  // the transport, so the steps come as fast as the server can publish them.
-  std::set<int> pending;
-  for (int i = 0; i < 3; ++i)
-    pending.insert(start({{"kind", "recognize"},
-                          {"scenario", "two-boxes"},
-                          {"planner", "random"},
-                          {"seed", 40 + i},
-                          {"threshold", 1.0},
-                          {"max_actions", 1000}})["id"]
-                       .get<int>());
+  std::set<int> pending = start_streaming_sim_tasks(port());
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
   while (!pending.empty() && std::chrono::steady_clock::now() < deadline) {
     auto f = fast.read(std::chrono::milliseconds(20000));
@@ -415,20 +428,62 @@ TEST_F(WebSocket, ASlowClientIsToldItLostStaleBeliefsAndNeverBlocksOthers) {
   }
   EXPECT_TRUE(pending.empty());
 
-  // Now the slow client reads what is left: far fewer frames than were published, and a
-  // status warning about the dropped ones.
-  int frames = 0;
+  // Now the slow client reads what is left: a status about the dropped frames among them. It
+  // took no message for less than the slow-client timeout (10 s), so it is still connected.
   bool told = false;
   while (auto f = slow.read(std::chrono::milliseconds(1500))) {
-    ++frames;
-    if (!f->binary) {
-      const json s = json::parse(f->data);
-      if (s["op"] == "status" && s.value("id", "") == "dropped-messages") told = true;
-    }
+    if (f->binary) continue;
+    const json s = json::parse(f->data);
+    if (s["op"] == "status" && s.value("id", "") == "dropped-messages") told = true;
   }
   EXPECT_TRUE(told);
-  EXPECT_LT(frames, 2 * 3 * 1000);
   EXPECT_EQ(http(port(), "GET", "/healthz").status, 200);
+}
+
+// A client that takes no message for longer than the slow-client timeout while its queue
+// overflows is closed: it holds no queue, no socket and no subscriptions any more.
+TEST(WebSocketLimits, AClientThatStopsReadingIsClosedAfterTheSlowClientTimeout) {
+  ServerProcess server({}, {"--ws-slow-client-ms", "500"});
+  WsTestClient slow(server.port(), {"foxglove.websocket.v1"}, 4096);
+  slow.read_json();  // serverInfo
+  const json adv = slow.read_json();
+  std::map<std::string, std::uint32_t> ids;
+  for (const auto& ch : adv["channels"]) ids[ch["topic"]] = ch["id"];
+  subscribe_to_streams(slow, ids);
+  for (int id : start_streaming_sim_tasks(server.port())) wait_task(server.port(), id, std::chrono::seconds(60));
+  // What was in the socket buffers comes out, then the connection ends.
+  bool closed = false;
+  try {
+    while (slow.read(std::chrono::milliseconds(3000))) {}
+  } catch (const std::runtime_error&) { closed = true; }
+  EXPECT_TRUE(closed) << "the server kept a client that took nothing while its queue overflowed";
+  EXPECT_EQ(http(server.port(), "GET", "/healthz").status, 200);
+}
+
+// A client that sends more messages than its rate allows is told so and closed; another client
+// is untouched.
+TEST(WebSocketLimits, AMessageFloodIsRefusedWithAStatusAndAClose) {
+  ServerProcess server({}, {"--ws-message-burst", "50", "--ws-messages-per-second", "10"});
+  WsTestClient flood(server.port(), {"foxglove.websocket.v1"});
+  WsTestClient calm(server.port(), {"foxglove.websocket.v1"});
+  for (WsTestClient* c : {&flood, &calm}) {
+    c->read_json();
+    c->read_json();
+  }
+  bool refused = false, closed = false;
+  try {
+    for (int i = 0; i < 200; ++i) flood.send_text(json({{"op", "unsubscribe"}, {"subscriptionIds", {i}}}).dump());
+    while (auto f = flood.read(std::chrono::milliseconds(3000))) {
+      if (f->binary) continue;
+      const json s = json::parse(f->data);
+      if (s["op"] == "status" && s.value("id", "") == "rate-limited") refused = true;
+    }
+  } catch (const std::runtime_error&) { closed = true; }
+  EXPECT_TRUE(refused);
+  EXPECT_TRUE(closed);
+  calm.send_text(json({{"op", "aspectlab.test.ping"}}).dump());
+  const json answer = calm.read_json();
+  EXPECT_EQ(answer["op"], "status");
 }
 
 }  // namespace
