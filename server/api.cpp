@@ -243,7 +243,11 @@ HttpResponse create_task(const ApiDeps& d, const Call& c) {
   std::int64_t id;
   try {
     id = d.tasks.submit(t.kind, std::move(t.request), std::move(t.body));
-  } catch (const QueueFull& e) { throw ApiError(503, "queue_full", e.what()); }
+  } catch (const QueueFull& e) {
+    HttpResponse busy = problem_response(ApiError(503, "queue_full", e.what()), "/api/v1/tasks");
+    busy.headers.emplace_back("Retry-After", "5");  // a task takes seconds: try again after one
+    return busy;
+  }
   HttpResponse r = json_response(202, task_json(*d.tasks.get(id)));
   r.headers.emplace_back("Location", "/api/v1/tasks/" + std::to_string(id));
   return r;

@@ -679,3 +679,38 @@ TEST(ApiRestart, QueuedTasksComeBackAndNoIdIsGivenTwice) {
 
 }  // namespace
 }  // namespace aspectlab::testing
+
+namespace aspectlab::testing {
+namespace {
+
+// The queue has a bound: past it a task is refused with 503 and a Retry-After, and nothing of
+// it is kept; cancelling what was accepted empties the queue again.
+TEST(ApiQueue, AFullQueueAnswers503WithRetryAfter) {
+  ServerProcess server({}, {"--workers", "1"});
+  const std::string slow = R"({"kind":"recognize","scenario":"two-boxes","step_delay_ms":10000,"seed":1})";
+  std::vector<std::string> accepted;
+  HttpResult refused;
+  for (int i = 0; i < 100; ++i) {
+    const HttpResult r = http(server.port(), "POST", "/api/v1/tasks", slow);
+    if (r.status != 202) {
+      refused = r;
+      break;
+    }
+    accepted.push_back(std::to_string(r.json()["id"].get<int>()));
+  }
+  ASSERT_EQ(refused.status, 503) << "accepted " << accepted.size() << " tasks";
+  EXPECT_EQ(refused.header("retry-after"), "5");
+  EXPECT_EQ(refused.json()["code"], "queue_full");
+  EXPECT_GE(accepted.size(), 64u);
+  const json listed = http(server.port(), "GET", "/api/v1/tasks").json();
+  EXPECT_EQ(listed["tasks"].size(), accepted.size());  // the refused one left no record
+  for (const std::string& id :
+       accepted) {  // 200: a queued task is cancelled at once; 202: a running one is asked to stop
+    const int status = http(server.port(), "POST", "/api/v1/tasks/" + id + ":cancel").status;
+    EXPECT_TRUE(status == 200 || status == 202) << status;
+  }
+  EXPECT_EQ(wait_task(server.port(), std::stoll(accepted.back()))["status"], "CANCELLED");
+}
+
+}  // namespace
+}  // namespace aspectlab::testing
