@@ -71,12 +71,12 @@ def peak_while(task_ids):
 
 task = {"kind": "recognize", "scenario": "two-boxes", "world": "sim", "seed": 3,
         "real_time_factor": 0, "frame_rate": 30, "max_actions": 12}
-# One task first so the server's own caches (scene, renderer) are warm in the baseline.
-peak_while([post("/api/v1/tasks", task)["id"]])
-time.sleep(1)
-baseline = rss_mb()
+# The same two tasks first with no client, so that the baseline holds what running them leaves
+# (scene caches, each worker's simulation, allocator arenas): what stays after the clients leave
+# beyond it is theirs.
 alone = peak_while([post("/api/v1/tasks", dict(task, seed=s))["id"] for s in (4, 5)])
 time.sleep(3)
+baseline = rss_mb()
 
 socks = [connect() for _ in range(clients)]
 time.sleep(1)
@@ -99,8 +99,8 @@ except Exception:
     pass
 print("| measure | server RSS |")
 print("|---|---:|")
-print(f"| baseline (after one warm-up task) | {baseline:.1f} MB |")
 print(f"| peak while two sim tasks stream (30 frames/s), no client | {alone:.1f} MB |")
+print(f"| baseline: after them | {baseline:.1f} MB |")
 print(f"| {clients} clients connected and subscribed | {connected:.1f} MB |")
 print(f"| peak while the same two tasks stream to them | {peak:.1f} MB |")
 print(f"| after they close | {after:.1f} MB ({after / baseline:.2f}x baseline) |")
