@@ -8,6 +8,14 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
 
+# -DASPECTLAB_SANITIZE=thread (or address,undefined): the build ./lab test uses to run the
+# concurrency tests under a sanitizer (its own build folder, build-tsan).
+set(ASPECTLAB_SANITIZE "" CACHE STRING "sanitizers to build with (-fsanitize=...)")
+if(ASPECTLAB_SANITIZE)
+  add_compile_options(-fsanitize=${ASPECTLAB_SANITIZE} -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=${ASPECTLAB_SANITIZE})
+endif()
+
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)
   set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
