@@ -1,5 +1,7 @@
 #include "db/store.hpp"
 
+#include <cstdio>
+
 #include <unistd.h>
 #include <cerrno>
 #include <chrono>
@@ -118,17 +120,41 @@ TrialRecord read_trial(const Statement& s) {
   return t;
 }
 
-// Page tokens are opaque to clients; inside they carry the last id of the page before.
-std::string encode_token(std::int64_t last_id) { return std::string("t").append(std::to_string(last_id)); }
-std::int64_t decode_token(const std::string& tok) {
-  if (tok.size() < 2 || tok.size() > 20 || tok[0] != 't')
+// Page tokens are opaque to clients; inside they carry the last id of the page before and,
+// when the listing is filtered, a fingerprint of the filters: a token is good only for the
+// listing that gave it (AIP-158).
+std::string filter_fingerprint(const TrialFilter& f) {
+  if (!f.scenario && !f.planner && !f.status && !f.experiment_id) return {};
+  std::string key;
+  for (const std::optional<std::string>& v :
+       {f.scenario, f.planner, f.status ? std::optional<std::string>(std::string(to_string(*f.status))) : std::nullopt,
+        f.experiment_id ? std::optional<std::string>(std::to_string(*f.experiment_id)) : std::nullopt})
+    key += v ? "=" + *v + "\x1f" : "-\x1f";
+  std::uint64_t h = 1469598103934665603ull;  // FNV-1a
+  for (const unsigned char c : key) h = (h ^ c) * 1099511628211ull;
+  char hex[17];
+  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(h));
+  return hex;
+}
+
+std::string encode_token(std::int64_t last_id, const TrialFilter& f) {
+  const std::string print = filter_fingerprint(f);
+  return "t" + std::to_string(last_id) + (print.empty() ? "" : "." + print);
+}
+
+std::int64_t decode_token(const std::string& tok, const TrialFilter& f) {
+  const auto dot = tok.find('.');
+  const std::string id = tok.substr(0, dot), print = dot == std::string::npos ? "" : tok.substr(dot + 1);
+  if (id.size() < 2 || id.size() > 20 || id[0] != 't')
     throw InvalidPageToken("page_token is not one this server issued");
   std::int64_t v = 0;
-  for (std::size_t i = 1; i < tok.size(); ++i) {
-    if (tok[i] < '0' || tok[i] > '9') throw InvalidPageToken("page_token is not one this server issued");
-    if (v > (INT64_MAX - (tok[i] - '0')) / 10) throw InvalidPageToken("page_token is not one this server issued");
-    v = v * 10 + (tok[i] - '0');
+  for (std::size_t i = 1; i < id.size(); ++i) {
+    if (id[i] < '0' || id[i] > '9') throw InvalidPageToken("page_token is not one this server issued");
+    if (v > (INT64_MAX - (id[i] - '0')) / 10) throw InvalidPageToken("page_token is not one this server issued");
+    v = v * 10 + (id[i] - '0');
   }
+  if (print != filter_fingerprint(f))
+    throw InvalidPageToken("page_token belongs to a listing with other filters; start again without it");
   return v;
 }
 
@@ -398,7 +424,7 @@ std::optional<TrialRecord> Store::trial(std::int64_t id) {
 }
 
 TrialPage Store::trials(const TrialFilter& f, int page_size, const std::optional<std::string>& page_token) {
-  const std::int64_t before = page_token ? decode_token(*page_token) : INT64_MAX;
+  const std::int64_t before = page_token ? decode_token(*page_token, f) : INT64_MAX;
   Reader reader(*this);  // a read connection of its own: reads run beside writes (WAL)
   Connection& c = *reader;
   // Optional filters as "(? IS NULL OR col = ?)": one fixed statement, every value bound.
@@ -420,7 +446,7 @@ TrialPage Store::trials(const TrialFilter& f, int page_size, const std::optional
   while (q.step()) page.trials.push_back(read_trial(q));
   if (int(page.trials.size()) > page_size) {
     page.trials.pop_back();
-    page.next_page_token = encode_token(page.trials.back().id);
+    page.next_page_token = encode_token(page.trials.back().id, f);
   }
   return page;
 }

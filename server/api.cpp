@@ -228,7 +228,7 @@ ParsedTask parse_task(const ApiDeps& d, const json& body) {
 HttpResponse create_task(const ApiDeps& d, const Call& c) {
   QueryParams(c.target.query, {});
   const std::string ct = c.req.header("content-type");
-  if (ct.rfind("application/json", 0) != 0)
+  if (!is_json_media_type(ct))
     throw ApiError(415, "unsupported_media_type",
                    "Content-Type must be application/json, got '" + (ct.empty() ? "(none)" : ct) + "'");
   // A NUL ends the JSON text for the parser, which would take what follows it unread.
@@ -289,7 +289,8 @@ HttpResponse list_trials(const ApiDeps& d, const Call& c) {
                      "status must be one of RUNNING, SUCCEEDED, FAILED, CANCELLED; got '" + *s + "'");
   }
   if (auto e = q.get("experiment_id")) f.experiment_id = q.integer("experiment_id", 1, 999999999, 0);
-  const int page_size = q.integer("page_size", 1, 200, 20);
+  const int page_size =
+      std::min(q.integer("page_size", 1, 999999999, 20), 200);  // above the maximum: clamped (AIP-158)
   db::TrialPage page = d.store.trials(f, page_size, q.get("page_token"));
   json body = json::object();
   json& list = body["trials"] = json::array();
@@ -415,7 +416,6 @@ HttpResponse Api::route(const HttpRequest& req, const ParsedTarget& target) cons
     if (!match(r.spec.pattern, path, params)) continue;
     if (r.spec.method == method) {
       HttpResponse resp = r.handler(d_, {req, target, params});
-      if (req.method == "HEAD") resp.body.clear();
       return resp;
     }
     allowed.push_back(r.spec.method);
@@ -468,7 +468,7 @@ HttpResponse Api::static_file(const HttpRequest& req, const std::string& path) c
   }
   const bool gzip = file->gzip && req.header("accept-encoding").find("gzip") != std::string::npos;
   if (gzip) r.headers.emplace_back("Content-Encoding", "gzip");
-  if (req.method != "HEAD") r.shared_body = gzip ? file->gzip : file->body;
+  r.shared_body = gzip ? file->gzip : file->body;  // for HEAD too: its Content-Length is GET's
   return r;
 }
 

@@ -1,5 +1,7 @@
 #include "server/http_types.hpp"
 
+#include <cctype>
+
 #include <optional>
 #include <stdexcept>
 #include <string_view>
@@ -101,6 +103,14 @@ ParsedTarget parse_target(const std::string& target) {
     start = amp + 1;
   }
   return t;
+}
+
+bool is_json_media_type(const std::string& content_type) {
+  static const std::string json = "application/json";
+  if (content_type.size() < json.size()) return false;
+  for (std::size_t i = 0; i < json.size(); ++i)
+    if (std::tolower(static_cast<unsigned char>(content_type[i])) != json[i]) return false;
+  return content_type.size() == json.size() || content_type[json.size()] == ';' || content_type[json.size()] == ' ';
 }
 
 }  // namespace aspectlab::server

@@ -38,6 +38,8 @@ struct ParsedTarget {
   std::vector<std::pair<std::string, std::string>> query;
 };
 ParsedTarget parse_target(const std::string& target);
+// True for "application/json" with any parameters, in any letter case ("Application/JSON; charset=utf-8").
+bool is_json_media_type(const std::string& content_type);
 std::string url_decode(const std::string& s);
 
 }  // namespace aspectlab::server

@@ -46,7 +46,7 @@ struct Outgoing {
   HttpResponse r;
   http::response<http::span_body<const char>> res;
 
-  Outgoing(HttpResponse resp, unsigned version, bool keep_alive) : r(std::move(resp)) {
+  Outgoing(HttpResponse resp, unsigned version, bool keep_alive, bool head) : r(std::move(resp)) {
     res.version(version);
     res.result(static_cast<http::status>(r.status));
     res.set(http::field::server, "aspectlab");
@@ -56,6 +56,7 @@ struct Outgoing {
     const std::string& body = r.shared_body ? *r.shared_body : r.body;
     res.body() = {body.data(), body.size()};
     res.prepare_payload();
+    if (head) res.body() = {};  // GET's headers, Content-Length included, and no body
   }
 };
 
@@ -394,6 +395,7 @@ class HttpSession : public IdleConnection, public std::enable_shared_from_this<H
     parser_->body_limit(cfg_.body_limit);
     parser_->header_limit(16 * 1024);
     stream_.expires_after(std::chrono::seconds(30));
+    head_ = false;
     idle_since_ns_ = steady_ns();
     http::async_read(stream_, buffer_, *parser_, beast::bind_front_handler(&HttpSession::on_read, shared_from_this()));
   }
@@ -414,6 +416,7 @@ class HttpSession : public IdleConnection, public std::enable_shared_from_this<H
     }
     if (ec) { return send(problem(400, "bad_request", "malformed HTTP request: " + ec.message()), 11, false); }
     auto req = parser_->release();
+    head_ = req.method() == http::verb::head;
     RequestHead head{std::string(req.method_string()),
                      req.version(),
                      std::string(req[http::field::host]),
@@ -467,7 +470,7 @@ class HttpSession : public IdleConnection, public std::enable_shared_from_this<H
   }
 
   void send(HttpResponse r, unsigned version, bool keep_alive) {
-    auto out = std::make_shared<Outgoing>(std::move(r), version, keep_alive);
+    auto out = std::make_shared<Outgoing>(std::move(r), version, keep_alive, head_);
     http::async_write(stream_, out->res,
                       [self = shared_from_this(), out, keep_alive](beast::error_code ec, std::size_t) {
                         if (ec || !keep_alive) return self->close();
@@ -508,6 +511,7 @@ class HttpSession : public IdleConnection, public std::enable_shared_from_this<H
   std::shared_ptr<void> ticket_;  // counts this connection as open
   std::atomic<std::int64_t> idle_since_ns_{-1};
   bool evicted_ = false;
+  bool head_ = false;  // the request being answered is a HEAD
 };
 
 }  // namespace

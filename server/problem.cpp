@@ -3,8 +3,8 @@
 
 namespace aspectlab::server {
 
-const std::map<std::string, std::string>& problem_titles() {
-  static const std::map<std::string, std::string> titles = {
+const std::map<std::string, std::string>& problem_codes() {
+  static const std::map<std::string, std::string> codes = {
       {"malformed_json", "The request body is not valid JSON"},
       {"unsupported_media_type", "The request body must be application/json"},
       {"unknown_field", "The request has a field this API does not know"},
@@ -33,21 +33,39 @@ const std::map<std::string, std::string>& problem_titles() {
       {"unknown_model", "Unknown model"},
       {"misdirected_request", "The request names another host"},
       {"origin_not_allowed", "Requests from another site are refused"},
+      {"unauthorized", "The request does not carry this server's token"},
       {"internal_error", "Internal server error"},
   };
-  return titles;
+  return codes;
 }
 
-std::string title_for(const std::string& code) {
-  const auto& titles = problem_titles();
-  auto it = titles.find(code);
-  return it == titles.end() ? "Error" : it->second;
+// RFC 9457: with type about:blank, the title is the status code's phrase (RFC 9110).
+std::string status_phrase(int status) {
+  static const std::map<int, std::string> phrases = {{400, "Bad Request"},
+                                                     {401, "Unauthorized"},
+                                                     {403, "Forbidden"},
+                                                     {404, "Not Found"},
+                                                     {405, "Method Not Allowed"},
+                                                     {409, "Conflict"},
+                                                     {413, "Content Too Large"},
+                                                     {415, "Unsupported Media Type"},
+                                                     {421, "Misdirected Request"},
+                                                     {422, "Unprocessable Content"},
+                                                     {429, "Too Many Requests"},
+                                                     {431, "Request Header Fields Too Large"},
+                                                     {500, "Internal Server Error"},
+                                                     {503, "Service Unavailable"}};
+  auto it = phrases.find(status);
+  return it == phrases.end() ? "Error" : it->second;
 }
 
 nlohmann::json problem_json(int status, const std::string& code, const std::string& detail, const std::string& pointer,
                             const std::string& instance) {
-  nlohmann::json j = {
-      {"type", "about:blank"}, {"status", status}, {"title", title_for(code)}, {"detail", detail}, {"code", code}};
+  nlohmann::json j = {{"type", "about:blank"},
+                      {"status", status},
+                      {"title", status_phrase(status)},
+                      {"detail", detail},
+                      {"code", code}};
   if (!pointer.empty()) j["pointer"] = pointer;
   if (!instance.empty()) j["instance"] = instance;
   return j;

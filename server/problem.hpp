@@ -25,9 +25,9 @@ class ApiError : public std::runtime_error {
   std::string pointer_;
 };
 
-// Every stable code this server uses, with its fixed title.
-const std::map<std::string, std::string>& problem_titles();
-std::string title_for(const std::string& code);
+// Every stable code this server uses, with what it means (the `code` is what clients match on).
+const std::map<std::string, std::string>& problem_codes();
+std::string status_phrase(int status);
 nlohmann::json problem_json(int status, const std::string& code, const std::string& detail,
                             const std::string& pointer = {}, const std::string& instance = {});
 HttpResponse problem_response(const ApiError& e, const std::string& instance = {});

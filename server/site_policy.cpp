@@ -55,7 +55,7 @@ std::optional<HttpResponse> SitePolicy::refusal(const RequestHead& r) const {
   }
   if (mutating && !r.websocket) {
     const std::string& ct = r.content_type;
-    const bool json = ct.rfind("application/json", 0) == 0;
+    const bool json = is_json_media_type(ct);
     if ((!ct.empty() && !json) || (ct.empty() && r.has_body))
       return refuse(
           415, "unsupported_media_type",

@@ -9,6 +9,7 @@
 
 #include "db/migrations.hpp"
 #include "db/sqlite.hpp"
+#include "server/problem.hpp"
 #include "test_client.hpp"
 
 namespace aspectlab::testing {
@@ -37,7 +38,7 @@ void expect_problem(const HttpResult& r, int status, const std::string& code, co
   const json p = json::parse(r.body);
   EXPECT_EQ(p["status"], status);
   EXPECT_EQ(p["code"], code) << r.body;
-  EXPECT_TRUE(p["title"].is_string() && !p["title"].get<std::string>().empty());
+  EXPECT_EQ(p["title"], aspectlab::server::status_phrase(status));  // RFC 9457 with type about:blank
   EXPECT_TRUE(p["detail"].is_string() && !p["detail"].get<std::string>().empty());
   if (!pointer.empty()) EXPECT_EQ(p.value("pointer", ""), pointer) << r.body;
 }
@@ -388,6 +389,18 @@ TEST_F(Api, TrialsArePagedAndFiltered) {
   expect_problem(http(port(), "GET", "/api/v1/trials?status=DONE"), 400, "invalid_parameter");
   expect_problem(http(port(), "GET", "/api/v1/trials?colour=red"), 400, "unknown_parameter");
   expect_problem(http(port(), "GET", "/api/v1/trials?planner=mi&planner=random"), 400, "invalid_parameter");
+
+  // AIP-158: a page_size above the maximum is clamped; a token serves only the listing that
+  // gave it; the last page's next_page_token is null.
+  EXPECT_LE(http(port(), "GET", "/api/v1/trials?page_size=5000").json()["trials"].size(), 200u);
+  const json f1 = http(port(), "GET", "/api/v1/trials?planner=random&page_size=1").json();
+  ASSERT_TRUE(f1["next_page_token"].is_string());
+  const std::string token = f1["next_page_token"];
+  EXPECT_EQ(http(port(), "GET", "/api/v1/trials?planner=random&page_size=1&page_token=" + token).status, 200);
+  expect_problem(http(port(), "GET", "/api/v1/trials?planner=mi&page_size=1&page_token=" + token), 400,
+                 "invalid_page_token");
+  expect_problem(http(port(), "GET", "/api/v1/trials?page_size=1&page_token=" + token), 400, "invalid_page_token");
+  EXPECT_TRUE(http(port(), "GET", "/api/v1/trials?scenario=nowhere").json()["next_page_token"].is_null());
 }
 
 TEST_F(Api, ModelsAreServedByVersion) {
@@ -546,6 +559,8 @@ TEST_F(Api, ServesTheWebAppAndNothingOutsideIt) {
   EXPECT_NE(js.header("cache-control").find("immutable"), std::string::npos);
   const HttpResult head = http(port(), "HEAD", "/");
   EXPECT_EQ(head.status, 200);
+  EXPECT_EQ(head.header("content-length"), std::to_string(http(port(), "GET", "/").body.size()));  // GET's length
+  EXPECT_EQ(head.header("etag"), http(port(), "GET", "/").header("etag"));
   expect_problem(http(port(), "GET", "/../lab.db"), 404, "not_found");
   expect_problem(http(port(), "GET", "/%2e%2e/lab.db"), 404, "not_found");
   expect_problem(http(port(), "GET", "/missing.js"), 404, "not_found");

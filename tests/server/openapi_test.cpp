@@ -66,7 +66,7 @@ TEST(OpenApi, DocumentsEveryProblemCodeTheServerUses) {
   const nlohmann::json doc = repo_document();
   std::set<std::string> documented, used;
   for (const auto& c : doc["components"]["schemas"]["Problem"]["properties"]["code"]["enum"]) documented.insert(c);
-  for (const auto& [code, title] : problem_titles()) used.insert(code);
+  for (const auto& [code, meaning] : problem_codes()) used.insert(code);
   EXPECT_EQ(documented, used);
 }
 

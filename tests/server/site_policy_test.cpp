@@ -62,6 +62,8 @@ TEST(SitePolicy, AChangeCarriesJsonOrNothing) {
   EXPECT_EQ(code_of(p.refusal(head("POST", "127.0.0.1", "", "", true))), "unsupported_media_type");
   EXPECT_FALSE(p.refusal(head("POST", "127.0.0.1")));  // curl -X POST .../tasks/1:cancel
   EXPECT_FALSE(p.refusal(head("POST", "127.0.0.1", "", "application/json; charset=utf-8", true)));
+  EXPECT_FALSE(p.refusal(head("POST", "127.0.0.1", "", "Application/JSON", true)));  // media types ignore case
+  EXPECT_EQ(code_of(p.refusal(head("POST", "127.0.0.1", "", "application/jsonp", true))), "unsupported_media_type");
 }
 
 }  // namespace

@@ -88,6 +88,11 @@ test("dashboard runs a recognition task live and shows the stored trial", async 
     const shownTruth = await result.getAttribute("data-truth");
     await page.screenshot({ path: path.join(outDir, "dashboard.png"), fullPage: true });
 
+    // The built app's own files: the icon the page names, served with its type.
+    const icon = await fetch(`${base}/favicon.ico`);
+    assert.equal(icon.status, 200);
+    assert.equal(icon.headers.get("content-type"), "image/x-icon");
+
     // The truth comes from the server's stored trial, not from the page.
     const task = await (await fetch(`${base}/api/v1/tasks/1`)).json();
     assert.equal(task.status, "SUCCEEDED");
