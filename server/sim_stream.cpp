@@ -69,8 +69,14 @@ json scene_update(const sim::SimFrame& f, std::uint64_t stamp_ns) {
                         {"lifetime", {{"sec", 0}, {"nsec", 0}}},
                         {"frame_locked", false},
                         {"metadata", json::array()},
+                        {"arrows", json::array()},
                         {"cubes", cubes},
-                        {"cylinders", cylinders}});
+                        {"spheres", json::array()},
+                        {"cylinders", cylinders},
+                        {"lines", json::array()},
+                        {"triangles", json::array()},
+                        {"texts", json::array()},
+                        {"models", json::array()}});
   }
   return {{"deletions", json::array()}, {"entities", entities}};
 }
@@ -85,12 +91,29 @@ json compressed_image_schema() {
             {"data", {{"type", "string"}, {"contentEncoding", "base64"}}}}}};
 }
 
+// foxglove.SceneUpdate's fields as this server fills them: every entity carries every list of
+// primitives the format requires (empty but for cubes and cylinders).
 json scene_update_schema() {
-  return {{"type", "object"},
-          {"required", {"deletions", "entities"}},
-          {"properties",
-           {{"deletions", {{"type", "array"}, {"items", {{"type", "object"}}}}},
-            {"entities", {{"type", "array"}, {"items", {{"type", "object"}}}}}}}};
+  const json object = {{"type", "object"}};
+  const json list = {{"type", "array"}, {"items", object}};
+  json entity_props = {{"timestamp", object},
+                       {"frame_id", {{"type", "string"}}},
+                       {"id", {{"type", "string"}}},
+                       {"lifetime", object},
+                       {"frame_locked", {{"type", "boolean"}}}};
+  json required = {"timestamp", "frame_id", "id", "lifetime", "frame_locked"};
+  for (const char* primitives :
+       {"metadata", "arrows", "cubes", "spheres", "cylinders", "lines", "triangles", "texts", "models"}) {
+    entity_props[primitives] = list;
+    required.push_back(primitives);
+  }
+  return {
+      {"type", "object"},
+      {"required", {"deletions", "entities"}},
+      {"properties",
+       {{"deletions", list},
+        {"entities",
+         {{"type", "array"}, {"items", {{"type", "object"}, {"required", required}, {"properties", entity_props}}}}}}}};
 }
 
 }  // namespace aspectlab::server

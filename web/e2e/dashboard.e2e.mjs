@@ -4,56 +4,17 @@
 // object, checks it against the trial's truth, opens the stored trial, runs a trial in the
 // simulated world and watches its camera, then a pomdp trial whose solve is drawn; saves
 // screenshots.
-import { spawn } from "node:child_process";
 import { mkdirSync, mkdtempSync, rmSync } from "node:fs";
-import net from "node:net";
 import os from "node:os";
 import path from "node:path";
 import test from "node:test";
 import assert from "node:assert/strict";
-import { fileURLToPath } from "node:url";
 import { chromium } from "playwright-core";
 
-const here = path.dirname(fileURLToPath(import.meta.url));
-const repo = path.resolve(here, "..", "..");
-const binary = process.env.ASPECTLAB_BINARY ?? path.join(repo, "build", "aspectlab");
+import { freePort, repo, startServer } from "./lab_server.mjs";
+
 const outDir = process.env.ASPECTLAB_E2E_OUT ?? path.join(repo, "build", "e2e");
 const chromiumPath = process.env.CHROMIUM ?? "/usr/bin/chromium";
-
-function freePort() {
-  return new Promise((resolve, reject) => {
-    const s = net.createServer();
-    s.once("error", reject);
-    s.listen(0, "127.0.0.1", () => {
-      const { port } = s.address();
-      s.close(() => resolve(port));
-    });
-  });
-}
-
-async function startServer(port, dir) {
-  const child = spawn(
-    binary,
-    ["serve", "--port", String(port), "--db", path.join(dir, "e2e.db"), "--web", path.join(repo, "web", "dist"),
-     "--data", path.join(repo, "data")],
-    { stdio: ["ignore", "pipe", "pipe"] },
-  );
-  let output = "";
-  await new Promise((resolve, reject) => {
-    const timer = setTimeout(() => reject(new Error(`server did not start in 20 s:\n${output}`)), 20000);
-    const onData = (d) => {
-      output += d;
-      if (output.includes("aspectlab serving on")) {
-        clearTimeout(timer);
-        resolve();
-      }
-    };
-    child.stdout.on("data", onData);
-    child.stderr.on("data", onData);
-    child.once("exit", (code) => reject(new Error(`server exited with ${code}:\n${output}`)));
-  });
-  return child;
-}
 
 test("dashboard runs a recognition task live and shows the stored trial", async () => {
   const dir = mkdtempSync(path.join(os.tmpdir(), "aspectlab-e2e-"));
