@@ -46,7 +46,7 @@ def connect():
         got += chunk
     if b" 101 " not in got.split(b"\r\n")[0]:
         raise RuntimeError(got.decode(errors="replace"))
-    subs = [{"id": i, "channelId": i} for i in range(1, 7)]
+    subs = [{"id": i, "channelId": i} for i in range(1, 8)]  # every channel
     s.sendall(masked_text(json.dumps({"op": "subscribe", "subscriptions": subs}).encode()))
     return s
 

@@ -150,6 +150,23 @@ std::vector<ChannelSpec> lab_channels() {
          {{"level", {{"type", "string"}, {"enum", {"debug", "info", "warning", "error"}}}},
           {"message", {{"type", "string"}}}}}},
        false},
+      // The model's ATG (one graph per object, Ch. 3) with, each step, the belief's mass on every
+      // aspect, the action that led there and the aspects it was expected to lead to (Eq. 4.1):
+      // what the dashboard draws, for any client. Each message is whole, so only the newest matters.
+      {"/atg",
+       "aspectlab.AtgState",
+       {{"type", "object"},
+        {"required", {"task_id", "step", "graphs", "aspects"}},
+        {"properties",
+         {{"task_id", {{"type", "integer"}}},
+          {"trial_id", {{"type", "integer"}}},
+          {"model", {{"type", "string"}}},
+          {"step", {{"type", "integer"}}},
+          {"graphs", {{"type", "array"}, {"items", {{"type", "object"}}}}},
+          {"aspects", prob_map},
+          {"action", {{"type", "string"}}},
+          {"expected", prob_map}}}},
+       true},
       {"/camera", "foxglove.CompressedImage", compressed_image_schema(), true},
       {"/scene", "foxglove.SceneUpdate", scene_update_schema(), true},
   };

@@ -1,12 +1,15 @@
 #include "server/recognize_task.hpp"
 
 #include <chrono>
+#include <optional>
 #include <random>
 #include <thread>
 
 #include "app/experiments.hpp"
 #include "app/policy_cache.hpp"
 #include "app/worlds.hpp"
+#include "core/belief/bayes_filter.hpp"
+#include "core/model/atg.hpp"
 #include "core/plan/planner_registry.hpp"
 #include "core/task/step_json.hpp"
 #include "core/world/model_world.hpp"
@@ -119,7 +122,10 @@ class LiveSink final : public EventSink {
         scenario_(scenario),
         ctx_(ctx),
         max_(max_actions),
-        delay_ms_(delay_ms) {}
+        delay_ms_(delay_ms),
+        graphs_(json::array()) {
+    for (std::size_t o = 0; o < m.num_objects(); ++o) graphs_.push_back(atg_to_json(m, build_atg(m, o)));
+  }
 
   void on_step(const Step& s) override {
     json b = belief_to_json(m_, s.belief);
@@ -135,6 +141,8 @@ class LiveSink final : public EventSink {
                                  {"scenario", scenario_},
                                  {"step", step_to_json(m_, s)},
                                  {"result", nullptr}});
+    publish_atg(s, b["aspects"]);
+    previous_ = s.belief;
     ctx_.set_progress({{"step", s.index}, {"max_actions", max_}});
     pause();
   }
@@ -145,6 +153,21 @@ class LiveSink final : public EventSink {
     ctx_.cancel_token().wait_until(steady_clock::now() + milliseconds(delay_ms_));
   }
 
+  // The ATG with where the belief is on it: the expected aspects are the prediction of the
+  // belief before the action (Eq. 4.1), which the observation then corrected.
+  void publish_atg(const Step& s, const json& aspects) {
+    json m = {{"task_id", task_}, {"trial_id", trial_}, {"model", m_.name},
+              {"step", s.index},  {"graphs", graphs_},  {"aspects", aspects}};
+    if (s.action && previous_) {
+      m["action"] = m_.programs[*s.action].name;
+      const Eigen::VectorXd expected = predict(m_, *previous_, *s.action).aspects();
+      json e = json::object();
+      for (std::size_t x = 0; x < m_.num_aspects(); ++x) e[m_.aspects[x].name] = expected[Eigen::Index(x)];
+      m["expected"] = std::move(e);
+    }
+    hub_.publish("/atg", m);
+  }
+
   ChannelHub& hub_;
   const ObjectModel& m_;
   std::int64_t task_, trial_;
@@ -152,6 +175,8 @@ class LiveSink final : public EventSink {
   TaskContext& ctx_;
   int max_;
   int delay_ms_;
+  json graphs_;                     // one ATG per object, built once
+  std::optional<Belief> previous_;  // the belief after the step before
 };
 
 }  // namespace

@@ -11,24 +11,24 @@ namespace {
 
 using nlohmann::json;
 
+// The server handles a client's messages in order and answers an op it does not support with
+// a status naming it: once that answer is back, everything sent before it has landed. This is
+// how a test knows its subscriptions are in place, without sleeping.
+void sync(WsTestClient& c) {
+  static int n = 0;
+  const std::string op = "aspectlab.test.sync." + std::to_string(++n);
+  c.send_text(json({{"op", op}}).dump());
+  for (;;) {
+    const auto f = c.read(std::chrono::milliseconds(10000));
+    ASSERT_TRUE(f) << "no answer to " << op;
+    if (f->binary) continue;  // data sent before the answer (latched messages)
+    const json m = json::parse(f->data);
+    if (m["op"] == "status" && m["message"].get<std::string>().find(op) != std::string::npos) return;
+  }
+}
+
 class WebSocket : public SharedServerTest<WebSocket> {
  protected:
-  // The server handles a client's messages in order and answers an op it does not support with
-  // a status naming it: once that answer is back, everything sent before it has landed. This is
-  // how a test knows its subscriptions are in place, without sleeping.
-  static void sync(WsTestClient& c) {
-    static int n = 0;
-    const std::string op = "aspectlab.test.sync." + std::to_string(++n);
-    c.send_text(json({{"op", op}}).dump());
-    for (;;) {
-      const auto f = c.read(std::chrono::milliseconds(10000));
-      ASSERT_TRUE(f) << "no answer to " << op;
-      if (f->binary) continue;  // data sent before the answer (latched messages)
-      const json m = json::parse(f->data);
-      if (m["op"] == "status" && m["message"].get<std::string>().find(op) != std::string::npos) return;
-    }
-  }
-
   // Handshake and the two opening messages; returns topic -> channel id.
   static std::map<std::string, std::uint32_t> open(WsTestClient& c) {
     const json info = c.read_json();
@@ -104,7 +104,7 @@ TEST_F(WebSocket, EveryChannelSchemaIsOneFoxgloveClientsParseAndMessagesFollowIt
     schema_of[ch["id"]] = schema;
     subs.push_back({{"id", ch["id"]}, {"channelId", ch["id"]}});
   }
-  EXPECT_EQ(schema_of.size(), 6u);
+  EXPECT_EQ(schema_of.size(), 7u);
   c.send_text(json({{"op", "subscribe"}, {"subscriptions", subs}}).dump());
   sync(c);
   const json task = start({{"kind", "recognize"}, {"scenario", "two-boxes"}, {"object", "box2"}, {"seed", 31}});
@@ -143,7 +143,8 @@ TEST_F(WebSocket, HandshakeEchoesTheOfferedSubprotocolAndAdvertisesTheChannels) 
     const json schema = json::parse(ch["schema"].get<std::string>());  // the schema is a JSON Schema string
     EXPECT_EQ(schema["type"], "object");
   }
-  EXPECT_EQ(topics, (std::set<std::string>{"/task/status", "/belief", "/plan/trace", "/log", "/camera", "/scene"}));
+  EXPECT_EQ(topics,
+            (std::set<std::string>{"/task/status", "/belief", "/plan/trace", "/log", "/atg", "/camera", "/scene"}));
 
   WsTestClient sdk(port(), {"some.other.protocol", "foxglove.sdk.v1"});
   EXPECT_EQ(sdk.subprotocol(), "foxglove.sdk.v1");
@@ -407,17 +408,27 @@ void subscribe_to_streams(WsTestClient& c, const std::map<std::string, std::uint
 
 // A client that stops reading: the server drops its stale frames and tells it, while a client
 // that reads keeps receiving every task's status on time.
-TEST_F(WebSocket, ASlowClientIsToldItLostStaleFramesAndNeverBlocksOthers) {
-  WsTestClient slow(port(), {"foxglove.websocket.v1"}, 4096);
+// (Its own server, whose slow-client timeout no loaded machine reaches: what is tested here is
+// the dropping and the notice, not the close.)
+TEST(WebSocketLimits, ASlowClientIsToldItLostStaleFramesAndNeverBlocksOthers) {
+  ServerProcess server({}, {"--ws-slow-client-ms", "600000"});
+  const std::uint16_t port = server.port();
+  const auto open = [](WsTestClient& c) {
+    c.read_json();  // serverInfo
+    const json adv = c.read_json();
+    std::map<std::string, std::uint32_t> ids;
+    for (const auto& ch : adv["channels"]) ids[ch["topic"]] = ch["id"];
+    return ids;
+  };
+  WsTestClient slow(port, {"foxglove.websocket.v1"}, 4096);
   subscribe_to_streams(slow, open(slow));
-  WsTestClient fast(port(), {"foxglove.websocket.v1"});
+  WsTestClient fast(port, {"foxglove.websocket.v1"});
   auto fids = open(fast);
   fast.send_text(
       json({{"op", "subscribe"}, {"subscriptions", {{{"id", 9}, {"channelId", fids["/task/status"]}}}}}).dump());
   sync(slow);
   sync(fast);
-
-  std::set<int> pending = start_streaming_sim_tasks(port());
+  std::set<int> pending = start_streaming_sim_tasks(port);
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
   while (!pending.empty() && std::chrono::steady_clock::now() < deadline) {
     auto f = fast.read(std::chrono::milliseconds(20000));
@@ -428,8 +439,7 @@ TEST_F(WebSocket, ASlowClientIsToldItLostStaleFramesAndNeverBlocksOthers) {
   }
   EXPECT_TRUE(pending.empty());
 
-  // Now the slow client reads what is left: a status about the dropped frames among them. It
-  // took no message for less than the slow-client timeout (10 s), so it is still connected.
+  // Now the slow client reads what is left: a status about the dropped frames among them.
   bool told = false;
   while (auto f = slow.read(std::chrono::milliseconds(1500))) {
     if (f->binary) continue;
@@ -437,7 +447,7 @@ TEST_F(WebSocket, ASlowClientIsToldItLostStaleFramesAndNeverBlocksOthers) {
     if (s["op"] == "status" && s.value("id", "") == "dropped-messages") told = true;
   }
   EXPECT_TRUE(told);
-  EXPECT_EQ(http(port(), "GET", "/healthz").status, 200);
+  EXPECT_EQ(http(port, "GET", "/healthz").status, 200);
 }
 
 // A client that takes no message for longer than the slow-client timeout while its queue

@@ -91,10 +91,10 @@ test("the official Foxglove client reads every channel, and every message follow
       const payload = JSON.parse(new TextDecoder().decode(data));
       received.push({ topic, payload });
     });
-    await waitFor(() => channels.size >= 6, "the advertised channels", 10000);
+    await waitFor(() => channels.size >= 7, "the advertised channels", 10000);
     assert.ok(serverInfo && serverInfo.name === "aspectlab");
     const topics = [...channels.values()].map((c) => c.topic).sort();
-    assert.deepEqual(topics, ["/belief", "/camera", "/log", "/plan/trace", "/scene", "/task/status"]);
+    assert.deepEqual(topics, ["/atg", "/belief", "/camera", "/log", "/plan/trace", "/scene", "/task/status"]);
     assert.equal(channels.get([...channels.keys()].find((id) => channels.get(id).topic === "/camera")).schemaName,
       "foxglove.CompressedImage");
     const subscriptions = [];
@@ -135,6 +135,19 @@ test("the official Foxglove client reads every channel, and every message follow
       const all = [...Array(trial.steps).keys()];
       assert.deepEqual(beliefSteps, all, `task ${task}: /belief steps`);
       assert.deepEqual(traceSteps, all, `task ${task}: /plan/trace steps`);
+      // The ATG and where the belief is on it, each step: one graph per object, the aspects'
+      // mass, and after an action the aspects it was expected to lead to.
+      const atg = received.filter((m) => m.topic === "/atg" && m.payload.task_id === task).map((m) => m.payload);
+      assert.deepEqual(atg.map((m) => m.step), all, `task ${task}: /atg steps`);
+      const sum = (o) => Object.values(o).reduce((a, b) => a + b, 0);
+      for (const m of atg) {
+        assert.equal(m.graphs.length, 2, "one graph per box");
+        assert.ok(Math.abs(sum(m.aspects) - 1) < 1e-6, `step ${m.step}: aspect mass ${sum(m.aspects)}`);
+        if (m.step > 0) {
+          assert.equal(typeof m.action, "string");
+          assert.ok(Math.abs(sum(m.expected) - 1) < 1e-6, `step ${m.step}: expected mass ${sum(m.expected)}`);
+        }
+      }
     }
 
     // Unsubscribed, nothing more comes.
