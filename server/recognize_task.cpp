@@ -211,7 +211,7 @@ TaskBody make_recognize_task(RecognizeRequest req, const Scenario& scenario, db:
         options.on_frame = [&hub, task = ctx.id()](const sim::SimFrame& f) {
           const std::uint64_t t = now_ns();
           hub.publish("/camera", compressed_image(f, task, t));
-          hub.publish("/scene", scene_update(f, t));
+          hub.publish("/scene", scene_update(f, task, t));
         };
       world_ptr = std::make_unique<sim::SimWorld>(scene, *model, std::move(options));
     } else {

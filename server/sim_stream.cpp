@@ -46,7 +46,7 @@ json compressed_image(const sim::SimFrame& f, std::int64_t task_id, std::uint64_
           {"tags_detected", tags}};
 }
 
-json scene_update(const sim::SimFrame& f, std::uint64_t stamp_ns) {
+json scene_update(const sim::SimFrame& f, std::int64_t task_id, std::uint64_t stamp_ns) {
   json entities = json::array();
   for (const auto& b : f.bodies) {
     json cubes = json::array(), cylinders = json::array();
@@ -78,7 +78,8 @@ json scene_update(const sim::SimFrame& f, std::uint64_t stamp_ns) {
                         {"texts", json::array()},
                         {"models", json::array()}});
   }
-  return {{"deletions", json::array()}, {"entities", entities}};
+  // task_id beside the format's fields, as on /camera: a latched scene names the task it shows.
+  return {{"deletions", json::array()}, {"entities", entities}, {"task_id", task_id}};
 }
 
 json compressed_image_schema() {
@@ -111,7 +112,8 @@ json scene_update_schema() {
       {"type", "object"},
       {"required", {"deletions", "entities"}},
       {"properties",
-       {{"deletions", list},
+       {{"task_id", {{"type", "integer"}}},
+        {"deletions", list},
         {"entities",
          {{"type", "array"}, {"items", {{"type", "object"}, {"required", required}, {"properties", entity_props}}}}}}}};
 }

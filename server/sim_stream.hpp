@@ -13,7 +13,7 @@ namespace aspectlab::server {
 
 std::string base64(const unsigned char* data, std::size_t n);
 nlohmann::json compressed_image(const sim::SimFrame& f, std::int64_t task_id, std::uint64_t stamp_ns);
-nlohmann::json scene_update(const sim::SimFrame& f, std::uint64_t stamp_ns);
+nlohmann::json scene_update(const sim::SimFrame& f, std::int64_t task_id, std::uint64_t stamp_ns);
 nlohmann::json compressed_image_schema();
 nlohmann::json scene_update_schema();
 

@@ -122,6 +122,9 @@ test("the official Foxglove client reads every channel, and every message follow
     }
     assert.ok(received.some((m) => m.topic === "/camera"), "no camera frame arrived");
     assert.ok(received.some((m) => m.topic === "/scene"), "no scene arrived");
+    // Frames name their task, so a latched one can be told apart.
+    for (const topic of ["/camera", "/scene"])
+      assert.ok(received.filter((m) => m.topic === topic).every((m) => m.payload.task_id === sim), topic);
 
     // A client that keeps up loses no step: one /belief and one /plan/trace step per stored step.
     for (const task of [model, sim]) {
