@@ -19,19 +19,6 @@ bool same_secret(const std::string& a, const std::string& b) {
   return diff == 0;
 }
 
-std::string query_value(const std::string& target, const std::string& key) {
-  const auto q = target.find('?');
-  if (q == std::string::npos) return {};
-  const std::string query = target.substr(q + 1);
-  for (std::size_t start = 0; start <= query.size();) {
-    const std::size_t end = std::min(query.find('&', start), query.size());
-    const std::string pair = query.substr(start, end - start);
-    if (pair.rfind(key + "=", 0) == 0) return pair.substr(key.size() + 1);
-    start = end + 1;
-  }
-  return {};
-}
-
 std::string cookie_value(const std::string& header, const std::string& name) {
   for (std::size_t start = 0; start < header.size();) {
     const std::size_t end = std::min(header.find(';', start), header.size());
@@ -74,10 +61,18 @@ bool AccessGate::spend_login_code(const std::string& code) const {
 
 std::optional<HttpResponse> AccessGate::answer(const RequestHead& r) const {
   if (open()) return std::nullopt;
-  const std::string path = r.target.substr(0, r.target.find('?'));
-  if (path == "/healthz") return std::nullopt;  // liveness probes carry no secrets
-  if (path == "/login") {
-    if (!spend_login_code(query_value(r.target, "code")))
+  ParsedTarget target;
+  try {
+    target = parse_target(r.target);
+  } catch (const std::invalid_argument&) {
+    target.path = r.target.substr(0, r.target.find('?'));  // a bad escape: no code to read
+  }
+  if (target.path == "/healthz") return std::nullopt;  // liveness probes carry no secrets
+  if (target.path == "/login") {
+    std::string code;
+    for (const auto& [k, v] : target.query)
+      if (k == "code") code = v;
+    if (!spend_login_code(code))
       return problem_response(ApiError(401, "unauthorized", "this login link was used already or never issued"));
     HttpResponse res;
     res.status = 303;

@@ -56,10 +56,6 @@ std::string message_data_header(std::uint32_t sub, std::uint64_t t) {
   return out;
 }
 
-std::string message_data(std::uint32_t sub, std::uint64_t t, std::string_view payload) {
-  return message_data_header(sub, t).append(payload);
-}
-
 namespace {
 
 std::uint32_t u32_field(const json& j, const char* key, const std::string& where) {

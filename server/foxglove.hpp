@@ -32,8 +32,8 @@ enum class StatusLevel { Info = 0, Warning = 1, Error = 2 };
 nlohmann::json server_info(const std::string& session_id);
 nlohmann::json advertise(const std::vector<ChannelInfo>& channels);
 nlohmann::json status(StatusLevel level, const std::string& message, const std::string& id = {});
-std::string message_data(std::uint32_t subscription_id, std::uint64_t log_time_ns, std::string_view payload);
-// The same frame's first 13 bytes (opcode, subscription, time): sent before a shared payload.
+// A Message Data frame's first 13 bytes (opcode, subscription, time); the payload, shared by
+// every subscriber, is sent after it.
 std::string message_data_header(std::uint32_t subscription_id, std::uint64_t log_time_ns);
 
 struct Subscribe {
