@@ -301,10 +301,11 @@ class WsSession final : public WsClient, public std::enable_shared_from_this<WsS
     if (dropped_ > reported_ && now - last_drop_notice_ > std::chrono::seconds(1)) {
       last_drop_notice_ = now;
       reported_ = dropped_;
-      notice_ = wire_json(foxglove::status(foxglove::StatusLevel::Warning,
-                                           "slow connection: dropped " + std::to_string(dropped_) +
-                                               " stale messages so far (only the newest /belief is kept)",
-                                           "dropped-messages"));
+      notice_ =
+          wire_json(foxglove::status(foxglove::StatusLevel::Warning,
+                                     "slow connection: dropped " + std::to_string(dropped_) +
+                                         " messages so far (its queue overflowed; stale /belief and /atg went first)",
+                                     "dropped-messages"));
     }
     if (notice_.empty() && queue_.empty()) {
       writing_ = false;

@@ -1,13 +1,17 @@
-// One client's bounded outgoing queue. A slow client never grows server memory and never
-// blocks others: past the limits, stale frames of droppable channels (/belief: only the
-// newest of each task matters) go first, then the oldest frames of any kind; the caller learns how many
-// were dropped so it can tell the client with a status message.
+// One client's bounded outgoing queue. A client that keeps up gets every frame. A slow client
+// never grows server memory and never blocks others: only past the limits (real backpressure),
+// stale frames of droppable channels (/belief, /atg: a newer frame of the same task supersedes
+// them) go first, then other droppable frames, then the oldest of any kind; the caller learns
+// how many were dropped so it can tell the client with a status message.
 #pragma once
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <deque>
 #include <memory>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace aspectlab::server {
 
@@ -42,27 +46,31 @@ class SendQueue {
 };
 
 inline std::size_t SendQueue::push(OutFrame f, bool front_in_flight) {
-  std::size_t dropped = 0;
-  const std::size_t first = front_in_flight ? 1 : 0;
-  if (f.droppable) {  // a newer frame of this channel makes the queued ones stale
-    for (std::size_t i = first; i < q_.size();) {
-      if (q_[i].droppable && q_[i].channel == f.channel && q_[i].stream == f.stream) {
-        bytes_ -= q_[i].size();
-        q_.erase(q_.begin() + std::ptrdiff_t(i));
-        ++dropped;
-      } else {
-        ++i;
-      }
-    }
-  }
   bytes_ += f.size();
   q_.push_back(std::move(f));
-  // Still too much: drop droppable frames oldest first, then anything oldest first.
-  for (int pass = 0; pass < 2 && over(); ++pass)
+  if (!over()) return 0;  // a client that keeps up loses nothing, stale or not
+  const std::size_t first = front_in_flight ? 1 : 0;
+  // Which queued frames a newer frame of the same channel and stream supersedes.
+  std::vector<bool> stale(q_.size(), false);
+  std::vector<std::pair<std::uint32_t, std::int64_t>> newest_seen;
+  for (std::size_t i = q_.size(); i-- > first;) {
+    if (!q_[i].droppable) continue;
+    const std::pair key{q_[i].channel, q_[i].stream};
+    if (std::find(newest_seen.begin(), newest_seen.end(), key) != newest_seen.end())
+      stale[i] = true;
+    else
+      newest_seen.push_back(key);
+  }
+  // Backpressure: stale frames go first, then droppable ones, then anything, oldest first.
+  // The frame just pushed stays.
+  std::size_t dropped = 0;
+  for (int pass = 0; pass < 3 && over(); ++pass)
     for (std::size_t i = first; i + 1 < q_.size() && over();) {
-      if (pass == 1 || q_[i].droppable) {
+      const bool drop = pass == 2 || (pass == 1 && q_[i].droppable) || (pass == 0 && stale[i]);
+      if (drop) {
         bytes_ -= q_[i].size();
         q_.erase(q_.begin() + std::ptrdiff_t(i));
+        stale.erase(stale.begin() + std::ptrdiff_t(i));
         ++dropped;
       } else {
         ++i;
