@@ -104,6 +104,20 @@ CREATE TABLE tasks (
       R"sql(
 ALTER TABLE trials ADD COLUMN runner TEXT;
 )sql",
+      // 5 -> 6: a sim trial's camera frames and scene, so a stored trial replays them (MCAP
+      // export): the JPEG as streamed, the tags it shows, the bodies' poses as SceneUpdate entities.
+      R"sql(
+CREATE TABLE trial_frames (
+  trial_id     INTEGER NOT NULL REFERENCES trials(id) ON DELETE CASCADE,
+  frame_index  INTEGER NOT NULL CHECK (frame_index >= 0),
+  step_index   INTEGER NOT NULL CHECK (step_index >= 0),
+  sim_time_s   REAL NOT NULL,
+  jpeg         BLOB NOT NULL,
+  tags         TEXT NOT NULL CHECK (json_valid(tags)),
+  scene        TEXT NOT NULL CHECK (json_valid(scene)),
+  PRIMARY KEY (trial_id, frame_index)
+) WITHOUT ROWID;
+)sql",
   };
   return m;
 }

@@ -67,6 +67,10 @@ Statement& Statement::bind(int i, std::string_view v) {
   if (sqlite3_bind_text(s_, i, v.data(), int(v.size()), SQLITE_TRANSIENT) != SQLITE_OK) c_.fail("bind");
   return *this;
 }
+Statement& Statement::bind_blob(int i, std::string_view v) {
+  if (sqlite3_bind_blob(s_, i, v.data(), int(v.size()), SQLITE_TRANSIENT) != SQLITE_OK) c_.fail("bind");
+  return *this;
+}
 Statement& Statement::bind(int i, std::nullptr_t) {
   if (sqlite3_bind_null(s_, i) != SQLITE_OK) c_.fail("bind");
   return *this;
@@ -95,6 +99,11 @@ bool Statement::is_null(int col) const { return sqlite3_column_type(s_, col) == 
 std::string Statement::text(int col) const {
   const unsigned char* t = sqlite3_column_text(s_, col);
   return t ? std::string(reinterpret_cast<const char*>(t), std::size_t(sqlite3_column_bytes(s_, col))) : std::string();
+}
+
+std::string Statement::blob(int col) const {
+  const void* b = sqlite3_column_blob(s_, col);
+  return b ? std::string(static_cast<const char*>(b), std::size_t(sqlite3_column_bytes(s_, col))) : std::string();
 }
 
 Transaction::Transaction(Connection& c) : c_(c) { Statement(c_, "BEGIN IMMEDIATE").run(); }

@@ -34,6 +34,7 @@ class Statement {
   Statement& bind(int i, const char* v) { return bind(i, std::string_view(v)); }
   Statement& bind(int i, const std::string& v) { return bind(i, std::string_view(v)); }
   Statement& bind(int i, int v) { return bind(i, std::int64_t{v}); }
+  Statement& bind_blob(int i, std::string_view bytes);
 
   bool step();  // true while a row is available
   void run();   // step to completion, expecting no rows
@@ -42,6 +43,7 @@ class Statement {
   std::int64_t int64(int col) const;
   double real(int col) const;
   std::string text(int col) const;
+  std::string blob(int col) const;
   bool is_null(int col) const;
 
  private:

@@ -461,6 +461,50 @@ std::vector<StepRecord> Store::steps(std::int64_t trial_id) {
   return out;
 }
 
+void Store::append_frames(std::int64_t trial_id, const std::vector<FrameRecord>& frames) {
+  if (frames.empty()) return;
+  std::lock_guard lock(mutex_);
+  Transaction tx(c_);
+  Statement q(c_,
+              "INSERT INTO trial_frames (trial_id, frame_index, step_index, sim_time_s, jpeg, tags, scene) "
+              "VALUES (?, ?, ?, ?, ?, ?, ?)");
+  for (const FrameRecord& f : frames) {
+    q.bind(1, trial_id)
+        .bind(2, f.frame_index)
+        .bind(3, f.step_index)
+        .bind(4, f.sim_time_s)
+        .bind_blob(5, f.jpeg)
+        .bind(6, f.tags.dump())
+        .bind(7, f.scene.dump())
+        .run();
+    q.reset();
+  }
+  tx.commit();
+}
+
+std::vector<FrameRecord> Store::frames(std::int64_t trial_id) {
+  Reader reader(*this);
+  Connection& c = *reader;
+  Statement q(c,
+              "SELECT frame_index, step_index, sim_time_s, jpeg, tags, scene FROM trial_frames WHERE trial_id = ? "
+              "ORDER BY frame_index");
+  q.bind(1, trial_id);
+  std::vector<FrameRecord> out;
+  while (q.step())
+    out.push_back(
+        {int(q.int64(0)), int(q.int64(1)), q.real(2), q.blob(3), json::parse(q.text(4)), json::parse(q.text(5))});
+  return out;
+}
+
+std::int64_t Store::frame_count(std::int64_t trial_id) {
+  Reader reader(*this);
+  Connection& c = *reader;
+  Statement q(c, "SELECT count(*) FROM trial_frames WHERE trial_id = ?");
+  q.bind(1, trial_id);
+  q.step();
+  return q.int64(0);
+}
+
 namespace {
 
 TaskRow task_row(const Statement& q) {

@@ -78,6 +78,17 @@ struct StepRecord {
 };
 
 // A server task as the store keeps it (the server's TaskInfo, without the server's types).
+// One camera frame of a sim trial as it was streamed: step_index is the step the frame leads to
+// (frames while an action runs belong to the step that action reaches).
+struct FrameRecord {
+  int frame_index = 0;
+  int step_index = 0;
+  double sim_time_s = 0;
+  std::string jpeg;
+  nlohmann::json tags;   // ids of the tags detected in it
+  nlohmann::json scene;  // foxglove.SceneUpdate entities, without their timestamps
+};
+
 struct TaskRow {
   std::int64_t id = 0;
   std::string kind;
@@ -136,6 +147,9 @@ class Store {
   // Newest first; page_token is the opaque next_page_token of the page before.
   TrialPage trials(const TrialFilter& filter, int page_size, const std::optional<std::string>& page_token);
   std::vector<StepRecord> steps(std::int64_t trial_id);
+  void append_frames(std::int64_t trial_id, const std::vector<FrameRecord>& frames);  // one transaction
+  std::vector<FrameRecord> frames(std::int64_t trial_id);
+  std::int64_t frame_count(std::int64_t trial_id);
 
   // Tasks: stored when accepted (the store numbers them), rewritten on every change.
   std::int64_t add_task(const TaskRow& t);

@@ -11,7 +11,7 @@ configure_file(${CMAKE_CURRENT_BINARY_DIR}/openapi_document.cpp.in ${CMAKE_CURRE
 
 add_library(aspectlab_server
   http_types.cpp problem.cpp foxglove.cpp channel_hub.cpp task_queue.cpp
-  recognize_task.cpp api.cpp net.cpp site_policy.cpp access_gate.cpp static_files.cpp sim_stream.cpp experiment_task.cpp experiment_command.cpp
+  recognize_task.cpp trial_messages.cpp api.cpp net.cpp site_policy.cpp access_gate.cpp static_files.cpp sim_stream.cpp experiment_task.cpp experiment_command.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/openapi_document.cpp)
 add_library(aspectlab::server ALIAS aspectlab_server)
 target_include_directories(aspectlab_server PUBLIC ${PROJECT_SOURCE_DIR})

@@ -13,6 +13,7 @@
 #include "server/experiment_task.hpp"
 #include "server/problem.hpp"
 #include "server/recognize_task.hpp"
+#include "server/trial_messages.hpp"
 #include "server/wire_json.hpp"
 
 namespace aspectlab::server {
@@ -92,7 +93,7 @@ json trial_json(db::TrialRecord t) {
   j["ended_at"] = opt(t.ended_at);
   j["result"] = std::move(t.result);
   j["steps"] = t.step_count;
-  j["links"] = {{"self", self}, {"steps", self + "/steps"}};
+  j["links"] = {{"self", self}, {"steps", self + "/steps"}, {"messages", self + "/messages"}};
   return j;
 }
 
@@ -315,6 +316,34 @@ HttpResponse get_trial_steps(const ApiDeps& d, const Call& c) {
   return json_response(200, {{"trial_id", id}, {"steps", list}});
 }
 
+// A stored trial's messages on the live channels, timed by the world's clock
+// (server/trial_messages.hpp): what the dashboard writes into an MCAP file.
+HttpResponse get_trial_messages(const ApiDeps& d, const Call& c) {
+  QueryParams(c.target.query, {});
+  const std::int64_t id = parse_id(c.params.at("id"), "trial");
+  auto t = d.store.trial(id);
+  if (!t) throw ApiError(404, "not_found", "no trial '" + c.params.at("id") + "'");
+  std::optional<ObjectModel> model;
+  if (t->model_id)
+    if (auto m = d.store.model(*t->model_id)) model = model_from_json(m->body, "model " + std::to_string(m->id));
+  const auto messages = replay_trial(*t, d.store.steps(id), d.store.frames(id), model ? &*model : nullptr);
+  std::set<std::string> topics;
+  json list = json::array();
+  for (const TimedMessage& m : messages) {
+    topics.insert(m.topic);
+    list.push_back({{"topic", m.topic}, {"time_ns", m.time_ns}, {"data", m.data}});
+  }
+  json channels = json::array();
+  for (const auto& ch : d.hub.channels())
+    if (topics.count(ch.topic))
+      channels.push_back({{"topic", ch.topic},
+                          {"schema_name", ch.schema_name},
+                          {"schema_encoding", "jsonschema"},
+                          {"schema", ch.schema},
+                          {"message_encoding", "json"}});
+  return json_response(200, {{"trial_id", id}, {"channels", channels}, {"messages", list}});
+}
+
 HttpResponse list_models(const ApiDeps& d, const Call& c) {
   QueryParams(c.target.query, {});
   json list = json::array();
@@ -366,6 +395,7 @@ const std::vector<Route>& route_table() {
       {{"GET", "/api/v1/trials"}, &list_trials},
       {{"GET", "/api/v1/trials/{id}"}, &get_trial},
       {{"GET", "/api/v1/trials/{id}/steps"}, &get_trial_steps},
+      {{"GET", "/api/v1/trials/{id}/messages"}, &get_trial_messages},
       {{"GET", "/api/v1/models"}, &list_models},
       {{"GET", "/api/v1/models/{id}"}, &get_model},
       {{"GET", "/api/v1/models/{id}/atg"}, &get_model_atg},

@@ -8,14 +8,13 @@
 #include "app/experiments.hpp"
 #include "app/policy_cache.hpp"
 #include "app/worlds.hpp"
-#include "core/belief/bayes_filter.hpp"
-#include "core/model/atg.hpp"
 #include "core/plan/planner_registry.hpp"
 #include "core/task/step_json.hpp"
 #include "core/world/model_world.hpp"
 #include "db/trial_recorder.hpp"
 #include "server/json_fields.hpp"
 #include "server/sim_stream.hpp"
+#include "server/trial_messages.hpp"
 
 namespace aspectlab::server {
 
@@ -113,36 +112,22 @@ namespace {
 // Streams each step to the live channels and paces the trial for a watching person.
 class LiveSink final : public EventSink {
  public:
-  LiveSink(ChannelHub& hub, const ObjectModel& m, std::int64_t task, std::int64_t trial, const std::string& scenario,
-           TaskContext& ctx, int max_actions, int delay_ms)
+  LiveSink(ChannelHub& hub, const ObjectModel& m, TrialTag tag, const std::string& scenario, TaskContext& ctx,
+           int max_actions, int delay_ms)
       : hub_(hub),
         m_(m),
-        task_(task),
-        trial_(trial),
+        tag_(tag),
         scenario_(scenario),
         ctx_(ctx),
         max_(max_actions),
         delay_ms_(delay_ms),
-        graphs_(json::array()) {
-    for (std::size_t o = 0; o < m.num_objects(); ++o) graphs_.push_back(atg_to_json(m, build_atg(m, o)));
-  }
+        graphs_(atg_graphs(m)) {}
 
   void on_step(const Step& s) override {
-    json b = belief_to_json(m_, s.belief);
-    hub_.publish("/belief",
-                 {{"task_id", task_},
-                  {"trial_id", trial_},
-                  {"step", s.index},
-                  {"objects", b["objects"]},
-                  {"aspects", b["aspects"]},
-                  {"entropy", {{"object_bits", s.object_entropy_bits}, {"state_bits", s.state_entropy_bits}}}});
-    hub_.publish("/plan/trace", {{"task_id", task_},
-                                 {"trial_id", trial_},
-                                 {"scenario", scenario_},
-                                 {"step", step_to_json(m_, s)},
-                                 {"result", nullptr}});
-    publish_atg(s, b["aspects"]);
-    previous_ = s.belief;
+    const json step = step_to_json(m_, s);
+    hub_.publish("/belief", belief_message(step, tag_));
+    hub_.publish("/plan/trace", plan_trace_message(step, tag_, scenario_));
+    hub_.publish("/atg", atg_message(graphs_, m_.name, step, tag_));
     ctx_.set_progress({{"step", s.index}, {"max_actions", max_}});
     pause();
   }
@@ -153,30 +138,56 @@ class LiveSink final : public EventSink {
     ctx_.cancel_token().wait_until(steady_clock::now() + milliseconds(delay_ms_));
   }
 
-  // The ATG with where the belief is on it: the expected aspects are the prediction of the
-  // belief before the action (Eq. 4.1), which the observation then corrected.
-  void publish_atg(const Step& s, const json& aspects) {
-    json m = {{"task_id", task_}, {"trial_id", trial_}, {"model", m_.name},
-              {"step", s.index},  {"graphs", graphs_},  {"aspects", aspects}};
-    if (s.action && previous_) {
-      m["action"] = m_.programs[*s.action].name;
-      const Eigen::VectorXd expected = predict(m_, *previous_, *s.action).aspects();
-      json e = json::object();
-      for (std::size_t x = 0; x < m_.num_aspects(); ++x) e[m_.aspects[x].name] = expected[Eigen::Index(x)];
-      m["expected"] = std::move(e);
-    }
-    hub_.publish("/atg", m);
-  }
-
   ChannelHub& hub_;
   const ObjectModel& m_;
-  std::int64_t task_, trial_;
+  TrialTag tag_;
   std::string scenario_;
   TaskContext& ctx_;
   int max_;
   int delay_ms_;
-  json graphs_;                     // one ATG per object, built once
-  std::optional<Belief> previous_;  // the belief after the step before
+  json graphs_;  // one ATG per object, built once
+};
+
+// A sim trial's frames, streamed live as they come and stored with the trial step by step (one
+// transaction per step, not per frame), so the stored trial replays its camera and scene.
+// Past kMaxStoredFrameBytes a trial's further frames are streamed but not stored.
+class FrameRecorder final : public EventSink {
+ public:
+  static constexpr std::size_t kMaxStoredFrameBytes = 64u << 20;
+
+  FrameRecorder(db::Store& store, ChannelHub& hub, std::int64_t task_id)
+      : store_(store), hub_(hub), task_id_(task_id) {}
+
+  void on_frame(const sim::SimFrame& f) {
+    db::FrameRecord r = encode_frame(f);
+    const std::uint64_t t = now_ns();
+    hub_.publish("/camera", compressed_image(r, task_id_, t));
+    hub_.publish("/scene", scene_update(r, task_id_, t));
+    if (!trial_id_ || stored_bytes_ + r.jpeg.size() > kMaxStoredFrameBytes) return;
+    stored_bytes_ += r.jpeg.size();
+    r.frame_index = next_index_++;
+    pending_.push_back(std::move(r));
+  }
+  void set_trial(std::int64_t trial_id) { trial_id_ = trial_id; }
+  void on_step(const Step& s) override {
+    last_step_ = s.index;
+    flush();
+  }
+  void finish() { flush(); }  // frames after the last step (a last observation's) belong to it
+
+ private:
+  void flush() {
+    for (db::FrameRecord& r : pending_) r.step_index = last_step_;
+    store_.append_frames(trial_id_, pending_);
+    pending_.clear();
+  }
+  db::Store& store_;
+  ChannelHub& hub_;
+  std::int64_t task_id_;
+  std::int64_t trial_id_ = 0;
+  int next_index_ = 0, last_step_ = 0;
+  std::size_t stored_bytes_ = 0;
+  std::vector<db::FrameRecord> pending_;
 };
 
 }  // namespace
@@ -202,17 +213,13 @@ TaskBody make_recognize_task(RecognizeRequest req, const Scenario& scenario, db:
                      stored_policies(store, model_id, {}, Termination().with_cancel(ctx.cancel_token()), solving));
     auto filter = make_filter(req.filter, *model);
     std::unique_ptr<World> world_ptr;
+    FrameRecorder frames(store, hub, ctx.id());
     if (req.world == "sim") {
       sim::SimOptions options;
       options.frame_rate = req.frame_rate;
       options.real_time_factor = req.real_time_factor;
       options.stop = Termination().with_cancel(ctx.cancel_token());
-      if (req.frame_rate > 0)
-        options.on_frame = [&hub, task = ctx.id()](const sim::SimFrame& f) {
-          const std::uint64_t t = now_ns();
-          hub.publish("/camera", compressed_image(f, task, t));
-          hub.publish("/scene", scene_update(f, task, t));
-        };
+      if (req.frame_rate > 0) options.on_frame = [&frames](const sim::SimFrame& f) { frames.on_frame(f); };
       world_ptr = std::make_unique<sim::SimWorld>(scene, *model, std::move(options));
     } else {
       world_ptr = std::make_unique<ModelWorld>(*model);
@@ -226,26 +233,25 @@ TaskBody make_recognize_task(RecognizeRequest req, const Scenario& scenario, db:
     db::TrialRecorder recorder(store, *model,
                                batch_trial(std::nullopt, model_id, req.scenario, req.planner, parameters, req.seed));
     ctx.set_trial(recorder.trial_id());
+    frames.set_trial(recorder.trial_id());
     hub.publish("/log", {{"level", "info"},
                          {"message", "task " + std::to_string(ctx.id()) + ": trial " +
                                          std::to_string(recorder.trial_id()) + " started (" + req.scenario + ", " +
                                          req.planner + ", seed " + std::to_string(req.seed) + ")"}});
 
-    LiveSink live(hub, *model, ctx.id(), recorder.trial_id(), req.scenario, ctx, req.max_actions, req.step_delay_ms);
-    FanoutSink sinks({&recorder, &live});
+    const TrialTag tag{ctx.id(), recorder.trial_id()};
+    LiveSink live(hub, *model, tag, req.scenario, ctx, req.max_actions, req.step_delay_ms);
+    FanoutSink sinks({&recorder, &frames, &live});
     EpisodeConfig config;
     config.max_actions = req.max_actions;
     config.recognition_threshold = req.threshold;
     config.stop = Termination().with_cancel(ctx.cancel_token());
     const EpisodeResult r = run_episode(world, *filter, *planner, sinks, presentation, req.seed, config);
+    frames.finish();
     recorder.finish(r);
 
     const json result = result_to_json(*model, r);
-    hub.publish("/plan/trace", {{"task_id", ctx.id()},
-                                {"trial_id", recorder.trial_id()},
-                                {"scenario", req.scenario},
-                                {"step", nullptr},
-                                {"result", result}});
+    hub.publish("/plan/trace", plan_result_message(result, tag, req.scenario));
     hub.publish("/log", {{"level", "info"},
                          {"message", "task " + std::to_string(ctx.id()) + ": " + std::string(to_string(r.reason)) +
                                          ", recognized " + result["recognized"].get<std::string>() + " (truth " +

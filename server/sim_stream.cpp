@@ -33,21 +33,14 @@ json pose_json(const Eigen::Isometry3d& T) {
 
 }  // namespace
 
-json compressed_image(const sim::SimFrame& f, std::int64_t task_id, std::uint64_t stamp_ns) {
+db::FrameRecord encode_frame(const sim::SimFrame& f) {
+  db::FrameRecord r;
+  r.sim_time_s = f.time_s;
   const auto jpeg = sim::encode_jpeg(f.image);
-  json tags = json::array();
-  for (const auto& t : f.percept.tags) tags.push_back(t.detection.id);
-  return {{"timestamp", stamp(stamp_ns)},
-          {"frame_id", "camera"},
-          {"format", "jpeg"},
-          {"data", base64(jpeg.data(), jpeg.size())},
-          {"task_id", task_id},
-          {"sim_time_s", f.time_s},
-          {"tags_detected", tags}};
-}
-
-json scene_update(const sim::SimFrame& f, std::int64_t task_id, std::uint64_t stamp_ns) {
-  json entities = json::array();
+  r.jpeg.assign(reinterpret_cast<const char*>(jpeg.data()), jpeg.size());
+  r.tags = json::array();
+  for (const auto& t : f.percept.tags) r.tags.push_back(t.detection.id);
+  r.scene = json::array();
   for (const auto& b : f.bodies) {
     json cubes = json::array(), cylinders = json::array();
     for (const auto& p : *b.parts) {
@@ -63,23 +56,41 @@ json scene_update(const sim::SimFrame& f, std::int64_t task_id, std::uint64_t st
         cylinders.push_back(std::move(prim));
       }
     }
-    entities.push_back({{"timestamp", stamp(stamp_ns)},
-                        {"frame_id", "world"},
-                        {"id", b.name},
-                        {"lifetime", {{"sec", 0}, {"nsec", 0}}},
-                        {"frame_locked", false},
-                        {"metadata", json::array()},
-                        {"arrows", json::array()},
-                        {"cubes", cubes},
-                        {"spheres", json::array()},
-                        {"cylinders", cylinders},
-                        {"lines", json::array()},
-                        {"triangles", json::array()},
-                        {"texts", json::array()},
-                        {"models", json::array()}});
+    r.scene.push_back({{"frame_id", "world"},
+                       {"id", b.name},
+                       {"lifetime", {{"sec", 0}, {"nsec", 0}}},
+                       {"frame_locked", false},
+                       {"metadata", json::array()},
+                       {"arrows", json::array()},
+                       {"cubes", cubes},
+                       {"spheres", json::array()},
+                       {"cylinders", cylinders},
+                       {"lines", json::array()},
+                       {"triangles", json::array()},
+                       {"texts", json::array()},
+                       {"models", json::array()}});
   }
+  return r;
+}
+
+json compressed_image(const db::FrameRecord& f, std::int64_t task_id, std::uint64_t stamp_ns) {
+  json m = {{"timestamp", stamp(stamp_ns)},
+            {"frame_id", "camera"},
+            {"format", "jpeg"},
+            {"data", base64(reinterpret_cast<const unsigned char*>(f.jpeg.data()), f.jpeg.size())},
+            {"sim_time_s", f.sim_time_s},
+            {"tags_detected", f.tags}};
+  if (task_id) m["task_id"] = task_id;
+  return m;
+}
+
+json scene_update(const db::FrameRecord& f, std::int64_t task_id, std::uint64_t stamp_ns) {
+  json entities = f.scene;
+  for (json& e : entities) e["timestamp"] = stamp(stamp_ns);
+  json m = {{"deletions", json::array()}, {"entities", std::move(entities)}};
   // task_id beside the format's fields, as on /camera: a latched scene names the task it shows.
-  return {{"deletions", json::array()}, {"entities", entities}, {"task_id", task_id}};
+  if (task_id) m["task_id"] = task_id;
+  return m;
 }
 
 json compressed_image_schema() {

@@ -80,6 +80,7 @@ class SimWorld final : public World {
   const Scene& scene() const { return scene_; }
   SkillMemory& skills() { return *options_.skills; }
   double time_s() const;
+  std::optional<double> clock_s() const override { return time_s(); }
 
  private:
   // One model program as the scene binds it.

@@ -37,7 +37,12 @@ json Policy::to_json() const {
   json vectors = json::array();
   for (std::size_t i = 0; i < alpha.size(); ++i)
     vectors.push_back({{"action", action[i]}, {"values", std::vector<double>(alpha[i].data(), alpha[i].data() + alpha[i].size())}});
-  return {{"format", "aspectlab.policy/1"}, {"states", num_states}, {"alpha_vectors", vectors}};
+  // Marked: the values are the stored single-precision vectors (each entry rounded down, so a
+  // lower bound stays one), written exactly; a reader needs no more precision than that.
+  return {{"format", "aspectlab.policy/1"},
+          {"states", num_states},
+          {"value_precision", "float32, rounded down"},
+          {"alpha_vectors", vectors}};
 }
 
 Policy Policy::from_json(const json& j) {

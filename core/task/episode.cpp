@@ -30,6 +30,7 @@ Step make_step(int index, const BeliefFilter& filter, const World& world) {
   s.object_entropy_bits = entropy_bits(s.belief.objects());
   s.state_entropy_bits = entropy_bits(Eigen::Map<const Eigen::VectorXd>(s.belief.p().data(), s.belief.p().size()));
   s.true_aspect = world.true_aspect();
+  s.world_time_s = world.clock_s();
   return s;
 }
 
@@ -98,6 +99,7 @@ EpisodeResult run_episode(World& world, BeliefFilter& filter, Planner& planner, 
       break;
     }
     filter.predict(d.action);
+    const Eigen::VectorXd predicted = filter.belief().aspects();
     z = world.execute(d.action);
     explained = filter.correct(z);
     ++r.actions;
@@ -105,6 +107,7 @@ EpisodeResult run_episode(World& world, BeliefFilter& filter, Planner& planner, 
 
     Step s = make_step(r.actions, filter, world);
     s.action = d.action;
+    s.predicted_aspects.assign(predicted.data(), predicted.data() + predicted.size());
     s.scores = std::move(d.scores);
     s.extra_scores = std::move(d.extra_scores);
     s.observation = std::move(z);

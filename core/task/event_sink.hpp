@@ -24,6 +24,10 @@ struct Step {
   double object_entropy_bits = 0;     // H(o)
   double state_entropy_bits = 0;      // H(o, x)
   std::string true_aspect;            // ground truth, shown in traces, never given to the planner
+  // The filter's belief over aspects after predicting the action and before reading z (Eq. 4.1):
+  // where the action was expected to lead. Empty at step 0 and on a recognising step.
+  std::vector<double> predicted_aspects;
+  std::optional<double> world_time_s;  // the world's clock at this step (World::clock_s)
 };
 
 class EventSink {

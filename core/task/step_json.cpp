@@ -39,6 +39,13 @@ json step_to_json(const ObjectModel& m, const Step& s) {
   // Only where the world measures position and the filter tracks it.
   if (s.observation.object_xy) j["measured_xy"] = *s.observation.object_xy;
   if (s.pose) j["pose"] = {{"mean_xy", s.pose->mean}, {"sd_xy", s.pose->sd}};
+  if (!s.predicted_aspects.empty()) {
+    json predicted = json::object();
+    for (std::size_t x = 0; x < m.num_aspects() && x < s.predicted_aspects.size(); ++x)
+      predicted[m.aspects[x].name] = s.predicted_aspects[x];
+    j["predicted_aspects"] = std::move(predicted);
+  }
+  if (s.world_time_s) j["world_time_s"] = *s.world_time_s;
   return j;
 }
 

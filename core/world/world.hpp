@@ -29,6 +29,9 @@ class World {
   // The ground-truth state of a program now (e.g. is tag k really facing the camera), for
   // scoring only; nullopt where the world cannot say.
   virtual std::optional<Gamma> true_state(std::size_t program) const = 0;
+  // The world's own clock, in simulated seconds since reset; nullopt for a world without time
+  // (ModelWorld). Stored with each step, so a replay is timed as the trial was.
+  virtual std::optional<double> clock_s() const { return std::nullopt; }
 };
 
 }  // namespace aspectlab

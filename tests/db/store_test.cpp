@@ -62,6 +62,35 @@ TEST_F(StoreTest, RefusesADatabaseFromANewerBuild) {
   EXPECT_THROW(Store s(file_), DbError);
 }
 
+// A sim trial's frames: binary JPEGs (zero bytes inside) come back byte for byte, in order,
+// with their step, time, tags and scene; another trial has none.
+TEST_F(StoreTest, FramesOfATrialComeBackByteForByte) {
+  Store s(file_);
+  const auto id = s.begin_trial(trial());
+  const auto other = s.begin_trial(trial());
+  const std::string jpeg("\xff\xd8\x00\x01\xff\xd9", 6);
+  std::vector<FrameRecord> frames;
+  for (int i = 0; i < 3; ++i)
+    frames.push_back({i, i / 2, 0.1 * i, jpeg + char('a' + i), json::array({i}), json::array({{{"id", "table"}}})});
+  s.append_frames(id, frames);
+  s.append_frames(id, {});  // nothing to write: no error
+  const auto back = s.frames(id);
+  ASSERT_EQ(back.size(), 3u);
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_EQ(back[i].frame_index, i);
+    EXPECT_EQ(back[i].step_index, i / 2);
+    EXPECT_DOUBLE_EQ(back[i].sim_time_s, 0.1 * i);
+    EXPECT_EQ(back[i].jpeg, frames[i].jpeg);
+    EXPECT_EQ(back[i].tags, json::array({i}));
+    EXPECT_EQ(back[i].scene, frames[i].scene);
+  }
+  EXPECT_EQ(s.frame_count(id), 3);
+  EXPECT_EQ(s.frame_count(other), 0);
+  // The same frame twice is refused whole: the batch is one transaction.
+  EXPECT_THROW(s.append_frames(id, {frames[2], {9, 2, 1.0, jpeg, json::array(), json::array()}}), DbError);
+  EXPECT_EQ(s.frame_count(id), 3);
+}
+
 TEST_F(StoreTest, ModelsAreImmutableVersions) {
   Store s(file_);
   const json v1 = {{"a", 1}};

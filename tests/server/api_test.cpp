@@ -276,6 +276,57 @@ TEST_F(Api, ASimTrialWithParticlesRecordsWhereTheBoxWasSeenAndEstimated) {
   }
 }
 
+// A stored sim trial replays as it streamed: per stored step one /belief, /plan/trace and /atg
+// message, its stored camera frames as /camera and /scene, all timed by simulated time.
+TEST_F(Api, AStoredSimTrialReplaysItsStepsAndFramesOnTheLiveChannels) {
+  const json t = wait_task(port(), start({{"kind", "recognize"},
+                                          {"scenario", "two-boxes"},
+                                          {"world", "sim"},
+                                          {"seed", 5},
+                                          {"frame_rate", 5},
+                                          {"real_time_factor", 0}})["id"]);
+  ASSERT_EQ(t["status"], "SUCCEEDED") << t.dump();
+  const std::string trial = "/api/v1/trials/" + std::to_string(t["trial_id"].get<int>());
+  const json steps = http(port(), "GET", trial + "/steps").json()["steps"];
+  const HttpResult r = http(port(), "GET", trial + "/messages");
+  ASSERT_EQ(r.status, 200) << r.body.substr(0, 300);
+  const json m = r.json();
+  std::map<std::string, std::string> schema_of;
+  for (const auto& c : m["channels"]) schema_of[c["topic"]] = c["schema_name"];
+  EXPECT_EQ(schema_of, (std::map<std::string, std::string>{{"/atg", "aspectlab.AtgState"},
+                                                           {"/belief", "aspectlab.Belief"},
+                                                           {"/camera", "foxglove.CompressedImage"},
+                                                           {"/plan/trace", "aspectlab.PlanTraceStep"},
+                                                           {"/scene", "foxglove.SceneUpdate"}}));
+  std::map<std::string, std::vector<json>> by_topic;
+  std::uint64_t previous = 0;
+  for (const auto& msg : m["messages"]) {
+    const std::uint64_t time = msg["time_ns"];
+    EXPECT_GE(time, previous) << "messages out of time order";
+    previous = time;
+    by_topic[msg["topic"]].push_back(msg["data"]);
+  }
+  ASSERT_EQ(by_topic["/belief"].size(), steps.size());
+  ASSERT_EQ(by_topic["/atg"].size(), steps.size());
+  ASSERT_EQ(by_topic["/plan/trace"].size(), steps.size() + 1);  // and the closing result
+  for (std::size_t k = 0; k < steps.size(); ++k) {
+    EXPECT_EQ(by_topic["/belief"][k]["step"], k);
+    EXPECT_EQ(by_topic["/belief"][k]["objects"], steps[k]["belief"]["objects"]);
+    EXPECT_EQ(by_topic["/plan/trace"][k]["step"], steps[k]);
+    EXPECT_TRUE(steps[k].contains("world_time_s")) << "a sim step carries the world's clock";
+  }
+  EXPECT_EQ(by_topic["/plan/trace"].back()["result"], http(port(), "GET", trial).json()["result"]);
+  // Frames: some per action at 5 per simulated second; each a JPEG with the task that made it.
+  ASSERT_GE(by_topic["/camera"].size(), steps.size());
+  EXPECT_EQ(by_topic["/scene"].size(), by_topic["/camera"].size());
+  for (const auto& c : by_topic["/camera"]) {
+    EXPECT_EQ(c["format"], "jpeg");
+    EXPECT_EQ(c["data"].get<std::string>().rfind("/9j/", 0), 0u) << "base64 of a JPEG starts with /9j/";
+    EXPECT_EQ(c["task_id"], t["id"]);
+  }
+  EXPECT_EQ(http(port(), "GET", "/api/v1/trials/999999/messages").status, 404);
+}
+
 TEST_F(Api, ServesTheAtgOfAStoredModel) {
   const json scenarios = http(port(), "GET", "/api/v1/scenarios").json();
   int mallet = 0;

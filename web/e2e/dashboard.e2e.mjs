@@ -4,11 +4,12 @@
 // object, checks it against the trial's truth, opens the stored trial, runs a trial in the
 // simulated world and watches its camera, then a pomdp trial whose solve is drawn; saves
 // screenshots.
-import { mkdirSync, mkdtempSync, rmSync } from "node:fs";
+import { mkdirSync, mkdtempSync, readFileSync, rmSync } from "node:fs";
 import os from "node:os";
 import path from "node:path";
 import test from "node:test";
 import assert from "node:assert/strict";
+import { McapIndexedReader, TempBuffer } from "@mcap/core";
 import { chromium } from "playwright-core";
 
 import { freePort, repo, startServer } from "./lab_server.mjs";
@@ -90,6 +91,42 @@ test("dashboard runs a recognition task live and shows the stored trial", async 
     assert.equal(simTask.request.world, "sim");
     assert.equal(await simResult.getAttribute("data-truth"), "box1");
     await page.screenshot({ path: path.join(outDir, "sim-result.png"), fullPage: true });
+
+    // The stored sim trial downloads as MCAP, written in the page by @mcap/core: read back, it
+    // has the live stream's channels and schemas, one message per stored step on /belief and
+    // /atg, and every stored camera frame.
+    for (let i = 0; i < 100 && (await (await fetch(`${base}/api/v1/tasks/2`)).json()).status !== "SUCCEEDED"; i++)
+      await new Promise((r) => setTimeout(r, 100));
+    const simTrial = (await (await fetch(`${base}/api/v1/tasks/2`)).json()).trial_id;
+    const simRow = page.locator(`#trials-body tr[data-trial='${simTrial}']`);
+    await simRow.waitFor({ timeout: 10000 });
+    await simRow.click();
+    await page.waitForSelector("#trial-export:not([hidden])");
+    const [download] = await Promise.all([page.waitForEvent("download"), page.click("#trial-mcap")]);
+    assert.equal(download.suggestedFilename(), `aspectlab-trial-${simTrial}.mcap`);
+    const mcapPath = path.join(outDir, download.suggestedFilename());
+    await download.saveAs(mcapPath);
+    const reader = await McapIndexedReader.Initialize({ readable: new TempBuffer(readFileSync(mcapPath)) });
+    const schemaOf = Object.fromEntries(
+      [...reader.channelsById.values()].map((c) => [c.topic, reader.schemasById.get(c.schemaId).name]));
+    const live = Object.fromEntries(
+      (await (await fetch(`${base}/api/v1/trials/${simTrial}/messages`)).json()).channels.map((c) => [c.topic, c.schema_name]));
+    assert.deepEqual(schemaOf, live, "the file's channels and schemas are the live stream's");
+    assert.equal(schemaOf["/camera"], "foxglove.CompressedImage");
+    const counts = {};
+    let lastTime = -1n;
+    for await (const m of reader.readMessages()) {
+      const topic = reader.channelsById.get(m.channelId).topic;
+      counts[topic] = (counts[topic] ?? 0) + 1;
+      assert.ok(m.logTime >= lastTime, "messages in time order");
+      lastTime = m.logTime;
+    }
+    const storedSteps = (await (await fetch(`${base}/api/v1/trials/${simTrial}/steps`)).json()).steps.length;
+    assert.equal(counts["/belief"], storedSteps);
+    assert.equal(counts["/atg"], storedSteps);
+    assert.equal(counts["/plan/trace"], storedSteps + 1, "each step and the result");
+    assert.ok(counts["/camera"] > 0 && counts["/camera"] === counts["/scene"], JSON.stringify(counts));
+    assert.match(await page.textContent("#trial-mcap-info"), /messages on 5 channels/);
 
     // A first pomdp task solves the recognition POMDP: its bounds are drawn as they close in.
     await page.selectOption("#world", "model");

@@ -1,13 +1,7 @@
 // REST calls to /api/v1. Errors arrive as RFC 9457 problem details; ApiError keeps them.
-import type { Atg } from "./atg";
+import type { components } from "./api_types.gen";
 
-export interface Problem {
-  status: number;
-  title: string;
-  detail: string;
-  code: string;
-  pointer?: string;
-}
+export type Problem = components["schemas"]["Problem"];
 
 export class ApiError extends Error {
   constructor(public problem: Problem) {
@@ -27,84 +21,35 @@ async function call<T>(method: string, path: string, body?: unknown): Promise<T>
   return data as T;
 }
 
-export interface Scenario {
-  name: string;
-  description: string;
-  model_id: number;
-  objects: string[];
-  actions: { name: string; kind: string }[];
-  worlds: string[];
+// The REST types, generated from server/openapi.json (src/api_types.gen.ts): they cannot drift.
+type Schemas = components["schemas"];
+export type Scenario = Schemas["ScenarioList"]["scenarios"][number];
+export type NamedEntry = Schemas["NamedEntry"];
+export type Task = Schemas["Task"];
+export type TrialResult = Schemas["RecognitionResult"];
+// A trial's result as a recognition or goal episode's, or null for another experiment's (or none yet).
+export function recognitionResult(r: Schemas["TrialResult"] | undefined): TrialResult | null {
+  return r !== null && r !== undefined && typeof r.recognized === "string" ? (r as TrialResult) : null;
 }
-export interface NamedEntry {
-  name: string;
-  description: string;
-}
-export interface Task {
-  id: number;
-  status: "QUEUED" | "RUNNING" | "SUCCEEDED" | "FAILED" | "CANCELLED";
-  trial_id: number | null;
-  request: Record<string, unknown>;
-  progress: {
-    step?: number;
-    max_actions?: number;
-    phase?: string;
-    solver?: { time_s: number; lower: number; upper: number; alpha_vectors: number };
-  };
-  error: Problem | null;
-}
-export interface TrialResult {
-  truth: string;
-  recognized: string;
-  confidence: number;
-  correct: boolean;
-  actions: number;
-  stop_reason: string;
-}
-export interface Trial {
-  id: number;
-  scenario: string;
-  planner: string;
-  root_seed: number;
-  root_seed_text?: string; // exact: a 64-bit seed does not fit a JS number
-  status: string;
-  status_detail: string | null;
-  started_at: string;
-  ended_at: string | null;
-  result: TrialResult | null;
-  steps: number;
-  parameters: Record<string, unknown>;
-}
-export interface Step {
-  index: number;
-  action: string | null;
-  scores: Record<string, number | null>;
-  observation: Record<string, "+" | "-">;
-  observation_explained: boolean;
-  belief: { objects: Record<string, number>; aspects: Record<string, number> };
-  entropy: { object_bits: number; state_bits: number };
-  true_aspect: string;
-  measured_xy?: [number, number]; // where the sim world's perception put the object (m)
-  pose?: { mean_xy: [number, number]; sd_xy: [number, number] }; // the particle filter's estimate
-}
-
-export interface ModelSummary {
-  id: number;
-  name: string;
-  version: number;
-  source: string;
-}
+export type Trial = Schemas["Trial"];
+export type Step = Schemas["Step"];
+export type ModelSummary = Schemas["ModelSummary"];
+export type TrialMessages = Schemas["TrialMessages"];
 
 export const api = {
-  scenarios: () => call<{ scenarios: Scenario[] }>("GET", "/api/v1/scenarios"),
-  planners: () => call<{ planners: NamedEntry[]; filters: NamedEntry[] }>("GET", "/api/v1/planners"),
+  scenarios: () => call<Schemas["ScenarioList"]>("GET", "/api/v1/scenarios"),
+  planners: () => call<Schemas["PlannerList"]>("GET", "/api/v1/planners"),
   startTask: (req: Record<string, unknown>) => call<Task>("POST", "/api/v1/tasks", req),
   task: (id: number) => call<Task>("GET", `/api/v1/tasks/${id}`),
   cancelTask: (id: number) => call<Task>("POST", `/api/v1/tasks/${id}:cancel`),
   trials: (query: Record<string, string>) =>
-    call<{ trials: Trial[]; next_page_token: string | null }>("GET", `/api/v1/trials?${new URLSearchParams(query)}`),
+    call<Schemas["TrialPage"]>("GET", `/api/v1/trials?${new URLSearchParams(query)}`),
   trial: (id: number) => call<Trial>("GET", `/api/v1/trials/${id}`),
-  models: () => call<{ models: ModelSummary[] }>("GET", "/api/v1/models"),
+  models: () => call<Schemas["ModelList"]>("GET", "/api/v1/models"),
+  // The model document's shape is aspectlab.model/1's (core/model/model_json.hpp), not the API's.
   model: (id: number) => call<ModelSummary & { model: { objects: { name: string }[] } }>("GET", `/api/v1/models/${id}`),
-  atg: (id: number, object: string) => call<Atg>("GET", `/api/v1/models/${id}/atg?${new URLSearchParams({ object })}`),
-  steps: (id: number) => call<{ trial_id: number; steps: Step[] }>("GET", `/api/v1/trials/${id}/steps`),
+  atg: (id: number, object: string) =>
+    call<Schemas["Atg"]>("GET", `/api/v1/models/${id}/atg?${new URLSearchParams({ object })}`),
+  steps: (id: number) => call<Schemas["StepList"]>("GET", `/api/v1/trials/${id}/steps`),
+  messages: (id: number) => call<TrialMessages>("GET", `/api/v1/trials/${id}/messages`),
 };

@@ -4,23 +4,12 @@
 // bend to opposite sides so neither hides the other.
 import { esc } from "./html";
 
-export interface AtgNode {
-  aspect: string;
-  prior: number;
-  plus: string[];
-}
-export interface AtgEdge {
-  from: string;
-  to: string;
-  action: string;
-  p: number;
-}
-export interface Atg {
-  model: string;
-  object: string;
-  nodes: AtgNode[];
-  edges: AtgEdge[];
-}
+import type { components } from "./api_types.gen";
+
+// aspectlab.atg/1, as server/openapi.json defines it.
+export type Atg = components["schemas"]["Atg"];
+export type AtgNode = Atg["nodes"][number];
+export type AtgEdge = Atg["edges"][number];
 
 // Labels get a white outline so they stay legible where arrows cross them.
 const halo = `paint-order="stroke" stroke="#fff" stroke-width="3"`;

@@ -3,11 +3,12 @@
 // trials over REST.
 import { esc } from "./html";
 import "./style.css";
-import { api, ApiError, type Scenario, type Step, type Task, type Trial, type TrialResult } from "./api";
+import { api, ApiError, recognitionResult, type Scenario, type Step, type Task, type Trial, type TrialResult } from "./api";
 import { barChart, boundsChart, entropyChart, type SolverBounds } from "./charts";
 import { FoxgloveClient } from "./foxglove";
 import { atgSvg } from "./atg";
 import { reportHtml } from "./report";
+import { trialToMcap } from "./mcap_export";
 import {
   atgGoalHtml,
   searchTrackHtml,
@@ -103,6 +104,7 @@ function follow(taskId: number): void {
     $("camera-panel").hidden = true; // until this task's first frame
   }
   following = taskId;
+  $("trial-export").hidden = true;
   showSolverBounds(taskId);
   const t = liveTasks.get(taskId);
   view = {
@@ -395,30 +397,53 @@ function trialRow(t: Trial): string {
   // A recognition trial's result names what was recognised; others (a SEARCHTRACK
   // presentation) are shown as their fields.
   const r = t.result;
-  const recognition = r !== null && typeof r.recognized === "string";
+  const recognition = recognitionResult(r);
   const outcome = !r
     ? ""
     : recognition
-      ? `${esc(r.recognized)} ${r.correct ? "✓" : "✗"}`
+      ? `${esc(recognition.recognized)} ${recognition.correct ? "✓" : "✗"}`
       : esc(Object.entries(r).map(([k, v]) => `${k} ${v}`).join(", "));
   return (
     `<tr class="trial" data-trial="${t.id}"><td>${t.id}</td><td>${esc(t.scenario)}</td><td>${esc(t.planner)}</td>` +
     `<td>${esc(t.root_seed_text ?? String(t.root_seed))}</td><td>${esc(t.status)}${t.status_detail ? ` (${esc(t.status_detail)})` : ""}</td>` +
-    `<td>${outcome}</td><td>${recognition ? esc(r.truth) : ""}</td><td>${recognition ? r.actions : ""}</td></tr>`
+    `<td>${outcome}</td><td>${recognition ? esc(recognition.truth) : ""}</td><td>${recognition ? recognition.actions : ""}</td></tr>`
   );
+}
+
+let exportedTrial = -1; // the stored trial on show, which "Download as MCAP" writes
+
+async function downloadMcap(): Promise<void> {
+  const id = exportedTrial;
+  const info = $("trial-mcap-info");
+  info.textContent = "writing…";
+  try {
+    const messages = await api.messages(id);
+    const bytes = await trialToMcap(messages);
+    const link = document.createElement("a");
+    link.href = URL.createObjectURL(new Blob([bytes as Uint8Array<ArrayBuffer>], { type: "application/octet-stream" }));
+    link.download = `aspectlab-trial-${id}.mcap`;
+    link.click();
+    setTimeout(() => URL.revokeObjectURL(link.href), 60000);
+    info.textContent = `${messages.messages.length} messages on ${messages.channels.length} channels, ${(bytes.length / 1e6).toFixed(1)} MB`;
+  } catch (e) {
+    info.textContent = `could not export: ${e instanceof Error ? e.message : String(e)}`;
+  }
 }
 
 async function openTrial(id: number): Promise<void> {
   const [trial, steps] = await Promise.all([api.trial(id), api.steps(id)]);
   following = -1; // stop following live tasks until the user starts one
   liveBelief = null;
-  $("camera-panel").hidden = true; // no frames are stored with a trial
+  $("camera-panel").hidden = true; // a stored trial's frames replay in the MCAP export
+  exportedTrial = trial.id;
+  $("trial-export").hidden = false;
+  $("trial-mcap-info").textContent = "";
   $("solver-panel").hidden = true; // nor the solver's bounds
   view = {
     label: `stored trial ${trial.id}: ${trial.scenario}, ${trial.planner}, seed ${trial.root_seed_text ?? trial.root_seed}`,
     maxActions: Number(trial.parameters.max_actions ?? 20),
     steps: steps.steps,
-    result: trial.result,
+    result: recognitionResult(trial.result),
   };
   renderView();
 }
@@ -428,6 +453,7 @@ async function init(): Promise<void> {
   $("task-form").addEventListener("submit", (e) => void startTask(e));
   $("exp-form").addEventListener("submit", (e) => void runExperiment(e));
   $("cancel").addEventListener("click", () => void cancelTask());
+  $("trial-mcap").addEventListener("click", () => void downloadMcap());
   $("scenario").addEventListener("change", onScenarioChange);
   $("atg-model").addEventListener("change", () => void onAtgModelChange());
   $("atg-object").addEventListener("change", () => void showAtg());

@@ -1,14 +1,16 @@
 import { describe, expect, it } from "vitest";
-import { atgSvg } from "../src/atg";
+import { atgSvg, type Atg } from "../src/atg";
 
 describe("aspect transition graph picture", () => {
-  const g = {
+  const g: Atg = {
+    format: "aspectlab.atg/1",
     model: "mallet",
     object: "mallet",
+    min_probability: 0.05,
     nodes: [
-      { aspect: "in-reach", prior: 0.5, plus: ["GRASP-red"] },
-      { aspect: "held-by-handle", prior: 0, plus: ["LIFT"] },
-      { aspect: "<odd>", prior: 0, plus: [] },
+      { aspect: "in-reach", prior: 0.5, plus: ["GRASP-red"], states: { "GRASP-red": "+" } },
+      { aspect: "held-by-handle", prior: 0, plus: ["LIFT"], states: { LIFT: "+" } },
+      { aspect: "<odd>", prior: 0, plus: [], states: {} },
     ],
     edges: [
       { from: "in-reach", to: "held-by-handle", action: "GRASP-red", p: 0.95 },
