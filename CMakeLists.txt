@@ -30,6 +30,7 @@ find_package(CLI11 REQUIRED)
 find_package(SQLite3 REQUIRED)
 find_package(Boost 1.74 REQUIRED)
 find_package(Threads REQUIRED)
+find_package(LibXml2 REQUIRED)  # POMDPX model files
 find_package(ZLIB REQUIRED)  # gzip of the static files the server keeps in memory
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs calib3d)
 find_package(apriltag CONFIG REQUIRED)

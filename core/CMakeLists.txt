@@ -29,6 +29,7 @@ add_library(aspectlab_core
   experiment/information_tally.cpp
   pomdp/pomdp.cpp
   pomdp/pomdp_format.cpp
+  pomdp/pomdpx_format.cpp
   pomdp/belief_update.cpp
   pomdp/policy.cpp
   pomdp/bounds.cpp
@@ -38,4 +39,6 @@ add_library(aspectlab_core
 add_library(aspectlab::core ALIAS aspectlab_core)
 target_include_directories(aspectlab_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(aspectlab_core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json)
+# POMDPX model files are XML (pomdp/pomdpx_format): libxml2 reports the line of every element.
+target_link_libraries(aspectlab_core PRIVATE LibXml2::LibXml2)
 target_compile_options(aspectlab_core PRIVATE -Wall -Wextra)

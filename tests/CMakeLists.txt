@@ -49,6 +49,7 @@ aspectlab_test(core_tests
   core/experiment/sequence_tally_test.cpp
   core/experiment/information_tally_test.cpp
   core/pomdp/pomdp_format_test.cpp
+  core/pomdp/pomdpx_format_test.cpp
   core/pomdp/hsvi_test.cpp
   core/pomdp/pomdp_fuzz_test.cpp
 )

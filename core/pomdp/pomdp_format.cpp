@@ -1,5 +1,7 @@
 #include "core/pomdp/pomdp_format.hpp"
 
+#include "core/pomdp/pomdpx_format.hpp"
+
 #include <algorithm>
 #include <charconv>
 #include <cmath>
@@ -605,6 +607,7 @@ Pomdp parse_pomdp(std::string_view text, const std::string& source) {
 }
 
 Pomdp load_pomdp(const std::filesystem::path& file) {
+  if (file.extension() == ".pomdpx") return load_pomdpx(file).pomdp;
   std::ifstream in(file, std::ios::binary);
   if (!in) throw FormatError(file.string(), 0, 0, "cannot open for reading");
   std::string text;

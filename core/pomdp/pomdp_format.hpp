@@ -22,6 +22,9 @@ class FormatError : public std::runtime_error {
       : std::runtime_error(source + ":" + std::to_string(line) + ":" + std::to_string(col) + ": " + message),
         line_(line),
         col_(col) {}
+  // "FILE:LINE: message", for formats without columns (POMDPX: the line of an XML element).
+  FormatError(const std::string& source, int line, const std::string& message)
+      : std::runtime_error(source + ":" + std::to_string(line) + ": " + message), line_(line), col_(0) {}
   int line() const { return line_; }
   int col() const { return col_; }
 
@@ -30,7 +33,7 @@ class FormatError : public std::runtime_error {
 };
 
 Pomdp parse_pomdp(std::string_view text, const std::string& source);
-Pomdp load_pomdp(const std::filesystem::path& file);
+Pomdp load_pomdp(const std::filesystem::path& file);  // a .pomdpx file is read as POMDPX (pomdpx_format.hpp)
 
 // A name as Cassandra's grammar has it, which SARSOP and pomdp-solve enforce: a letter, then
 // letters, digits, '_' and '-'.

@@ -45,7 +45,49 @@ R:open-right : tiger-left : * : * 10
 R:open-right : tiger-right : * : * -100
 )";
 
+// A POMDPX document around the given <Variable> content and function sections.
+inline std::string pomdpx_document(const std::string& variables, const std::string& functions,
+                                   const std::string& discount = "0.9") {
+  return "<?xml version='1.0'?>\n<pomdpx version='1.0'>\n<Discount>" + discount + "</Discount>\n<Variable>\n" +
+         variables + "</Variable>\n" + functions + "</pomdpx>\n";
+}
+
+// Two state variables (a door, fully observed, and a light), one noisy sensor, two actions.
+inline const std::string kDoorLightVariables =
+    R"(<StateVar vnamePrev="door_0" vnameCurr="door_1" fullyObs="true"><ValueEnum>shut open</ValueEnum></StateVar>
+<StateVar vnamePrev="light_0" vnameCurr="light_1"><NumValues>3</NumValues></StateVar>
+<ObsVar vname="seen"><ValueEnum>dark bright</ValueEnum></ObsVar>
+<ActionVar vname="act"><ValueEnum>wait push</ValueEnum></ActionVar>
+<RewardVar vname="r"/>
+)";
+
+inline const std::string kDoorLightFunctions = R"(<InitialStateBelief>
+<CondProb><Var>door_0</Var><Parent>null</Parent><Parameter type="TBL"><Entry><Instance>-</Instance><ProbTable>1 0</ProbTable></Entry></Parameter></CondProb>
+<CondProb><Var>light_0</Var><Parent>null</Parent><Parameter><Entry><Instance>-</Instance><ProbTable>uniform</ProbTable></Entry></Parameter></CondProb>
+</InitialStateBelief>
+<StateTransitionFunction>
+<CondProb><Var>door_1</Var><Parent>act door_0</Parent><Parameter type="TBL">
+<Entry><Instance>wait - -</Instance><ProbTable>identity</ProbTable></Entry>
+<Entry><Instance>push * -</Instance><ProbTable>0.2 0.8</ProbTable></Entry>
+<Entry><Instance>push open open</Instance><ProbTable>1</ProbTable></Entry>
+<Entry><Instance>push open shut</Instance><ProbTable>0</ProbTable></Entry>
+</Parameter></CondProb>
+<CondProb><Var>light_1</Var><Parent>light_0</Parent><Parameter><Entry><Instance>- -</Instance><ProbTable>identity</ProbTable></Entry></Parameter></CondProb>
+</StateTransitionFunction>
+<ObsFunction>
+<CondProb><Var>seen</Var><Parent>act light_1</Parent><Parameter>
+<Entry><Instance>* - -</Instance><ProbTable>0.9 0.1 0.5 0.5 0.1 0.9</ProbTable></Entry>
+</Parameter></CondProb>
+</ObsFunction>
+<RewardFunction>
+<Func><Var>r</Var><Parent>act</Parent><Parameter><Entry><Instance>push</Instance><ValueTable>-1</ValueTable></Entry></Parameter></Func>
+<Func><Var>r</Var><Parent>door_1 light_0</Parent><Parameter><Entry><Instance>open s2</Instance><ValueTable>10</ValueTable></Entry></Parameter></Func>
+</RewardFunction>
+)";
+
 inline std::filesystem::path pomdp_benchmarks() { return ASPECTLAB_POMDP_BENCHMARKS; }
+
+inline std::filesystem::path pomdpx_benchmarks() { return pomdp_benchmarks().parent_path() / "pomdpx"; }
 
 inline bool have_pomdp_benchmarks() {
   return !pomdp_benchmarks().empty() && std::filesystem::is_directory(pomdp_benchmarks());

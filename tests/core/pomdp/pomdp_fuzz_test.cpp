@@ -12,6 +12,7 @@
 
 #include "../../support/pomdp_files.hpp"
 #include "core/pomdp/pomdp_format.hpp"
+#include "core/pomdp/pomdpx_format.hpp"
 
 namespace aspectlab::pomdp {
 namespace {
@@ -25,11 +26,34 @@ std::string read(const fs::path& p) {
   return s.str();
 }
 
-std::string mutate(std::string text, std::mt19937_64& rng) {
-  static const std::vector<std::string> pieces = {":",         "*",        "#",        "\n",      " ",        "-",
-                                                  "1e308",     "0",        "1",        "-1",      "nan",      "inf",
-                                                  "999999999", "T:",       "O:",       "R:",      "start:",   "uniform",
-                                                  "identity",  "include:", "exclude:", "states:", "actions:", "0.5"};
+const std::vector<std::string> kPomdpPieces = {":",         "*",        "#",        "\n",      " ",        "-",
+                                               "1e308",     "0",        "1",        "-1",      "nan",      "inf",
+                                               "999999999", "T:",       "O:",       "R:",      "start:",   "uniform",
+                                               "identity",  "include:", "exclude:", "states:", "actions:", "0.5"};
+const std::vector<std::string> kPomdpxPieces = {"<",
+                                                ">",
+                                                "</Entry>",
+                                                "<Entry>",
+                                                "*",
+                                                "-",
+                                                "identity",
+                                                "uniform",
+                                                "1e308",
+                                                "0",
+                                                "nan",
+                                                "999999999",
+                                                "<Parent>",
+                                                "null",
+                                                "</CondProb>",
+                                                "\"",
+                                                "&amp;",
+                                                "<![CDATA[",
+                                                "<NumValues>100000</NumValues>",
+                                                "type=\"DD\"",
+                                                "0.5",
+                                                " "};
+
+std::string mutate(std::string text, std::mt19937_64& rng, const std::vector<std::string>& pieces = kPomdpPieces) {
   const int edits = 1 + int(rng() % 4);
   for (int e = 0; e < edits && !text.empty(); ++e) {
     const std::size_t at = rng() % text.size();
@@ -93,6 +117,35 @@ TEST(PomdpFuzz, CorruptedFilesAreReadOrRefusedNeverCrash) {
   EXPECT_GT(accepted, 0);
   EXPECT_GT(refused, 0);
   std::printf("fuzz: %d variants read, %d refused\n", accepted, refused);
+}
+
+// The same for POMDPX: corrupted XML, tables and variables are read or refused with a
+// FormatError naming the file, never anything else.
+TEST(PomdpFuzz, CorruptedPomdpxFilesAreReadOrRefusedNeverCrash) {
+  std::vector<std::string> seeds = {
+      testing::pomdpx_document(testing::kDoorLightVariables, testing::kDoorLightFunctions)};
+  if (testing::have_pomdp_benchmarks()) seeds.push_back(read(testing::pomdpx_benchmarks() / "Tiger.pomdpx"));
+  const char* env = std::getenv("ASPECTLAB_FUZZ_ITERATIONS");
+  const int iterations = env ? std::max(1, std::atoi(env) / 4) : 5000;
+  std::mt19937_64 rng(20261218);
+  int accepted = 0, refused = 0;
+  for (const std::string& seed : seeds)
+    for (int i = 0; i < iterations; ++i) {
+      const std::string text = mutate(seed, rng, kPomdpxPieces);
+      try {
+        const FactoredPomdp m = parse_pomdpx(text, "fuzz.pomdpx");
+        ++accepted;
+        ASSERT_GT(m.pomdp.num_states, 0);
+      } catch (const FormatError& e) {
+        ++refused;
+        ASSERT_EQ(std::string(e.what()).rfind("fuzz.pomdpx:", 0), 0u) << e.what();
+      } catch (const std::exception& e) {
+        FAIL() << "unexpected " << typeid(e).name() << ": " << e.what() << "\non input:\n" << text;
+      }
+    }
+  EXPECT_GT(accepted, 0);
+  EXPECT_GT(refused, 0);
+  std::printf("fuzz: %d POMDPX variants read, %d refused\n", accepted, refused);
 }
 
 }  // namespace
