@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <sstream>
@@ -11,6 +12,7 @@
 #include "core/pomdp/evaluate.hpp"
 #include "core/pomdp/hsvi.hpp"
 #include "core/pomdp/pomdp_format.hpp"
+#include "core/pomdp/pomdpx_format.hpp"
 
 namespace aspectlab::app {
 
@@ -38,11 +40,20 @@ Policy read_policy(const std::string& path) {
 
 int run_solve(const SolveOptions& o) {
   const auto t_load = std::chrono::steady_clock::now();
-  const Pomdp m = load_pomdp(o.file);
+  std::vector<std::string> notes;  // where a factored file's flat model differs from it
+  Pomdp m;
+  if (std::filesystem::path(o.file).extension() == ".pomdpx") {
+    FactoredPomdp f = load_pomdpx(o.file);
+    m = std::move(f.pomdp);
+    notes = std::move(f.notes);
+  } else {
+    m = load_pomdp(o.file);
+  }
   const double load_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_load).count();
   std::FILE* table = o.json ? stderr : stdout;
   std::fprintf(table, "%s: %d states, %d actions, %d observations, discount %g (loaded in %.3f s)\n", o.file.c_str(),
                m.num_states, m.num_actions, m.num_observations, m.discount, load_s);
+  for (const auto& n : notes) std::fprintf(table, "note: %s\n", n.c_str());
   std::fprintf(table, "%10s %14s %14s %12s %8s %8s %8s\n", "time_s", "lower", "upper", "gap", "|alpha|", "|upper|",
                "trials");
   SolverOptions so;

@@ -98,13 +98,15 @@ class Reader {
     flat_sizes(root);
     m.num_states = num_states_;
     m.num_actions = int(action_.values.size());
+    read_transitions(single(root, "StateTransitionFunction"), m);
+    read_initial_belief(single(root, "InitialStateBelief"), m);
+    observe_fully_observed_variables(root, out.notes);
     m.num_observations = num_observations_;
     name_everything(m);
-    read_transitions(single(root, "StateTransitionFunction"), m);
     read_observations(single(root, "ObsFunction"), m);
     read_rewards(single(root, "RewardFunction"), m);
-    read_initial_belief(single(root, "InitialStateBelief"), m);
     out.state_variables = state_;
+    for (const int v : observed_state_) out.observed_in_flat.push_back(std::size_t(v));
     return out;
   }
 
@@ -190,20 +192,71 @@ class Reader {
   }
 
   void flat_sizes(const xmlNode* root) {
-    std::size_t s = 1, o = 1;
+    std::size_t s = 1;
     for (const auto& v : state_) s *= v.values.size();
-    for (const auto& v : obs_) o *= v.values.size();
     if (s > std::size_t(std::numeric_limits<int>::max()) || s * action_.values.size() > kMaxEntries)
       fail(root, "the flat model would have " + std::to_string(s) + " states: too many");
-    if (o > 1'000'000) fail(root, std::to_string(o) + " joint observations: too many");
     num_states_ = int(s);
-    num_observations_ = int(o);
     state_stride_.assign(state_.size(), 1);
     for (std::size_t i = state_.size() - 1; i-- > 0;)
       state_stride_[i] = state_stride_[i + 1] * int(state_[i + 1].values.size());
-    obs_stride_.assign(obs_.size(), 1);
-    for (std::size_t i = obs_.size() - 1; i-- > 0;)
-      obs_stride_[i] = obs_stride_[i + 1] * int(obs_[i + 1].values.size());
+  }
+
+  // A fully observed variable is seen after every step: in the flat model its value joins the
+  // observation, unless seeing it tells nothing, because it starts known and moves
+  // deterministically with the action and other such variables only (RockSample's and
+  // TagAvoid's robot). One that starts uncertain cannot be seen at the start in a flat model,
+  // which has no first observation: said in the notes.
+  void observe_fully_observed_variables(const xmlNode* root, std::vector<std::string>& notes) {
+    std::vector<bool> known(state_.size(), false);
+    for (std::size_t v = 0; v < state_.size(); ++v) {
+      if (!state_[v].fully_observed) continue;
+      const auto& p = initial_[v];
+      known[v] = std::count_if(p.begin(), p.end(), [](double x) { return x != 0.0; }) == 1;
+      if (!known[v])
+        notes.push_back("fully observed variable '" + state_[v].prev +
+                        "' starts uncertain: the flat model sees it only after the first step");
+    }
+    // Known and moved deterministically by known things: a fixed point over the variables.
+    std::vector<bool> redundant = known;
+    for (bool changed = true; changed;) {
+      changed = false;
+      for (std::size_t v = 0; v < state_.size(); ++v) {
+        if (!redundant[v]) continue;
+        const Table& t = transitions_[v];
+        bool ok = true;
+        for (std::size_t i = 0; i + 1 < t.axes.size() && ok; ++i)
+          ok = t.axes[i].slot == Slot::Action ||
+               (t.axes[i].slot == Slot::Prev && redundant[std::size_t(t.axes[i].index)]);
+        for (std::size_t k = 0; k < t.data.size() && ok; ++k) ok = t.data[k] == 0.0 || t.data[k] == 1.0;
+        if (!ok) {
+          redundant[v] = false;
+          changed = true;
+        }
+      }
+    }
+    observed_state_.clear();
+    for (std::size_t v = 0; v < state_.size(); ++v)
+      if (state_[v].fully_observed && !redundant[v]) observed_state_.push_back(int(v));
+    std::size_t o = 1;
+    for (const auto& v : obs_) o *= v.values.size();
+    for (const int v : observed_state_) o *= state_[std::size_t(v)].values.size();
+    if (o > 1'000'000) fail(root, std::to_string(o) + " joint observations: too many");
+    num_observations_ = int(o);
+    const std::size_t parts = obs_.size() + observed_state_.size();
+    obs_stride_.assign(parts, 1);
+    for (std::size_t i = parts - 1; i-- > 0;) obs_stride_[i] = obs_stride_[i + 1] * observation_part_size(i + 1);
+  }
+
+  // The parts of the flat observation: the observation variables, then the fully observed
+  // state variables it includes.
+  int observation_part_size(std::size_t i) const {
+    return i < obs_.size() ? int(obs_[i].values.size())
+                           : int(state_[std::size_t(observed_state_[i - obs_.size()])].values.size());
+  }
+  const std::string& observation_part_value(std::size_t i, int value) const {
+    return i < obs_.size() ? obs_[i].values[std::size_t(value)]
+                           : state_[std::size_t(observed_state_[i - obs_.size()])].values[std::size_t(value)];
   }
 
   static std::string joined(const std::vector<std::string>& parts) {
@@ -222,10 +275,10 @@ class Reader {
       m.state_names[std::size_t(s)] = joined(parts);
     }
     m.observation_names.resize(std::size_t(num_observations_));
-    std::vector<std::string> oparts(obs_.size());
+    std::vector<std::string> oparts(obs_stride_.size());
     for (int o = 0; o < num_observations_; ++o) {
-      for (std::size_t v = 0; v < obs_.size(); ++v)
-        oparts[v] = obs_[v].values[std::size_t((o / obs_stride_[v]) % int(obs_[v].values.size()))];
+      for (std::size_t v = 0; v < oparts.size(); ++v)
+        oparts[v] = observation_part_value(v, (o / obs_stride_[v]) % observation_part_size(v));
       m.observation_names[std::size_t(o)] = joined(oparts);
     }
   }
@@ -448,7 +501,8 @@ class Reader {
   void read_transitions(const xmlNode* section, Pomdp& m) {
     std::vector<std::string> names;
     for (const auto& v : state_) names.push_back(v.curr);
-    const auto tables = tables_per_variable(section, Slot::Curr, state_.size(), names, true, false);
+    transitions_ = tables_per_variable(section, Slot::Curr, state_.size(), names, true, false);
+    const auto& tables = transitions_;
     std::vector<std::pair<int, double>> next, scratch;
     m.T.resize(std::size_t(m.num_actions));
     for (int a = 0; a < m.num_actions; ++a) {
@@ -482,8 +536,13 @@ class Reader {
       for (int sn = 0; sn < m.num_states; ++sn) {
         expand(
             tables, obs_stride_, [&](const Table& t) { return row_offset(t, a, 0, sn); }, obs, scratch);
+        int seen = 0;  // the observed state variables' part of the observation index
+        for (std::size_t k = 0; k < observed_state_.size(); ++k) {
+          const std::size_t v = std::size_t(observed_state_[k]);
+          seen += ((sn / state_stride_[v]) % int(state_[v].values.size())) * obs_stride_[obs_.size() + k];
+        }
         for (const auto& [o, p] : obs) {
-          Z.index.push_back(o);
+          Z.index.push_back(o + seen);
           Z.value.push_back(p);
         }
         Z.start.push_back(int(Z.index.size()));
@@ -537,6 +596,8 @@ class Reader {
     for (int s = 0; s < m.num_states; ++s)
       for (std::size_t i = 0; i < state_.size(); ++i)
         m.initial[s] *= tables[i]->data[std::size_t((s / state_stride_[i]) % int(state_[i].values.size()))];
+    initial_.clear();
+    for (auto& t : tables) initial_.push_back(std::move(t->data));
   }
 
   std::string source_;
@@ -546,6 +607,9 @@ class Reader {
   std::unordered_map<std::string, VarRef> refs_;
   int num_states_ = 0, num_observations_ = 0;
   std::vector<int> state_stride_, obs_stride_;
+  std::vector<Table> transitions_;            // per state variable
+  std::vector<std::vector<double>> initial_;  // per state variable
+  std::vector<int> observed_state_;           // fully observed variables the flat observation includes
 };
 
 struct XmlDocument {

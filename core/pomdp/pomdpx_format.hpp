@@ -1,5 +1,7 @@
 // SARSOP's factored POMDPX format (XML), read into the flat POMDP (Sec. 5.1) the solvers use:
-// state variables (with `fullyObs`), observation and action variables given by <ValueEnum>
+// state variables (with `fullyObs`: a fully observed variable's value joins the observation,
+// unless it starts known and moves deterministically with known variables, so that seeing it
+// tells nothing), observation and action variables given by <ValueEnum>
 // names or <NumValues> counts (values then named s0.., o0.., a0..), conditional probability
 // tables as TBL entries (`*`: the entry holds for every value, `-`: the table runs over the
 // values, later entries override earlier ones, `identity` and `uniform`), rewards as a sum
@@ -28,6 +30,10 @@ struct StateVariable {
 struct FactoredPomdp {
   Pomdp pomdp;
   std::vector<StateVariable> state_variables;
+  // The fully observed variables whose value after each step is part of the flat observation
+  // (after the observation variables'): those whose value seeing would tell something.
+  std::vector<std::size_t> observed_in_flat;
+  std::vector<std::string> notes;  // where the flat model differs from the factored one
   // The value of state variable v in flat state s.
   int value_of(int s, std::size_t v) const;
 };

@@ -1,6 +1,7 @@
 #include "core/pomdp/pomdpx_format.hpp"
 
 #include <filesystem>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -32,7 +33,12 @@ TEST(PomdpxFormat, ReadsWildcardsIdentityUniformOverridesAndFoldsRewardsOnTheNex
   const Pomdp& m = f.pomdp;
   ASSERT_EQ(m.num_states, 6);
   EXPECT_EQ(m.num_actions, 2);
-  EXPECT_EQ(m.num_observations, 2);
+  // The door is fully observed and moves by chance (push opens it with 0.8): its value after the
+  // step joins the sensor's reading, observation = seen * 2 + door.
+  EXPECT_EQ(m.num_observations, 4);
+  EXPECT_EQ(f.observed_in_flat, std::vector<std::size_t>{0});
+  EXPECT_EQ(m.observation_names[3], "bright_open");
+  EXPECT_TRUE(f.notes.empty());
   EXPECT_DOUBLE_EQ(m.discount, 0.9);
   EXPECT_EQ(m.state_names[4], "open_s1");
   EXPECT_EQ(m.action_names[1], "push");
@@ -51,9 +57,10 @@ TEST(PomdpxFormat, ReadsWildcardsIdentityUniformOverridesAndFoldsRewardsOnTheNex
   EXPECT_DOUBLE_EQ(m.T[1].at(5, 5), 1.0);
   EXPECT_DOUBLE_EQ(m.T[1].at(5, 2), 0.0);
   // The sensor reads the light after the step, the same for both actions (*).
-  EXPECT_DOUBLE_EQ(m.Z[0].at(0, 0), 0.9);
-  EXPECT_DOUBLE_EQ(m.Z[1].at(4, 1), 0.5);
-  EXPECT_DOUBLE_EQ(m.Z[1].at(5, 1), 0.9);
+  EXPECT_DOUBLE_EQ(m.Z[0].at(0, 0), 0.9);  // dark, shut
+  EXPECT_DOUBLE_EQ(m.Z[0].at(0, 1), 0.0);  // the door is seen shut
+  EXPECT_DOUBLE_EQ(m.Z[1].at(4, 3), 0.5);  // bright, open
+  EXPECT_DOUBLE_EQ(m.Z[1].at(5, 3), 0.9);
   // R(s,a) = -1 for push, plus 10 × P(door open after | s, a) when the light was s2.
   EXPECT_DOUBLE_EQ(m.R(2, 0), 0.0);
   EXPECT_DOUBLE_EQ(m.R(2, 1), -1 + 10 * 0.8);
@@ -132,15 +139,22 @@ TEST(PomdpxFormat, RockSample78InBothFormsIsTheSameProblem) {
             "");
 }
 
-// TagAvoid is not the same problem in both forms: b0, R and Z agree, but 16 of its 4,350
+// TagAvoid is not the same problem in both forms: b0, R and Z agree (the factored file's robot
+// position, fully observed and starting uncertain, joins the observation: 30 x 29), but 16 of its 4,350
 // transition rows do not (the target's escape next to walls: 0.6 / 0.2 / 0.2 in POMDPX, 0.5 /
 // 0.25 / 0.25 or another cell in the flat file), so minimization tells them apart; the
 // count is asserted so that a change in the reader shows.
 TEST(PomdpxFormat, TagAvoidDiffersFromItsFlatFileInSixteenTransitionRows) {
   ASPECTLAB_NEEDS_POMDP_BENCHMARKS();
-  const Pomdp a = load_pomdp(pomdpx_benchmarks() / "TagAvoid.pomdpx");
+  const FactoredPomdp x = load_pomdpx(pomdpx_benchmarks() / "TagAvoid.pomdpx");
+  const Pomdp& a = x.pomdp;
   const Pomdp b = load_pomdp(testing::pomdp_benchmarks() / "sarsop_TagAvoid.pomdp");
   ASSERT_EQ(a.num_states, b.num_states);
+  ASSERT_EQ(a.num_observations, b.num_observations * 29);
+  EXPECT_EQ(x.observed_in_flat, std::vector<std::size_t>{0});
+  ASSERT_EQ(x.notes.size(), 1u);
+  EXPECT_EQ(x.notes[0],
+            "fully observed variable 'robot_0' starts uncertain: the flat model sees it only after the first step");
   EXPECT_LT((a.initial - b.initial).cwiseAbs().maxCoeff(), 1e-9);
   EXPECT_LT((a.R - b.R).cwiseAbs().maxCoeff(), 1e-9);
   int rows = 0;
@@ -149,12 +163,11 @@ TEST(PomdpxFormat, TagAvoidDiffersFromItsFlatFileInSixteenTransitionRows) {
       bool differs = false;
       for (int sn = 0; sn < a.num_states; ++sn)
         differs = differs || std::abs(a.T[std::size_t(act)].at(s, sn) - b.T[std::size_t(act)].at(s, sn)) > 1e-9;
-      for (int o = 0; o < a.num_observations; ++o)
-        EXPECT_NEAR(a.Z[std::size_t(act)].at(s, o), b.Z[std::size_t(act)].at(s, o), 1e-9);
+      for (int o = 0; o < b.num_observations; ++o)
+        EXPECT_NEAR(a.Z[std::size_t(act)].at(s, o * 29 + x.value_of(s, 0)), b.Z[std::size_t(act)].at(s, o), 1e-9);
       rows += differs;
     }
   EXPECT_EQ(rows, 16);
-  EXPECT_NE(testing::bisimulation_difference(a, b), "");
 }
 
 }  // namespace
