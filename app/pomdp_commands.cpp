@@ -7,6 +7,8 @@
 #include <iostream>
 #include <sstream>
 
+#include <sys/resource.h>
+
 #include <nlohmann/json.hpp>
 
 #include "core/pomdp/evaluate.hpp"
@@ -56,7 +58,21 @@ int run_solve(const SolveOptions& o) {
   for (const auto& n : notes) std::fprintf(table, "note: %s\n", n.c_str());
   std::fprintf(table, "%10s %14s %14s %12s %8s %8s %8s\n", "time_s", "lower", "upper", "gap", "|alpha|", "|upper|",
                "trials");
+  if (o.block_size) {
+    if (*o.block_size != 0 && m.num_states % *o.block_size != 0)
+      throw std::invalid_argument("--block-size " + std::to_string(*o.block_size) + " does not divide the " +
+                                  std::to_string(m.num_states) + " states");
+    m.block_size = *o.block_size;
+  }
+  const bool blocks = (o.blocks || o.block_size) && m.block_size > 0 && m.block_size < m.num_states;
+  if ((o.blocks || o.block_size) && !blocks)
+    std::fprintf(table, "blocks: none (the model declares no fully observed part; give --block-size)\n");
+  if (blocks)
+    std::fprintf(table, "blocks: %d of %d states (alpha vectors backed up over the blocks a belief touches)\n",
+                 m.num_states / m.block_size, m.block_size);
   SolverOptions so;
+  so.memory_mb = o.memory_mb;
+  so.blocks = blocks;
   so.stop = Termination::seconds(o.timeout_s);
   if (o.backups) so.stop = so.stop.with_work(*o.backups);
   so.closed_policy = o.closed_policy;
@@ -73,6 +89,19 @@ int run_solve(const SolveOptions& o) {
     if (!out) throw std::invalid_argument(*o.policy_out + ": cannot open for writing");
     out << (is_xml_path(*o.policy_out) ? r.policy.to_appl_xml() : r.policy.to_json().dump() + "\n");
   }
+  json simulation = nullptr;
+  if (o.simulate_runs > 0) {
+    const Evaluation e = evaluate_policy(m, r.policy, o.simulate_runs, 1);
+    simulation = {{"runs", e.runs}, {"mean_reward", e.mean_reward}, {"ci95", e.ci95}, {"mean_steps", e.mean_steps}};
+    std::fprintf(table, "acting by the policy, %d runs: mean discounted reward %.4f ± %.4f (95%%)%s\n", e.runs,
+                 e.mean_reward, e.ci95,
+                 e.mean_reward + e.ci95 < r.final.lower || e.mean_reward - e.ci95 > r.final.upper
+                     ? ": OUTSIDE the bounds"
+                     : ", within the bounds");
+  }
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  const double peak_mb = double(usage.ru_maxrss) / 1024.0;  // Linux: kilobytes
   const json result = {{"lower", r.final.lower},
                        {"upper", r.final.upper},
                        {"gap", r.final.upper - r.final.lower},
@@ -87,12 +116,16 @@ int run_solve(const SolveOptions& o) {
                        {"states", m.num_states},
                        {"actions", m.num_actions},
                        {"observations", m.num_observations},
-                       {"load_s", load_s}};
+                       {"load_s", load_s},
+                       {"peak_rss_mb", peak_mb},
+                       {"block_size", m.block_size},
+                       {"simulation", simulation}};
   if (o.json)
     std::cout << result.dump() << '\n';
   else
-    std::printf("%s: [%.6f, %.6f] gap %.6f after %.2f s, %zu alpha vectors\n", std::string(to_string(r.status)).c_str(),
-                r.final.lower, r.final.upper, r.final.upper - r.final.lower, r.final.time_s, r.policy.size());
+    std::printf("%s: [%.6f, %.6f] gap %.6f after %.2f s, %zu alpha vectors, peak memory %.0f MB\n",
+                std::string(to_string(r.status)).c_str(), r.final.lower, r.final.upper, r.final.upper - r.final.lower,
+                r.final.time_s, r.policy.size(), peak_mb);
   return 0;
 }
 

@@ -207,8 +207,9 @@ int main(int argc, char** argv) {
   export_cmd->add_option("--data", eo.data_dir, "data directory")->capture_default_str();
 
   SolveOptions solve_o;
-  auto* solve_cmd = app.add_subcommand("solve", "solve a .pomdp file with HSVI2, printing the bounds as it goes");
-  solve_cmd->add_option("file", solve_o.file, "the .pomdp file")->required();
+  auto* solve_cmd =
+      app.add_subcommand("solve", "solve a .pomdp or .pomdpx file with HSVI2, printing the bounds as it goes");
+  solve_cmd->add_option("file", solve_o.file, "the .pomdp or .pomdpx file")->required();
   solve_cmd->add_option("--timeout", solve_o.timeout_s, "a deadline in seconds")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
@@ -227,11 +228,26 @@ int main(int argc, char** argv) {
                       "keep every vector a kept one was built from, so acting by the policy earns its lower bound "
                       "before convergence too (slower)");
   solve_cmd->add_option("--policy-out", solve_o.policy_out, "write the policy (.json, or APPL XML for .policy/.xml)");
+  solve_cmd
+      ->add_option("--simulate", solve_o.simulate_runs,
+                   "then act by the policy this many times (seed 1) and report the mean discounted reward")
+      ->check(CLI::NonNegativeNumber);
+  solve_cmd->add_option("--memory-mb", solve_o.memory_mb, "memory budget of the two bounds, in MB")
+      ->check(CLI::Range(16.0, 1e6))
+      ->capture_default_str();
+  solve_cmd->add_flag("--blocks", solve_o.blocks,
+                      "back alpha vectors up over the model's blocks of states that share their fully observed "
+                      "part (POMDPX fullyObs variables: mixed observability) instead of over every state");
+  solve_cmd
+      ->add_option("--block-size", solve_o.block_size,
+                   "with --blocks: blocks of this many consecutive states (a divisor of the states), for a "
+                   "flat file whose states come so")
+      ->check(CLI::PositiveNumber);
   solve_cmd->add_flag("--json", solve_o.json, "print one JSON object at the end");
 
   SimulateOptions sim_o;
   auto* sim_cmd = app.add_subcommand("simulate", "evaluate a policy on a .pomdp file by simulation");
-  sim_cmd->add_option("file", sim_o.file, "the .pomdp file")->required();
+  sim_cmd->add_option("file", sim_o.file, "the .pomdp or .pomdpx file")->required();
   sim_cmd->add_option("--policy", sim_o.policy, "policy file (.json or APPL XML)")->required();
   sim_cmd->add_option("--runs", sim_o.runs, "number of runs")->check(CLI::Range(1, 100000000))->capture_default_str();
   sim_cmd->add_option("--seed", sim_o.seed, "seed")->capture_default_str();

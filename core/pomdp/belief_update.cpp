@@ -57,7 +57,8 @@ std::vector<Successor> BeliefUpdater::successors(const SparseVector& b, int a) {
   }
   for (Successor& s : by_o)
     for (double& v : s.belief.value) v /= s.probability;
-  std::sort(by_o.begin(), by_o.end(), [](const Successor& x, const Successor& y) { return x.observation < y.observation; });
+  std::sort(by_o.begin(), by_o.end(),
+            [](const Successor& x, const Successor& y) { return x.observation < y.observation; });
   return by_o;
 }
 

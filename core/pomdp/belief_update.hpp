@@ -11,12 +11,13 @@ namespace aspectlab::pomdp {
 struct Successor {
   int observation = 0;
   double probability = 0;  // P(o | b, a)
-  SparseVector belief;      // b^{a,o}, normalised
+  SparseVector belief;     // b^{a,o}, normalised
 };
 
 class BeliefUpdater {
  public:
-  explicit BeliefUpdater(const Pomdp& m) : m_(m), scratch_(std::size_t(m.num_states), 0.0), mark_(std::size_t(m.num_states), 0) {}
+  explicit BeliefUpdater(const Pomdp& m)
+      : m_(m), scratch_(std::size_t(m.num_states), 0.0), mark_(std::size_t(m.num_states), 0) {}
 
   SparseVector predict(const SparseVector& b, int a);
   // Every observation with P(o|b,a) > 0, in increasing order of o.

@@ -74,7 +74,7 @@ LowerBound::Best LowerBound::lookup(const SparseVector& b) const {
   if (slot.key == key && slot.epoch == epoch_) best = slot.entry;
   // As Policy::best: the first of equal maxima wins.
   for (std::size_t i = best.vectors; i < policy_.alpha.size(); ++i) {
-    const double v = b.dot(policy_.alpha[i]);
+    const double v = policy_.alpha[i].dot(b);
     if (v > best.value) {
       best.value = v;
       best.index = std::uint32_t(i);
@@ -85,10 +85,8 @@ LowerBound::Best LowerBound::lookup(const SparseVector& b) const {
   return best;
 }
 
-bool LowerBound::add(const Eigen::VectorXd& computed, int action, const SparseVector& witness,
-                     std::vector<std::uint32_t> used) {
-  AlphaVector alpha = to_alpha(computed);
-  if (!policy_.alpha.empty() && witness.dot(alpha) <= value(witness) + 1e-10) return false;
+bool LowerBound::add(AlphaVector alpha, int action, const SparseVector& witness, std::vector<std::uint32_t> used) {
+  if (!policy_.alpha.empty() && alpha.dot(witness) <= value(witness) + 1e-10) return false;
   policy_.alpha.push_back(std::move(alpha));
   policy_.action.push_back(action);
   witness_.push_back(witness);
@@ -156,7 +154,8 @@ void LowerBound::drop_oldest(std::size_t n, const SparseVector& keep_at) {
 }
 
 std::size_t LowerBound::bytes() const {
-  std::size_t b = policy_.size() * std::size_t(policy_.num_states) * sizeof(float);
+  std::size_t b = 0;
+  for (const AlphaVector& a : policy_.alpha) b += a.bytes();
   for (const SparseVector& w : witness_) b += w.size() * (sizeof(int) + sizeof(double));
   for (const auto& u : used_) b += u.size() * sizeof(std::uint32_t);
   return b + cache_.bytes();

@@ -1,5 +1,6 @@
 #include "core/pomdp/hsvi.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -262,7 +263,7 @@ class Hsvi {
       for (const Successor& s : n.next[std::size_t(a)]) {
         const std::size_t i = lo_.best(s.belief);
         choice[std::size_t(a)].push_back(i);
-        q += m_.discount * s.probability * s.belief.dot(lo_.alpha(i));
+        q += m_.discount * s.probability * lo_.alpha(i).dot(s.belief);
       }
       if (q > best_q) {
         best_q = q;
@@ -276,30 +277,66 @@ class Hsvi {
     for (std::size_t k = 0; k < nexts.size(); ++k)
       by_o[std::size_t(nexts[k].observation)] = choice[std::size_t(best_a)][k];
 
-    // g(s') = Σ_o O(o|s',a) α_{i(o)}(s');  α(s) = R(s,a) + γ Σ_s' T(s'|s,a) g(s').
-    const SparseMatrix& Z = m_.Z[std::size_t(best_a)];
-    const SparseMatrix& T = m_.T[std::size_t(best_a)];
-    Eigen::VectorXd g(m_.num_states);
-    for (int sp = 0; sp < m_.num_states; ++sp) {
-      double v = 0;
-      for (int k = Z.row_begin(sp); k < Z.row_end(sp); ++k)
-        v += Z.value[std::size_t(k)] * double(lo_.alpha(by_o[std::size_t(Z.index[std::size_t(k)])])[sp]);
-      g[sp] = v;
-    }
-    Eigen::VectorXd alpha(m_.num_states);
-    for (int s = 0; s < m_.num_states; ++s) {
-      double v = 0;
-      for (int k = T.row_begin(s); k < T.row_end(s); ++k) v += T.value[std::size_t(k)] * g[T.index[std::size_t(k)]];
-      alpha[s] = m_.R(s, best_a) + m_.discount * v;
-    }
     std::vector<std::uint32_t> used;  // what a closed policy must keep with α
     if (opt_.closed_policy)
       for (const std::size_t i : choice[std::size_t(best_a)]) used.push_back(std::uint32_t(i));
-    lo_.add(alpha, best_a, b, std::move(used));
+    lo_.add(backed_up_vector(b, n, best_a, by_o), best_a, b, std::move(used));
+  }
+
+  // g(s') = Σ_o O(o|s',a) α_{i(o)}(s');  α(s) = R(s,a) + γ Σ_s' T(s'|s,a) g(s'). On a model
+  // with blocks (a MOMDP's fully observed part), α is computed on the blocks b touches only and
+  // holds the floor R_min / (1-γ) elsewhere: no entry of any vector is below it (the blind
+  // vectors' are not, and a backup of vectors at or above it is not), so α stays a lower bound.
+  AlphaVector backed_up_vector(const SparseVector& b, const Node& n, int a, const std::vector<std::size_t>& by_o) {
+    const SparseMatrix& Z = m_.Z[std::size_t(a)];
+    const SparseMatrix& T = m_.T[std::size_t(a)];
+    auto g = [&](int sp) {
+      if (g_stamp_[std::size_t(sp)] == stamp_) return g_[std::size_t(sp)];
+      double v = 0;
+      for (int k = Z.row_begin(sp); k < Z.row_end(sp); ++k)
+        v += Z.value[std::size_t(k)] * double(lo_.alpha(by_o[std::size_t(Z.index[std::size_t(k)])])[sp]);
+      g_stamp_[std::size_t(sp)] = stamp_;
+      return g_[std::size_t(sp)] = v;
+    };
+    auto entry = [&](int s) {
+      double v = 0;
+      for (int k = T.row_begin(s); k < T.row_end(s); ++k) v += T.value[std::size_t(k)] * g(T.index[std::size_t(k)]);
+      return m_.R(s, a) + m_.discount * v;
+    };
+    ++stamp_;
+    if (!blocked_) {
+      Eigen::VectorXd alpha(m_.num_states);
+      for (int s = 0; s < m_.num_states; ++s) alpha[s] = entry(s);
+      return to_alpha(alpha);
+    }
+    const int size = m_.block_size;
+    // b's blocks and those of its successors under every action: a vector also says something
+    // where one step leads, which the next backups there use.
+    std::vector<int> blocks;
+    auto touch = [&](const SparseVector& v) {
+      for (const int s : v.index)
+        if (blocks.empty() || blocks.back() != s / size) blocks.push_back(s / size);
+    };
+    touch(b);
+    for (const auto& next : n.next)
+      for (const Successor& x : next) touch(x.belief);
+    std::sort(blocks.begin(), blocks.end());
+    blocks.erase(std::unique(blocks.begin(), blocks.end()), blocks.end());
+    std::vector<float> values;
+    values.reserve(blocks.size() * std::size_t(size));
+    for (const int k : blocks)
+      for (int s = k * size; s < (k + 1) * size; ++s) values.push_back(round_down(entry(s)));
+    return AlphaVector(m_.num_states, size, floor_, blocks, std::move(values));
   }
 
   const Pomdp& m_;
   SolverOptions opt_;
+  const bool blocked_ =
+      opt_.blocks && m_.block_size > 0 && m_.block_size < m_.num_states&& m_.num_states % m_.block_size == 0;
+  const float floor_ = round_down(m_.R.minCoeff() / (1.0 - m_.discount));
+  std::vector<double> g_ = std::vector<double>(std::size_t(m_.num_states));  // g(s') of the backup under way
+  std::vector<std::uint32_t> g_stamp_ = std::vector<std::uint32_t>(std::size_t(m_.num_states), 0);
+  std::uint32_t stamp_ = 0;
   BeliefUpdater up_;
   LowerBound lo_;
   UpperBound hi_;

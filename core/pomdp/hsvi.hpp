@@ -50,6 +50,11 @@ struct SolverOptions {
   // The bounds' memory budget: past a third of it the upper bound stops adding points; past
   // two thirds the lower bound drops its oldest vectors. Either way both stay valid bounds.
   double memory_mb = 384;
+  // Back alpha vectors up over the model's blocks (Pomdp::block_size: a MOMDP's fully observed
+  // part) that a belief and its successors touch, instead of over every state: |Y| values per
+  // covered x, as SARSOP's mixed observability keeps them. Off by default: on RockSample[11,11]
+  // whole vectors reach the better lower bound (bench/results/pomdpx.md).
+  bool blocks = false;
 };
 
 // The named variants: "hsvi2" (every trial aims at the final precision, as Smith & Simmons),

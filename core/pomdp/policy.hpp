@@ -2,8 +2,11 @@
 // (Eq. 5.1) and the best action is the maximising vector's. Saved as JSON, and written and
 // read in the policy XML that APPL/SARSOP's tools use, so another toolchain can check it.
 // Vectors are stored in single precision, each entry rounded down (to_alpha), so a vector
-// computed as a lower bound stays one at half the memory; values are summed in double.
+// computed as a lower bound stays one at half the memory; values are summed in double. On a
+// model with blocks (a MOMDP's fully observed part) a vector holds the blocks it was backed up
+// on; JSON and the XML then say so (block_size, blocks; APPL's numObsValue / obsValue).
 #pragma once
+#include <cstdint>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -15,9 +18,42 @@
 
 namespace aspectlab::pomdp {
 
-using AlphaVector = Eigen::VectorXf;
+// An alpha vector over the model's blocks of states (Pomdp::block_size: states that share
+// their fully observed part, a MOMDP's x): values on the blocks it covers and `floor` on the
+// others, a value no entry of any backed-up vector is below (R_min / (1-γ)), so it stays a
+// lower bound on V* while holding |Y| values per covered x instead of |S|. A dense vector
+// covers the one block of all states.
+class AlphaVector {
+ public:
+  AlphaVector() = default;
+  explicit AlphaVector(const Eigen::VectorXf& dense);
+  // values: block_size entries per block of `blocks` (ascending), in that order.
+  AlphaVector(int num_states, int block_size, float floor, const std::vector<int>& blocks, std::vector<float> values);
+
+  float operator[](int s) const {
+    const std::int32_t at = offset_[std::size_t(s / block_size_)];
+    return at < 0 ? floor_ : values_[std::size_t(at + s % block_size_)];
+  }
+  double dot(const SparseVector& b) const;
+  int size() const { return num_states_; }
+  bool dense() const { return block_size_ == num_states_; }
+  int block_size() const { return block_size_; }
+  float floor() const { return floor_; }
+  std::vector<int> blocks() const;  // the covered ones, ascending
+  const std::vector<float>& values() const { return values_; }
+  Eigen::VectorXf to_dense() const;
+  std::size_t bytes() const { return values_.size() * sizeof(float) + offset_.size() * sizeof(std::int32_t); }
+  bool operator==(const AlphaVector&) const = default;
+
+ private:
+  int num_states_ = 0, block_size_ = 1;
+  float floor_ = 0;
+  std::vector<std::int32_t> offset_{-1};  // per block: where its values start, -1 if not covered
+  std::vector<float> values_;
+};
 
 // Rounds each entry towards -inf: the stored vector is pointwise <= the computed one.
+float round_down(double v);
 AlphaVector to_alpha(const Eigen::VectorXd& v);
 
 class Policy {
@@ -28,7 +64,7 @@ class Policy {
 
   std::size_t size() const { return alpha.size(); }
   std::size_t best(const SparseVector& b) const;  // index of the maximising vector
-  double value(const SparseVector& b) const { return alpha.empty() ? 0.0 : b.dot(alpha[best(b)]); }  // Eq. 5.1
+  double value(const SparseVector& b) const { return alpha.empty() ? 0.0 : alpha[best(b)].dot(b); }  // Eq. 5.1
   int action_at(const SparseVector& b) const { return action[best(b)]; }
 
   nlohmann::json to_json() const;

@@ -23,7 +23,8 @@ std::vector<bool> Pomdp::terminal_states() const {
 bool Pomdp::operator==(const Pomdp& o) const {
   return num_states == o.num_states && num_actions == o.num_actions && num_observations == o.num_observations &&
          discount == o.discount && state_names == o.state_names && action_names == o.action_names &&
-         observation_names == o.observation_names && T == o.T && Z == o.Z && R == o.R && initial == o.initial;
+         observation_names == o.observation_names && T == o.T && Z == o.Z && R == o.R && initial == o.initial &&
+         block_size == o.block_size;
 }
 
 }  // namespace aspectlab::pomdp

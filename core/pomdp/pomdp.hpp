@@ -51,15 +51,22 @@ struct Pomdp {
   int num_states = 0, num_actions = 0, num_observations = 0;
   double discount = 0.95;
   std::vector<std::string> state_names, action_names, observation_names;  // empty when given as counts
-  std::vector<SparseMatrix> T;  // [a]: S x S
-  std::vector<SparseMatrix> Z;  // [a]: S' x O
-  Eigen::MatrixXd R;            // S x A
-  Eigen::VectorXd initial;      // b0
+  std::vector<SparseMatrix> T;                                            // [a]: S x S
+  std::vector<SparseMatrix> Z;                                            // [a]: S' x O
+  Eigen::MatrixXd R;                                                      // S x A
+  Eigen::VectorXd initial;                                                // b0
+  // States come in consecutive blocks of this size that share their fully observed part (a
+  // MOMDP's x; POMDPX's fullyObs variables, ordered first); 0: none declared. Only a hint for
+  // the solver, which can back alpha vectors up over the blocks a belief touches
+  // (SolverOptions::blocks): any block size that divides the states gives valid bounds.
+  int block_size = 0;
 
   // Zero-reward absorbing states: every action keeps the state and earns nothing.
   std::vector<bool> terminal_states() const;
   std::string state_name(int s) const { return state_names.empty() ? std::to_string(s) : state_names[std::size_t(s)]; }
-  std::string action_name(int a) const { return action_names.empty() ? std::to_string(a) : action_names[std::size_t(a)]; }
+  std::string action_name(int a) const {
+    return action_names.empty() ? std::to_string(a) : action_names[std::size_t(a)];
+  }
   std::string observation_name(int o) const {
     return observation_names.empty() ? std::to_string(o) : observation_names[std::size_t(o)];
   }

@@ -107,6 +107,15 @@ class Reader {
     read_rewards(single(root, "RewardFunction"), m);
     out.state_variables = state_;
     for (const int v : observed_state_) out.observed_in_flat.push_back(std::size_t(v));
+    int hidden = 1;
+    bool any_observed = false;
+    for (const auto& v : state_) {
+      if (v.fully_observed)
+        any_observed = true;
+      else
+        hidden *= int(v.values.size());
+    }
+    m.block_size = any_observed && hidden < m.num_states ? hidden : 0;
     return out;
   }
 
@@ -187,8 +196,27 @@ class Reader {
       }
     }
     if (state_.empty()) fail(vars, "no <StateVar>");
+    order_fully_observed_first();
     if (obs_.empty()) fail(vars, "no <ObsVar>");
     if (action_.name.empty()) fail(vars, "no <ActionVar>");
+  }
+
+  // The fully observed variables first (most significant), so that the states sharing their
+  // values are consecutive: the solver's blocks (Pomdp::block_size).
+  void order_fully_observed_first() {
+    std::vector<int> order;
+    for (int pass = 0; pass < 2; ++pass)
+      for (std::size_t v = 0; v < state_.size(); ++v)
+        if (state_[v].fully_observed == (pass == 0)) order.push_back(int(v));
+    std::vector<int> position(state_.size());
+    std::vector<StateVariable> sorted;
+    for (std::size_t k = 0; k < order.size(); ++k) {
+      position[std::size_t(order[k])] = int(k);
+      sorted.push_back(state_[std::size_t(order[k])]);
+    }
+    state_ = std::move(sorted);
+    for (auto& [name, ref] : refs_)
+      if (ref.slot == Slot::Prev || ref.slot == Slot::Curr) ref.index = position[std::size_t(ref.index)];
   }
 
   void flat_sizes(const xmlNode* root) {

@@ -7,9 +7,11 @@
 // values, later entries override earlier ones, `identity` and `uniform`), rewards as a sum
 // of <Func> tables over the action and the state before (and after: folded in as
 // R(s,a) = Σ T(s'|s,a) r(s,a,s')), and the initial belief as a product of one table per
-// state variable. The flat state is the variables' values in mixed radix, the first
-// variable most significant; its name joins the values with '_'. Errors name file, line
-// and element; decision diagrams (Parameter type="DD") are refused.
+// state variable. The flat state is the variables' values in mixed radix, the fully
+// observed variables first and the first variable most significant, so the states that share
+// the fully observed values form one block (Pomdp::block_size, what the solver backs alpha
+// vectors up over: SARSOP's mixed observability); its name joins the values with '_'. Errors
+// name file, line and element; decision diagrams (Parameter type="DD") are refused.
 #pragma once
 #include <filesystem>
 #include <string>

@@ -305,6 +305,33 @@ TEST(Hsvi, BracketsExactValuesOfSmallRandomPomdps) {
   }
 }
 
+// Backing vectors up over blocks (Pomdp::block_size, a MOMDP's fully observed part) is valid
+// for any blocks: with blocks of 1, 2 and 3 states (3 does not divide 4: whole vectors) the
+// bounds still bracket the exact value and converge to it.
+TEST(Hsvi, BlockVectorsBracketExactValuesOfSmallRandomPomdps) {
+  for (std::uint64_t seed = 1; seed <= 4; ++seed)
+    for (const int block : {1, 2, 3}) {
+      SCOPED_TRACE(::testing::Message() << "seed " << seed << ", blocks of " << block);
+      Pomdp m = random_pomdp(seed, 4, 2, 2, 0.5);
+      BeliefUpdater up(m);
+      const int H = 10;
+      const double vh = exact_finite_horizon(m, up, SparseVector::from_dense(m.initial), H);
+      const double tail = std::pow(m.discount, H) / (1 - m.discount);
+      const double lo = vh + tail * m.R.minCoeff(), hi = vh + tail * m.R.maxCoeff();
+      m.block_size = block;
+      SolverOptions o = quick(200'000, 1e-5);
+      o.blocks = true;
+      const SolveResult r = solve_hsvi(m, o);
+      EXPECT_EQ(r.status, SolveStatus::Converged);
+      EXPECT_LE(r.final.lower, hi + 1e-9);
+      EXPECT_GE(r.final.upper, lo - 1e-9);
+      EXPECT_NEAR(r.final.lower, vh, hi - lo + 1e-4);
+      if (block < 3)
+        for (std::size_t i = m.num_actions; i < r.policy.size(); ++i)
+          EXPECT_FALSE(r.policy.alpha[i].dense()) << "a backed-up vector covers its blocks only";
+    }
+}
+
 TEST(Hsvi, RefusesADiscountOfOne) {
   Pomdp m = random_pomdp(1, 2, 2, 2, 1.0);
   try {
@@ -400,6 +427,33 @@ TEST(Policy, RoundTripsThroughJsonAndApplXml) {
   EXPECT_THROW(Policy::from_appl_xml("<Policy></Policy>"), std::invalid_argument);
 }
 
+// A policy of block vectors writes its blocks to JSON and APPL's MOMDP form (a vector per
+// covered block, obsValue = the block) and reads back to the same values at every belief
+// inside a block.
+TEST(Policy, BlockVectorsRoundTripThroughJsonAndApplXml) {
+  Pomdp m = random_pomdp(5, 6, 3, 2, 0.9);
+  m.block_size = 2;
+  SolverOptions o = quick(2'000);
+  o.blocks = true;
+  const Policy p = solve_hsvi(m, o).policy;
+  const Policy j = Policy::from_json(p.to_json());
+  ASSERT_EQ(j.size(), p.size());
+  for (std::size_t i = 0; i < p.size(); ++i) EXPECT_EQ(j.alpha[i], p.alpha[i]);
+  const std::string xml = p.to_appl_xml();
+  EXPECT_NE(xml.find("vectorLength=\"2\" numObsValue=\"3\""), std::string::npos) << xml.substr(0, 400);
+  const Policy x = Policy::from_appl_xml(xml);
+  EXPECT_EQ(x.num_states, 6);
+  std::mt19937_64 rng(3);
+  for (int k = 0; k < 3; ++k)
+    for (int trial = 0; trial < 20; ++trial) {
+      SparseVector b;
+      const double w = std::uniform_real_distribution<double>(0, 1)(rng);
+      b.index = {2 * k, 2 * k + 1};
+      b.value = {w, 1 - w};
+      EXPECT_NEAR(x.value(b), p.value(b), 1e-6) << "block " << k;
+    }
+}
+
 TEST(Policy, ReadsApplSparseVectors) {
   const std::string xml =
       "<Policy><AlphaVector vectorLength=\"3\" numObsValue=\"1\" numVectors=\"1\">"
@@ -408,7 +462,7 @@ TEST(Policy, ReadsApplSparseVectors) {
   const Policy p = Policy::from_appl_xml(xml);
   ASSERT_EQ(p.size(), 1u);
   EXPECT_EQ(p.action[0], 2);
-  EXPECT_EQ(p.alpha[0], Eigen::Vector3f(0, 4.5f, -1));
+  EXPECT_EQ(p.alpha[0].to_dense(), Eigen::Vector3f(0, 4.5f, -1));
 }
 
 TEST(Policy, StoredVectorsAreRoundedDownSoTheyStayLowerBounds) {
