@@ -167,6 +167,28 @@ TEST(Cli, SolvePrintsProgressAndOneJsonResult) {
   std::filesystem::remove(tiger);
 }
 
+// A POMDPX file solved with block vectors over its fully observed part, acted by 500 times:
+// the JSON says the blocks, the peak memory and the simulation, which lies within the bounds
+// (a closed policy earns its lower bound).
+TEST(Cli, SolveReadsPomdpxWithBlocksAndSimulatesThePolicy) {
+  const auto file = std::filesystem::temp_directory_path() / ("aspectlab-door-" + std::to_string(getpid()) + ".pomdpx");
+  std::ofstream(file) << aspectlab::testing::pomdpx_document(aspectlab::testing::kDoorLightVariables,
+                                                             aspectlab::testing::kDoorLightFunctions);
+  const CliRun r = run("solve " + file.string() + " --backups 3000 --blocks --closed-policy --simulate 500 --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const json j = json::parse(r.out);
+  EXPECT_EQ(j["states"], 6);
+  EXPECT_EQ(j["block_size"], 3);  // the door (fully observed) first: blocks of the light's 3 values
+  EXPECT_GT(j["peak_rss_mb"].get<double>(), 1.0);
+  const json& sim = j["simulation"];
+  EXPECT_EQ(sim["runs"], 500);
+  EXPECT_GE(sim["mean_reward"].get<double>() + sim["ci95"].get<double>(), j["lower"].get<double>());
+  EXPECT_LE(sim["mean_reward"].get<double>() - sim["ci95"].get<double>(), j["upper"].get<double>());
+  EXPECT_NE(r.err.find("blocks: 2 of 3 states"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("within the bounds"), std::string::npos) << r.err;
+  std::filesystem::remove(file);
+}
+
 TEST(Cli, SolveRefusesBrokenFilesAndADiscountOfOneWithStatusTwo) {
   const auto bad = std::filesystem::temp_directory_path() / ("aspectlab-bad-" + std::to_string(getpid()) + ".pomdp");
   std::ofstream(bad) << "discount: 0.9\nstates: 2\nactions: 1\nobservations: 1\nT: 0 : 0 : 5 1\n";
