@@ -128,6 +128,27 @@ test("dashboard runs a recognition task live and shows the stored trial", async 
     assert.ok(counts["/camera"] > 0 && counts["/camera"] === counts["/scene"], JSON.stringify(counts));
     assert.match(await page.textContent("#trial-mcap-info"), /messages on 5 channels/);
 
+    // The stored sim trial shows its stored camera: the last step's frame, and a trace row's
+    // frame when the row is clicked.
+    await page.waitForSelector("#camera-panel:not([hidden])");
+    assert.match(await page.textContent("#camera-info"), new RegExp(`stored frame at step ${storedSteps - 1}`));
+    await page.click("#trace-body tr[data-step='0']");
+    assert.match(await page.textContent("#camera-info"), /stored frame at step 0/);
+    assert.match(await page.textContent("#camera-info"), /t = 0\.\d\d s simulated/);
+
+    // Deep links and history: /?trial=ID opens that trial; back returns to the one before.
+    await page.goto(`${base}/?trial=${simTrial}`);
+    await page.waitForFunction((id) => document.getElementById("view-label")?.textContent?.startsWith(`stored trial ${id}:`), simTrial);
+    await page.locator(`#trials-body tr[data-trial='${trial.id}']`).click();
+    await page.waitForFunction((id) => document.getElementById("view-label")?.textContent?.startsWith(`stored trial ${id}:`), trial.id);
+    assert.equal(new URL(page.url()).searchParams.get("trial"), String(trial.id));
+    await page.goBack();
+    await page.waitForFunction((id) => document.getElementById("view-label")?.textContent?.startsWith(`stored trial ${id}:`), simTrial);
+    // The page was loaded afresh: connected again, and the form back to two-boxes.
+    await page.waitForSelector("#ws-state[data-state=connected]", { timeout: 15000 });
+    await page.selectOption("#scenario", "two-boxes");
+    await page.fill("#delay", "150");
+
     // A first pomdp task solves the recognition POMDP: its bounds are drawn as they close in.
     await page.selectOption("#world", "model");
     await page.selectOption("#planner", "pomdp");

@@ -3,7 +3,17 @@
 // trials over REST.
 import { esc } from "./html";
 import "./style.css";
-import { api, ApiError, recognitionResult, type Scenario, type Step, type Task, type Trial, type TrialResult } from "./api";
+import {
+  api,
+  ApiError,
+  recognitionResult,
+  type Scenario,
+  type Step,
+  type Task,
+  type Trial,
+  type TrialMessages,
+  type TrialResult,
+} from "./api";
 import { barChart, boundsChart, entropyChart, type SolverBounds } from "./charts";
 import { FoxgloveClient } from "./foxglove";
 import { atgSvg } from "./atg";
@@ -411,13 +421,31 @@ function trialRow(t: Trial): string {
 }
 
 let exportedTrial = -1; // the stored trial on show, which "Download as MCAP" writes
+let storedMessages: TrialMessages | null = null; // its messages on the live channels, once fetched
+let storedFrames: CameraMessage[] = []; // a stored sim trial's camera frames, in time order
+
+async function trialMessages(id: number): Promise<TrialMessages> {
+  if (!storedMessages || storedMessages.trial_id !== id) storedMessages = await api.messages(id);
+  return storedMessages;
+}
+
+// A stored sim trial's camera at a step: the last frame at or before the step's simulated time.
+function showStoredFrame(stepIndex: number): void {
+  const step = view.steps.find((s) => s.index === stepIndex);
+  if (!storedFrames.length || !step) return;
+  const t = step.world_time_s ?? Infinity;
+  let frame = storedFrames[0];
+  for (const f of storedFrames) if (f.sim_time_s <= t + 1e-9) frame = f;
+  showCamera(frame);
+  $("camera-info").textContent += ` (stored frame at step ${stepIndex})`;
+}
 
 async function downloadMcap(): Promise<void> {
   const id = exportedTrial;
   const info = $("trial-mcap-info");
   info.textContent = "writing…";
   try {
-    const messages = await api.messages(id);
+    const messages = await trialMessages(id);
     const bytes = await trialToMcap(messages);
     const link = document.createElement("a");
     link.href = URL.createObjectURL(new Blob([bytes as Uint8Array<ArrayBuffer>], { type: "application/octet-stream" }));
@@ -430,8 +458,11 @@ async function downloadMcap(): Promise<void> {
   }
 }
 
-async function openTrial(id: number): Promise<void> {
+async function openTrial(id: number, remember = true): Promise<void> {
   const [trial, steps] = await Promise.all([api.trial(id), api.steps(id)]);
+  // A link to what is on show (/?trial=ID), and the browser's back and forward between trials.
+  if (remember && new URLSearchParams(location.search).get("trial") !== String(id))
+    history.pushState({ trial: id }, "", `?trial=${id}`);
   following = -1; // stop following live tasks until the user starts one
   liveBelief = null;
   $("camera-panel").hidden = true; // a stored trial's frames replay in the MCAP export
@@ -446,6 +477,14 @@ async function openTrial(id: number): Promise<void> {
     result: recognitionResult(trial.result),
   };
   renderView();
+  storedFrames = [];
+  if (trial.parameters.world === "sim") {
+    const messages = await trialMessages(id);
+    if (exportedTrial !== id) return; // another trial was opened meanwhile
+    storedFrames = messages.messages.filter((m) => m.topic === "/camera").map((m) => m.data as unknown as CameraMessage);
+    const last = view.steps[view.steps.length - 1];
+    if (last) showStoredFrame(last.index);
+  }
 }
 
 // ------------------------------------------------------------------ start-up
@@ -454,6 +493,15 @@ async function init(): Promise<void> {
   $("exp-form").addEventListener("submit", (e) => void runExperiment(e));
   $("cancel").addEventListener("click", () => void cancelTask());
   $("trial-mcap").addEventListener("click", () => void downloadMcap());
+  // In a stored sim trial, a trace row shows the camera as it was at that step.
+  $("trace-body").addEventListener("click", (e) => {
+    const row = (e.target as HTMLElement).closest("tr[data-step]") as HTMLElement | null;
+    if (row && following === -1 && storedFrames.length) showStoredFrame(Number(row.dataset.step));
+  });
+  window.addEventListener("popstate", () => {
+    const trial = Number(new URLSearchParams(location.search).get("trial"));
+    if (trial > 0) void openTrial(trial, false);
+  });
   $("scenario").addEventListener("change", onScenarioChange);
   $("atg-model").addEventListener("change", () => void onAtgModelChange());
   $("atg-object").addEventListener("change", () => void showAtg());
@@ -484,6 +532,8 @@ async function init(): Promise<void> {
   onScenarioChange();
   renderView();
   await Promise.all([loadTrials(), loadModels()]);
+  const linked = Number(new URLSearchParams(location.search).get("trial"));
+  if (linked > 0) await openTrial(linked, false);
   $("report-details").addEventListener("toggle", () => void loadReport(), { once: true });
 
   const wsUrl = `${location.protocol === "https:" ? "wss" : "ws"}://${location.host}/ws`;
