@@ -41,7 +41,17 @@ test("dashboard runs a recognition task live and shows the stored trial", async 
     await page.selectOption("#object", "box2");
     await page.fill("#seed", "7");
     await page.fill("#delay", "150");
+    // The ATG panel on the two-boxes model: the live task's /atg shades it as the belief moves.
+    await page.waitForFunction(() =>
+      [...document.querySelectorAll("#atg-model option")].some((o) => / two-boxes v/.test(o.textContent ?? "")));
+    const boxesId = await page.$eval("#atg-model", (s) =>
+      [...s.options].find((o) => / two-boxes v/.test(o.textContent ?? ""))?.value);
+    await page.selectOption("#atg-model", boxesId);
+    await page.waitForSelector(`#atg[data-model='${boxesId}'] svg.atg`, { timeout: 10000 });
     await page.click("#start");
+    await page.waitForSelector("#atg svg.atg[data-live-step]", { timeout: 30000 });
+    assert.equal(await page.locator("#atg svg .atg-node.likeliest").count(), 1, "the likeliest aspect outlined");
+    assert.match(await page.textContent("#atg-info"), /^live: task 1, step \d+/);
 
     // The trace fills in live, then the result line names the recognised object.
     await page.waitForSelector("#trace-body tr[data-step='1']", { timeout: 30000 });

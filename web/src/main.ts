@@ -16,7 +16,7 @@ import {
 } from "./api";
 import { barChart, boundsChart, entropyChart, type SolverBounds } from "./charts";
 import { FoxgloveClient } from "./foxglove";
-import { atgSvg } from "./atg";
+import { atgSvg, type Atg } from "./atg";
 import { reportHtml } from "./report";
 import { trialToMcap } from "./mcap_export";
 import {
@@ -234,12 +234,31 @@ async function onAtgModelChange(): Promise<void> {
   await showAtg();
 }
 
+let shownAtg: Atg | null = null; // the graph in the ATG panel, which a live task's /atg shades
+
+// A running task's /atg: when the panel shows the graph of the task's model and an object of
+// it, the nodes take the belief's mass (Fig. 3.4: where the robot is on the graph).
+interface AtgState {
+  task_id: number;
+  model: string;
+  step: number;
+  aspects: Record<string, number>;
+  action?: string;
+}
+function shadeAtg(m: AtgState): void {
+  if (!shownAtg || shownAtg.model !== m.model) return;
+  $("atg").innerHTML = atgSvg(shownAtg, 560, { mass: m.aspects, action: m.action, step: m.step });
+  $("atg-info").textContent =
+    `live: task ${m.task_id}, step ${m.step}${m.action ? ` after ${m.action}` : ""} — aspects shaded by the belief's mass, the likeliest outlined`;
+}
+
 async function showAtg(): Promise<void> {
   const id = Number(($("atg-model") as HTMLSelectElement).value);
   const object = ($("atg-object") as HTMLSelectElement).value;
   if (!id || !object) return;
   try {
     const g = await api.atg(id, object);
+    shownAtg = g;
     $("atg").innerHTML = atgSvg(g);
     $("atg").dataset.model = String(id);
     $("atg-info").textContent = `${g.nodes.length} aspects, ${g.edges.length} transitions with P ≥ 0.05 for ${object}`;
@@ -261,6 +280,11 @@ function onLive(topic: string, msg: unknown): void {
   if (topic === "/camera") {
     const m = msg as CameraMessage;
     if (m.task_id === following) showCamera(m);
+    return;
+  }
+  if (topic === "/atg") {
+    const m = msg as AtgState;
+    if (m.task_id === following) shadeAtg(m);
     return;
   }
   if (topic === "/task/status") {
@@ -539,7 +563,7 @@ async function init(): Promise<void> {
   const wsUrl = `${location.protocol === "https:" ? "wss" : "ws"}://${location.host}/ws`;
   new FoxgloveClient(
     wsUrl,
-    ["/task/status", "/belief", "/plan/trace", "/log", "/camera"],
+    ["/task/status", "/belief", "/plan/trace", "/log", "/camera", "/atg"],
     onLive,
     (state) => {
       const el = $("ws-state");

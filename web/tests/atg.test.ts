@@ -38,4 +38,15 @@ describe("aspect transition graph picture", () => {
     expect(svg).toMatch(/data-action="GRASP-red"><path[^>]*stroke-width="2.88"/);
     expect(svg).toMatch(/data-action="GRASP-wood"><path[^>]*stroke-width="1.56"/);
   });
+
+  it("shades a live belief: nodes by their mass, the likeliest outlined, the last action's arrows bold", () => {
+    const svg = atgSvg(g, 560, { mass: { "in-reach": 0.2, "held-by-handle": 0.7, "<odd>": 0.1 }, action: "GRASP-red", step: 3 });
+    expect(svg).toContain('data-live-step="3"');
+    expect(svg).toMatch(/class="atg-node likeliest" data-aspect="held-by-handle" data-mass="0.7000"/);
+    expect(svg.match(/class="atg-node likeliest"/g)?.length).toBe(1);
+    expect(svg).toMatch(/class="atg-edge taken"[^>]*data-action="GRASP-red"/);
+    expect(svg).not.toMatch(/class="atg-edge taken"[^>]*data-action="PULL"/);
+    // without an overlay the nodes show their priors and nothing is outlined
+    expect(atgSvg(g)).not.toContain("likeliest");
+  });
 });
