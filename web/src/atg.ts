@@ -1,10 +1,12 @@
-// An Aspect Transition Graph (Sec. 3.2, aspectlab.atg/1) as a picture: aspects on a circle,
-// each labelled with its name and prior; actions as arrows from aspect to aspect, labelled with
-// the action and P(x'|x,a), thicker where more probable. Two arrows between one pair of aspects
-// bend to opposite sides so neither hides the other. With a live overlay (the /atg channel of a
-// running task, Fig. 3.4's picture of where the robot is) each aspect is shaded by the belief's
-// mass on it instead of its prior, the most probable one outlined, and the last action's
-// transitions drawn bold.
+// An Aspect Transition Graph (Sec. 3.2, aspectlab.atg/1) as a picture, laid out in layers by
+// dagre (@dagrejs/dagre) as Figs. 3.3-3.5 draw it: aspects as boxes naming the programs that
+// read + there, one per line, with the prior; actions as arrows labelled with the action and
+// P(x'|x,a), thicker where more probable. The labels are nodes of the layout, so they overlap
+// neither the aspects nor each other. With a live overlay (the /atg channel of a running task:
+// where the robot is on the graph, Fig. 3.4) each aspect shows the belief's mass on it instead
+// of its prior, the most probable one outlined, and the last action's transitions drawn bold.
+import dagre from "@dagrejs/dagre";
+
 import { esc } from "./html";
 
 import type { components } from "./api_types.gen";
@@ -14,66 +16,121 @@ export type Atg = components["schemas"]["Atg"];
 export type AtgNode = Atg["nodes"][number];
 export type AtgEdge = Atg["edges"][number];
 
-// Labels get a white outline so they stay legible where arrows cross them.
-const halo = `paint-order="stroke" stroke="#fff" stroke-width="3"`;
-
 export interface AtgOverlay {
   mass: Record<string, number>; // the belief's mass on each aspect
   action?: string; // the action that led here
   step: number;
 }
 
-export function atgSvg(g: Atg, size = 560, live?: AtgOverlay): string {
+export interface Box {
+  x: number; // centre
+  y: number;
+  width: number;
+  height: number;
+}
+export interface AtgLayout {
+  width: number;
+  height: number;
+  nodes: Map<string, Box & { lines: string[] }>;
+  edges: { edge: AtgEdge; points: { x: number; y: number }[]; label: Box & { text: string } }[];
+}
+
+// Text sizes as drawn (font sizes 11 and 10), a little generous so the boxes hold the text.
+const NODE_FONT = 11, EDGE_FONT = 10, LINE = 13;
+const textWidth = (s: string, font: number) => s.length * font * 0.62;
+
+// An aspect's name as lines: split at '+' (the programs reading +), no line longer than ~24.
+export function nameLines(aspect: string): string[] {
+  const lines: string[] = [];
+  for (const part of aspect.split("+")) {
+    const last = lines.length - 1;
+    if (last >= 0 && lines[last].length + 1 + part.length <= 24) lines[last] += `+${part}`;
+    else lines.push(part);
+  }
+  return lines;
+}
+
+// Only transitions between two drawn aspects; a self-loop (the action changes nothing) is left out.
+const drawn = (g: Atg) => {
+  const names = new Set(g.nodes.map((n) => n.aspect));
+  return g.edges.filter((e) => names.has(e.from) && names.has(e.to) && e.from !== e.to);
+};
+
+export function layoutAtg(g: Atg): AtgLayout {
+  const graph = new dagre.graphlib.Graph({ multigraph: true });
+  graph.setGraph({ rankdir: "TB", nodesep: 30, ranksep: 46, edgesep: 14, marginx: 12, marginy: 12 });
+  graph.setDefaultEdgeLabel(() => ({}));
+  for (const n of g.nodes) {
+    const lines = nameLines(n.aspect);
+    const width = Math.max(56, ...lines.map((l) => textWidth(l, NODE_FONT))) + 14;
+    graph.setNode(n.aspect, { width, height: LINE * (lines.length + 1) + 10, lines });
+  }
+  const edges = drawn(g);
+  edges.forEach((e, i) => {
+    const text = `${e.action} ${e.p.toFixed(2)}`;
+    graph.setEdge(e.from, e.to, { width: textWidth(text, EDGE_FONT) + 6, height: 14, labelpos: "c", text }, `e${i}`);
+  });
+  dagre.layout(graph);
+  const nodes = new Map<string, Box & { lines: string[] }>();
+  for (const n of g.nodes) {
+    const v = graph.node(n.aspect);
+    nodes.set(n.aspect, { x: v.x ?? 0, y: v.y ?? 0, width: v.width, height: v.height, lines: v.lines as string[] });
+  }
+  const laid = edges.map((e, i) => {
+    const l = graph.edge(e.from, e.to, `e${i}`);
+    return {
+      edge: e,
+      points: l.points ?? [],
+      label: { x: l.x ?? 0, y: l.y ?? 0, width: l.width ?? 0, height: l.height ?? 0, text: l.text as string },
+    };
+  });
+  const { width = 0, height = 0 } = graph.graph();
+  return { width, height, nodes, edges: laid };
+}
+
+// Labels get a white outline so they stay legible where arrows cross them.
+const halo = `paint-order="stroke" stroke="#fff" stroke-width="3"`;
+
+export function atgSvg(g: Atg, live?: AtgOverlay): string {
+  const layout = layoutAtg(g);
   const shown = (n: AtgNode) => (live ? (live.mass[n.aspect] ?? 0) : n.prior);
   let likeliest = "";
   if (live) for (const n of g.nodes) if (!likeliest || shown(n) > (live.mass[likeliest] ?? 0)) likeliest = n.aspect;
-  const c = size / 2, ring = size / 2 - 70, r = 26;
-  const at = new Map<string, { x: number; y: number }>();
-  g.nodes.forEach((n, i) => {
-    const a = (2 * Math.PI * i) / Math.max(1, g.nodes.length) - Math.PI / 2;
-    at.set(n.aspect, { x: c + ring * Math.cos(a), y: c + ring * Math.sin(a) });
-  });
-  // Several actions between the same pair: fan them out by bending each a little more.
-  const seen = new Map<string, number>();
-  const edges = g.edges
-    .filter((e) => at.has(e.from) && at.has(e.to) && e.from !== e.to)
-    .map((e) => {
-      const a = at.get(e.from)!, b = at.get(e.to)!;
-      const key = `${e.from}\u0000${e.to}`;
-      const k = seen.get(key) ?? 0;
-      seen.set(key, k + 1);
-      const dx = b.x - a.x, dy = b.y - a.y, len = Math.hypot(dx, dy) || 1;
-      const nx = -dy / len, ny = dx / len, bend = 28 + 22 * k;
-      const mx = (a.x + b.x) / 2 + nx * bend, my = (a.y + b.y) / 2 + ny * bend;
-      // end the arrow on the node's rim, not its centre
-      const ex = b.x - ((b.x - mx) / Math.hypot(b.x - mx, b.y - my)) * r;
-      const ey = b.y - ((b.y - my) / Math.hypot(b.x - mx, b.y - my)) * r;
+  const edges = layout.edges
+    .map(({ edge: e, points, label }) => {
       const taken = live?.action === e.action;
       const width = ((taken ? 2 : 0.6) + 2.4 * e.p).toFixed(2);
+      const d = points.map((p, k) => `${k ? "L" : "M"}${p.x.toFixed(1)},${p.y.toFixed(1)}`).join(" ");
       return (
         `<g class="atg-edge${taken ? " taken" : ""}" data-from="${esc(e.from)}" data-to="${esc(e.to)}" data-action="${esc(e.action)}">` +
-        `<path d="M${a.x.toFixed(1)},${a.y.toFixed(1)} Q${mx.toFixed(1)},${my.toFixed(1)} ${ex.toFixed(1)},${ey.toFixed(1)}" ` +
-        `fill="none" stroke="#c53030" stroke-opacity="0.75" stroke-width="${width}" marker-end="url(#atg-arrow)"/>` +
-        `<text x="${((a.x + b.x) / 2 + nx * bend * 0.55).toFixed(1)}" y="${((a.y + b.y) / 2 + ny * bend * 0.55).toFixed(1)}" ` +
-        `font-size="10" text-anchor="middle" ${halo}>${esc(e.action)} ${e.p.toFixed(2)}</text></g>`
+        `<path d="${d}" fill="none" stroke="#c53030" stroke-opacity="0.75" stroke-width="${width}" ` +
+        `stroke-linejoin="round" marker-end="url(#atg-arrow)"/>` +
+        `<text x="${label.x.toFixed(1)}" y="${(label.y + 3.5).toFixed(1)}" font-size="${EDGE_FONT}" text-anchor="middle" ${halo}>${esc(label.text)}</text></g>`
       );
     })
     .join("");
   const nodes = g.nodes
     .map((n) => {
-      const { x, y } = at.get(n.aspect)!;
-      const label = n.aspect.length > 22 ? `${n.aspect.slice(0, 21)}…` : n.aspect;
+      const b = layout.nodes.get(n.aspect)!;
       const v = shown(n), outlined = live && n.aspect === likeliest;
+      const top = b.y - b.height / 2;
+      const text = b.lines
+        .map((l, k) => `<tspan x="${b.x.toFixed(1)}" y="${(top + 5 + LINE * (k + 1)).toFixed(1)}">${esc(l)}</tspan>`)
+        .join("");
       return (
-        `<g class="atg-node${outlined ? " likeliest" : ""}" data-aspect="${esc(n.aspect)}" data-mass="${v.toFixed(4)}"><title>${esc(n.aspect)}: + ${esc(n.plus.join(" "))}</title>` +
-        `<circle cx="${x.toFixed(1)}" cy="${y.toFixed(1)}" r="${r}" fill="rgb(${Math.round(255 - 140 * v)},${Math.round(255 - 80 * v)},255)" stroke="${outlined ? "#1a202c" : "#2b6cb0"}" stroke-width="${outlined ? 4 : 1}"/>` +
-        `<text x="${x.toFixed(1)}" y="${(y + r + 12).toFixed(1)}" font-size="11" text-anchor="middle" ${halo}>${esc(label)}</text>` +
-        `<text x="${x.toFixed(1)}" y="${(y + 4).toFixed(1)}" font-size="10" text-anchor="middle">${v.toFixed(2)}</text></g>`
+        `<g class="atg-node${outlined ? " likeliest" : ""}" data-aspect="${esc(n.aspect)}" data-mass="${v.toFixed(4)}">` +
+        `<title>${esc(n.aspect)}: + ${esc(n.plus.join(" "))}</title>` +
+        `<rect x="${(b.x - b.width / 2).toFixed(1)}" y="${top.toFixed(1)}" width="${b.width.toFixed(1)}" height="${b.height.toFixed(1)}" rx="8" ` +
+        `fill="rgb(${Math.round(255 - 140 * v)},${Math.round(255 - 80 * v)},255)" stroke="${outlined ? "#1a202c" : "#2b6cb0"}" stroke-width="${outlined ? 4 : 1}"/>` +
+        `<text font-size="${NODE_FONT}" text-anchor="middle">${text}</text>` +
+        `<text x="${b.x.toFixed(1)}" y="${(top + 5 + LINE * (b.lines.length + 1)).toFixed(1)}" font-size="${EDGE_FONT}" ` +
+        `text-anchor="middle" font-weight="bold">${v.toFixed(2)}</text></g>`
       );
     })
     .join("");
+  const w = Math.ceil(layout.width), h = Math.ceil(layout.height);
   return (
-    `<svg class="atg" viewBox="0 0 ${size} ${size}" width="${size}" height="${size}" role="img"${live ? ` data-live-step="${live.step}"` : ""} ` +
+    `<svg class="atg" viewBox="0 0 ${w} ${h}" width="${w}" height="${h}" role="img"${live ? ` data-live-step="${live.step}"` : ""} ` +
     `aria-label="aspect transition graph of ${esc(g.object)} in ${esc(g.model)}">` +
     `<defs><marker id="atg-arrow" viewBox="0 0 10 10" refX="9" refY="5" markerWidth="7" markerHeight="7" orient="auto-start-reverse">` +
     `<path d="M0,0 L10,5 L0,10 z" fill="#c53030"/></marker></defs>${edges}${nodes}</svg>`

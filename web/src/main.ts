@@ -247,7 +247,7 @@ interface AtgState {
 }
 function shadeAtg(m: AtgState): void {
   if (!shownAtg || shownAtg.model !== m.model) return;
-  $("atg").innerHTML = atgSvg(shownAtg, 560, { mass: m.aspects, action: m.action, step: m.step });
+  $("atg").innerHTML = atgSvg(shownAtg, { mass: m.aspects, action: m.action, step: m.step });
   $("atg-info").textContent =
     `live: task ${m.task_id}, step ${m.step}${m.action ? ` after ${m.action}` : ""} — aspects shaded by the belief's mass, the likeliest outlined`;
 }

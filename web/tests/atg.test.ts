@@ -1,5 +1,6 @@
+import { readFileSync } from "node:fs";
 import { describe, expect, it } from "vitest";
-import { atgSvg, type Atg } from "../src/atg";
+import { atgSvg, layoutAtg, nameLines, type Atg, type Box } from "../src/atg";
 
 describe("aspect transition graph picture", () => {
   const g: Atg = {
@@ -30,17 +31,43 @@ describe("aspect transition graph picture", () => {
     expect(svg).toContain("&lt;odd&gt;");
   });
 
-  it("bends two actions between the same aspects apart and weights arrows by probability", () => {
+  it("keeps two actions between the same aspects apart and weights arrows by probability", () => {
+    const layout = layoutAtg(g);
+    const [red, wood] = layout.edges.filter((e) => e.edge.from === "in-reach" && e.edge.to === "held-by-handle");
+    expect(red.label.x !== wood.label.x || red.label.y !== wood.label.y).toBe(true);
     const svg = atgSvg(g);
-    const paths = [...svg.matchAll(/data-action="(GRASP-[a-z]+)"><path d="M[^ ]+ Q([0-9.]+),([0-9.]+)/g)];
-    expect(paths.length).toBe(2);
-    expect(paths[0][2] === paths[1][2] && paths[0][3] === paths[1][3]).toBe(false);
-    expect(svg).toMatch(/data-action="GRASP-red"><path[^>]*stroke-width="2.88"/);
-    expect(svg).toMatch(/data-action="GRASP-wood"><path[^>]*stroke-width="1.56"/);
+    const width = (action: string) =>
+      Number(new RegExp(`data-action="${action}"><path [^>]*stroke-width="([0-9.]+)"`).exec(svg)?.[1]);
+    expect(width("GRASP-red")).toBeGreaterThan(width("GRASP-wood"));
+  });
+
+  it("names an aspect's programs one group per line", () => {
+    expect(nameLines("x3:TRACK-red+TRACK-wood+GRASP-red+GRASP-wood")).toEqual([
+      "x3:TRACK-red+TRACK-wood",
+      "GRASP-red+GRASP-wood",
+    ]);
+  });
+
+  // The learned four-objects crimper (aspectlab model atg four-objects --object crimper --format
+  // json): 17 aspects with long names, 15 transitions. The old ring drew its labels into
+  // unreadable clusters; laid out in layers, no label box meets an aspect's box or another label's.
+  it("lays the learned crimper out with no label over an aspect or another label", () => {
+    const crimper = JSON.parse(readFileSync(new URL("./fixtures/crimper-atg.json", import.meta.url), "utf8")) as Atg;
+    const layout = layoutAtg(crimper);
+    expect(layout.nodes.size).toBe(17);
+    expect(layout.edges.length).toBe(15);
+    const meets = (a: Box, b: Box) =>
+      Math.abs(a.x - b.x) * 2 < a.width + b.width && Math.abs(a.y - b.y) * 2 < a.height + b.height;
+    const nodes = [...layout.nodes.values()], labels = layout.edges.map((e) => e.label);
+    for (const [i, l] of labels.entries()) {
+      for (const n of nodes) expect(meets(l, n), `label ${l.text} over an aspect`).toBe(false);
+      for (const other of labels.slice(i + 1)) expect(meets(l, other), `labels ${l.text} and ${other.text}`).toBe(false);
+    }
+    for (const [i, a] of nodes.entries()) for (const b of nodes.slice(i + 1)) expect(meets(a, b)).toBe(false);
   });
 
   it("shades a live belief: nodes by their mass, the likeliest outlined, the last action's arrows bold", () => {
-    const svg = atgSvg(g, 560, { mass: { "in-reach": 0.2, "held-by-handle": 0.7, "<odd>": 0.1 }, action: "GRASP-red", step: 3 });
+    const svg = atgSvg(g, { mass: { "in-reach": 0.2, "held-by-handle": 0.7, "<odd>": 0.1 }, action: "GRASP-red", step: 3 });
     expect(svg).toContain('data-live-step="3"');
     expect(svg).toMatch(/class="atg-node likeliest" data-aspect="held-by-handle" data-mass="0.7000"/);
     expect(svg.match(/class="atg-node likeliest"/g)?.length).toBe(1);
