@@ -223,6 +223,15 @@ test("dashboard runs a recognition task live and shows the stored trial", async 
     await page.waitForSelector(`#atg[data-model='${malletId}'] svg.atg`, { timeout: 10000 });
     assert.equal(await page.locator("#atg svg .atg-node").count(), 6, "the hand-made mallet's six aspects");
     assert.ok((await page.locator("#atg svg .atg-edge").count()) >= 5, "and its transitions");
+    // The probability cut: at P >= 0.9 only the likelier transitions stay.
+    const allEdges = await page.locator("#atg svg .atg-edge").count();
+    await page.fill("#atg-min", "90");
+    await page.dispatchEvent("#atg-min", "change");
+    await page.waitForFunction(() => /with P ≥ 0\.90/.test(document.getElementById("atg-info")?.textContent ?? ""));
+    const likelyEdges = await page.locator("#atg svg .atg-edge").count();
+    assert.ok(likelyEdges > 0 && likelyEdges < allEdges, `${likelyEdges} of ${allEdges} transitions at P >= 0.9`);
+    for (const label of await page.locator("#atg svg .atg-edge text").allTextContents())
+      assert.ok(Number(label.split(" ").pop()) >= 0.9, label);
     await page.screenshot({ path: path.join(outDir, "atg.png"), fullPage: true });
     // The latest report, rendered in its panel, its plots loaded from /report/.
     await page.click("#report-details summary");

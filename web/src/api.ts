@@ -48,8 +48,11 @@ export const api = {
   models: () => call<Schemas["ModelList"]>("GET", "/api/v1/models"),
   // The model document's shape is aspectlab.model/1's (core/model/model_json.hpp), not the API's.
   model: (id: number) => call<ModelSummary & { model: { objects: { name: string }[] } }>("GET", `/api/v1/models/${id}`),
-  atg: (id: number, object: string) =>
-    call<Schemas["Atg"]>("GET", `/api/v1/models/${id}/atg?${new URLSearchParams({ object })}`),
+  atg: (id: number, object: string, minPercent = 5) =>
+    call<Schemas["Atg"]>(
+      "GET",
+      `/api/v1/models/${id}/atg?${new URLSearchParams({ object, min_percent: String(minPercent) })}`,
+    ),
   steps: (id: number) => call<Schemas["StepList"]>("GET", `/api/v1/trials/${id}/steps`),
   messages: (id: number) => call<TrialMessages>("GET", `/api/v1/trials/${id}/messages`),
 };

@@ -257,11 +257,13 @@ async function showAtg(): Promise<void> {
   const object = ($("atg-object") as HTMLSelectElement).value;
   if (!id || !object) return;
   try {
-    const g = await api.atg(id, object);
+    const input = $("atg-min") as HTMLInputElement;
+    const minPercent = Math.min(100, Math.max(0, Math.round(Number(input.value) || 0)));
+    const g = await api.atg(id, object, minPercent);
     shownAtg = g;
     $("atg").innerHTML = atgSvg(g);
     $("atg").dataset.model = String(id);
-    $("atg-info").textContent = `${g.nodes.length} aspects, ${g.edges.length} transitions with P ≥ 0.05 for ${object}`;
+    $("atg-info").textContent = `${g.nodes.length} aspects, ${g.edges.length} transitions with P ≥ ${g.min_probability.toFixed(2)} for ${object}`;
   } catch (e) {
     $("atg-info").textContent = e instanceof ApiError ? `${e.problem.detail} (${e.problem.code})` : String(e);
   }
@@ -529,6 +531,7 @@ async function init(): Promise<void> {
   $("scenario").addEventListener("change", onScenarioChange);
   $("atg-model").addEventListener("change", () => void onAtgModelChange());
   $("atg-object").addEventListener("change", () => void showAtg());
+  $("atg-min").addEventListener("change", () => void showAtg());
   $("trials-older").addEventListener("click", () => {
     if (!nextToken) return;
     pageTokens[++pageIndex] = nextToken;
