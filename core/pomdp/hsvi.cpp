@@ -303,7 +303,10 @@ class Hsvi {
       for (int k = T.row_begin(s); k < T.row_end(s); ++k) v += T.value[std::size_t(k)] * g(T.index[std::size_t(k)]);
       return m_.R(s, a) + m_.discount * v;
     };
-    ++stamp_;
+    if (++stamp_ == 0) {  // wrapped round: no entry may look fresh
+      std::fill(g_stamp_.begin(), g_stamp_.end(), 0u);
+      stamp_ = 1;
+    }
     if (!blocked_) {
       Eigen::VectorXd alpha(m_.num_states);
       for (int s = 0; s < m_.num_states; ++s) alpha[s] = entry(s);

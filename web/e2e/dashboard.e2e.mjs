@@ -145,6 +145,14 @@ test("dashboard runs a recognition task live and shows the stored trial", async 
     await page.click("#trace-body tr[data-step='0']");
     assert.match(await page.textContent("#camera-info"), /stored frame at step 0/);
     assert.match(await page.textContent("#camera-info"), /t = 0\.\d\d s simulated/);
+    // The arrow keys step through the stored trial: row, camera and the ATG (on the trial's
+    // model) follow the step.
+    await page.locator("#view-label").click();
+    await page.keyboard.press("ArrowRight");
+    await page.waitForSelector("#trace-body tr.selected[data-step='1']");
+    assert.match(await page.textContent("#camera-info"), /stored frame at step 1/);
+    await page.waitForSelector("#atg svg.atg[data-live-step='1']");
+    assert.match(await page.textContent("#atg-info"), new RegExp(`^stored trial ${simTrial}, step 1`));
 
     // Deep links and history: /?trial=ID opens that trial; back returns to the one before.
     await page.goto(`${base}/?trial=${simTrial}`);

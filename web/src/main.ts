@@ -248,8 +248,9 @@ interface AtgState {
 function shadeAtg(m: AtgState): void {
   if (!shownAtg || shownAtg.model !== m.model) return;
   $("atg").innerHTML = atgSvg(shownAtg, { mass: m.aspects, action: m.action, step: m.step });
+  const who = m.task_id ? `live: task ${m.task_id}` : `stored trial ${exportedTrial}`;
   $("atg-info").textContent =
-    `live: task ${m.task_id}, step ${m.step}${m.action ? ` after ${m.action}` : ""} — aspects shaded by the belief's mass, the likeliest outlined`;
+    `${who}, step ${m.step}${m.action ? ` after ${m.action}` : ""} — aspects shaded by the belief's mass, the likeliest outlined`;
 }
 
 async function showAtg(): Promise<void> {
@@ -455,6 +456,27 @@ async function trialMessages(id: number): Promise<TrialMessages> {
   return storedMessages;
 }
 
+// The step of a stored trial on show: its row marked, its camera frame (a sim trial's), and the
+// ATG panel, when it shows the trial's model, shaded by that step's belief.
+let selectedStep: number | null = null;
+let storedModelId: number | null = null;
+function selectStep(stepIndex: number): void {
+  const step = view.steps.find((s) => s.index === stepIndex);
+  if (!step) return;
+  selectedStep = stepIndex;
+  for (const row of document.querySelectorAll("#trace-body tr[data-step]"))
+    row.classList.toggle("selected", (row as HTMLElement).dataset.step === String(stepIndex));
+  if (storedFrames.length) showStoredFrame(stepIndex);
+  if (shownAtg && storedModelId !== null && $("atg").dataset.model === String(storedModelId))
+    shadeAtg({
+      task_id: 0,
+      model: shownAtg.model,
+      step: stepIndex,
+      aspects: step.belief.aspects,
+      action: step.action ?? undefined,
+    });
+}
+
 // A stored sim trial's camera at a step: the last frame at or before the step's simulated time.
 function showStoredFrame(stepIndex: number): void {
   const step = view.steps.find((s) => s.index === stepIndex);
@@ -504,13 +526,14 @@ async function openTrial(id: number, remember = true): Promise<void> {
   };
   renderView();
   storedFrames = [];
+  storedModelId = trial.model_id ?? null;
   if (trial.parameters.world === "sim") {
     const messages = await trialMessages(id);
     if (exportedTrial !== id) return; // another trial was opened meanwhile
     storedFrames = messages.messages.filter((m) => m.topic === "/camera").map((m) => m.data as unknown as CameraMessage);
-    const last = view.steps[view.steps.length - 1];
-    if (last) showStoredFrame(last.index);
   }
+  const last = view.steps[view.steps.length - 1];
+  if (last) selectStep(last.index);
 }
 
 // ------------------------------------------------------------------ start-up
@@ -522,7 +545,17 @@ async function init(): Promise<void> {
   // In a stored sim trial, a trace row shows the camera as it was at that step.
   $("trace-body").addEventListener("click", (e) => {
     const row = (e.target as HTMLElement).closest("tr[data-step]") as HTMLElement | null;
-    if (row && following === -1 && storedFrames.length) showStoredFrame(Number(row.dataset.step));
+    if (row && following === -1) selectStep(Number(row.dataset.step));
+  });
+  // In a stored trial, the arrow keys step through it.
+  document.addEventListener("keydown", (e) => {
+    if (following !== -1 || selectedStep === null || (e.key !== "ArrowLeft" && e.key !== "ArrowRight")) return;
+    if ((e.target as HTMLElement).closest("input, select, textarea")) return;
+    const k = view.steps.findIndex((s) => s.index === selectedStep) + (e.key === "ArrowRight" ? 1 : -1);
+    if (k >= 0 && k < view.steps.length) {
+      e.preventDefault();
+      selectStep(view.steps[k].index);
+    }
   });
   window.addEventListener("popstate", () => {
     const trial = Number(new URLSearchParams(location.search).get("trial"));
