@@ -2,7 +2,6 @@
 
 #include <chrono>
 #include <cstdio>
-#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <sstream>
@@ -14,7 +13,6 @@
 #include "core/pomdp/evaluate.hpp"
 #include "core/pomdp/hsvi.hpp"
 #include "core/pomdp/pomdp_format.hpp"
-#include "core/pomdp/pomdpx_format.hpp"
 
 namespace aspectlab::app {
 
@@ -43,14 +41,7 @@ Policy read_policy(const std::string& path) {
 int run_solve(const SolveOptions& o) {
   const auto t_load = std::chrono::steady_clock::now();
   std::vector<std::string> notes;  // where a factored file's flat model differs from it
-  Pomdp m;
-  if (std::filesystem::path(o.file).extension() == ".pomdpx") {
-    FactoredPomdp f = load_pomdpx(o.file);
-    m = std::move(f.pomdp);
-    notes = std::move(f.notes);
-  } else {
-    m = load_pomdp(o.file);
-  }
+  Pomdp m = load_pomdp(o.file, &notes);
   const double load_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_load).count();
   std::FILE* table = o.json ? stderr : stdout;
   std::fprintf(table, "%s: %d states, %d actions, %d observations, discount %g (loaded in %.3f s)\n", o.file.c_str(),

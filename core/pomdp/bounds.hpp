@@ -31,10 +31,6 @@ class LowerBound {
   std::size_t best(const SparseVector& b) const { return lookup(b).index; }
   // Adds α (created at witness b by a backup that used the vectors `used` at b's successors)
   // unless it adds nothing there.
-  bool add(const Eigen::VectorXd& alpha, int action, const SparseVector& witness,
-           std::vector<std::uint32_t> used = {}) {
-    return add(to_alpha(alpha), action, witness, std::move(used));
-  }
   bool add(AlphaVector alpha, int action, const SparseVector& witness, std::vector<std::uint32_t> used = {});
   // Drops vectors that are the best at none of the witnesses (plus `keep_at`) and that no kept
   // vector was built from.

@@ -606,8 +606,12 @@ Pomdp parse_pomdp(std::string_view text, const std::string& source) {
   } catch (const std::bad_alloc&) { throw FormatError(source, 1, 1, "the model is too large for memory"); }
 }
 
-Pomdp load_pomdp(const std::filesystem::path& file) {
-  if (file.extension() == ".pomdpx") return load_pomdpx(file).pomdp;
+Pomdp load_pomdp(const std::filesystem::path& file, std::vector<std::string>* notes) {
+  if (file.extension() == ".pomdpx") {
+    FactoredPomdp f = load_pomdpx(file);
+    if (notes) *notes = std::move(f.notes);
+    return std::move(f.pomdp);
+  }
   std::ifstream in(file, std::ios::binary);
   if (!in) throw FormatError(file.string(), 0, 0, "cannot open for reading");
   std::string text;

@@ -10,6 +10,7 @@
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "core/pomdp/pomdp.hpp"
 
@@ -33,7 +34,9 @@ class FormatError : public std::runtime_error {
 };
 
 Pomdp parse_pomdp(std::string_view text, const std::string& source);
-Pomdp load_pomdp(const std::filesystem::path& file);  // a .pomdpx file is read as POMDPX (pomdpx_format.hpp)
+// A .pomdpx file is read as POMDPX (pomdpx_format.hpp); where its flat model differs from it,
+// `notes` (if given) says how.
+Pomdp load_pomdp(const std::filesystem::path& file, std::vector<std::string>* notes = nullptr);
 
 // A name as Cassandra's grammar has it, which SARSOP and pomdp-solve enforce: a letter, then
 // letters, digits, '_' and '-'.

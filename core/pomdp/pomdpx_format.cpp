@@ -76,11 +76,8 @@ struct Table {
   std::vector<VarRef> axes;
   std::vector<int> dims;
   std::vector<double> data;
-  std::size_t stride(std::size_t axis) const {
-    std::size_t s = 1;
-    for (std::size_t i = dims.size(); i-- > axis + 1;) s *= std::size_t(dims[i]);
-    return s;
-  }
+  std::vector<std::size_t> strides;  // row-major, the last axis fastest; set with dims
+  std::size_t stride(std::size_t axis) const { return strides[axis]; }
 };
 
 class Reader {
@@ -358,6 +355,8 @@ class Reader {
       if (size > kMaxEntries) fail(node, "its table would have more than 2^28 entries: too large");
     }
     t.data.assign(size, 0.0);
+    t.strides.assign(t.dims.size(), 1);
+    for (std::size_t i = t.dims.size(); i-- > 1;) t.strides[i - 1] = t.strides[i] * std::size_t(t.dims[i]);
     const xmlNode* param = single(node, "Parameter");
     if (const auto type = attribute(param, "type"); type && *type != "TBL")
       fail(param, "type=\"" + *type + "\": only TBL tables are supported, not decision diagrams");

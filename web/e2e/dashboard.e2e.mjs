@@ -17,6 +17,16 @@ import { freePort, repo, startServer } from "./lab_server.mjs";
 const outDir = process.env.ASPECTLAB_E2E_OUT ?? path.join(repo, "build", "e2e");
 const chromiumPath = process.env.CHROMIUM ?? "/usr/bin/chromium";
 
+// Shows the ATG panel on the stored model of this name, once the panel lists it.
+async function showAtgOf(page, name) {
+  const optionValue = (n) =>
+    [...document.querySelectorAll("#atg-model option")].find((o) => o.textContent?.includes(` ${n} v`))?.value ?? null;
+  await page.waitForFunction(optionValue, name);
+  const id = await page.evaluate(optionValue, name);
+  await page.selectOption("#atg-model", id);
+  await page.waitForSelector(`#atg[data-model='${id}'] svg.atg`, { timeout: 10000 });
+}
+
 test("dashboard runs a recognition task live and shows the stored trial", async () => {
   const dir = mkdtempSync(path.join(os.tmpdir(), "aspectlab-e2e-"));
   mkdirSync(outDir, { recursive: true });
@@ -42,12 +52,7 @@ test("dashboard runs a recognition task live and shows the stored trial", async 
     await page.fill("#seed", "7");
     await page.fill("#delay", "150");
     // The ATG panel on the two-boxes model: the live task's /atg shades it as the belief moves.
-    await page.waitForFunction(() =>
-      [...document.querySelectorAll("#atg-model option")].some((o) => / two-boxes v/.test(o.textContent ?? "")));
-    const boxesId = await page.$eval("#atg-model", (s) =>
-      [...s.options].find((o) => / two-boxes v/.test(o.textContent ?? ""))?.value);
-    await page.selectOption("#atg-model", boxesId);
-    await page.waitForSelector(`#atg[data-model='${boxesId}'] svg.atg`, { timeout: 10000 });
+    await showAtgOf(page, "two-boxes");
     await page.click("#start");
     await page.waitForSelector("#atg svg.atg[data-live-step]", { timeout: 30000 });
     assert.equal(await page.locator("#atg svg .atg-node.likeliest").count(), 1, "the likeliest aspect outlined");
@@ -223,12 +228,7 @@ test("dashboard runs a recognition task live and shows the stored trial", async 
     assert.equal(await page.locator("#exp-result li[data-presentation=handle-out-of-reach]").count(), 1);
 
     // The ATG of a stored model, drawn: the hand-made mallet's, stored by mallet-lift.
-    await page.waitForFunction(() =>
-      [...document.querySelectorAll("#atg-model option")].some((o) => / mallet-handmade v/.test(o.textContent ?? "")));
-    const malletId = await page.$eval("#atg-model", (s) =>
-      [...s.options].find((o) => / mallet-handmade v/.test(o.textContent ?? ""))?.value);
-    await page.selectOption("#atg-model", malletId);
-    await page.waitForSelector(`#atg[data-model='${malletId}'] svg.atg`, { timeout: 10000 });
+    await showAtgOf(page, "mallet-handmade");
     assert.equal(await page.locator("#atg svg .atg-node").count(), 6, "the hand-made mallet's six aspects");
     assert.ok((await page.locator("#atg svg .atg-edge").count()) >= 5, "and its transitions");
     // The probability cut: at P >= 0.9 only the likelier transitions stay.

@@ -260,7 +260,7 @@ TEST(LowerBound, ABestMetBeforeIsTheFirstMaximumAfterAddsPrunesAndDrops) {
     const SparseVector witness = random_sparse_belief(rng, S);
     Eigen::VectorXd alpha(S);
     for (int s = 0; s < S; ++s) alpha[s] = -5.0 + 0.05 * step + unit(rng);
-    lower.add(alpha, step % 3, witness);
+    lower.add(to_alpha(alpha), step % 3, witness);
     for (int k = 0; k < 3; ++k) lower.value(queries[rng() % queries.size()]);
     if (step % 40 == 0) {
       expect_first_maximum("adds");

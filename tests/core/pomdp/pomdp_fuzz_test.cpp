@@ -84,6 +84,37 @@ std::string mutate(std::string text, std::mt19937_64& rng, const std::vector<std
   return text;
 }
 
+// Feeds `iterations` mutations of each seed to `read` (which checks what it accepts): each is
+// read or refused with a FormatError that names `source`, never anything else, and both happen.
+template <class Read>
+void fuzz(const std::vector<std::string>& seeds, const std::vector<std::string>& pieces, int iterations,
+          std::uint64_t rng_seed, const std::string& source, const char* what, Read read) {
+  std::mt19937_64 rng(rng_seed);
+  int accepted = 0, refused = 0;
+  for (const std::string& seed : seeds)
+    for (int i = 0; i < iterations; ++i) {
+      const std::string text = mutate(seed, rng, pieces);
+      try {
+        read(text);
+        if (::testing::Test::HasFatalFailure()) return;
+        ++accepted;
+      } catch (const FormatError& e) {
+        ++refused;
+        ASSERT_EQ(std::string(e.what()).rfind(source + ":", 0), 0u) << e.what();
+      } catch (const std::exception& e) {
+        FAIL() << "unexpected " << typeid(e).name() << ": " << e.what() << "\non input:\n" << text;
+      }
+    }
+  EXPECT_GT(accepted, 0);
+  EXPECT_GT(refused, 0);
+  std::printf("fuzz: %d %s variants read, %d refused\n", accepted, what, refused);
+}
+
+int iterations(int fallback, int divisor) {
+  const char* env = std::getenv("ASPECTLAB_FUZZ_ITERATIONS");
+  return env ? std::max(1, std::atoi(env) / divisor) : fallback;
+}
+
 TEST(PomdpFuzz, CorruptedFilesAreReadOrRefusedNeverCrash) {
   const fs::path dir = testing::pomdp_benchmarks();
   std::vector<std::string> seeds = {
@@ -94,29 +125,12 @@ TEST(PomdpFuzz, CorruptedFilesAreReadOrRefusedNeverCrash) {
   if (testing::have_pomdp_benchmarks())
     for (const char* f : {"cassandra_4x3.95.POMDP", "cassandra_parr95.95.POMDP", "nova_paint_95.pomdp"})
       seeds.push_back(read(dir / f));
-  const char* env = std::getenv("ASPECTLAB_FUZZ_ITERATIONS");
-  const int iterations = env ? std::max(1, std::atoi(env)) : 20000;
-  std::mt19937_64 rng(20261213);
-  int accepted = 0, refused = 0;
-  for (const std::string& seed : seeds)
-    for (int i = 0; i < iterations; ++i) {
-      const std::string text = mutate(seed, rng);
-      try {
-        const Pomdp m = parse_pomdp(text, "fuzz.pomdp");
-        ++accepted;
-        // Written with legal names, it reads back as the same model.
-        const std::string written = format_pomdp(m);
-        ASSERT_TRUE(testing::unnamed(parse_pomdp(written, "fuzz-written.pomdp")) == testing::unnamed(m)) << text;
-      } catch (const FormatError& e) {
-        ++refused;
-        ASSERT_EQ(std::string(e.what()).rfind("fuzz.pomdp:", 0), 0u) << e.what();
-      } catch (const std::exception& e) {
-        FAIL() << "unexpected " << typeid(e).name() << ": " << e.what() << "\non input:\n" << text;
-      }
-    }
-  EXPECT_GT(accepted, 0);
-  EXPECT_GT(refused, 0);
-  std::printf("fuzz: %d variants read, %d refused\n", accepted, refused);
+  fuzz(seeds, kPomdpPieces, iterations(20000, 1), 20261213, "fuzz.pomdp", ".pomdp", [](const std::string& text) {
+    const Pomdp m = parse_pomdp(text, "fuzz.pomdp");
+    // Written with legal names, it reads back as the same model.
+    const std::string written = format_pomdp(m);
+    ASSERT_TRUE(testing::unnamed(parse_pomdp(written, "fuzz-written.pomdp")) == testing::unnamed(m)) << text;
+  });
 }
 
 // The same for POMDPX: corrupted XML, tables and variables are read or refused with a
@@ -125,27 +139,8 @@ TEST(PomdpFuzz, CorruptedPomdpxFilesAreReadOrRefusedNeverCrash) {
   std::vector<std::string> seeds = {
       testing::pomdpx_document(testing::kDoorLightVariables, testing::kDoorLightFunctions)};
   if (testing::have_pomdp_benchmarks()) seeds.push_back(read(testing::pomdpx_benchmarks() / "Tiger.pomdpx"));
-  const char* env = std::getenv("ASPECTLAB_FUZZ_ITERATIONS");
-  const int iterations = env ? std::max(1, std::atoi(env) / 4) : 5000;
-  std::mt19937_64 rng(20261218);
-  int accepted = 0, refused = 0;
-  for (const std::string& seed : seeds)
-    for (int i = 0; i < iterations; ++i) {
-      const std::string text = mutate(seed, rng, kPomdpxPieces);
-      try {
-        const FactoredPomdp m = parse_pomdpx(text, "fuzz.pomdpx");
-        ++accepted;
-        ASSERT_GT(m.pomdp.num_states, 0);
-      } catch (const FormatError& e) {
-        ++refused;
-        ASSERT_EQ(std::string(e.what()).rfind("fuzz.pomdpx:", 0), 0u) << e.what();
-      } catch (const std::exception& e) {
-        FAIL() << "unexpected " << typeid(e).name() << ": " << e.what() << "\non input:\n" << text;
-      }
-    }
-  EXPECT_GT(accepted, 0);
-  EXPECT_GT(refused, 0);
-  std::printf("fuzz: %d POMDPX variants read, %d refused\n", accepted, refused);
+  fuzz(seeds, kPomdpxPieces, iterations(5000, 4), 20261218, "fuzz.pomdpx", "POMDPX",
+       [](const std::string& text) { ASSERT_GT(parse_pomdpx(text, "fuzz.pomdpx").pomdp.num_states, 0); });
 }
 
 }  // namespace
