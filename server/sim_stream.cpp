@@ -33,6 +33,78 @@ json pose_json(const Eigen::Isometry3d& T) {
 
 }  // namespace
 
+namespace {
+
+json vec3(const Eigen::Vector3d& v) { return {{"x", v.x()}, {"y", v.y()}, {"z", v.z()}}; }
+json rgba(double r, double g, double b) { return {{"r", r}, {"g", g}, {"b", b}, {"a", 1.0}}; }
+
+json entity(const std::string& id, json cubes, json cylinders, json lines = json::array(), json texts = json::array()) {
+  return {{"frame_id", "world"},
+          {"id", id},
+          {"lifetime", {{"sec", 0}, {"nsec", 0}}},
+          {"frame_locked", false},
+          {"metadata", json::array()},
+          {"arrows", json::array()},
+          {"cubes", std::move(cubes)},
+          {"spheres", json::array()},
+          {"cylinders", std::move(cylinders)},
+          {"lines", std::move(lines)},
+          {"triangles", json::array()},
+          {"texts", std::move(texts)},
+          {"models", json::array()}};
+}
+
+// A tag as a thin dark square on its face, and its id as a label beside it.
+void add_tag(const sim::TagSpec& t, const Eigen::Isometry3d& world_from_object, const std::vector<sim::Part>& parts,
+             json& cubes, json& texts) {
+  if (t.part >= parts.size() || t.face.size() != 2) return;
+  const sim::Part& p = parts[t.part];
+  const int axis = t.face[1] - 'x';
+  if (axis < 0 || axis > 2) return;
+  const double sign = t.face[0] == '-' ? -1.0 : 1.0;
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero(), size = Eigen::Vector3d::Constant(t.size);
+  centre[axis] = sign * (p.size[axis] / 2 + 0.001);
+  size[axis] = 0.002;
+  Eigen::Isometry3d on_face = world_from_object * p.offset;
+  on_face.translation() = on_face * centre;
+  cubes.push_back({{"pose", pose_json(on_face)}, {"size", vec3(size)}, {"color", rgba(0.08, 0.08, 0.08)}});
+  Eigen::Isometry3d label = on_face;
+  label.translation() += (world_from_object * p.offset).linear().col(axis) * sign * 0.02;
+  texts.push_back({{"pose", pose_json(label)},
+                   {"billboard", true},
+                   {"font_size", 12.0},
+                   {"scale_invariant", true},
+                   {"color", rgba(0.1, 0.5, 0.1)},
+                   {"text", "tag " + std::to_string(t.id)}});
+}
+
+// The camera's view as a pyramid of lines (a line list) from its centre to the image corners at
+// a depth of 0.25 m, in the camera's frame.
+json camera_frustum(const sim::SimFrame& f) {
+  const sim::CameraSpec& c = f.camera;
+  constexpr double kDepth = 0.25;
+  const auto corner = [&](double u, double v) {
+    return Eigen::Vector3d((u - c.cx) / c.fx * kDepth, (v - c.cy) / c.fy * kDepth, kDepth);
+  };
+  const Eigen::Vector3d o = Eigen::Vector3d::Zero();
+  const std::array<Eigen::Vector3d, 4> k{corner(0, 0), corner(c.width, 0), corner(c.width, c.height),
+                                         corner(0, c.height)};
+  json points = json::array();
+  for (int i = 0; i < 4; ++i)
+    for (const Eigen::Vector3d& p : {o, k[std::size_t(i)], k[std::size_t(i)], k[std::size_t((i + 1) % 4)]})
+      points.push_back(vec3(p));
+  return {{"type", 2},  // LINE_LIST
+          {"pose", pose_json(f.world_from_camera)},
+          {"thickness", 2.0},
+          {"scale_invariant", true},
+          {"points", std::move(points)},
+          {"color", rgba(0.85, 0.2, 0.2)},
+          {"colors", json::array()},
+          {"indices", json::array()}};
+}
+
+}  // namespace
+
 db::FrameRecord encode_frame(const sim::SimFrame& f) {
   db::FrameRecord r;
   r.sim_time_s = f.time_s;
@@ -42,12 +114,11 @@ db::FrameRecord encode_frame(const sim::SimFrame& f) {
   for (const auto& t : f.percept.tags) r.tags.push_back(t.detection.id);
   r.scene = json::array();
   for (const auto& b : f.bodies) {
-    json cubes = json::array(), cylinders = json::array();
+    json cubes = json::array(), cylinders = json::array(), texts = json::array();
     for (const auto& p : *b.parts) {
-      json prim = {
-          {"pose", pose_json(b.pose * p.offset)},
-          {"size", {{"x", p.size.x()}, {"y", p.size.y()}, {"z", p.size.z()}}},
-          {"color", {{"r", p.colour[0] / 255.0}, {"g", p.colour[1] / 255.0}, {"b", p.colour[2] / 255.0}, {"a", 1.0}}}};
+      json prim = {{"pose", pose_json(b.pose * p.offset)},
+                   {"size", vec3(p.size)},
+                   {"color", rgba(p.colour[0] / 255.0, p.colour[1] / 255.0, p.colour[2] / 255.0)}};
       if (p.shape == sim::Part::Shape::Box) {
         cubes.push_back(std::move(prim));
       } else {
@@ -56,20 +127,11 @@ db::FrameRecord encode_frame(const sim::SimFrame& f) {
         cylinders.push_back(std::move(prim));
       }
     }
-    r.scene.push_back({{"frame_id", "world"},
-                       {"id", b.name},
-                       {"lifetime", {{"sec", 0}, {"nsec", 0}}},
-                       {"frame_locked", false},
-                       {"metadata", json::array()},
-                       {"arrows", json::array()},
-                       {"cubes", cubes},
-                       {"spheres", json::array()},
-                       {"cylinders", cylinders},
-                       {"lines", json::array()},
-                       {"triangles", json::array()},
-                       {"texts", json::array()},
-                       {"models", json::array()}});
+    if (b.tags)
+      for (const auto& t : *b.tags) add_tag(t, b.pose, *b.parts, cubes, texts);
+    r.scene.push_back(entity(b.name, std::move(cubes), std::move(cylinders), json::array(), std::move(texts)));
   }
+  r.scene.push_back(entity("camera", json::array(), json::array(), json::array({camera_frustum(f)})));
   return r;
 }
 

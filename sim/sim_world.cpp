@@ -134,11 +134,13 @@ SimFrame SimWorld::frame(cv::Mat image) {
   f.percept = perception_.perceive(f.image);
   Perception::draw(f.image, f.percept);
   const ObjectSpec& spec = object_spec();
-  f.bodies.push_back({spec.name, t_.physics->pose(t_.body), &spec.parts});
+  f.bodies.push_back({spec.name, t_.physics->pose(t_.body), &spec.parts, &spec.tags});
   f.bodies.push_back({"table", Eigen::Isometry3d::Identity(), &table_parts_});
   const auto links = t_.robot->drawables();
   for (std::size_t i = 0; i < links.size(); ++i)
     f.bodies.push_back({scene_.robot->name + ":link" + std::to_string(i), links[i].pose, links[i].parts});
+  f.world_from_camera = renderer_.camera().world_from_camera();
+  f.camera = scene_.camera;
   return f;
 }
 

@@ -39,6 +39,7 @@ struct BodyPose {
   std::string name;
   Eigen::Isometry3d pose;
   const std::vector<Part>* parts = nullptr;
+  const std::vector<TagSpec>* tags = nullptr;  // the object's fiducials, on faces of its parts
 };
 
 // One camera frame as a person would watch it: the image with the detections drawn on it.
@@ -46,7 +47,9 @@ struct SimFrame {
   double time_s = 0;
   cv::Mat image;  // BGR, annotated
   Percept percept;
-  std::vector<BodyPose> bodies;  // the object, the table and the robot's links
+  std::vector<BodyPose> bodies;                                         // the object, the table and the robot's links
+  Eigen::Isometry3d world_from_camera = Eigen::Isometry3d::Identity();  // OpenCV axes, as CameraSpec
+  CameraSpec camera;                                                    // its intrinsics
 };
 
 struct SimOptions {

@@ -217,6 +217,7 @@ TEST_F(WebSocket, ASimTaskStreamsCameraFramesAndTheSceneWhileItsSkillsRun) {
                            {"frame_rate", 4},
                            {"real_time_factor", 0}});
   int images = 0, scenes = 0;
+  constexpr std::size_t kBox2Tags = 6;  // data/scenes/two-boxes.json
   json result;
   std::set<int> tags_seen_in_frames;
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
@@ -232,9 +233,24 @@ TEST_F(WebSocket, ASimTaskStreamsCameraFramesAndTheSceneWhileItsSkillsRun) {
       for (const int t : d.payload["tags_detected"]) tags_seen_in_frames.insert(t);
       ++images;
     } else if (d.subscription == 22) {
-      bool has_box = false;
-      for (const auto& e : d.payload["entities"]) has_box |= e["id"] == "box2" && !e["cubes"].empty();
+      bool has_box = false, has_camera = false;
+      for (const auto& e : d.payload["entities"]) {
+        if (e["id"] == "box2") {
+          // The box and a thin square on its face for each of its tags, each named beside it.
+          has_box = e["cubes"].size() == 1 + kBox2Tags && e["texts"].size() == kBox2Tags;
+          if (!e["texts"].empty()) EXPECT_EQ(e["texts"][0]["text"].get<std::string>().rfind("tag ", 0), 0u);
+        }
+        if (e["id"] == "camera") {
+          // The frustum: four edges from the centre and four round the image, a line list at the camera.
+          ASSERT_EQ(e["lines"].size(), 1u);
+          EXPECT_EQ(e["lines"][0]["type"], 2);
+          EXPECT_EQ(e["lines"][0]["points"].size(), 16u);
+          EXPECT_NEAR(e["lines"][0]["pose"]["position"]["z"].get<double>(), 0.55, 1e-9);  // the scene's camera
+          has_camera = true;
+        }
+      }
       EXPECT_TRUE(has_box);
+      EXPECT_TRUE(has_camera);
       ++scenes;
     } else if (d.subscription == 23 && d.payload["task_id"] == task["id"] && d.payload.contains("result")) {
       result = d.payload["result"];

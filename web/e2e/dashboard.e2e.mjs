@@ -100,6 +100,14 @@ test("dashboard runs a recognition task live and shows the stored trial", async 
     const size = await page.$eval("#camera", (img) => [img.naturalWidth, img.naturalHeight]);
     assert.deepEqual(size, [640, 480], "the camera frame is the scene camera's image");
     assert.match(await page.textContent("#camera-info"), /perception sees/);
+    // Beside it the same world in 3D, moving with the simulation: the box with its tags, the
+    // table, the robot's links and the camera's frustum.
+    await page.waitForFunction(() => Number(document.getElementById("scene-view")?.dataset.updates ?? 0) >= 3, null,
+                               { timeout: 60000 });
+    const entities = (await page.getAttribute("#scene-view", "data-entities")).split(" ");
+    for (const e of ["box1", "table", "camera"]) assert.ok(entities.includes(e), `${e} in the 3D scene: ${entities}`);
+    assert.ok(entities.some((e) => e.includes(":link")), "the robot's links in the 3D scene");
+    assert.ok(await page.$eval("#scene-view canvas", (c) => c.width > 0 && c.height > 0));
     await page.screenshot({ path: path.join(outDir, "sim-camera.png"), fullPage: true });
     const simResult = await page.waitForSelector("#result[data-recognized]", { timeout: 120000 });
     const simTask = await (await fetch(`${base}/api/v1/tasks/2`)).json();
@@ -158,6 +166,29 @@ test("dashboard runs a recognition task live and shows the stored trial", async 
     assert.match(await page.textContent("#camera-info"), /stored frame at step 1/);
     await page.waitForSelector("#atg svg.atg[data-live-step='1']");
     assert.match(await page.textContent("#atg-info"), new RegExp(`^stored trial ${simTrial}, step 1`));
+    // The scrubber moves every panel together: belief, entropy, trace, camera, 3D scene, ATG.
+    assert.equal(await page.getAttribute("#belief-objects", "data-step"), "1");
+    assert.equal(await page.getAttribute("#entropy", "data-points"), "2", "the entropy curve up to step 1");
+    assert.match(await page.textContent("#scrub-label"), new RegExp(`^step 1 of ${storedSteps - 1}$`));
+    const sceneBefore = await page.getAttribute("#scene-view", "data-updates");
+    await page.click("#scrub-back");
+    await page.waitForSelector("#trace-body tr.selected[data-step='0']");
+    assert.equal(await page.getAttribute("#belief-objects", "data-step"), "0");
+    assert.notEqual(await page.getAttribute("#scene-view", "data-updates"), sceneBefore, "the 3D scene moved to step 0");
+    assert.equal(new URL(page.url()).searchParams.get("step"), "0", "the address names the step on show");
+    // Space plays the trial to its end.
+    await page.locator("#view-label").click();
+    await page.keyboard.press(" ");
+    await page.waitForSelector(`#trace-body tr.selected[data-step='${storedSteps - 1}']`, { timeout: 20000 });
+    await page.waitForFunction(() => document.getElementById("scrub-play")?.textContent?.trim() === "▶");
+    await page.screenshot({ path: path.join(outDir, "replay.png"), fullPage: true });
+    // A deep link opens a stored trial at a step, with every panel there.
+    await page.goto(`${base}/?trial=${simTrial}&step=1`);
+    await page.waitForSelector("#trace-body tr.selected[data-step='1']", { timeout: 15000 });
+    await page.waitForFunction(() => /stored frame at step 1/.test(document.getElementById("camera-info")?.textContent ?? ""));
+    await page.waitForFunction(() => Number(document.getElementById("scene-view")?.dataset.updates ?? 0) >= 1);
+    assert.equal(await page.getAttribute("#belief-objects", "data-step"), "1");
+    await page.screenshot({ path: path.join(outDir, "deep-link-step.png"), fullPage: true });
 
     // Deep links and history: /?trial=ID opens that trial; back returns to the one before.
     await page.goto(`${base}/?trial=${simTrial}`);
@@ -178,13 +209,13 @@ test("dashboard runs a recognition task live and shows the stored trial", async 
     await page.selectOption("#object", "box2");
     await page.fill("#seed", "5");
     await page.click("#start");
-    await page.waitForSelector("#solver-panel:not([hidden]) #solver-chart svg.bounds", { timeout: 30000 });
+    await page.waitForSelector("#solver-panel:not([hidden]) #solver-chart canvas", { timeout: 30000 });
     const pomdpResult = await page.waitForSelector("#result[data-recognized]", { timeout: 60000 });
     assert.equal(await pomdpResult.getAttribute("data-truth"), "box2");
-    const chart = await page.$eval("#solver-chart svg.bounds", (svg) => ({
-      points: Number(svg.dataset.points),
-      lower: Number(svg.dataset.lower),
-      upper: Number(svg.dataset.upper),
+    const chart = await page.$eval("#solver-chart", (el) => ({
+      points: Number(el.dataset.points),
+      lower: Number(el.dataset.lower),
+      upper: Number(el.dataset.upper),
     }));
     assert.ok(chart.points >= 3, `the bounds were drawn as they came (${chart.points} points)`);
     assert.ok(chart.lower <= chart.upper, `lower ${chart.lower} <= upper ${chart.upper}`);

@@ -20,7 +20,12 @@ export interface AtgOverlay {
   mass: Record<string, number>; // the belief's mass on each aspect
   action?: string; // the action that led here
   step: number;
+  expected?: Record<string, number>; // where the filter expected that action to lead (Eq. 4.1)
+  from?: Record<string, number>; // the belief's mass before the action: the plan's edges start there
 }
+
+// Aspects the action was expected to reach with at least this mass are marked as the plan's.
+export const EXPECTED_MASS = 0.05;
 
 export interface Box {
   x: number; // centre
@@ -98,13 +103,14 @@ export function atgSvg(g: Atg, live?: AtgOverlay): string {
   if (live) for (const n of g.nodes) if (!likeliest || shown(n) > (live.mass[likeliest] ?? 0)) likeliest = n.aspect;
   const edges = layout.edges
     .map(({ edge: e, points, label }) => {
-      const taken = live?.action === e.action;
+      const taken = live?.action === e.action && (!live.from || (live.from[e.from] ?? 0) >= EXPECTED_MASS);
       const width = ((taken ? 2 : 0.6) + 2.4 * e.p).toFixed(2);
+      const colour = taken ? "#c53030" : "#718096"; // the plan in red, as Figs. 3.4 and 3.5 draw it
       const d = points.map((p, k) => `${k ? "L" : "M"}${p.x.toFixed(1)},${p.y.toFixed(1)}`).join(" ");
       return (
         `<g class="atg-edge${taken ? " taken" : ""}" data-from="${esc(e.from)}" data-to="${esc(e.to)}" data-action="${esc(e.action)}">` +
-        `<path d="${d}" fill="none" stroke="#c53030" stroke-opacity="0.75" stroke-width="${width}" ` +
-        `stroke-linejoin="round" marker-end="url(#atg-arrow)"/>` +
+        `<path d="${d}" fill="none" stroke="${colour}" stroke-opacity="0.8" stroke-width="${width}" ` +
+        `stroke-linejoin="round" marker-end="url(#atg-arrow${taken ? "-plan" : ""})"/>` +
         `<text x="${label.x.toFixed(1)}" y="${(label.y + 3.5).toFixed(1)}" font-size="${EDGE_FONT}" text-anchor="middle" ${halo}>${esc(label.text)}</text></g>`
       );
     })
@@ -113,15 +119,20 @@ export function atgSvg(g: Atg, live?: AtgOverlay): string {
     .map((n) => {
       const b = layout.nodes.get(n.aspect)!;
       const v = shown(n), outlined = live && n.aspect === likeliest;
+      const expected = (live?.expected?.[n.aspect] ?? 0) >= EXPECTED_MASS;
       const top = b.y - b.height / 2;
       const text = b.lines
         .map((l, k) => `<tspan x="${b.x.toFixed(1)}" y="${(top + 5 + LINE * (k + 1)).toFixed(1)}">${esc(l)}</tspan>`)
         .join("");
       return (
-        `<g class="atg-node${outlined ? " likeliest" : ""}" data-aspect="${esc(n.aspect)}" data-mass="${v.toFixed(4)}">` +
+        `<g class="atg-node${outlined ? " likeliest" : ""}${expected ? " expected" : ""}" data-aspect="${esc(n.aspect)}" data-mass="${v.toFixed(4)}">` +
         `<title>${esc(n.aspect)}: + ${esc(n.plus.join(" "))}</title>` +
         `<rect x="${(b.x - b.width / 2).toFixed(1)}" y="${top.toFixed(1)}" width="${b.width.toFixed(1)}" height="${b.height.toFixed(1)}" rx="8" ` +
         `fill="rgb(${Math.round(255 - 140 * v)},${Math.round(255 - 80 * v)},255)" stroke="${outlined ? "#1a202c" : "#2b6cb0"}" stroke-width="${outlined ? 4 : 1}"/>` +
+        (expected
+          ? `<rect x="${(b.x - b.width / 2 - 4).toFixed(1)}" y="${(top - 4).toFixed(1)}" width="${(b.width + 8).toFixed(1)}" ` +
+            `height="${(b.height + 8).toFixed(1)}" rx="10" fill="none" stroke="#c53030" stroke-width="2" stroke-dasharray="5 3"/>`
+          : "") +
         `<text font-size="${NODE_FONT}" text-anchor="middle">${text}</text>` +
         `<text x="${b.x.toFixed(1)}" y="${(top + 5 + LINE * (b.lines.length + 1)).toFixed(1)}" font-size="${EDGE_FONT}" ` +
         `text-anchor="middle" font-weight="bold">${v.toFixed(2)}</text></g>`
@@ -133,6 +144,8 @@ export function atgSvg(g: Atg, live?: AtgOverlay): string {
     `<svg class="atg" viewBox="0 0 ${w} ${h}" width="${w}" height="${h}" role="img"${live ? ` data-live-step="${live.step}"` : ""} ` +
     `aria-label="aspect transition graph of ${esc(g.object)} in ${esc(g.model)}">` +
     `<defs><marker id="atg-arrow" viewBox="0 0 10 10" refX="9" refY="5" markerWidth="7" markerHeight="7" orient="auto-start-reverse">` +
+    `<path d="M0,0 L10,5 L0,10 z" fill="#718096"/></marker>` +
+    `<marker id="atg-arrow-plan" viewBox="0 0 10 10" refX="9" refY="5" markerWidth="7" markerHeight="7" orient="auto-start-reverse">` +
     `<path d="M0,0 L10,5 L0,10 z" fill="#c53030"/></marker></defs>${edges}${nodes}</svg>`
   );
 }

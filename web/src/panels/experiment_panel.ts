@@ -1,0 +1,124 @@
+// Running an experiment of the registry from the dashboard (its progress from the task's
+// status), and its findings as pictures once it has finished.
+import { html, render } from "lit-html";
+import { unsafeHTML } from "lit-html/directives/unsafe-html.js";
+
+import { api, type Task } from "../api";
+import {
+  atgGoalHtml,
+  searchTrackHtml,
+  visualRecognitionHtml,
+  type AtgGoalRun,
+  type RecognitionCondition,
+  type SearchTrackResult,
+} from "../experiments";
+import { problemText, type Panel } from "./panel";
+import type { Lab, LabState } from "../lab";
+
+export function experimentProgressText(t: Task): string {
+  const p = t.progress as Record<string, unknown>;
+  const detail = p.presentation
+    ? `, presentation ${p.presentation}/${p.presentations}`
+    : p.runs_done
+      ? `, run ${p.runs_done}/${p.runs}`
+      : p.trials_done
+        ? `, ${p.condition}: trial ${p.trials_done}/${p.trials}`
+        : "";
+  return `experiment task ${t.id}: ${t.status}${detail}`;
+}
+
+export function experimentFormPanel(root: HTMLElement, lab: Lab): Panel {
+  let error = "";
+  async function submit(ev: Event): Promise<void> {
+    ev.preventDefault();
+    const value = (id: string) => (root.querySelector(`#${id}`) as HTMLInputElement | HTMLSelectElement).value.trim();
+    error = "";
+    try {
+      await lab.startExperiment({
+        name: value("exp-name"),
+        seed: Number(value("exp-seed") || 1),
+        ...(value("exp-trials") ? { trials: Number(value("exp-trials")) } : {}),
+        ...(value("exp-model") ? { model: value("exp-model") } : {}),
+      });
+    } catch (e) {
+      error = problemText(e);
+    }
+    paint(lab.state);
+  }
+  function paint(s: LabState): void {
+    const t = s.experimentTask;
+    render(
+      html`<h2>Experiments</h2>
+        <form id="exp-form" @submit=${(e: Event) => void submit(e)}>
+          <label
+            >Experiment
+            <select id="exp-name">
+              <option value="mallet-lift">mallet-lift — lift the mallet by planning on its ATG</option>
+              <option value="grasp-and-place">grasp-and-place — grasp the mallet and place it on the goal (Sec. 3.3.2)</option>
+              <option value="searchtrack">searchtrack — learn SEARCHTRACK on the head</option>
+              <option value="visual-recognition">visual-recognition — four objects, looking only vs touching (Table 3.1)</option>
+            </select>
+          </label>
+          <label>Seed <input id="exp-seed" type="number" min="0" step="1" value="1" /></label>
+          <label>Trials <input id="exp-trials" type="number" min="1" max="1000" step="1" placeholder="default" /></label>
+          <label
+            title="a model under data/models (the learned defaults) or data/models/baselines (e.g. mallet-handmade), or a stored model id"
+            >Model <input id="exp-model" type="text" pattern="[a-z0-9_-]+" placeholder="learned default"
+          /></label>
+          <div class="buttons"><button id="exp-run" type="submit">Run</button></div>
+        </form>
+        <p id="exp-status" class="task-status">${error || (t ? experimentProgressText(t) : "")}</p>`,
+      root,
+    );
+  }
+  return { update: paint };
+}
+
+export function experimentFindingsPanel(root: HTMLElement, _lab: Lab): Panel {
+  let shownFor = "";
+  let body = "";
+  let status = "";
+
+  async function load(id: number): Promise<void> {
+    const t = (await api.task(id)) as Task & { result?: unknown };
+    status = t.status;
+    if (t.status !== "SUCCEEDED") body = t.error ? t.error.detail : t.status;
+    else {
+      const result = t.result;
+      const name = t.request.name;
+      body =
+        name === "mallet-lift" || name === "grasp-and-place"
+          ? atgGoalHtml(result as { runs: AtgGoalRun[] }, name === "mallet-lift" ? "lifted" : "placed")
+          : name === "visual-recognition"
+            ? visualRecognitionHtml(result as { model: string; visual: RecognitionCondition; manual: RecognitionCondition })
+            : searchTrackHtml(result as SearchTrackResult);
+    }
+    paint();
+  }
+
+  function paint(): void {
+    render(
+      html`<h2>Experiment findings</h2>
+        <div id="exp-result" class="exp-result" data-status=${status || ""}>
+          ${body ? unsafeHTML(body) : html`<p class="task-status">run an experiment from the panel on the left</p>`}
+        </div>`,
+      root,
+    );
+  }
+  paint();
+  return {
+    update(s: LabState) {
+      const t = s.experimentTask;
+      if (!t) return;
+      const key = `${t.id}:${t.status}`;
+      if (key === shownFor) return;
+      shownFor = key;
+      if (["SUCCEEDED", "FAILED", "CANCELLED"].includes(t.status)) void load(t.id);
+      else {
+        body = "";
+        status = "";
+        paint();
+      }
+    },
+  };
+}

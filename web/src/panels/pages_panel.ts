@@ -1,0 +1,41 @@
+// The header: the lab's pages (the lab itself, planner comparison, model inspector) and the
+// connection to the server, which reconnects by itself.
+import { html, render } from "lit-html";
+
+import type { Panel } from "./panel";
+import type { Lab, LabState, Page } from "../lab";
+
+const pages: [Page, string][] = [
+  ["lab", "Lab"],
+  ["compare", "Compare planners"],
+  ["models", "Models"],
+];
+
+export function pagesPanel(root: HTMLElement, lab: Lab): Panel {
+  return {
+    update(s: LabState) {
+      document.body.dataset.page = s.page;
+      render(
+        html`<h1>aspectlab</h1>
+          <span class="subtitle">skills, aspects and plans — a robot lab</span>
+          <nav class="pages">
+            ${pages.map(
+              ([p, label]) =>
+                html`<a
+                  href=${p === "lab" ? "#" : `#${p}`}
+                  id=${`page-${p}`}
+                  aria-current=${s.page === p ? "page" : "false"}
+                  @click=${(e: Event) => {
+                    e.preventDefault();
+                    lab.showPage(p);
+                  }}
+                  >${label}</a
+                >`,
+            )}
+          </nav>
+          <span id="ws-state" class="ws-state" data-state=${s.connection.connected ? "connected" : "down"}>${s.connection.text}</span>`,
+        root,
+      );
+    },
+  };
+}
