@@ -120,16 +120,13 @@ TrialRecord read_trial(const Statement& s) {
   return t;
 }
 
-// Page tokens are opaque to clients; inside they carry the last id of the page before and,
-// when the listing is filtered, a fingerprint of the filters: a token is good only for the
-// listing that gave it (AIP-158).
-std::string filter_fingerprint(const TrialFilter& f) {
-  if (!f.scenario && !f.planner && !f.status && !f.experiment_id) return {};
+// Page tokens are opaque to clients; inside they carry the listing's letter (t: trials,
+// e: experiments), the last id of the page before and, when the listing is filtered, a
+// fingerprint of the filters: a token is good only for the listing that gave it (AIP-158).
+std::string fingerprint(const std::vector<std::optional<std::string>>& filters) {
+  if (std::none_of(filters.begin(), filters.end(), [](const auto& v) { return v.has_value(); })) return {};
   std::string key;
-  for (const std::optional<std::string>& v :
-       {f.scenario, f.planner, f.status ? std::optional<std::string>(std::string(to_string(*f.status))) : std::nullopt,
-        f.experiment_id ? std::optional<std::string>(std::to_string(*f.experiment_id)) : std::nullopt})
-    key += v ? "=" + *v + "\x1f" : "-\x1f";
+  for (const std::optional<std::string>& v : filters) key += v ? "=" + *v + "\x1f" : "-\x1f";
   std::uint64_t h = 1469598103934665603ull;  // FNV-1a
   for (const unsigned char c : key) h = (h ^ c) * 1099511628211ull;
   char hex[17];
@@ -137,15 +134,20 @@ std::string filter_fingerprint(const TrialFilter& f) {
   return hex;
 }
 
-std::string encode_token(std::int64_t last_id, const TrialFilter& f) {
-  const std::string print = filter_fingerprint(f);
-  return "t" + std::to_string(last_id) + (print.empty() ? "" : "." + print);
+std::string filter_fingerprint(const TrialFilter& f) {
+  return fingerprint({f.scenario, f.planner,
+                      f.status ? std::optional<std::string>(std::string(to_string(*f.status))) : std::nullopt,
+                      f.experiment_id ? std::optional<std::string>(std::to_string(*f.experiment_id)) : std::nullopt});
 }
 
-std::int64_t decode_token(const std::string& tok, const TrialFilter& f) {
+std::string encode_token(char listing, std::int64_t last_id, const std::string& print) {
+  return listing + std::to_string(last_id) + (print.empty() ? "" : "." + print);
+}
+
+std::int64_t decode_token(char listing, const std::string& tok, const std::string& expected_print) {
   const auto dot = tok.find('.');
   const std::string id = tok.substr(0, dot), print = dot == std::string::npos ? "" : tok.substr(dot + 1);
-  if (id.size() < 2 || id.size() > 20 || id[0] != 't')
+  if (id.size() < 2 || id.size() > 20 || id[0] != listing)
     throw InvalidPageToken("page_token is not one this server issued");
   std::int64_t v = 0;
   for (std::size_t i = 1; i < id.size(); ++i) {
@@ -153,9 +155,26 @@ std::int64_t decode_token(const std::string& tok, const TrialFilter& f) {
     if (v > (INT64_MAX - (id[i] - '0')) / 10) throw InvalidPageToken("page_token is not one this server issued");
     v = v * 10 + (id[i] - '0');
   }
-  if (print != filter_fingerprint(f))
+  if (print != expected_print)
     throw InvalidPageToken("page_token belongs to a listing with other filters; start again without it");
   return v;
+}
+
+constexpr const char* kExperimentColumns =
+    "e.id, e.name, e.parameters, e.status, e.summary, e.created_at, e.ended_at, "
+    "(SELECT COUNT(*) FROM trials t WHERE t.experiment_id = e.id)";
+
+ExperimentRecord read_experiment(const Statement& s) {
+  ExperimentRecord e;
+  e.id = s.int64(0);
+  e.name = s.text(1);
+  e.parameters = json::parse(s.text(2));
+  e.status = *parse_run_status(s.text(3));
+  e.summary = s.is_null(4) ? json(nullptr) : json::parse(s.text(4));
+  e.created_at = s.text(5);
+  e.ended_at = opt_text(s, 6);
+  e.trial_count = s.int64(7);
+  return e;
 }
 
 }  // namespace
@@ -364,6 +383,32 @@ void Store::finish_experiment(std::int64_t id, RunStatus status, const json& sum
       .run();
 }
 
+std::optional<ExperimentRecord> Store::experiment(std::int64_t id) {
+  Reader reader(*this);
+  Statement q(*reader, std::string("SELECT ") + kExperimentColumns + " FROM experiments e WHERE e.id = ?");
+  q.bind(1, id);
+  if (!q.step()) return std::nullopt;
+  return read_experiment(q);
+}
+
+ExperimentPage Store::experiments(const std::optional<std::string>& name, int page_size,
+                                  const std::optional<std::string>& page_token) {
+  const std::string print = fingerprint({name});
+  const std::int64_t before = page_token ? decode_token('e', *page_token, print) : INT64_MAX;
+  Reader reader(*this);
+  Statement q(*reader, std::string("SELECT ") + kExperimentColumns +
+                           " FROM experiments e WHERE e.id < ?1 AND (?2 IS NULL OR e.name = ?2) ORDER BY e.id DESC "
+                           "LIMIT ?3");
+  q.bind(1, before).bind(2, name).bind(3, std::int64_t(page_size) + 1);
+  ExperimentPage page;
+  while (q.step()) page.experiments.push_back(read_experiment(q));
+  if (int(page.experiments.size()) > page_size) {
+    page.experiments.pop_back();
+    page.next_page_token = encode_token('e', page.experiments.back().id, print);
+  }
+  return page;
+}
+
 std::int64_t Store::begin_trial(const NewTrial& t) {
   if (t.root_seed > std::uint64_t(INT64_MAX)) throw std::invalid_argument("root_seed must be below 2^63");
   std::lock_guard lock(mutex_);
@@ -424,7 +469,7 @@ std::optional<TrialRecord> Store::trial(std::int64_t id) {
 }
 
 TrialPage Store::trials(const TrialFilter& f, int page_size, const std::optional<std::string>& page_token) {
-  const std::int64_t before = page_token ? decode_token(*page_token, f) : INT64_MAX;
+  const std::int64_t before = page_token ? decode_token('t', *page_token, filter_fingerprint(f)) : INT64_MAX;
   Reader reader(*this);  // a read connection of its own: reads run beside writes (WAL)
   Connection& c = *reader;
   // Optional filters as "(? IS NULL OR col = ?)": one fixed statement, every value bound.
@@ -446,7 +491,7 @@ TrialPage Store::trials(const TrialFilter& f, int page_size, const std::optional
   while (q.step()) page.trials.push_back(read_trial(q));
   if (int(page.trials.size()) > page_size) {
     page.trials.pop_back();
-    page.next_page_token = encode_token(page.trials.back().id, f);
+    page.next_page_token = encode_token('t', page.trials.back().id, filter_fingerprint(f));
   }
   return page;
 }

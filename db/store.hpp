@@ -70,6 +70,22 @@ struct TrialPage {
   std::optional<std::string> next_page_token;
 };
 
+struct ExperimentRecord {
+  std::int64_t id = 0;
+  std::string name;
+  nlohmann::json parameters;
+  RunStatus status = RunStatus::Running;
+  nlohmann::json summary;  // the findings; null until it ends
+  std::string created_at;
+  std::optional<std::string> ended_at;
+  std::int64_t trial_count = 0;  // trials stored under it
+};
+
+struct ExperimentPage {
+  std::vector<ExperimentRecord> experiments;
+  std::optional<std::string> next_page_token;
+};
+
 struct StepRecord {
   int index = 0;
   std::optional<std::string> action;
@@ -137,6 +153,10 @@ class Store {
 
   std::int64_t begin_experiment(const std::string& name, const nlohmann::json& parameters);
   void finish_experiment(std::int64_t id, RunStatus status, const nlohmann::json& summary);
+  std::optional<ExperimentRecord> experiment(std::int64_t id);
+  // Newest first, optionally of one name; page_token as for trials.
+  ExperimentPage experiments(const std::optional<std::string>& name, int page_size,
+                             const std::optional<std::string>& page_token);
 
   std::int64_t begin_trial(const NewTrial& t);
   void append_step(std::int64_t trial_id, int index, const std::optional<std::string>& action,

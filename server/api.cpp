@@ -97,6 +97,19 @@ json trial_json(db::TrialRecord t) {
   return j;
 }
 
+json experiment_json(db::ExperimentRecord e) {
+  const std::string self = "/api/v1/experiments/" + std::to_string(e.id);
+  return {{"id", e.id},
+          {"name", std::move(e.name)},
+          {"parameters", std::move(e.parameters)},
+          {"status", db::to_string(e.status)},
+          {"summary", std::move(e.summary)},
+          {"created_at", std::move(e.created_at)},
+          {"ended_at", e.ended_at ? json(*e.ended_at) : json(nullptr)},
+          {"trials", e.trial_count},
+          {"links", {{"self", self}, {"trials", "/api/v1/trials?experiment_id=" + std::to_string(e.id)}}}};
+}
+
 json model_summary_json(const db::ModelRecord& m) {
   return {{"id", m.id}, {"name", m.name}, {"version", m.version}, {"source", m.source}, {"created_at", m.created_at}};
 }
@@ -300,6 +313,24 @@ HttpResponse list_trials(const ApiDeps& d, const Call& c) {
   return json_response(200, body);
 }
 
+HttpResponse list_experiments(const ApiDeps& d, const Call& c) {
+  QueryParams q(c.target.query, {"page_size", "page_token", "name"});
+  const int page_size = std::min(q.integer("page_size", 1, 999999999, 20), 200);  // clamped (AIP-158)
+  db::ExperimentPage page = d.store.experiments(q.get("name"), page_size, q.get("page_token"));
+  json body = json::object();
+  json& list = body["experiments"] = json::array();
+  for (auto& e : page.experiments) list.push_back(experiment_json(std::move(e)));
+  body["next_page_token"] = page.next_page_token ? json(*page.next_page_token) : json(nullptr);
+  return json_response(200, body);
+}
+
+HttpResponse get_experiment(const ApiDeps& d, const Call& c) {
+  QueryParams(c.target.query, {});
+  auto e = d.store.experiment(parse_id(c.params.at("id"), "experiment"));
+  if (!e) throw ApiError(404, "not_found", "no experiment '" + c.params.at("id") + "'");
+  return json_response(200, experiment_json(std::move(*e)));
+}
+
 HttpResponse get_trial(const ApiDeps& d, const Call& c) {
   QueryParams(c.target.query, {});
   auto t = d.store.trial(parse_id(c.params.at("id"), "trial"));
@@ -392,6 +423,8 @@ const std::vector<Route>& route_table() {
       {{"POST", "/api/v1/tasks"}, &create_task},
       {{"GET", "/api/v1/tasks/{id}"}, &get_task},
       {{"POST", "/api/v1/tasks/{id}:cancel"}, &cancel_task},
+      {{"GET", "/api/v1/experiments"}, &list_experiments},
+      {{"GET", "/api/v1/experiments/{id}"}, &get_experiment},
       {{"GET", "/api/v1/trials"}, &list_trials},
       {{"GET", "/api/v1/trials/{id}"}, &get_trial},
       {{"GET", "/api/v1/trials/{id}/steps"}, &get_trial_steps},

@@ -14,6 +14,10 @@ void RecognitionSummary::add(const EpisodeResult& r) {
   correct += r.correct ? 1 : 0;
   undecided += r.decided ? 0 : 1;
   total_actions += r.actions;
+  if (r.actions >= 0) {
+    if (actions_histogram.size() <= std::size_t(r.actions)) actions_histogram.resize(std::size_t(r.actions) + 1, 0);
+    ++actions_histogram[std::size_t(r.actions)];
+  }
   const std::size_t column = r.decided ? r.recognized : confusion[r.truth].size() - 1;
   confusion[r.truth][column] += 1;
   sequences.add(r);
@@ -42,6 +46,7 @@ nlohmann::json RecognitionSummary::to_json(const ObjectModel& m) const {
           {"accuracy_decided", accuracy_decided()},
           {"accuracy_decided_ci95", wilson_interval(correct, decided())},
           {"mean_actions", mean_actions()},
+          {"actions_histogram", actions_histogram},
           {"confusion", conf},
           {"sequences", sequences.to_json(m)},
           {"information", information}};

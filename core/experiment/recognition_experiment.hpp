@@ -27,6 +27,7 @@ struct RecognitionSummary {
   int correct = 0;
   int undecided = 0;
   long total_actions = 0;
+  std::vector<int> actions_histogram;       // [k]: trials that took k actions
   std::vector<std::vector<int>> confusion;  // [truth][recognized], the last column undecided
   SequenceTally sequences;                  // each trial's whole plan, per object shown
   nlohmann::json information;               // InformationTally::to_json of the batch (null: not tallied)

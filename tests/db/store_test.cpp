@@ -223,6 +223,47 @@ TEST_F(StoreTest, PagesAndFiltersTrialsNewestFirst) {
   EXPECT_THROW(s.trials({}, 3, std::string("garbage")), InvalidPageToken);
 }
 
+TEST_F(StoreTest, ExperimentsComeBackWithTheirFindingsAndTrialCountsNewestFirst) {
+  Store s(file_);
+  std::vector<std::int64_t> ids;
+  for (int i = 0; i < 5; ++i) {
+    ids.push_back(s.begin_experiment(i % 2 ? "box-goal" : "box-recognition", {{"planner", "mi"}, {"trials", i}}));
+    for (int k = 0; k < i; ++k) {
+      NewTrial t = trial();
+      t.experiment_id = ids.back();
+      s.finish_trial(s.begin_trial(t), RunStatus::Succeeded, std::nullopt, nullptr);
+    }
+  }
+  s.finish_experiment(ids[4], RunStatus::Succeeded, {{"accuracy", 0.75}});
+  const auto e = s.experiment(ids[4]);
+  ASSERT_TRUE(e);
+  EXPECT_EQ(e->name, "box-recognition");
+  EXPECT_EQ(e->status, RunStatus::Succeeded);
+  EXPECT_EQ(e->summary["accuracy"], 0.75);
+  EXPECT_EQ(e->parameters["trials"], 4);
+  EXPECT_EQ(e->trial_count, 4);
+  EXPECT_TRUE(e->ended_at);
+  EXPECT_TRUE(s.experiment(ids[3])->summary.is_null());  // still running: no findings yet
+  EXPECT_FALSE(s.experiment(999));
+
+  const auto p1 = s.experiments(std::nullopt, 2, std::nullopt);
+  ASSERT_EQ(p1.experiments.size(), 2u);
+  EXPECT_EQ(p1.experiments[0].id, ids[4]);
+  ASSERT_TRUE(p1.next_page_token);
+  const auto p2 = s.experiments(std::nullopt, 2, p1.next_page_token);
+  const auto p3 = s.experiments(std::nullopt, 2, p2.next_page_token);
+  EXPECT_EQ(p2.experiments[0].id, ids[2]);
+  ASSERT_EQ(p3.experiments.size(), 1u);
+  EXPECT_FALSE(p3.next_page_token);
+  const auto named = s.experiments(std::string("box-goal"), 10, std::nullopt);
+  ASSERT_EQ(named.experiments.size(), 2u);
+  for (const auto& x : named.experiments) EXPECT_EQ(x.name, "box-goal");
+  // A token is good only for the listing that gave it: not another filter's, nor the trials'.
+  const auto g1 = s.experiments(std::string("box-recognition"), 1, std::nullopt);
+  EXPECT_THROW(s.experiments(std::nullopt, 1, g1.next_page_token), InvalidPageToken);
+  EXPECT_THROW(s.trials({}, 1, p1.next_page_token), InvalidPageToken);
+}
+
 TEST_F(StoreTest, RefusesASeedThatDoesNotFitAnSqliteInteger) {
   Store s(file_);
   NewTrial t = trial();

@@ -246,6 +246,38 @@ TEST_F(Api, AnExperimentTaskRunsAndReturnsItsFindings) {
   EXPECT_EQ(missing.body.find(ASPECTLAB_SOURCE_DIR), std::string::npos) << missing.body;
 }
 
+// An experiment run as a task is stored with its findings, which the experiments listing serves
+// (what the planner comparison page reads), linked to its trials.
+TEST_F(Api, AStoredExperimentIsServedWithItsFindingsAndItsTrials) {
+  const json t = wait_task(port(), start({{"kind", "experiment"},
+                                          {"name", "box-recognition"},
+                                          {"planner", "random"},
+                                          {"trials", 12},
+                                          {"seed", 3}})["id"]);
+  ASSERT_EQ(t["status"], "SUCCEEDED") << t.dump();
+  const json page = http(port(), "GET", "/api/v1/experiments?name=box-recognition&page_size=200").json();
+  json found;
+  for (const auto& e : page["experiments"])
+    if (e["parameters"]["planner"] == "random" && e["parameters"]["seed"] == 3 && e["parameters"]["trials"] == 12)
+      found = e;
+  ASSERT_FALSE(found.is_null()) << page.dump();
+  EXPECT_EQ(found["status"], "SUCCEEDED");
+  EXPECT_EQ(found["trials"], 12);
+  EXPECT_EQ(found["summary"], t["result"]) << "the stored findings are the task's";
+  const json one = http(port(), "GET", found["links"]["self"].get<std::string>()).json();
+  EXPECT_EQ(one, found);
+  // The histogram of actions per trial counts every trial once.
+  int histogram_trials = 0;
+  for (const auto& n : one["summary"]["actions_histogram"]) histogram_trials += n.get<int>();
+  EXPECT_EQ(histogram_trials, 12);
+  const json trials = http(port(), "GET", found["links"]["trials"].get<std::string>() + "&page_size=200").json();
+  EXPECT_EQ(trials["trials"].size(), 12u);
+  for (const auto& x : trials["trials"]) EXPECT_EQ(x["experiment_id"], found["id"]);
+  expect_problem(http(port(), "GET", "/api/v1/experiments/999999"), 404, "not_found");
+  expect_problem(http(port(), "GET", "/api/v1/experiments?page_token=garbage"), 400, "invalid_page_token");
+  expect_problem(http(port(), "GET", "/api/v1/experiments?planner=mi"), 400, "unknown_parameter");
+}
+
 TEST_F(Api, VisualRecognitionRunsAsATaskWithBothConfusionMatrices) {
   const json t =
       wait_task(port(), start({{"kind", "experiment"}, {"name", "visual-recognition"}, {"trials", 4}})["id"]);

@@ -97,6 +97,14 @@ test("every REST response validates against server/openapi.json", { timeout: 300
       await call(base, "GET", "/api/v1/trials/{id}/steps", `/api/v1/trials/${id}/steps`, { status: 200 });
       await call(base, "GET", "/api/v1/trials/{id}/messages", `/api/v1/trials/${id}/messages`, { status: 200 });
     }
+    // The experiment's record, with its findings, and the trials it stored.
+    const exps = await call(base, "GET", "/api/v1/experiments", "/api/v1/experiments?name=box-recognition", { status: 200 });
+    assert.equal(exps.experiments.length, 1);
+    const stored = await call(base, "GET", "/api/v1/experiments/{id}", `/api/v1/experiments/${exps.experiments[0].id}`, { status: 200 });
+    assert.equal(stored.trials, 3);
+    assert.deepEqual(stored.summary, (await waitTask(base, exp.id)).result, "the stored findings are the task's");
+    await call(base, "GET", "/api/v1/experiments/{id}", "/api/v1/experiments/999999", { status: 404 });
+    await call(base, "GET", "/api/v1/experiments", "/api/v1/experiments?page_token=x", { status: 400 });
     const { models } = await call(base, "GET", "/api/v1/models", "/api/v1/models", { status: 200 });
     await call(base, "GET", "/api/v1/models/{id}", `/api/v1/models/${models[0].id}`, { status: 200 });
     await call(base, "GET", "/api/v1/models/{id}/atg", `/api/v1/models/${scenarios[0].model_id}/atg`, { status: 200 });

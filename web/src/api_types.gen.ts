@@ -123,6 +123,40 @@ export interface paths {
         patch?: never;
         trace?: never;
     };
+    "/api/v1/experiments": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        /** Stored experiments, newest first, paged: each with its findings once ended */
+        get: operations["listExperiments"];
+        put?: never;
+        post?: never;
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/api/v1/experiments/{id}": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        /** One experiment: its parameters, status, findings and how many trials it stored */
+        get: operations["getExperiment"];
+        put?: never;
+        post?: never;
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
     "/api/v1/trials": {
         parameters: {
             query?: never;
@@ -789,6 +823,28 @@ export interface components {
             /** @description the episode ended by recognising (belief threshold or the planner's RECOGNIZE), not by spending its budget: an undecided trial counts as wrong */
             decided: boolean;
         };
+        /** @description an experiment of the registry as run and stored (aspectlab experiment NAME, or a task of kind experiment) */
+        Experiment: {
+            id: number;
+            name: string;
+            /** @description every declared parameter, defaults filled in */
+            parameters: Record<string, unknown>;
+            status: components["schemas"]["RunStatus"];
+            /** @description the findings as the experiment returns them (null until it ends); a recognition batch's carry accuracy with 95% Wilson intervals, the undecided rate, actions_histogram and the confusion matrix */
+            summary: Record<string, unknown> | null;
+            created_at: string;
+            ended_at: string | null;
+            /** @description trials stored under it */
+            trials: number;
+            links: {
+                self: string;
+                trials: string;
+            };
+        };
+        ExperimentPage: {
+            experiments: components["schemas"]["Experiment"][];
+            next_page_token: string | null;
+        };
     };
     responses: {
         /** @description An error */
@@ -1008,6 +1064,56 @@ export interface operations {
             };
             404: components["responses"]["Problem"];
             409: components["responses"]["Problem"];
+        };
+    };
+    listExperiments: {
+        parameters: {
+            query?: {
+                page_size?: number;
+                /** @description next_page_token of the previous page */
+                page_token?: string;
+                /** @description only experiments of this name (e.g. box-recognition) */
+                name?: string;
+            };
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description OK */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ExperimentPage"];
+                };
+            };
+            400: components["responses"]["Problem"];
+        };
+    };
+    getExperiment: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path: {
+                id: number;
+            };
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description OK */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["Experiment"];
+                };
+            };
+            404: components["responses"]["Problem"];
         };
     };
     listTrials: {

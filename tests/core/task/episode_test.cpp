@@ -91,6 +91,25 @@ TEST(RecognitionExperiment, UndecidedTrialsAreNeverCorrectAndHaveTheirOwnColumn)
   EXPECT_EQ(j["confusion"]["box1"]["undecided"].get<int>() + j["confusion"]["box2"]["undecided"].get<int>(), 20);
   EXPECT_EQ(j["undecided_rate"], 1.0);
   EXPECT_EQ(j["accuracy_decided_ci95"], nlohmann::json::array({0.0, 1.0}));  // nothing decided: no information
+  // Every trial spent its one action: the histogram of actions per trial says so.
+  EXPECT_EQ(j["actions_histogram"], nlohmann::json::array({0, 20}));
+}
+
+TEST(RecognitionExperiment, TheActionsHistogramCountsEveryTrialOnce) {
+  const ObjectModel m = two_boxes();
+  ModelWorld world(m);
+  EpisodeConfig c;
+  c.max_actions = 8;
+  const RecognitionSummary s = run_recognition_experiment(m, world, "mi", "bayes", 30, 5, c, {});
+  int trials = 0;
+  long actions = 0;
+  for (std::size_t k = 0; k < s.actions_histogram.size(); ++k) {
+    trials += s.actions_histogram[k];
+    actions += long(k) * s.actions_histogram[k];
+  }
+  EXPECT_EQ(trials, 30);
+  EXPECT_EQ(actions, s.total_actions);
+  EXPECT_GT(s.actions_histogram.back(), 0);  // no empty bins past the longest trial
 }
 
 TEST(RecognitionExperiment, WilsonIntervalsMatchHandComputedValues) {
