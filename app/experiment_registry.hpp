@@ -48,7 +48,8 @@ struct ExperimentSpec {
   std::function<nlohmann::json(const nlohmann::json& params, const ExperimentContext&)> run;
   // The findings as a person reads them (the CLI without --json); unset: the JSON, indented.
   std::function<std::string(const nlohmann::json& result)> print;
-  // How the CLI prints a progress event on stderr; unset: its JSON.
+  // How the CLI prints a progress event on stderr; unset: its JSON; an empty line: nothing (an
+  // event for pictures, e.g. a curve's point, whose words another event already gave).
   std::function<std::string(const nlohmann::json& progress)> progress_line;
   bool over_rest = true;  // offered as a server task
 };

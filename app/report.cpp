@@ -37,7 +37,8 @@ Run run_experiment(const std::string& name, const json& given, const ReportOptio
   ctx.data_dir = o.data_dir;
   ctx.stop = o.stop;
   ctx.progress = [&](const json& p) {
-    if (spec->progress_line) o.progress(spec->progress_line(p));
+    if (!spec->progress_line) return;
+    if (std::string line = spec->progress_line(p); !line.empty()) o.progress(line);
   };
   const auto t0 = std::chrono::steady_clock::now();
   Run r{spec->run(params, ctx), command_line(*spec, given), 0};

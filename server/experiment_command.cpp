@@ -86,7 +86,7 @@ int ExperimentCommand::run() const {
   ctx.data_dir = data_;
   ctx.progress = [this](const json& p) {
     const std::string line = spec_.progress_line ? spec_.progress_line(p) : p.dump();
-    std::fprintf(stderr, "%s\n", line.c_str());
+    if (!line.empty()) std::fprintf(stderr, "%s\n", line.c_str());
   };
   const json result = spec_.run(params, ctx);
   if (json_ || !spec_.print)

@@ -93,6 +93,8 @@ json run(const json& p, const ExperimentContext& ctx) {
   AspectLearningOptions lo;
   lo.seed = seed;
   lo.progress = [&](const std::string& s) { ctx.progress({{"learning", s}}); };
+  // The model-selection curve, as it is drawn: BIC for each number of aspects the mixture tries.
+  lo.on_bic = [&](int k, double bic) { ctx.progress({{"aspects_tried", k}, {"bic", bic}}); };
   std::vector<std::string> objects;
   for (const auto& obj : skeleton.objects) objects.push_back(obj.name);
   LearnedModel learned =
@@ -137,6 +139,7 @@ json run(const json& p, const ExperimentContext& ctx) {
                         {"observations", records.size()},
                         {"episodes", episodes},
                         {"bic", learned.bic},
+                        {"bic_by_k", learned.bic_by_k},
                         {"model_id", id ? json(*id) : json(nullptr)},
                         {"out", out ? json(*out) : json(nullptr)}};
   return summary;
@@ -173,6 +176,7 @@ const ExperimentRegistration registration{{
     .progress_line =
         [](const json& p) {
           if (p.contains("learning")) return "learn: " + p["learning"].get<std::string>();
+          if (p.contains("aspects_tried")) return std::string();  // the "learning" line said it
           return format("learn: episode %d/%d, %d observations", p["episodes_done"].get<int>(),
                         p["episodes"].get<int>(), p["observations"].get<int>());
         },

@@ -22,7 +22,7 @@ json run(const json& p, const ExperimentContext& ctx) {
   skills::SearchTrackSchema schema(skills::SearchDistribution(c.pan_limits, c.tilt_limits, 20, 12));
   Rng rng = make_rng(seed, Stream::SearchTrack);
   json curve = json::array(), tracked = json::array();
-  json policy, policy_table;
+  json policy, policy_table, policy_graph;
   const int total = std::max(trials, presentations);
   const json& parameters = p;
   std::optional<std::int64_t> experiment_id;
@@ -48,6 +48,7 @@ json run(const json& p, const ExperimentContext& ctx) {
     if (i + 1 == trials) {
       policy = schema.policy_json();
       policy_table = schema.policy_table();
+      policy_graph = schema.policy_graph();
     }
     if ((i + 1) % 5 == 0 || i + 1 == total)
       ctx.progress({{"presentation", i + 1}, {"presentations", total}, {"steps", t.steps}, {"tracked", t.tracked}});
@@ -73,6 +74,7 @@ json run(const json& p, const ExperimentContext& ctx) {
               {"learned_mass_near_cues", near_total},
               {"prior_share", schema.distribution().prior_share()},
               {"policy_table", policy_table},
+              {"policy_graph", policy_graph},
               {"matches_fig_2_1", skills::matches_fig_2_1(policy_table, &why)},
               {"differs_from_fig_2_1", why},
               {"search_distribution", schema.distribution().to_json()}};

@@ -386,6 +386,7 @@ LearnedModel learn_object_model(std::string name, std::vector<Program> programs_
     const double bic = -2 * kbest.log_likelihood + params * std::log(double(data.size()));
     out.bic_by_k.emplace_back(K, bic);
     if (o.progress) o.progress("aspects " + std::to_string(K) + ": BIC " + std::to_string(bic));
+    if (o.on_bic) o.on_bic(K, bic);
     if (bic < best_bic) {
       best_bic = bic;
       best = std::move(kbest);

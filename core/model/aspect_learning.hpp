@@ -36,6 +36,7 @@ struct AspectLearningOptions {
   double dirichlet = 0.5;  // pseudo-count per cell of P(x | o) and P(x' | x, a, o)
   std::uint64_t seed = 1;
   std::function<void(const std::string&)> progress;
+  std::function<void(int aspects, double bic)> on_bic;  // each K the mixture tries, as it is scored
 };
 
 struct LearnedModel {

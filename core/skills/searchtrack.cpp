@@ -67,6 +67,7 @@ SearchTrackTrial SearchTrackSchema::run_trial(SearchTrackEnvironment& env, Rng& 
       ++out.samples;
     }
     const StState next = env.step(a, reference);
+    ++seen_[s.index()][std::size_t(a)][next.index()];
     const bool rewarded = s.track == ControllerState::Transient && next.track == ControllerState::Converged;
     if (learn) q_.update(s.index(), std::size_t(a), rewarded ? 1.0 : 0.0, next.index(), rewarded);
     s = next;
@@ -106,6 +107,28 @@ nlohmann::json SearchTrackSchema::policy_table() const {
                       {"q", q}});
     }
   return rows;
+}
+
+nlohmann::json SearchTrackSchema::policy_graph() const {
+  nlohmann::json nodes = nlohmann::json::array(), edges = nlohmann::json::array();
+  const ControllerState all[] = {ControllerState::Unknown, ControllerState::NoReference, ControllerState::Transient,
+                                 ControllerState::Converged};
+  std::vector<StState> states;
+  for (const auto a : all)
+    for (const auto b : all) states.push_back({a, b});
+  for (const StState& s : states) {
+    if (q_.visits(s.index()) == 0) continue;
+    const StAction a = greedy(s);
+    nodes.push_back({{"state", s.name()}, {"visits", q_.visits(s.index())}, {"greedy", to_string(a)}});
+    const auto& row = seen_[s.index()][std::size_t(a)];
+    int total = 0;
+    for (const int n : row) total += n;
+    for (const StState& t : states)
+      if (const int n = row[t.index()]; n > 0)
+        edges.push_back(
+            {{"from", s.name()}, {"action", to_string(a)}, {"to", t.name()}, {"count", n}, {"p", double(n) / total}});
+  }
+  return {{"nodes", nodes}, {"edges", edges}};
 }
 
 bool matches_fig_2_1(const nlohmann::json& table, std::string* why) {

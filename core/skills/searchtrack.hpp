@@ -66,6 +66,10 @@ class SearchTrackSchema {
   nlohmann::json policy_json() const;  // the greedy action of every state the schema has visited
   // Every state, visited or not: {"state", "visits", "greedy" (null if never visited), "q": {action: Q}}.
   nlohmann::json policy_table() const;
+  // Fig. 2.1a as a graph: the visited states with their greedy action, and where that action was
+  // seen to lead from each (of the decision periods this schema ran): {"nodes": [{"state",
+  // "visits", "greedy"}], "edges": [{"from", "action", "to", "count", "p"}]}.
+  nlohmann::json policy_graph() const;
   // What it learned, to keep and restore: {"q": QLearner state, "distribution": M}.
   nlohmann::json state_json() const { return {{"q", q_.state_json()}, {"distribution", m_.to_json()}}; }
   void restore(const nlohmann::json& state) {
@@ -79,6 +83,7 @@ class SearchTrackSchema {
   SearchDistribution m_;
   SearchTrackOptions options_;
   QLearner q_;
+  std::array<std::array<std::array<int, 16>, kStActions>, 16> seen_{};  // [s][a][s']: decision periods seen
 };
 
 }  // namespace aspectlab::skills

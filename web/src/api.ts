@@ -53,6 +53,8 @@ export const api = {
       "GET",
       `/api/v1/models/${id}/atg?${new URLSearchParams({ object, min_percent: String(minPercent) })}`,
     ),
+  experiments: (query: Record<string, string>) =>
+    call<Schemas["ExperimentPage"]>("GET", `/api/v1/experiments?${new URLSearchParams(query)}`),
   steps: (id: number) => call<Schemas["StepList"]>("GET", `/api/v1/trials/${id}/steps`),
   messages: (id: number) => call<TrialMessages>("GET", `/api/v1/trials/${id}/messages`),
 };

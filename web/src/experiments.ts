@@ -2,6 +2,7 @@
 // as chains of skills, SEARCHTRACK's learned policy, its learning curve and its search
 // distribution as a heat map over pan/tilt; the visual recognition experiment as confusion
 // matrices (looking only, touching allowed; each thresholded and by the most probable object).
+import { atgSvg, type Atg } from "./atg";
 import { esc } from "./html";
 
 // A run of an ATG goal task (mallet-lift: "lifted"; grasp-and-place: "placed").
@@ -63,8 +64,34 @@ export function heatmapSvg(counts: number[][], prior = 1, cell = 12): string {
   return `<svg class="heatmap" viewBox="0 0 ${cols * cell} ${rows * cell}" width="${cols * cell}" height="${rows * cell}" role="img" aria-label="search distribution over pan and tilt">${rects}</svg>`;
 }
 
+// Fig. 2.1a's policy graph as the experiment reports it (SearchTrackSchema::policy_graph).
+export interface PolicyGraph {
+  nodes: { state: string; visits: number; greedy: string }[];
+  edges: { from: string; action: string; to: string; count: number; p: number }[];
+}
+
+// The policy graph drawn as the ATG is (atg.ts: layered by dagre, labels never overlapping):
+// a state "[p_search p_track]" with its greedy action, shaded by its share of the visits, and an
+// arrow to each state that action was seen to lead to, with how often.
+export function policyGraphSvg(g: PolicyGraph): string {
+  const visits = g.nodes.reduce((a, n) => a + n.visits, 0) || 1;
+  const asAtg: Atg = {
+    format: "aspectlab.atg/1",
+    model: "searchtrack",
+    object: "SEARCHTRACK",
+    min_probability: 0,
+    nodes: g.nodes.map((n) => ({ aspect: `${n.state} ${n.greedy}`, prior: n.visits / visits, plus: [n.greedy] })),
+    edges: g.edges.map((e) => {
+      const from = g.nodes.find((n) => n.state === e.from)!, to = g.nodes.find((n) => n.state === e.to);
+      return { from: `${e.from} ${from.greedy}`, to: to ? `${e.to} ${to.greedy}` : e.to, action: e.action, p: e.p };
+    }),
+  } as Atg;
+  return atgSvg(asAtg).replace('class="atg"', 'class="atg policy-graph"');
+}
+
 export interface SearchTrackResult {
   policy: Record<string, string>;
+  policy_graph?: PolicyGraph;
   learning_curve: number[];
   tracked: boolean[];
   learned_mass_near_cues: number;
@@ -79,6 +106,10 @@ export function searchTrackHtml(r: SearchTrackResult): string {
   return (
     `<div class="exp-searchtrack"><table class="policy"><thead><tr><th>[p_search p_track]</th><th>action</th></tr></thead>` +
     `<tbody>${policy}</tbody></table>` +
+    (r.policy_graph
+      ? `<figure><figcaption>The policy as a state graph (Fig. 2.1a): each visited state with its greedy action, ` +
+        `shaded by its share of the visits; arrows where that action led, with how often</figcaption>${policyGraphSvg(r.policy_graph)}</figure>`
+      : "") +
     `<figure><figcaption>Steps to track per presentation (${tracked}/${r.tracked.length} tracked)</figcaption>${curveSvg(r.learning_curve)}</figure>` +
     `<figure><figcaption>Search distribution from ${r.search_distribution.presentations} convergences of TRACK ` +
     `(pan across, tilt up): ${(100 * r.learned_mass_near_cues).toFixed(0)}% of the learned mass near the cues</figcaption>` +
@@ -131,4 +162,27 @@ export function visualRecognitionHtml(r: { model: string; visual: RecognitionCon
       : "") +
     `</figure>`;
   return `<div class="exp-visual-recognition">${part("visual", r.visual)}${part("manual", r.manual)}<p>model ${esc(r.model)}</p></div>`;
+}
+
+// A learn run's findings: what was learned, and the model-selection curve it chose by.
+export interface LearnResult {
+  model: string;
+  aspects: number;
+  observations: number;
+  episodes: number;
+  bic: number;
+  bic_by_k?: [number, number][];
+  model_id: number | null;
+}
+
+export function learnHtml(r: LearnResult): string {
+  const curve = r.bic_by_k?.length
+    ? `<figure><figcaption>BIC for each number of aspects the mixture tried (lower is better; ${r.bic_by_k[0][0]} to ` +
+      `${r.bic_by_k[r.bic_by_k.length - 1][0]})</figcaption>${curveSvg(r.bic_by_k.map(([, b]) => b))}</figure>`
+    : "";
+  const link = r.model_id !== null ? ` <a class="inspect-model" href="#models" data-model="${r.model_id}">inspect model ${r.model_id}</a>` : "";
+  return (
+    `<div class="exp-learn" data-aspects="${r.aspects}"><p>learned <b>${esc(r.model)}</b>: ${r.aspects} aspects from ` +
+    `${r.observations} observations over ${r.episodes} episodes (BIC ${r.bic.toFixed(1)}).${link}</p>${curve}</div>`
+  );
 }

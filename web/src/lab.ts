@@ -39,6 +39,10 @@ export interface LabState {
   atg: AtgMessage | null; // the shading for the ATG panel: a live task's /atg or a stored step's
   log: LogMessage[];
   experimentTask: Task | null;
+  // Every distinct progress event the experiment task reported, in order: its live curves.
+  experimentProgress: Record<string, unknown>[];
+  tasks: Record<number, Task>; // the last status of every recent task, whoever started it
+  inspected: number | null; // the model version the model inspector shows
   trialsChanged: number; // bumped when stored trials (and the models they ran on) may have changed
 }
 
@@ -58,6 +62,13 @@ export function frameAt<T>(items: T[], time: (x: T) => number, t: number): T | u
   let found = items[0];
   for (const x of items) if (time(x) <= t + 1e-9) found = x;
   return found;
+}
+
+// A task's status repeats its last progress event: a new one is one that differs from the last.
+export function appendProgress(seen: Record<string, unknown>[], p: unknown): Record<string, unknown>[] {
+  if (!p || typeof p !== "object" || !Object.keys(p).length) return seen;
+  const last = seen[seen.length - 1];
+  return last && JSON.stringify(last) === JSON.stringify(p) ? seen : [...seen, p as Record<string, unknown>];
 }
 
 // Maps by task id keep only the newest few tasks (a Map iterates in insertion order).
@@ -92,6 +103,9 @@ export class Lab {
       atg: null,
       log: [],
       experimentTask: null,
+      experimentProgress: [],
+      tasks: {},
+      inspected: null,
       trialsChanged: 0,
     });
   }
@@ -109,6 +123,11 @@ export class Lab {
   }
 
   // ---------------------------------------------------------------- pages and addresses
+  inspectModel(id: number): void {
+    this.store.set({ inspected: id });
+    this.showPage("models");
+  }
+
   showPage(page: Page): void {
     this.store.set({ page });
     this.remember();
@@ -139,8 +158,13 @@ export class Lab {
     switch (m.topic) {
       case "/task/status": {
         const t = m.message;
+        this.store.set((s) => {
+          const tasks = { ...s.tasks, [t.id]: t };
+          for (const id of Object.keys(tasks).map(Number).sort((a, b) => a - b).slice(0, -30)) delete tasks[id];
+          return { tasks };
+        });
         if (t.id === this.state.experimentTask?.id) {
-          this.store.set({ experimentTask: t });
+          this.store.set((s) => ({ experimentTask: t, experimentProgress: appendProgress(s.experimentProgress, t.progress) }));
         } else {
           this.recordSolverBounds(t);
           if (this.following === t.id) this.store.set({ task: t, solver: this.solverRuns.get(t.id) ?? null });
@@ -240,7 +264,7 @@ export class Lab {
 
   async startExperiment(req: Record<string, unknown>): Promise<Task> {
     const t = await api.startTask({ kind: "experiment", ...req });
-    this.store.set({ experimentTask: t });
+    this.store.set({ experimentTask: t, experimentProgress: [] });
     return t;
   }
 

@@ -7,9 +7,12 @@ import { FoxgloveClient } from "./foxglove";
 import { Lab } from "./lab";
 import { atgPanel } from "./panels/atg_panel";
 import { cameraPanel } from "./panels/camera_panel";
+import { comparePage } from "./panels/compare_page";
 import { episodePanel } from "./panels/episode_panel";
 import { experimentFindingsPanel, experimentFormPanel } from "./panels/experiment_panel";
+import { learningPanel } from "./panels/learning_panel";
 import { logPanel } from "./panels/log_panel";
+import { modelsPage } from "./panels/models_page";
 import { pagesPanel } from "./panels/pages_panel";
 import type { PanelFactory } from "./panels/panel";
 import { reportPanel } from "./panels/report_panel";
@@ -28,9 +31,12 @@ const layout: [string, PanelFactory][] = [
   ["scene", scenePanel],
   ["solver", solverPanel],
   ["atg", atgPanel],
+  ["learning", learningPanel],
   ["findings", experimentFindingsPanel],
   ["trials", trialsPanel],
   ["report", reportPanel],
+  ["compare", comparePage],
+  ["models", modelsPage],
 ];
 
 const lab = new Lab();

@@ -23,6 +23,12 @@ export class TimeChart {
     this.observer.observe(el);
   }
 
+  destroy(): void {
+    this.observer.disconnect();
+    this.plot?.destroy();
+    this.plot = null;
+  }
+
   private width(): number {
     return Math.max(200, this.el.clientWidth || 420);
   }

@@ -1,5 +1,15 @@
 import { describe, expect, it } from "vitest";
-import { atgGoalHtml, confusionHtml, curveSvg, heatmapSvg, malletLiftHtml, searchTrackHtml, visualRecognitionHtml } from "../src/experiments";
+import {
+  atgGoalHtml,
+  confusionHtml,
+  curveSvg,
+  heatmapSvg,
+  learnHtml,
+  malletLiftHtml,
+  policyGraphSvg,
+  searchTrackHtml,
+  visualRecognitionHtml,
+} from "../src/experiments";
 
 describe("experiment pictures", () => {
   it("writes each mallet plan as a chain of skills", () => {
@@ -81,5 +91,35 @@ describe("experiment pictures", () => {
     const both = visualRecognitionHtml({ model: "four-objects", visual: looked, manual: c(1, "visual and manual programs") });
     expect(both).toContain('class="exp-most-probable" data-accuracy="1"');
     expect(both.match(/<table class="confusion">/g)?.length).toBe(3);
+  });
+});
+
+
+describe("the SEARCHTRACK policy as a state graph", () => {
+  it("draws each visited state with its greedy action and the arrows that action took", () => {
+    const svg = policyGraphSvg({
+      nodes: [
+        { state: "[X X]", visits: 25, greedy: "S◁T" },
+        { state: "[0 0]", visits: 75, greedy: "S◁T" },
+      ],
+      edges: [
+        { from: "[X X]", action: "S◁T", to: "[0 0]", count: 20, p: 0.8 },
+        { from: "[X X]", action: "S◁T", to: "[X X]", count: 5, p: 0.2 },
+      ],
+    });
+    expect(svg).toContain('class="atg policy-graph"');
+    expect(svg.match(/class="atg-node/g)).toHaveLength(2);
+    expect(svg).toContain('data-aspect="[X X] S◁T" data-mass="0.2500"');
+    expect(svg.match(/class="atg-edge/g)).toHaveLength(1); // the self-loop is left out, as on the ATG
+  });
+});
+
+describe("a learn run's findings", () => {
+  it("say what was learned, link the model and draw the BIC curve", () => {
+    const html = learnHtml({ model: "two-boxes-learned", aspects: 5, observations: 100, episodes: 20, bic: 500.66, bic_by_k: [[2, 568], [3, 540]], model_id: 7 });
+    expect(html).toContain('data-model="7"');
+    expect(html).toContain("5 aspects from 100 observations over 20 episodes");
+    expect(html).toContain("<svg");
+    expect(learnHtml({ model: "m", aspects: 2, observations: 1, episodes: 1, bic: 1, model_id: null })).not.toContain("inspect-model");
   });
 });

@@ -2,6 +2,8 @@
 
 #include "core/skills/hierarchical_program.hpp"
 
+#include <map>
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -148,6 +150,33 @@ TEST(SearchTrack, APolicyIsJudgedAgainstFigure2_1OnTheStatesItVisited) {
   table = {row("[X X]", nullptr)};
   EXPECT_FALSE(matches_fig_2_1(table, &why));
   EXPECT_EQ(why, "[X X] never visited");
+}
+
+// Fig. 2.1a's graph: each visited state with its greedy action, and the states that action was
+// seen to lead to, their shares summing to one per state (where the action was ever taken).
+TEST(SearchTrack, ItsPolicyGraphFollowsTheGreedyActionFromEveryVisitedState) {
+  LineWorld world;
+  world.where = 0.5;
+  SearchTrackOptions o;
+  o.max_samples = 30;
+  SearchTrackSchema schema(SearchDistribution({-1, 1}, {0, 1}, 10, 1), o);
+  Rng rng(5);
+  for (int i = 0; i < 30; ++i) schema.run_trial(world, rng, true);
+  const nlohmann::json g = schema.policy_graph();
+  std::map<std::string, std::string> greedy;
+  for (const auto& row : schema.policy_table())
+    if (!row["greedy"].is_null()) greedy[row["state"]] = row["greedy"];
+  ASSERT_EQ(g["nodes"].size(), greedy.size());
+  for (const auto& n : g["nodes"]) EXPECT_EQ(n["greedy"], greedy.at(n["state"]));
+  std::map<std::string, double> share;
+  for (const auto& e : g["edges"]) {
+    EXPECT_EQ(e["action"], greedy.at(e["from"])) << e.dump();  // only the policy's own action
+    EXPECT_GT(e["count"].get<int>(), 0);
+    share[e["from"]] += e["p"].get<double>();
+  }
+  ASSERT_FALSE(share.empty());
+  for (const auto& [state, p] : share) EXPECT_NEAR(p, 1.0, 1e-12) << state;
+  EXPECT_TRUE(share.count("[X X]"));  // every trial starts there
 }
 
 TEST(SearchDistribution, SaysHowMuchOfItIsStillThePrior) {

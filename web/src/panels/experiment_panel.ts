@@ -6,7 +6,9 @@ import { unsafeHTML } from "lit-html/directives/unsafe-html.js";
 import { api, type Task } from "../api";
 import {
   atgGoalHtml,
+  learnHtml,
   searchTrackHtml,
+  type LearnResult,
   visualRecognitionHtml,
   type AtgGoalRun,
   type RecognitionCondition,
@@ -33,35 +35,54 @@ export function experimentFormPanel(root: HTMLElement, lab: Lab): Panel {
     ev.preventDefault();
     const value = (id: string) => (root.querySelector(`#${id}`) as HTMLInputElement | HTMLSelectElement).value.trim();
     error = "";
+    const name = value("exp-name");
+    // learn explores a scene for episodes; the others run trials on a model.
+    const learn = name === "learn";
     try {
       await lab.startExperiment({
-        name: value("exp-name"),
+        name,
         seed: Number(value("exp-seed") || 1),
-        ...(value("exp-trials") ? { trials: Number(value("exp-trials")) } : {}),
-        ...(value("exp-model") ? { model: value("exp-model") } : {}),
+        ...(value("exp-trials") ? { [learn ? "episodes" : "trials"]: Number(value("exp-trials")) } : {}),
+        ...(learn ? { scene: value("exp-scene") } : value("exp-model") ? { model: value("exp-model") } : {}),
       });
     } catch (e) {
       error = problemText(e);
     }
     paint(lab.state);
   }
+  let chosen = "mallet-lift";
   function paint(s: LabState): void {
     const t = s.experimentTask;
+    const learn = chosen === "learn";
     render(
       html`<h2>Experiments</h2>
         <form id="exp-form" @submit=${(e: Event) => void submit(e)}>
           <label
             >Experiment
-            <select id="exp-name">
+            <select
+              id="exp-name"
+              @change=${(e: Event) => {
+                chosen = (e.target as HTMLSelectElement).value;
+                paint(lab.state);
+              }}
+            >
               <option value="mallet-lift">mallet-lift — lift the mallet by planning on its ATG</option>
               <option value="grasp-and-place">grasp-and-place — grasp the mallet and place it on the goal (Sec. 3.3.2)</option>
               <option value="searchtrack">searchtrack — learn SEARCHTRACK on the head</option>
               <option value="visual-recognition">visual-recognition — four objects, looking only vs touching (Table 3.1)</option>
+              <option value="learn">learn — explore a scene in the sim and learn its object model (Sec. 3.3)</option>
             </select>
           </label>
+          <label ?hidden=${!learn}
+            >Scene
+            <select id="exp-scene">
+              ${s.scenarios.map((x) => html`<option value=${x.name}>${x.name}</option>`)}
+            </select></label
+          >
           <label>Seed <input id="exp-seed" type="number" min="0" step="1" value="1" /></label>
-          <label>Trials <input id="exp-trials" type="number" min="1" max="1000" step="1" placeholder="default" /></label>
+          <label>${learn ? "Episodes" : "Trials"} <input id="exp-trials" type="number" min="1" max="1000" step="1" placeholder="default" /></label>
           <label
+            ?hidden=${learn}
             title="a model under data/models (the learned defaults) or data/models/baselines (e.g. mallet-handmade), or a stored model id"
             >Model <input id="exp-model" type="text" pattern="[a-z0-9_-]+" placeholder="learned default"
           /></label>
@@ -74,7 +95,7 @@ export function experimentFormPanel(root: HTMLElement, lab: Lab): Panel {
   return { update: paint };
 }
 
-export function experimentFindingsPanel(root: HTMLElement, _lab: Lab): Panel {
+export function experimentFindingsPanel(root: HTMLElement, lab: Lab): Panel {
   let shownFor = "";
   let body = "";
   let status = "";
@@ -87,7 +108,9 @@ export function experimentFindingsPanel(root: HTMLElement, _lab: Lab): Panel {
       const result = t.result;
       const name = t.request.name;
       body =
-        name === "mallet-lift" || name === "grasp-and-place"
+        name === "learn"
+          ? learnHtml(result as LearnResult)
+          : name === "mallet-lift" || name === "grasp-and-place"
           ? atgGoalHtml(result as { runs: AtgGoalRun[] }, name === "mallet-lift" ? "lifted" : "placed")
           : name === "visual-recognition"
             ? visualRecognitionHtml(result as { model: string; visual: RecognitionCondition; manual: RecognitionCondition })
@@ -99,7 +122,17 @@ export function experimentFindingsPanel(root: HTMLElement, _lab: Lab): Panel {
   function paint(): void {
     render(
       html`<h2>Experiment findings</h2>
-        <div id="exp-result" class="exp-result" data-status=${status || ""}>
+        <div
+          id="exp-result"
+          class="exp-result"
+          data-status=${status || ""}
+          @click=${(e: Event) => {
+            const a = (e.target as HTMLElement).closest<HTMLElement>("a.inspect-model");
+            if (!a) return;
+            e.preventDefault();
+            lab.inspectModel(Number(a.dataset.model));
+          }}
+        >
           ${body ? unsafeHTML(body) : html`<p class="task-status">run an experiment from the panel on the left</p>`}
         </div>`,
       root,

@@ -12,8 +12,11 @@ const pages: [Page, string][] = [
 ];
 
 export function pagesPanel(root: HTMLElement, lab: Lab): Panel {
+  let everConnected = false;
   return {
     update(s: LabState) {
+      everConnected ||= s.connection.connected;
+      const offline = everConnected && !s.connection.connected;
       document.body.dataset.page = s.page;
       render(
         html`<h1>aspectlab</h1>
@@ -33,7 +36,10 @@ export function pagesPanel(root: HTMLElement, lab: Lab): Panel {
                 >`,
             )}
           </nav>
-          <span id="ws-state" class="ws-state" data-state=${s.connection.connected ? "connected" : "down"}>${s.connection.text}</span>`,
+          <span id="ws-state" class="ws-state" data-state=${s.connection.connected ? "connected" : "down"}>${s.connection.text}</span>
+          <p id="offline" class="offline" role="status" ?hidden=${!offline}>
+            The server does not answer: live data has stopped and what is shown is as it was. Reconnecting by itself…
+          </p>`,
         root,
       );
     },
