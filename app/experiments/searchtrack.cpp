@@ -51,7 +51,11 @@ json run(const json& p, const ExperimentContext& ctx) {
       policy_graph = schema.policy_graph();
     }
     if ((i + 1) % 5 == 0 || i + 1 == total)
-      ctx.progress({{"presentation", i + 1}, {"presentations", total}, {"steps", t.steps}, {"tracked", t.tracked}});
+      ctx.progress({{"presentation", i + 1},
+                    {"presentations", total},
+                    {"steps", t.steps},
+                    {"tracked", t.tracked},
+                    {"search_distribution", schema.distribution().to_json()}});  // Fig. 2.1b, live
   }
   // Where the cues appear, seen as head angles, and how much of what M learned lies near each.
   json cues = json::array();

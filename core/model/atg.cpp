@@ -47,13 +47,16 @@ std::vector<std::string> aspect_pattern(const ObjectModel& m, std::size_t aspect
 nlohmann::json atg_to_json(const ObjectModel& m, const Atg& g) {
   nlohmann::json nodes = nlohmann::json::array(), edges = nlohmann::json::array();
   for (const std::size_t x : g.nodes) {
-    nlohmann::json states = nlohmann::json::object();
-    for (std::size_t j = 0; j < m.num_programs(); ++j)
+    nlohmann::json states = nlohmann::json::object(), p_plus = nlohmann::json::object();
+    for (std::size_t j = 0; j < m.num_programs(); ++j) {
       states[m.programs[j].name] = m.aspects[x].p_plus[j] >= 0.5 ? "+" : "-";
+      p_plus[m.programs[j].name] = m.aspects[x].p_plus[j];
+    }
     nodes.push_back({{"aspect", m.aspects[x].name},
                      {"prior", m.objects[g.object].prior[x]},
                      {"plus", aspect_pattern(m, x)},
-                     {"states", states}});
+                     {"states", states},
+                     {"p_plus", p_plus}});
   }
   for (const AtgEdge& e : g.edges)
     edges.push_back({{"from", m.aspects[e.from].name},

@@ -1,7 +1,8 @@
 // The Aspect Transition Graph of an object (Sec. 3.2, Figs. 3.3-3.5): its aspects as nodes, each
 // with the pattern of program states it stands for (γ_j = + where p(γ_j = + | x) >= 0.5), and
 // its actions as edges x -a-> x' weighted by P(x' | x, a, o), pruned below a probability.
-// Exported as JSON (for the dashboard) and as GraphViz DOT.
+// Exported as JSON (for the dashboard: each node with its + pattern and its full P(+ | x)) and as
+// GraphViz DOT.
 #pragma once
 #include <string>
 #include <vector>

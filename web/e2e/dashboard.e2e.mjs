@@ -42,6 +42,7 @@ test("dashboard runs a recognition task live and shows the stored trial", async 
     const page = await browser.newPage({ viewport: { width: 1400, height: 1000 } });
     const errors = [];
     page.on("pageerror", (e) => errors.push(String(e)));
+    page.on("console", (m) => m.type() === "error" && errors.push(m.text()));
     const base = `http://127.0.0.1:${port}`;
     await page.goto(base + "/");
     await page.waitForSelector("#ws-state[data-state=connected]", { timeout: 15000 });
@@ -104,6 +105,10 @@ test("dashboard runs a recognition task live and shows the stored trial", async 
     // table, the robot's links and the camera's frustum.
     await page.waitForFunction(() => Number(document.getElementById("scene-view")?.dataset.updates ?? 0) >= 3, null,
                                { timeout: 60000 });
+    // The ATG (on the two-boxes model, still chosen) shades as the sim task's belief moves.
+    await page.waitForFunction(() => /^live: task 2, step \d+/.test(document.getElementById("atg-info")?.textContent ?? ""), null,
+                               { timeout: 60000 });
+    assert.equal(await page.locator("#atg svg .atg-node.likeliest").count(), 1);
     const entities = (await page.getAttribute("#scene-view", "data-entities")).split(" ");
     for (const e of ["box1", "table", "camera"]) assert.ok(entities.includes(e), `${e} in the 3D scene: ${entities}`);
     assert.ok(entities.some((e) => e.includes(":link")), "the robot's links in the 3D scene");

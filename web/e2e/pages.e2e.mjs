@@ -135,6 +135,7 @@ test("comparison, learning, model inspector, layout and reconnection", { timeout
     await page.waitForSelector("#exp-result[data-status=SUCCEEDED] svg.policy-graph", { timeout: 120000 });
     assert.ok(Number(await page.getAttribute("#learning-chart", "data-points")) >= 1, "the live curve of steps to track");
     assert.ok((await page.locator("#exp-result svg.policy-graph .atg-node").count()) >= 2);
+    assert.ok(Number(await page.getAttribute("#learning-search", "data-presentations")) > 0, "Fig. 2.1b, live");
     await page.screenshot({ path: path.join(outDir, "searchtrack.png"), fullPage: true });
 
     // ---------------------------------------------------------------- 1920x1080

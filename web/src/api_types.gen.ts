@@ -780,6 +780,10 @@ export interface components {
                 states: {
                     [key: string]: "+" | "-";
                 };
+                /** @description P(γ = + | x) of every program: what the aspect means, in full (Eq. 3.1) */
+                p_plus: {
+                    [key: string]: number;
+                };
             }[];
             edges: {
                 from: string;

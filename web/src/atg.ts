@@ -22,6 +22,38 @@ export interface AtgOverlay {
   step: number;
   expected?: Record<string, number>; // where the filter expected that action to lead (Eq. 4.1)
   from?: Record<string, number>; // the belief's mass before the action: the plan's edges start there
+  trail?: TrailStep[]; // the transitions executed so far, traced on the graph
+}
+
+// One executed transition, as the filter saw it: from the likeliest aspect before the action to
+// the likeliest after.
+export interface TrailStep {
+  from: string;
+  to: string;
+  action: string;
+}
+
+const likeliestOf = (mass: Record<string, number>) => {
+  let best = "", p = -1;
+  for (const [a, v] of Object.entries(mass)) if (v > p) [best, p] = [a, v];
+  return best;
+};
+
+// The trail of an episode's steps (each with the action that led to it and the belief after).
+export function trailOf(steps: { action?: string | null; aspects: Record<string, number> }[]): TrailStep[] {
+  const out: TrailStep[] = [];
+  for (let k = 1; k < steps.length; k++) {
+    const action = steps[k].action;
+    const from = likeliestOf(steps[k - 1].aspects), to = likeliestOf(steps[k].aspects);
+    if (action && from && to && from !== to) out.push({ from, to, action });
+  }
+  return out;
+}
+
+// An aspect's fill for the belief's mass on it (or its prior): white at 0 to blue at 1.
+export function massFill(v: number): string {
+  const m = Math.max(0, Math.min(1, v));
+  return `rgb(${Math.round(255 - 140 * m)},${Math.round(255 - 80 * m)},255)`;
 }
 
 // Aspects the action was expected to reach with at least this mass are marked as the plan's.
@@ -96,6 +128,19 @@ export function layoutAtg(g: Atg): AtgLayout {
 // Labels get a white outline so they stay legible where arrows cross them.
 const halo = `paint-order="stroke" stroke="#fff" stroke-width="3"`;
 
+// The hover text's full P(γ = + | x), likeliest first (Eq. 3.1): what the aspect means.
+const pPlusLines = (n: AtgNode) => {
+  const p = (n as { p_plus?: Record<string, number> }).p_plus;
+  if (!p) return "";
+  return (
+    "\nP(+ | x): " +
+    Object.entries(p)
+      .sort((a, b) => b[1] - a[1])
+      .map(([program, v]) => `${esc(program)} ${v.toFixed(2)}`)
+      .join(", ")
+  );
+};
+
 export function atgSvg(g: Atg, live?: AtgOverlay): string {
   const layout = layoutAtg(g);
   const shown = (n: AtgNode) => (live ? (live.mass[n.aspect] ?? 0) : n.prior);
@@ -105,12 +150,13 @@ export function atgSvg(g: Atg, live?: AtgOverlay): string {
     .map(({ edge: e, points, label }) => {
       const taken = live?.action === e.action && (!live.from || (live.from[e.from] ?? 0) >= EXPECTED_MASS);
       const width = ((taken ? 2 : 0.6) + 2.4 * e.p).toFixed(2);
-      const colour = taken ? "#c53030" : "#718096"; // the plan in red, as Figs. 3.4 and 3.5 draw it
+      const traced = live?.trail?.some((t) => t.from === e.from && t.to === e.to && t.action === e.action) ?? false;
+      const colour = taken ? "#c53030" : traced ? "#2d3748" : "#718096"; // the plan in red, as Figs. 3.4 and 3.5 draw it
       const d = points.map((p, k) => `${k ? "L" : "M"}${p.x.toFixed(1)},${p.y.toFixed(1)}`).join(" ");
       return (
-        `<g class="atg-edge${taken ? " taken" : ""}" data-from="${esc(e.from)}" data-to="${esc(e.to)}" data-action="${esc(e.action)}">` +
+        `<g class="atg-edge${taken ? " taken" : ""}${traced ? " traced" : ""}" data-from="${esc(e.from)}" data-to="${esc(e.to)}" data-action="${esc(e.action)}">` +
         `<path d="${d}" fill="none" stroke="${colour}" stroke-opacity="0.8" stroke-width="${width}" ` +
-        `stroke-linejoin="round" marker-end="url(#atg-arrow${taken ? "-plan" : ""})"/>` +
+        `stroke-linejoin="round"${traced && !taken ? ` stroke-dasharray="6 3"` : ""} marker-end="url(#atg-arrow${taken ? "-plan" : ""})"/>` +
         `<text x="${label.x.toFixed(1)}" y="${(label.y + 3.5).toFixed(1)}" font-size="${EDGE_FONT}" text-anchor="middle" ${halo}>${esc(label.text)}</text></g>`
       );
     })
@@ -126,9 +172,9 @@ export function atgSvg(g: Atg, live?: AtgOverlay): string {
         .join("");
       return (
         `<g class="atg-node${outlined ? " likeliest" : ""}${expected ? " expected" : ""}" data-aspect="${esc(n.aspect)}" data-mass="${v.toFixed(4)}">` +
-        `<title>${esc(n.aspect)}: + ${esc(n.plus.join(" "))}</title>` +
+        `<title>${esc(n.aspect)}: + ${esc(n.plus.join(" "))}${pPlusLines(n)}</title>` +
         `<rect x="${(b.x - b.width / 2).toFixed(1)}" y="${top.toFixed(1)}" width="${b.width.toFixed(1)}" height="${b.height.toFixed(1)}" rx="8" ` +
-        `fill="rgb(${Math.round(255 - 140 * v)},${Math.round(255 - 80 * v)},255)" stroke="${outlined ? "#1a202c" : "#2b6cb0"}" stroke-width="${outlined ? 4 : 1}"/>` +
+        `fill="${massFill(v)}" stroke="${outlined ? "#1a202c" : "#2b6cb0"}" stroke-width="${outlined ? 4 : 1}"/>` +
         (expected
           ? `<rect x="${(b.x - b.width / 2 - 4).toFixed(1)}" y="${(top - 4).toFixed(1)}" width="${(b.width + 8).toFixed(1)}" ` +
             `height="${(b.height + 8).toFixed(1)}" rx="10" fill="none" stroke="#c53030" stroke-width="2" stroke-dasharray="5 3"/>`

@@ -40,3 +40,16 @@ export function learningProgressText(experiment: string, events: Record<string, 
   }
   return "";
 }
+
+// SEARCHTRACK's search distribution as its last progress event gave it (Fig. 2.1b, live).
+export function liveSearchDistribution(
+  experiment: string,
+  events: Record<string, unknown>[],
+): { counts: number[][]; prior_count_per_bin: number; presentations: number } | null {
+  if (experiment !== "searchtrack") return null;
+  for (let k = events.length - 1; k >= 0; k--) {
+    const d = events[k].search_distribution as { counts?: number[][]; prior_count_per_bin?: number; presentations?: number } | undefined;
+    if (d?.counts) return { counts: d.counts, prior_count_per_bin: d.prior_count_per_bin ?? 1, presentations: d.presentations ?? 0 };
+  }
+  return null;
+}

@@ -41,7 +41,12 @@ const layout: [string, PanelFactory][] = [
 
 const lab = new Lab();
 const panels = layout.map(([name, mount]) => mount(document.querySelector<HTMLElement>(`[data-panel=${name}]`)!, lab));
-lab.store.subscribe((s) => panels.forEach((p) => p.update(s)));
+// The page on show (lab, comparison, models) is the body's: the style sheet shows its <main>.
+lab.store.subscribe((s) => {
+  document.body.dataset.page = s.page;
+  panels.forEach((p) => p.update(s));
+});
+document.body.dataset.page = lab.state.page;
 panels.forEach((p) => p.update(lab.state));
 
 void lab.start().then(() => {

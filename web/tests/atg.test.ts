@@ -1,6 +1,6 @@
 import { readFileSync } from "node:fs";
 import { describe, expect, it } from "vitest";
-import { atgSvg, layoutAtg, nameLines, type Atg, type Box } from "../src/atg";
+import { atgSvg, layoutAtg, massFill, nameLines, trailOf, type Atg, type Box } from "../src/atg";
 
 describe("aspect transition graph picture", () => {
   const g: Atg = {
@@ -9,9 +9,9 @@ describe("aspect transition graph picture", () => {
     object: "mallet",
     min_probability: 0.05,
     nodes: [
-      { aspect: "in-reach", prior: 0.5, plus: ["GRASP-red"], states: { "GRASP-red": "+" } },
-      { aspect: "held-by-handle", prior: 0, plus: ["LIFT"], states: { LIFT: "+" } },
-      { aspect: "<odd>", prior: 0, plus: [], states: {} },
+      { aspect: "in-reach", prior: 0.5, plus: ["GRASP-red"], states: { "GRASP-red": "+" }, p_plus: { "GRASP-red": 0.9, LIFT: 0.1 } },
+      { aspect: "held-by-handle", prior: 0, plus: ["LIFT"], states: { LIFT: "+" }, p_plus: { LIFT: 0.8 } },
+      { aspect: "<odd>", prior: 0, plus: [], states: {}, p_plus: {} },
     ],
     edges: [
       { from: "in-reach", to: "held-by-handle", action: "GRASP-red", p: 0.95 },
@@ -75,5 +75,28 @@ describe("aspect transition graph picture", () => {
     expect(svg).not.toMatch(/class="atg-edge taken"[^>]*data-action="PULL"/);
     // without an overlay the nodes show their priors and nothing is outlined
     expect(atgSvg(g)).not.toContain("likeliest");
+  });
+
+  it("says in full what an aspect means when hovered: P(+ | x) of each program, likeliest first", () => {
+    const svg = atgSvg(g);
+    expect(svg).toContain("<title>in-reach: + GRASP-red\nP(+ | x): GRASP-red 0.90, LIFT 0.10</title>");
+  });
+  it("maps the belief's mass to a fill from white to blue", () => {
+    expect(massFill(0)).toBe("rgb(255,255,255)");
+    expect(massFill(1)).toBe("rgb(115,175,255)");
+    expect(massFill(0.5)).toBe("rgb(185,215,255)");
+    expect(massFill(-1)).toBe(massFill(0));
+    expect(atgSvg(g, { mass: { "in-reach": 1 }, step: 1 })).toContain(`fill="${massFill(1)}"`);
+  });
+  it("traces the transitions executed so far", () => {
+    const trail = trailOf([
+      { action: null, aspects: { "in-reach": 0.9, "held-by-handle": 0.1 } },
+      { action: "GRASP-red", aspects: { "in-reach": 0.2, "held-by-handle": 0.8 } },
+      { action: "LIFT", aspects: { "in-reach": 0.1, "held-by-handle": 0.9 } }, // stayed: no transition
+    ]);
+    expect(trail).toEqual([{ from: "in-reach", to: "held-by-handle", action: "GRASP-red" }]);
+    const svg = atgSvg(g, { mass: { "held-by-handle": 0.9 }, step: 2, trail });
+    expect(svg).toMatch(/class="atg-edge traced" data-from="in-reach" data-to="held-by-handle" data-action="GRASP-red"/);
+    expect(svg.match(/atg-edge traced/g)).toHaveLength(1);
   });
 });

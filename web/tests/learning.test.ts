@@ -1,7 +1,7 @@
 import { describe, expect, it } from "vitest";
 
 import { appendProgress } from "../src/lab";
-import { learningCurve, learningProgressText } from "../src/learning";
+import { learningCurve, learningProgressText, liveSearchDistribution } from "../src/learning";
 
 describe("learning curves from progress events", () => {
   it("draw SEARCHTRACK's steps per presentation", () => {
@@ -30,5 +30,18 @@ describe("learning curves from progress events", () => {
     seen = appendProgress(seen, {});
     seen = appendProgress(seen, { presentation: 10 });
     expect(seen).toEqual([{ presentation: 5 }, { presentation: 10 }]);
+  });
+});
+
+describe("the live search distribution", () => {
+  it("is the last one a SEARCHTRACK event carried", () => {
+    const events = [
+      { presentation: 5, search_distribution: { counts: [[1, 2]], prior_count_per_bin: 1, presentations: 3 } },
+      { presentation: 10, search_distribution: { counts: [[1, 5]], prior_count_per_bin: 1, presentations: 7 } },
+      { presentation: 12 },
+    ];
+    expect(liveSearchDistribution("searchtrack", events)).toEqual({ counts: [[1, 5]], prior_count_per_bin: 1, presentations: 7 });
+    expect(liveSearchDistribution("learn", events)).toBeNull();
+    expect(liveSearchDistribution("searchtrack", [])).toBeNull();
   });
 });

@@ -41,6 +41,13 @@ TEST(Atg, ExportsJsonAndDot) {
   EXPECT_EQ(j["nodes"].size(), g.nodes.size());
   EXPECT_EQ(j["edges"].size(), g.edges.size());
   EXPECT_EQ(j["nodes"][0]["states"].size(), mallet().num_programs());
+  // What each aspect means in full: P(+ | x) of every program, agreeing with its + pattern.
+  const ObjectModel m = mallet();
+  for (const auto& n : j["nodes"]) {
+    ASSERT_EQ(n["p_plus"].size(), m.num_programs());
+    for (const auto& [program, p] : n["p_plus"].items())
+      EXPECT_EQ(n["states"][program], p.get<double>() >= 0.5 ? "+" : "-") << program;
+  }
   const std::string dot = atg_to_dot(mallet(), g);
   EXPECT_EQ(dot.rfind("digraph \"ATG mallet-handmade/mallet\" {", 0), 0u);
   EXPECT_NE(dot.find("\"in-reach\" -> \"held-by-handle\" [label=\"GRASP-red 0.95\"];"), std::string::npos) << dot;

@@ -6,7 +6,7 @@ import { html, render } from "lit-html";
 import { unsafeSVG } from "lit-html/directives/unsafe-svg.js";
 
 import { api, type ModelSummary } from "../api";
-import { atgSvg, type Atg } from "../atg";
+import { atgSvg, trailOf, type Atg } from "../atg";
 import { problemText, type Panel } from "./panel";
 import type { Lab, LabState } from "../lab";
 
@@ -74,6 +74,10 @@ export function atgPanel(root: HTMLElement, lab: Lab): Panel {
     if (match && match.id !== modelId) void chooseModel(match.id);
   }
 
+  // The transitions executed up to the step shown, from the episode's trace.
+  const trailUpTo = (s: LabState, step: number) =>
+    trailOf(s.episode.steps.filter((x) => x.index <= step).map((x) => ({ action: x.action, aspects: x.belief.aspects })));
+
   function paint(s: LabState = lab.state): void {
     const a = overlayFor(s);
     const who = a ? (a.task_id ? `live: task ${a.task_id}` : `stored trial ${s.episode.trial?.id}`) : "";
@@ -82,7 +86,10 @@ export function atgPanel(root: HTMLElement, lab: Lab): Panel {
         (a.expected ? `, those ${a.action} was expected to lead to dashed in red` : "")
       : "";
     const svg = graph
-      ? atgSvg(graph, a ? { mass: a.aspects, action: a.action, step: a.step, expected: a.expected, from: a.from } : undefined)
+      ? atgSvg(
+          graph,
+          a ? { mass: a.aspects, action: a.action, step: a.step, expected: a.expected, from: a.from, trail: trailUpTo(s, a.step) } : undefined,
+        )
       : "";
     render(
       html`<h2>Aspect Transition Graph</h2>

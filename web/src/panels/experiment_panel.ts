@@ -84,7 +84,7 @@ export function experimentFormPanel(root: HTMLElement, lab: Lab): Panel {
           <label
             ?hidden=${learn}
             title="a model under data/models (the learned defaults) or data/models/baselines (e.g. mallet-handmade), or a stored model id"
-            >Model <input id="exp-model" type="text" pattern="[a-z0-9_-]+" placeholder="learned default"
+            >Model <input id="exp-model" type="text" pattern="[a-z0-9_\\-]+" placeholder="learned default"
           /></label>
           <div class="buttons"><button id="exp-run" type="submit">Run</button></div>
         </form>

@@ -2,7 +2,10 @@
 // words of its last event. Shown while the experiment task is a searchtrack or a learn run.
 import { html, render } from "lit-html";
 
-import { learningCurve, learningProgressText } from "../learning";
+import { unsafeSVG } from "lit-html/directives/unsafe-svg.js";
+
+import { heatmapSvg } from "../experiments";
+import { learningCurve, learningProgressText, liveSearchDistribution } from "../learning";
 import { TimeChart } from "../time_chart";
 import type { Panel } from "./panel";
 import type { Lab, LabState } from "../lab";
@@ -15,11 +18,16 @@ export function learningPanel(root: HTMLElement, _lab: Lab): Panel {
       const t = s.experimentTask;
       const name = String(t?.request.name ?? "");
       const curve = t ? learningCurve(name, s.experimentProgress) : null;
+      const search = t ? liveSearchDistribution(name, s.experimentProgress) : null;
       render(
         html`<figure id="learning-panel" class="learning" ?hidden=${!curve} data-experiment=${name}>
           <figcaption>Learning, live (task ${t?.id ?? ""}, ${name}): ${curve ? `${curve.yLabel} by ${curve.xLabel}` : ""}</figcaption>
           <div id="learning-chart" class="time-chart"></div>
           <p id="learning-info" class="task-status">${t ? learningProgressText(name, s.experimentProgress) : ""}</p>
+          ${search
+            ? html`<figcaption>Search distribution after ${search.presentations} convergences of TRACK (pan across, tilt up)</figcaption>
+                <div id="learning-search" data-presentations=${search.presentations}>${unsafeSVG(heatmapSvg(search.counts, search.prior_count_per_bin))}</div>`
+            : ""}
         </figure>`,
         root,
       );

@@ -17,7 +17,6 @@ export function pagesPanel(root: HTMLElement, lab: Lab): Panel {
     update(s: LabState) {
       everConnected ||= s.connection.connected;
       const offline = everConnected && !s.connection.connected;
-      document.body.dataset.page = s.page;
       render(
         html`<h1>aspectlab</h1>
           <span class="subtitle">skills, aspects and plans — a robot lab</span>
