@@ -10,12 +10,10 @@ import path from "node:path";
 import test from "node:test";
 import assert from "node:assert/strict";
 import { McapIndexedReader, TempBuffer } from "@mcap/core";
-import { chromium } from "playwright-core";
 
-import { freePort, repo, startServer } from "./lab_server.mjs";
+import { e2eOut, freePort, launchBrowser, startServer } from "./lab_server.mjs";
 
-const outDir = process.env.ASPECTLAB_E2E_OUT ?? path.join(repo, "build", "e2e");
-const chromiumPath = process.env.CHROMIUM ?? "/usr/bin/chromium";
+const outDir = e2eOut;
 
 // Shows the ATG panel on the stored model of this name, once the panel lists it.
 async function showAtgOf(page, name) {
@@ -32,12 +30,7 @@ test("dashboard runs a recognition task live and shows the stored trial", async 
   mkdirSync(outDir, { recursive: true });
   const port = await freePort();
   const server = await startServer(port, dir);
-  const browser = await chromium.launch({
-    executablePath: chromiumPath,
-    headless: true,
-    args: ["--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run", "--disable-background-networking",
-           "--disable-component-update", "--disable-sync", "--disable-dev-shm-usage"],
-  });
+  const browser = await launchBrowser();
   try {
     const page = await browser.newPage({ viewport: { width: 1400, height: 1000 } });
     const errors = [];
@@ -235,6 +228,10 @@ test("dashboard runs a recognition task live and shows the stored trial", async 
     await page.waitForSelector("#exp-result[data-status=SUCCEEDED]", { timeout: 60000 });
     assert.match(await page.textContent("#exp-result"), /in-reach: GRASP-red → LIFT — lifted ✓/);
     assert.match(await page.textContent("#exp-result"), /GRASP-wood → PULL → GRASP-red → LIFT/);
+    // Each plan on the model's ATG, in red (Figs. 3.4, 3.5): three transitions before LIFT out of reach.
+    await page.waitForSelector("#exp-result figure.exp-plan-atg[data-presentation=handle-out-of-reach] svg.atg");
+    assert.equal(await page.locator("#exp-result figure.exp-plan-atg[data-presentation=handle-out-of-reach] .atg-edge.taken").count(), 3);
+    assert.equal(await page.locator("#exp-result figure.exp-plan-atg[data-presentation=in-reach] .atg-edge.taken").count(), 1);
     await page.selectOption("#exp-name", "searchtrack");
     await page.fill("#exp-model", "");
     await page.click("#exp-run");

@@ -1,6 +1,9 @@
 // A real `aspectlab serve` for the end-to-end tests: a free loopback port, a temporary
 // database, the built web app. ASPECTLAB_BINARY names the binary (default build/aspectlab).
+// And the browser: Debian's Chromium (CHROMIUM names another), headless, with nothing of its own
+// reaching for the network.
 import { spawn } from "node:child_process";
+import { chromium } from "playwright-core";
 import net from "node:net";
 import path from "node:path";
 import { fileURLToPath } from "node:url";
@@ -42,4 +45,15 @@ export async function startServer(port, dir) {
     child.once("exit", (code) => reject(new Error(`server exited with ${code}:\n${output}`)));
   });
   return child;
+}
+
+export const e2eOut = process.env.ASPECTLAB_E2E_OUT ?? path.join(repo, "build", "e2e");
+
+export function launchBrowser() {
+  return chromium.launch({
+    executablePath: process.env.CHROMIUM ?? "/usr/bin/chromium",
+    headless: true,
+    args: ["--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run", "--disable-background-networking",
+           "--disable-component-update", "--disable-sync", "--disable-dev-shm-usage"],
+  });
 }

@@ -9,12 +9,10 @@ import os from "node:os";
 import path from "node:path";
 import test from "node:test";
 import assert from "node:assert/strict";
-import { chromium } from "playwright-core";
 
-import { freePort, repo, startServer } from "./lab_server.mjs";
+import { e2eOut, freePort, launchBrowser, startServer } from "./lab_server.mjs";
 
-const outDir = process.env.ASPECTLAB_E2E_OUT ?? path.join(repo, "build", "e2e");
-const chromiumPath = process.env.CHROMIUM ?? "/usr/bin/chromium";
+const outDir = e2eOut;
 
 const noHorizontalScroll = (page) =>
   page.evaluate(() => document.documentElement.scrollWidth <= document.documentElement.clientWidth);
@@ -30,12 +28,7 @@ test("comparison, learning, model inspector, layout and reconnection", { timeout
   mkdirSync(outDir, { recursive: true });
   const port = await freePort();
   let server = await startServer(port, dir);
-  const browser = await chromium.launch({
-    executablePath: chromiumPath,
-    headless: true,
-    args: ["--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run", "--disable-background-networking",
-           "--disable-component-update", "--disable-sync", "--disable-dev-shm-usage"],
-  });
+  const browser = await launchBrowser();
   const base = `http://127.0.0.1:${port}`;
   const rest = async (p) => (await fetch(base + p)).json();
   try {

@@ -23,6 +23,7 @@ export interface AtgOverlay {
   expected?: Record<string, number>; // where the filter expected that action to lead (Eq. 4.1)
   from?: Record<string, number>; // the belief's mass before the action: the plan's edges start there
   trail?: TrailStep[]; // the transitions executed so far, traced on the graph
+  plan?: TrailStep[]; // a plan's path over the aspects, drawn in red (Figs. 3.4, 3.5)
 }
 
 // One executed transition, as the filter saw it: from the likeliest aspect before the action to
@@ -148,9 +149,10 @@ export function atgSvg(g: Atg, live?: AtgOverlay): string {
   if (live) for (const n of g.nodes) if (!likeliest || shown(n) > (live.mass[likeliest] ?? 0)) likeliest = n.aspect;
   const edges = layout.edges
     .map(({ edge: e, points, label }) => {
-      const taken = live?.action === e.action && (!live.from || (live.from[e.from] ?? 0) >= EXPECTED_MASS);
+      const onPath = (steps?: TrailStep[]) => steps?.some((t) => t.from === e.from && t.to === e.to && t.action === e.action) ?? false;
+      const taken = (live?.action === e.action && (!live.from || (live.from[e.from] ?? 0) >= EXPECTED_MASS)) || onPath(live?.plan);
       const width = ((taken ? 2 : 0.6) + 2.4 * e.p).toFixed(2);
-      const traced = live?.trail?.some((t) => t.from === e.from && t.to === e.to && t.action === e.action) ?? false;
+      const traced = onPath(live?.trail);
       const colour = taken ? "#c53030" : traced ? "#2d3748" : "#718096"; // the plan in red, as Figs. 3.4 and 3.5 draw it
       const d = points.map((p, k) => `${k ? "L" : "M"}${p.x.toFixed(1)},${p.y.toFixed(1)}`).join(" ");
       return (
@@ -194,4 +196,13 @@ export function atgSvg(g: Atg, live?: AtgOverlay): string {
     `<marker id="atg-arrow-plan" viewBox="0 0 10 10" refX="9" refY="5" markerWidth="7" markerHeight="7" orient="auto-start-reverse">` +
     `<path d="M0,0 L10,5 L0,10 z" fill="#c53030"/></marker></defs>${edges}${nodes}</svg>`
   );
+}
+
+// An ATG planner's run as a path: from the aspect believed before each action to the one believed
+// before the next (the last action, the goal's, leads off the path).
+export function planPath(plan: string[], believed: string[]): TrailStep[] {
+  const out: TrailStep[] = [];
+  for (let k = 0; k + 1 < believed.length && k < plan.length; k++)
+    if (believed[k] !== believed[k + 1]) out.push({ from: believed[k], to: believed[k + 1], action: plan[k] });
+  return out;
 }

@@ -9,6 +9,7 @@ import { esc } from "./html";
 export interface AtgGoalRun {
   presentation: string;
   plan: string[];
+  believed_aspects?: string[]; // the aspect believed before each action
   replans: number;
   lifted?: boolean;
   placed?: boolean;

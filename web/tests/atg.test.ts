@@ -1,6 +1,6 @@
 import { readFileSync } from "node:fs";
 import { describe, expect, it } from "vitest";
-import { atgSvg, layoutAtg, massFill, nameLines, trailOf, type Atg, type Box } from "../src/atg";
+import { atgSvg, layoutAtg, massFill, nameLines, planPath, trailOf, type Atg, type Box } from "../src/atg";
 
 describe("aspect transition graph picture", () => {
   const g: Atg = {
@@ -98,5 +98,14 @@ describe("aspect transition graph picture", () => {
     const svg = atgSvg(g, { mass: { "held-by-handle": 0.9 }, step: 2, trail });
     expect(svg).toMatch(/class="atg-edge traced" data-from="in-reach" data-to="held-by-handle" data-action="GRASP-red"/);
     expect(svg.match(/atg-edge traced/g)).toHaveLength(1);
+  });
+
+  it("draws an ATG planner's path in red", () => {
+    const path = planPath(["GRASP-red", "LIFT"], ["in-reach", "held-by-handle"]);
+    expect(path).toEqual([{ from: "in-reach", to: "held-by-handle", action: "GRASP-red" }]);
+    expect(planPath(["LIFT"], ["in-reach"])).toEqual([]);
+    const svg = atgSvg(g, { mass: { "held-by-handle": 1 }, step: 2, plan: path });
+    expect(svg).toMatch(/class="atg-edge taken" data-from="in-reach" data-to="held-by-handle" data-action="GRASP-red"><path [^>]*stroke="#c53030"/);
+    expect(svg.match(/atg-edge taken/g)).toHaveLength(1);
   });
 });

@@ -17,6 +17,7 @@ export function atgPanel(root: HTMLElement, lab: Lab): Panel {
   let object = "";
   let minPercent = 5;
   let graph: Atg | null = null;
+  let graphModel = 0; // the stored model the graph on show is of
   let info = "";
   let loadedFor = -1;
 
@@ -26,20 +27,28 @@ export function atgPanel(root: HTMLElement, lab: Lab): Panel {
     else paint();
   }
 
+  // A choice made while an earlier one is still loading wins: the earlier one's answers are
+  // dropped, so a graph is never asked of a model for another model's object.
   async function chooseModel(id: number, wantObject = ""): Promise<void> {
     modelId = id;
     const m = await api.model(id);
+    if (modelId !== id) return;
     objects = m.model.objects.map((o) => o.name);
     object = objects.includes(wantObject) ? wantObject : objects.includes(object) ? object : (objects[0] ?? "");
     await showGraph();
   }
 
   async function showGraph(): Promise<void> {
-    if (!modelId || !object) return paint();
+    const id = modelId, obj = object, cut = minPercent;
+    if (!id || !obj) return paint();
     try {
-      graph = await api.atg(modelId, object, minPercent);
-      info = `${graph.nodes.length} aspects, ${graph.edges.length} transitions with P ≥ ${graph.min_probability.toFixed(2)} for ${object}`;
+      const g = await api.atg(id, obj, cut);
+      if (id !== modelId || obj !== object || cut !== minPercent) return;
+      graph = g;
+      graphModel = id;
+      info = `${g.nodes.length} aspects, ${g.edges.length} transitions with P ≥ ${g.min_probability.toFixed(2)} for ${obj}`;
     } catch (e) {
+      if (id !== modelId || obj !== object) return;
       graph = null;
       info = problemText(e);
     }
@@ -51,7 +60,7 @@ export function atgPanel(root: HTMLElement, lab: Lab): Panel {
     const a = s.atg;
     if (!a || !graph) return null;
     const stored = s.episode.trial;
-    const sameModel = stored ? stored.model_id === modelId : a.model === graph.model;
+    const sameModel = stored ? stored.model_id === graphModel : a.model === graph.model;
     return sameModel ? a : null;
   }
 
@@ -131,7 +140,7 @@ export function atgPanel(root: HTMLElement, lab: Lab): Panel {
           >
         </form>
         <p id="atg-info" class="task-status">${a ? liveText : info}</p>
-        <div id="atg" class="atg-view" data-model=${graph ? modelId : ""}>${unsafeSVG(svg)}</div>`,
+        <div id="atg" class="atg-view" data-model=${graph ? graphModel : ""}>${unsafeSVG(svg)}</div>`,
       root,
     );
   }

@@ -4,6 +4,8 @@ import { html, render } from "lit-html";
 import { unsafeHTML } from "lit-html/directives/unsafe-html.js";
 
 import { api, type Task } from "../api";
+import { atgSvg, planPath } from "../atg";
+import { esc } from "../html";
 import {
   atgGoalHtml,
   learnHtml,
@@ -116,6 +118,25 @@ export function experimentFindingsPanel(root: HTMLElement, lab: Lab): Panel {
             ? visualRecognitionHtml(result as { model: string; visual: RecognitionCondition; manual: RecognitionCondition })
             : searchTrackHtml(result as SearchTrackResult);
     }
+    paint();
+    if (t.status === "SUCCEEDED" && (t.request.name === "mallet-lift" || t.request.name === "grasp-and-place"))
+      await drawPlans(String(t.request.model ?? "mallet"), (t.result as { runs: AtgGoalRun[] }).runs);
+  }
+
+  // Each run's plan on the model's ATG, in red, as Figs. 3.4 and 3.5 draw it.
+  async function drawPlans(modelName: string, runs: AtgGoalRun[]): Promise<void> {
+    const model = (await api.models()).models.filter((m) => m.name === modelName).sort((a, b) => b.version - a.version)[0];
+    if (!model) return;
+    const g = await api.atg(model.id, "mallet", 5);
+    body += runs
+      .filter((r) => r.believed_aspects?.length)
+      .map((r) => {
+        const believed = r.believed_aspects!;
+        const svg = atgSvg(g, { mass: { [believed[believed.length - 1]]: 1 }, step: r.plan.length, plan: planPath(r.plan, believed) });
+        return `<figure class="exp-plan-atg" data-presentation="${esc(r.presentation)}"><figcaption>${esc(r.presentation)}: the plan ` +
+          `${esc(r.plan.join(" → "))} on ${esc(model.name)} v${model.version}'s ATG, in red (the aspect believed before the last action outlined)</figcaption>${svg}</figure>`;
+      })
+      .join("");
     paint();
   }
 
