@@ -64,6 +64,7 @@ int run_solve(const SolveOptions& o) {
   SolverOptions so;
   so.memory_mb = o.memory_mb;
   so.blocks = blocks;
+  so.threads = o.threads;
   so.stop = Termination::seconds(o.timeout_s);
   if (o.backups) so.stop = so.stop.with_work(*o.backups);
   so.closed_policy = o.closed_policy;
@@ -110,6 +111,7 @@ int run_solve(const SolveOptions& o) {
                        {"load_s", load_s},
                        {"peak_rss_mb", peak_mb},
                        {"block_size", m.block_size},
+                       {"threads", o.threads},
                        {"simulation", simulation}};
   if (o.json)
     std::cout << result.dump() << '\n';

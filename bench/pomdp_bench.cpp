@@ -1,4 +1,4 @@
-// pomdp_bench FILE [--seconds 60] [--checkpoints 1,10,60] [--algorithm A] [--race T=L,...]: solves one
+// pomdp_bench FILE [--seconds 60] [--checkpoints 1,10,60] [--algorithm A] [--race T=L,...] [--threads N]: solves one
 // .pomdp file and prints one Markdown table row: problem, |S|, |A|, |O|, load time, time to reach
 // the gap 1e-3 (or "-"), the bounds at each checkpoint, the number of alpha vectors and the peak
 // resident memory. One file per process, so the memory figure is that file's alone. With --race,
@@ -35,12 +35,15 @@ int main(int argc, char** argv) {
     double reached_at = -1;
   };
   std::vector<Race> races;
+  int threads = 1;
   for (int i = 2; i + 1 < argc; i += 2) {
     const std::string k = argv[i];
     if (k == "--seconds")
       seconds = std::atof(argv[i + 1]);
     else if (k == "--algorithm")
       algorithm = argv[i + 1];
+    else if (k == "--threads")
+      threads = std::atoi(argv[i + 1]);
     else if (k == "--race") {
       std::stringstream ss(argv[i + 1]);
       std::string t;
@@ -88,6 +91,7 @@ int main(int argc, char** argv) {
   o.stop = aspectlab::Termination::seconds(seconds);
   o.precision = 1e-3;
   set_algorithm(o, algorithm);
+  o.threads = threads;
   o.progress_interval_s = 0;  // every trial: checkpoints and races are timed to the trial
   o.progress = [&](const SolverProgress& p) {
     for (Race& race : races)

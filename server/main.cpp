@@ -220,9 +220,10 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   solve_cmd
       ->add_option("--algorithm", solve_o.algorithm,
-                   "hsvi2 (as Smith & Simmons), hsvi2-gap (trials aim at half the open gap) or hsvi2-mixed (both share "
-                   "the time)")
-      ->check(CLI::IsMember({"hsvi2", "hsvi2-gap", "hsvi2-mixed"}))
+                   "hsvi2 (as Smith & Simmons), hsvi2-gap (trials aim at half the open gap), hsvi2-mixed (both share "
+                   "the time) or hsvi2-sampled (hsvi2-mixed, each trial's observation drawn in proportion to its "
+                   "weighted excess uncertainty)")
+      ->check(CLI::IsMember({"hsvi2", "hsvi2-gap", "hsvi2-mixed", "hsvi2-sampled"}))
       ->capture_default_str();
   solve_cmd->add_flag("--closed-policy", solve_o.closed_policy,
                       "keep every vector a kept one was built from, so acting by the policy earns its lower bound "
@@ -234,6 +235,12 @@ int main(int argc, char** argv) {
       ->check(CLI::NonNegativeNumber);
   solve_cmd->add_option("--memory-mb", solve_o.memory_mb, "memory budget of the two bounds, in MB")
       ->check(CLI::Range(16.0, 1e6))
+      ->capture_default_str();
+  solve_cmd
+      ->add_option("--threads", solve_o.threads,
+                   "solver threads running trials over the one pair of bounds (1: the reproducible single-threaded "
+                   "solve; more: faster on several cores, what a --backups budget gives then varies)")
+      ->check(CLI::Range(1, 64))
       ->capture_default_str();
   solve_cmd->add_flag("--blocks", solve_o.blocks,
                       "back alpha vectors up over the model's blocks of states that share their fully observed "

@@ -22,12 +22,16 @@ else()
                   "the tests that solve them will skip. Set ASPECTLAB_SHARED and configure again.")
 endif()
 
-function(aspectlab_test name)
+# A test program; aspectlab_test also registers its tests with CTest.
+function(aspectlab_test_program name)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE GTest::gtest_main ${ASPECTLAB_TEST_LIBS})
   target_compile_definitions(${name} PRIVATE ASPECTLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                              ASPECTLAB_BINARY="$<TARGET_FILE:aspectlab>"
                                              ASPECTLAB_POMDP_BENCHMARKS="${ASPECTLAB_POMDP_BENCHMARKS}")
+endfunction()
+function(aspectlab_test name)
+  aspectlab_test_program(${name} ${ARGN})
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 120 ${ASPECTLAB_TEST_PROPERTIES})
 endfunction()
 
@@ -51,8 +55,12 @@ aspectlab_test(core_tests
   core/pomdp/pomdp_format_test.cpp
   core/pomdp/pomdpx_format_test.cpp
   core/pomdp/hsvi_test.cpp
+  core/pomdp/hsvi_threads_test.cpp
   core/pomdp/pomdp_fuzz_test.cpp
 )
+# The threaded solver's tests alone, small enough to build and run under ThreadSanitizer (CTest
+# runs them in core_tests).
+aspectlab_test_program(solver_threads_tests core/pomdp/hsvi_threads_test.cpp)
 
 set(ASPECTLAB_TEST_LIBS aspectlab::db)
 aspectlab_test(db_tests db/store_test.cpp)

@@ -67,9 +67,9 @@ void LowerBound::init_blind(const Pomdp& m, const Termination& stop) {
   }
 }
 
-LowerBound::Best LowerBound::lookup(const SparseVector& b) const {
+LowerBound::Best LowerBound::lookup(const SparseVector& b, Reader& r) const {
   const std::uint64_t key = belief_hash(b);
-  auto& slot = cache_.slot(key);
+  auto& slot = r.cache.slot(key);
   Best best{0, 0, -std::numeric_limits<double>::infinity()};
   if (slot.key == key && slot.epoch == epoch_) best = slot.entry;
   // As Policy::best: the first of equal maxima wins.
@@ -158,7 +158,7 @@ std::size_t LowerBound::bytes() const {
   for (const AlphaVector& a : policy_.alpha) b += a.bytes();
   for (const SparseVector& w : witness_) b += w.size() * (sizeof(int) + sizeof(double));
   for (const auto& u : used_) b += u.size() * sizeof(std::uint32_t);
-  return b + cache_.bytes();
+  return b + own_.cache.bytes();
 }
 
 QTable mdp_upper_bound(const Pomdp& m, const Termination& stop) {
@@ -242,21 +242,21 @@ void UpperBound::init_fib(const Pomdp& m, const Termination& stop) {
   }
   corner_ = Q.rowwise().maxCoeff();
   points_.clear();
-  dense_.assign(std::size_t(S), dense_points() ? 1.0 : 0.0);
+  own_.dense.clear();
   by_state_.assign(std::size_t(S), {});
   order_dirty_ = true;
   forget_changes();
-  cache_.clear();
+  own_.cache.clear();
 }
 
-double UpperBound::value(const SparseVector& b) const {
+double UpperBound::value(const SparseVector& b, Reader& r) const {
   if (b.size() == 0) return 0.0;
   // A belief met before is looked up, and only the points changed since are tried against it;
   // a corner of b's lowered since, or a compaction of the points, means a full evaluation.
   // Any value computed once stays an upper bound (the bound only tightens), so the smaller of
   // the stored and the fresh value is kept.
   const std::uint64_t key = belief_hash(b);
-  auto& slot = cache_.slot(key);
+  auto& slot = r.cache.slot(key);
   const auto log_end = std::uint32_t(change_log_.size());
   const Known& known = slot.entry;
   double v;
@@ -264,34 +264,35 @@ double UpperBound::value(const SparseVector& b) const {
       std::none_of(b.index.begin(), b.index.end(),
                    [&](int s) { return corner_changed_at_[std::size_t(s)] >= std::int64_t(known.log_position); })) {
     const double cb = b.dot(corner_);
-    load(b);
+    load(b, r);
     const Signature b_signature = signature(b);
     double best = known.value - cb;
     for (std::uint32_t k = known.log_position; k < log_end; ++k) {
       const int id = change_log_[k];
-      if (id >= 0) best = std::min(best, contribution(points_[std::size_t(id)], b.size(), b_signature));
+      if (id >= 0) best = std::min(best, contribution(points_[std::size_t(id)], b.size(), b_signature, r));
     }
-    unload(b);
+    unload(b, r);
     v = cb + best;
   } else {
-    v = value_excluding(b, points_.size());
+    v = value_excluding(b, r, points_.size());
     if (slot.key == key) v = std::min(v, known.value);
   }
   slot = {key, epoch_, {v, log_end}};
   return v;
 }
 
-double UpperBound::contribution(const Point& pt, std::size_t b_size, const Signature& b_signature) const {
+double UpperBound::contribution(const Point& pt, std::size_t b_size, const Signature& b_signature,
+                                const Reader& r) const {
   if (pt.excess >= 0 || pt.b.size() > b_size) return 0.0;
   for (std::size_t w = 0; w < b_signature.size(); ++w)
     if ((pt.signature[w] & ~b_signature[w]) != 0) return 0.0;
   double ratio = std::numeric_limits<double>::infinity();
   if (dense_points()) {
     // The signature is exact: the support lies inside b's, and outside it 1 × inf changes nothing.
-    ratio = min_product(dense_.data(), pt.inverse.data(), dense_.size());
+    ratio = min_product(r.dense.data(), pt.inverse.data(), r.dense.size());
   } else {
     for (std::size_t k = 0; k < pt.b.size(); ++k) {
-      const double v = dense_[std::size_t(pt.b.index[k])];
+      const double v = r.dense[std::size_t(pt.b.index[k])];
       if (v == 0.0) return 0.0;  // a state b lacks: the point says nothing here
       ratio = std::min(ratio, v * pt.inverse[k]);
     }
@@ -299,20 +300,20 @@ double UpperBound::contribution(const Point& pt, std::size_t b_size, const Signa
   return ratio * pt.excess;
 }
 
-void UpperBound::load(const SparseVector& b) const {
+void UpperBound::load(const SparseVector& b, Reader& r) const {
+  const double background = dense_points() ? 1.0 : 0.0;
+  if (r.dense.size() != std::size_t(corner_.size())) r.dense.assign(std::size_t(corner_.size()), background);
   // A state b holds at 0 stays at the background: it is outside b's signature too.
   for (std::size_t i = 0; i < b.size(); ++i)
-    if (b.value[i] != 0.0) dense_[std::size_t(b.index[i])] = b.value[i];
+    if (b.value[i] != 0.0) r.dense[std::size_t(b.index[i])] = b.value[i];
 }
 
-void UpperBound::unload(const SparseVector& b) const {
+void UpperBound::unload(const SparseVector& b, Reader& r) const {
   const double background = dense_points() ? 1.0 : 0.0;
-  for (std::size_t i = 0; i < b.size(); ++i) dense_[std::size_t(b.index[i])] = background;
+  for (std::size_t i = 0; i < b.size(); ++i) r.dense[std::size_t(b.index[i])] = background;
 }
 
-double UpperBound::value_excluding(const SparseVector& b, std::size_t skip, const std::vector<char>* removed) const {
-  const double cb = b.dot(corner_);
-  if (points_.empty()) return cb;
+const std::vector<int>& UpperBound::sorted_order() const {
   if (order_dirty_) {
     order_.resize(points_.size());
     std::iota(order_.begin(), order_.end(), 0);
@@ -320,21 +321,29 @@ double UpperBound::value_excluding(const SparseVector& b, std::size_t skip, cons
               [&](int x, int y) { return points_[std::size_t(x)].excess < points_[std::size_t(y)].excess; });
     order_dirty_ = false;
   }
-  load(b);
+  return order_;
+}
+
+double UpperBound::value_excluding(const SparseVector& b, Reader& r, std::size_t skip,
+                                   const std::vector<char>* removed) const {
+  const double cb = b.dot(corner_);
+  if (points_.empty()) return cb;
+  const std::vector<int>& order = sorted_order();
+  load(b, r);
   // Sawtooth: min over points whose support lies inside b's of ratio * excess, ratio the
   // smallest b(s) / b_i(s). The ratio is at most 1 (both sum to 1), so in order of excess the
   // first point that cannot beat the minimum ends the search. A point with more states than b,
   // or a signature bit b lacks, cannot lie inside it; any other is left at its first state b lacks.
   const Signature b_signature = signature(b);
   double best = 0;
-  for (const int p : order_) {
+  for (const int p : order) {
     const std::size_t pi = std::size_t(p);
     const Point& pt = points_[pi];
     if (pt.excess >= best) break;
     if (pi == skip || (removed && (*removed)[pi])) continue;
-    best = std::min(best, contribution(pt, b.size(), b_signature));
+    best = std::min(best, contribution(pt, b.size(), b_signature, r));
   }
-  unload(b);
+  unload(b, r);
   return cb + best;
 }
 
@@ -388,7 +397,10 @@ void UpperBound::add(const SparseVector& b, double v) {
         p.v = v;
         p.excess = excess;
         change_log_.push_back(id);
-        order_dirty_ = true;
+        if (!order_dirty_) {  // moved to where its new excess sorts
+          order_.erase(std::find(order_.begin(), order_.end(), id));
+          insert_in_order(id);
+        }
       }
       return;
     }
@@ -399,14 +411,23 @@ void UpperBound::add(const SparseVector& b, double v) {
   const int id = int(points_.size()) - 1;
   for (int s : b.index) by_state_[std::size_t(s)].push_back(id);
   change_log_.push_back(id);
-  order_dirty_ = true;
+  if (!order_dirty_) insert_in_order(id);
+}
+
+// A point into the order by excess, most negative first: what a full sort would give, without
+// sorting every point again for each one added.
+void UpperBound::insert_in_order(int id) {
+  const double e = points_[std::size_t(id)].excess;
+  const auto at = std::lower_bound(order_.begin(), order_.end(), e,
+                                   [&](int x, double v) { return points_[std::size_t(x)].excess < v; });
+  order_.insert(at, id);
 }
 
 void UpperBound::prune() {
   // Any subset of points is still an upper bound; drop those the remaining ones imply.
   std::vector<char> removed(points_.size(), 0);
   for (std::size_t i = 0; i < points_.size(); ++i)
-    if (value_excluding(points_[i].b, i, &removed) <= points_[i].v + 1e-12) removed[i] = 1;
+    if (value_excluding(points_[i].b, own_, i, &removed) <= points_[i].v + 1e-12) removed[i] = 1;
   std::vector<Point> kept;
   for (std::size_t i = 0; i < points_.size(); ++i)
     if (!removed[i]) kept.push_back(std::move(points_[i]));

@@ -9,7 +9,9 @@
 //    sawtooth approximation
 //      V_up(b) = c·b + min_i ratio_i(b) (v_i - c·b_i),  ratio_i(b) = min_{s∈b_i} b(s)/b_i(s).
 // Both remember what they said at beliefs met before (a BeliefCache) and, asked again, try only
-// the vectors or points added since: the same answer, computed from what changed.
+// the vectors or points added since: the same answer, computed from what changed. What a read
+// remembers and its scratch live in a Reader: the bound's own, or one per thread when several
+// threads read it at once (the bound then changes only while none reads it; see hsvi.cpp).
 #pragma once
 #include <array>
 #include <cstdint>
@@ -23,12 +25,26 @@
 namespace aspectlab::pomdp {
 
 class LowerBound {
+  struct Best {
+    std::uint32_t index = 0;
+    std::uint32_t vectors = 0;  // how many there were: those after are still to try
+    double value = 0;
+  };
+
  public:
+  // What one reader remembers of the beliefs it asked about.
+  struct Reader {
+    BeliefCache<Best> cache;
+  };
   // Iterates each blind policy to its fixed point, or until `stop` (cancel or deadline) trips.
   void init_blind(const Pomdp& m, const Termination& stop = {});
   // As Policy::value and Policy::best; a belief met before is tried only against newer vectors.
-  double value(const SparseVector& b) const { return policy_.alpha.empty() ? 0.0 : lookup(b).value; }
-  std::size_t best(const SparseVector& b) const { return lookup(b).index; }
+  double value(const SparseVector& b) const { return value(b, own_); }
+  std::size_t best(const SparseVector& b) const { return best(b, own_); }
+  double value(const SparseVector& b, Reader& r) const { return policy_.alpha.empty() ? 0.0 : lookup(b, r).value; }
+  std::size_t best(const SparseVector& b, Reader& r) const { return lookup(b, r).index; }
+  // Bumped whenever vectors are dropped (their indices change): an index read before is stale.
+  std::uint32_t epoch() const { return epoch_; }
   // Adds α (created at witness b by a backup that used the vectors `used` at b's successors)
   // unless it adds nothing there.
   bool add(AlphaVector alpha, int action, const SparseVector& witness, std::vector<std::uint32_t> used = {});
@@ -50,12 +66,7 @@ class LowerBound {
   }
 
  private:
-  struct Best {
-    std::uint32_t index = 0;
-    std::uint32_t vectors = 0;  // how many there were: those after are still to try
-    double value = 0;
-  };
-  Best lookup(const SparseVector& b) const;
+  Best lookup(const SparseVector& b, Reader& r) const;
 
   // Marks (when closed_) every vector a marked one was built from.
   void mark_built_from(std::vector<char>& keep) const;
@@ -67,7 +78,7 @@ class LowerBound {
   std::vector<SparseVector> witness_;
   // [i]: the vectors α_i's backup took at its successors (kept only when closed_)
   std::vector<std::vector<std::uint32_t>> used_;
-  mutable BeliefCache<Best> cache_;
+  mutable Reader own_;
   std::uint32_t epoch_ = 1;  // bumped when vectors are dropped: the indices change
 };
 
@@ -80,24 +91,40 @@ using QTable = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowM
 QTable mdp_upper_bound(const Pomdp& m, const Termination& stop = {});
 
 class UpperBound {
+  struct Known {
+    double value;
+    std::uint32_t log_position;
+  };
+
  public:
+  // What one reader remembers (values at beliefs met before, with where the change log stood
+  // then) and its scratch (b as a dense vector during one evaluation).
+  struct Reader {
+    BeliefCache<Known> cache;
+    std::vector<double> dense;
+  };
   // FIB to its fixed point or until `stop` trips; with a deadline, the MDP bound gets a quarter of it.
   void init_fib(const Pomdp& m, const Termination& stop = {});
-  double value(const SparseVector& b) const;
+  double value(const SparseVector& b) const { return value(b, own_); }
+  double value(const SparseVector& b, Reader& r) const;
+  // Readers on other threads never sort: a writer calls this before they read again.
+  void sort_for_readers() const { sorted_order(); }
   void add(const SparseVector& b, double v);  // keeps the smaller value at an existing point
   void prune();                               // drops points the others already imply
   std::size_t size() const { return points_.size(); }
   // beliefs (index, value, inverse), the index by state and the cache
   std::size_t bytes() const {
     const std::size_t inverse = dense_points() ? points_.size() * std::size_t(corner_.size()) : entries_;
-    return entries_ * (2 * sizeof(int) + sizeof(double)) + inverse * sizeof(double) + cache_.bytes();
+    return entries_ * (2 * sizeof(int) + sizeof(double)) + inverse * sizeof(double) + own_.cache.bytes();
   }
   void freeze() { frozen_ = true; }  // no more points: the bound stays valid, it just stops tightening
   bool frozen() const { return frozen_; }
   const Eigen::VectorXd& corners() const { return corner_; }
 
  private:
-  double value_excluding(const SparseVector& b, std::size_t skip, const std::vector<char>* removed = nullptr) const;
+  double value_excluding(const SparseVector& b, Reader& r, std::size_t skip,
+                         const std::vector<char>* removed = nullptr) const;
+  const std::vector<int>& sorted_order() const;
   // Bit s mod 256 for each state of a support: exact up to 256 states, a quick "not inside b"
   // beyond.
   using Signature = std::array<std::uint64_t, 4>;
@@ -114,13 +141,14 @@ class UpperBound {
   bool dense_points() const { return corner_.size() <= kDenseStates; }
   Point make_point(const SparseVector& b, double v, double excess) const;
   static Signature signature(const SparseVector& b);
-  // b into dense_ (1 elsewhere with dense points, 0 otherwise) for one evaluation, and out again.
-  void load(const SparseVector& b) const;
-  void unload(const SparseVector& b) const;
-  // ratio(b) * excess for one point (0 when its support is not inside b's); b is in dense_.
-  double contribution(const Point& pt, std::size_t b_size, const Signature& b_signature) const;
+  // b into r.dense (1 elsewhere with dense points, 0 otherwise) for one evaluation, and out again.
+  void load(const SparseVector& b, Reader& r) const;
+  void unload(const SparseVector& b, Reader& r) const;
+  // ratio(b) * excess for one point (0 when its support is not inside b's); b is in r.dense.
+  double contribution(const Point& pt, std::size_t b_size, const Signature& b_signature, const Reader& r) const;
   void forget_changes();
   void reindex();
+  void insert_in_order(int id);
 
   Eigen::VectorXd corner_;
   std::vector<Point> points_;
@@ -130,15 +158,9 @@ class UpperBound {
   // lower the bound. Sorted again on the first evaluation after a change.
   mutable std::vector<int> order_;
   mutable bool order_dirty_ = true;
-  mutable std::vector<double> dense_;  // scratch: b as a dense vector during one evaluation
-  // Values at beliefs met before, with where the change log stood then. The change log lists
-  // the points added or lowered since the last compaction of the points, and -1 where a corner
-  // was lowered (corner_changed_at_ holds the position).
-  struct Known {
-    double value;
-    std::uint32_t log_position;
-  };
-  mutable BeliefCache<Known> cache_;
+  mutable Reader own_;
+  // The change log lists the points added or lowered since the last compaction of the points,
+  // and -1 where a corner was lowered (corner_changed_at_ holds the position).
   std::vector<int> change_log_;
   std::vector<std::int64_t> corner_changed_at_;
   std::uint32_t epoch_ = 0;

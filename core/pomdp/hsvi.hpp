@@ -55,11 +55,21 @@ struct SolverOptions {
   // covered x, as SARSOP's mixed observability keeps them. Off by default: on RockSample[11,11]
   // whole vectors reach the better lower bound (bench/results/pomdpx.md).
   bool blocks = false;
+  // Solver threads running trials over the one pair of bounds (shared reads, exclusive adds):
+  // the bounds stay valid at every instant. 1, the default, is the single-threaded solve, step
+  // for step the same on every machine; with more, what a budget of backups gives depends on
+  // how the threads interleave.
+  int threads = 1;
+  // Descend to an observation drawn in proportion to its weighted excess uncertainty instead of
+  // the one where it is largest (seeded: the same solve every run). Not in Smith & Simmons.
+  bool sample_observations = false;
 };
 
 // The named variants: "hsvi2" (every trial aims at the final precision, as Smith & Simmons),
 // "hsvi2-gap" (trials aim at half the gap still open), "hsvi2-mixed" (the default: the two
-// kinds of trial share the time); the last two also sweep the corners. Throws std::invalid_argument for another name.
+// kinds of trial share the time), "hsvi2-sampled" (hsvi2-mixed drawing each trial's observation
+// in proportion to its weighted excess); all but the first also sweep the corners. Throws std::invalid_argument for
+// another name.
 inline constexpr const char* kDefaultAlgorithm = "hsvi2-mixed";
 void set_algorithm(SolverOptions& o, std::string_view name);
 

@@ -189,6 +189,24 @@ TEST(Cli, SolveReadsPomdpxWithBlocksAndSimulatesThePolicy) {
   std::filesystem::remove(file);
 }
 
+// Two solver threads with sampled observations: the JSON names them, and acting by the closed
+// policy they built earns what the bounds say.
+TEST(Cli, SolveWithTwoThreadsKeepsItsBoundsValid) {
+  const auto tiger = tiger_file("threads.pomdp", "0.95");
+  const CliRun r = run("solve " + tiger.string() +
+                       " --backups 2000 --threads 2 --algorithm hsvi2-sampled --closed-policy --simulate 2000 --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const json j = json::parse(r.out);
+  EXPECT_EQ(j["threads"], 2);
+  EXPECT_EQ(j["algorithm"], "hsvi2-sampled");
+  EXPECT_LE(j["lower"].get<double>(), j["upper"].get<double>());
+  const json& sim = j["simulation"];
+  EXPECT_GE(sim["mean_reward"].get<double>() + sim["ci95"].get<double>(), j["lower"].get<double>());
+  EXPECT_LE(sim["mean_reward"].get<double>() - sim["ci95"].get<double>(), j["upper"].get<double>());
+  EXPECT_EQ(run("solve " + tiger.string() + " --threads 0").status, 2) << "at least one thread";
+  std::filesystem::remove(tiger);
+}
+
 TEST(Cli, SolveRefusesBrokenFilesAndADiscountOfOneWithStatusTwo) {
   const auto bad = std::filesystem::temp_directory_path() / ("aspectlab-bad-" + std::to_string(getpid()) + ".pomdp");
   std::ofstream(bad) << "discount: 0.9\nstates: 2\nactions: 1\nobservations: 1\nT: 0 : 0 : 5 1\n";

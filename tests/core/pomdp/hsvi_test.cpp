@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "../../support/pomdp_files.hpp"
+#include "../../support/random_pomdp.hpp"
 #include "core/pomdp/belief_update.hpp"
 #include "core/pomdp/bounds.hpp"
 #include "core/pomdp/evaluate.hpp"
@@ -94,49 +95,6 @@ TEST(Hsvi, BoundsNeverLoosenOverTime) {
     EXPECT_LE(seen[i].upper, seen[i - 1].upper);
     EXPECT_LE(seen[i].lower, seen[i].upper);
   }
-}
-
-// A random POMDP small enough for exact finite-horizon values over the belief tree.
-Pomdp random_pomdp(std::uint64_t seed, int S, int A, int O, double discount) {
-  std::mt19937_64 rng(seed);
-  std::gamma_distribution<double> gamma(0.5, 1.0);
-  std::uniform_real_distribution<double> reward(-1.0, 1.0);
-  auto row = [&](int n) {
-    std::vector<double> w(static_cast<std::size_t>(n));
-    double sum = 0;
-    for (double& x : w) sum += x = gamma(rng) + 1e-3;
-    for (double& x : w) x /= sum;
-    return w;
-  };
-  auto matrix = [&](int rows, int cols) {
-    SparseMatrix m;
-    m.rows = rows;
-    m.cols = cols;
-    for (int r = 0; r < rows; ++r) {
-      const auto w = row(cols);
-      for (int c = 0; c < cols; ++c) {
-        m.index.push_back(c);
-        m.value.push_back(w[std::size_t(c)]);
-      }
-      m.start.push_back(int(m.index.size()));
-    }
-    return m;
-  };
-  Pomdp m;
-  m.num_states = S;
-  m.num_actions = A;
-  m.num_observations = O;
-  m.discount = discount;
-  for (int a = 0; a < A; ++a) {
-    m.T.push_back(matrix(S, S));
-    m.Z.push_back(matrix(S, O));
-  }
-  m.R.resize(S, A);
-  for (int s = 0; s < S; ++s)
-    for (int a = 0; a < A; ++a) m.R(s, a) = reward(rng);
-  const auto b = row(S);
-  m.initial = Eigen::Map<const Eigen::VectorXd>(b.data(), S);
-  return m;
 }
 
 // A belief over about half of the states, drawn at random (state 0 alone if none is drawn).
@@ -275,18 +233,6 @@ TEST(LowerBound, ABestMetBeforeIsTheFirstMaximumAfterAddsPrunesAndDrops) {
   EXPECT_GT(lower.size(), 3u);
 }
 
-double exact_finite_horizon(const Pomdp& m, BeliefUpdater& up, const SparseVector& b, int h) {
-  if (h == 0) return 0;
-  double best = -1e300;
-  for (int a = 0; a < m.num_actions; ++a) {
-    double q = up.reward(b, a);
-    for (const Successor& s : up.successors(b, a))
-      q += m.discount * s.probability * exact_finite_horizon(m, up, s.belief, h - 1);
-    best = std::max(best, q);
-  }
-  return best;
-}
-
 TEST(Hsvi, BracketsExactValuesOfSmallRandomPomdps) {
   for (std::uint64_t seed = 1; seed <= 6; ++seed) {
     SCOPED_TRACE(seed);
@@ -357,10 +303,33 @@ TEST(Hsvi, StopsWhenCancelled) {
 // A work budget decides what a solve gives: two runs with the same budget agree on every bound
 // and every vector of the policy, whatever else the machine does meanwhile (and whatever the
 // progress callback costs).
-TEST(Hsvi, AWorkBudgetGivesTheSamePolicyEveryRun) {
+class HsviVariant : public ::testing::TestWithParam<const char*> {};
+
+// Each variant's bounds bracket the exact value of small random POMDPs and converge to it;
+// hsvi2-sampled draws its observations, from a seeded generator.
+TEST_P(HsviVariant, BracketsExactValuesOfSmallRandomPomdps) {
+  for (std::uint64_t seed = 1; seed <= 4; ++seed) {
+    SCOPED_TRACE(seed);
+    const Pomdp m = random_pomdp(seed, 4, 2, 2, 0.5);
+    BeliefUpdater up(m);
+    const int H = 10;
+    const double vh = exact_finite_horizon(m, up, SparseVector::from_dense(m.initial), H);
+    const double tail = std::pow(m.discount, H) / (1 - m.discount);
+    const double lo = vh + tail * m.R.minCoeff(), hi = vh + tail * m.R.maxCoeff();
+    SolverOptions o = quick(200'000, 1e-5);
+    set_algorithm(o, GetParam());
+    const SolveResult r = solve_hsvi(m, o);
+    EXPECT_EQ(r.status, SolveStatus::Converged);
+    EXPECT_LE(r.final.lower, hi + 1e-9);
+    EXPECT_GE(r.final.upper, lo - 1e-9);
+    EXPECT_NEAR(r.final.lower, vh, hi - lo + 1e-4);
+  }
+}
+
+TEST_P(HsviVariant, AWorkBudgetGivesTheSamePolicyEveryRun) {
   const Pomdp m = random_pomdp(5, 12, 3, 4, 0.95);
   SolverOptions o = quick(3'000, 1e-9);
-  set_algorithm(o, "hsvi2-mixed");
+  set_algorithm(o, GetParam());
   const SolveResult a = solve_hsvi(m, o);
   long reports = 0;
   o.progress_interval_s = 0;
@@ -371,7 +340,8 @@ TEST(Hsvi, AWorkBudgetGivesTheSamePolicyEveryRun) {
   };
   const SolveResult b = solve_hsvi(m, o);
   EXPECT_EQ(a.status, SolveStatus::BudgetSpent);
-  EXPECT_GT(reports, 10);
+  EXPECT_EQ(reports, b.final.trials + 1);  // the slow listener heard every trial, and the end
+  EXPECT_GT(reports, 5);
   EXPECT_EQ(a.final.backups, b.final.backups);
   EXPECT_EQ(a.final.lower, b.final.lower);
   EXPECT_EQ(a.final.upper, b.final.upper);
@@ -382,11 +352,19 @@ TEST(Hsvi, AWorkBudgetGivesTheSamePolicyEveryRun) {
   }
   // and a larger budget is a different (tighter or equal) solve, so the budget is what was used
   SolverOptions more = quick(6'000, 1e-9);
-  set_algorithm(more, "hsvi2-mixed");
+  set_algorithm(more, GetParam());
   const SolveResult c = solve_hsvi(m, more);
   EXPECT_GT(c.final.backups, a.final.backups);
   EXPECT_LE(c.final.upper - c.final.lower, a.final.upper - a.final.lower);
 }
+
+INSTANTIATE_TEST_SUITE_P(Variants, HsviVariant, ::testing::Values("hsvi2", "hsvi2-gap", "hsvi2-mixed", "hsvi2-sampled"),
+                         [](const auto& info) {
+                           std::string n = info.param;
+                           for (char& c : n)
+                             if (c == '-') c = '_';
+                           return n;
+                         });
 
 // A cancel raised from another thread while the solver works stops it within a backup or an
 // initialisation sweep: well inside 100 ms on this small problem (the bound is generous; what is
