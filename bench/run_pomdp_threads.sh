@@ -1,0 +1,36 @@
+#!/usr/bin/env bash
+# One thread against two, and HSVI2's observation choice against a sampled one, on the same run:
+# for each file every configuration solves in turn (the order alternating between repetitions),
+# with the machine otherwise idle, and the table says when each first reached SARSOP's 30 s lower
+# bound. Prints a markdown table.
+#   bench/run_pomdp_threads.sh [SECONDS=20] [REPETITIONS=2] [FILE...]
+# (FILE: a path, or a name among the shared benchmark files; default Tiger-grid, Hallway2 and
+# RockSample[7,8], the files issue 16 names.)
+set -euo pipefail
+root="$(cd "$(dirname "$0")/.." && pwd)"
+seconds=${1:-20} reps=${2:-2}
+shift 2 || shift $#
+(($# > 0)) || set -- nova_tiger_grid.pomdp sarsop_Hallway2.pomdp RockSample_7_8.pomdp
+source "$root/bench/pomdp_common.sh"  # pomdp_files_dir, $sarsop and race_of
+bench="$root/build/pomdp_bench"
+[[ -x $bench ]] || { echo "build pomdp_bench first: cmake --build build --target pomdp_bench" >&2; exit 2; }
+configs=("hsvi2-mixed 1" "hsvi2-mixed 2" "hsvi2-sampled 1" "hsvi2-sampled 2")
+echo "| problem | algorithm | threads | run | 10 s | ${seconds} s | alpha | peak MiB | SARSOP's 30 s lower reached |"
+echo "|---|---|---|---|---|---|---|---|---|"
+for f in "$@"; do
+  [[ -e $f ]] || f="$(pomdp_files_dir)/$f"
+  race=$(race_of "$(basename "$f")" | cut -d, -f1)  # the 30 s figure
+  for ((r = 1; r <= reps; r++)); do
+    order=("${configs[@]}")
+    ((r % 2 == 0)) && order=("${configs[3]}" "${configs[2]}" "${configs[1]}" "${configs[0]}")
+    for c in "${order[@]}"; do
+      read -r algorithm threads <<< "$c"
+      row=$("$bench" "$f" --seconds "$seconds" --checkpoints "10,$seconds" --algorithm "$algorithm" \
+              --threads "$threads" ${race:+--race "$race"} 2>/dev/null)
+      # pomdp_bench's row: | problem | S | A | O | load s | to gap | checkpoints... | alpha | MiB | race |
+      awk -F'|' -v a="$algorithm" -v t="$threads" -v r="$r" \
+        '{ printf "|%s| %s | %s | %s |", $2, a, t, r; for (i = 8; i < NF; i++) printf "%s|", $i; print "" }' <<< "$row"
+    done
+    echo "  done $(basename "$f"), run $r" >&2
+  done
+done
