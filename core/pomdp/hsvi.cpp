@@ -69,6 +69,7 @@ struct Worker {
   std::vector<std::uint32_t> g_stamp;
   std::uint32_t stamp = 0;
   double trial_epsilon = 0;
+  std::vector<double> excess;  // the weighted excess of each successor at the node under way
   // The first thread descends to the observation of largest weighted excess, as HSVI2 does
   // (unless SolverOptions::sample_observations); the others draw it in proportion to that
   // excess, so their trials go where the first's do not. Seeded by the thread's index.
@@ -273,7 +274,8 @@ class Hsvi {
       const double next_threshold = threshold / m_.discount;
       double best_excess = 0, total_excess = 0;
       const auto& next = n.next[std::size_t(best_a)];
-      std::vector<double> excess(next.size(), 0.0);
+      std::vector<double>& excess = w.excess;  // the worker's: no allocation per node
+      excess.assign(next.size(), 0.0);
       for (std::size_t k = 0; k < next.size(); ++k) {
         excess[k] =
             next[k].probability * (n.upper[std::size_t(best_a)][k] - lo_.value(next[k].belief, w.lo) - next_threshold);

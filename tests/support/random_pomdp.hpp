@@ -2,6 +2,7 @@
 // belief tree: what a valid pair of bounds must bracket.
 #pragma once
 #include <algorithm>
+#include <cmath>
 #include <random>
 #include <vector>
 
@@ -64,6 +65,18 @@ inline double exact_finite_horizon(const Pomdp& m, BeliefUpdater& up, const Spar
     best = std::max(best, q);
   }
   return best;
+}
+
+// What a valid pair of bounds on V*(b0) must bracket: the exact H-step value, plus what the
+// remaining steps can add (hi) or take (lo).
+struct ExactBracket {
+  double value, lo, hi;
+};
+inline ExactBracket exact_bracket(const Pomdp& m, int H) {
+  BeliefUpdater up(m);
+  const double vh = exact_finite_horizon(m, up, SparseVector::from_dense(m.initial), H);
+  const double tail = std::pow(m.discount, H) / (1 - m.discount);
+  return {vh, vh + tail * m.R.minCoeff(), vh + tail * m.R.maxCoeff()};
 }
 
 }  // namespace aspectlab::pomdp

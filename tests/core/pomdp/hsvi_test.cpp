@@ -237,12 +237,9 @@ TEST(Hsvi, BracketsExactValuesOfSmallRandomPomdps) {
   for (std::uint64_t seed = 1; seed <= 6; ++seed) {
     SCOPED_TRACE(seed);
     const Pomdp m = random_pomdp(seed, 3, 2, 2, 0.5);
-    BeliefUpdater up(m);
     const int H = 10;
-    const double vh = exact_finite_horizon(m, up, SparseVector::from_dense(m.initial), H);
     // V* lies within the horizon-H value plus what the remaining steps can add or take.
-    const double tail = std::pow(m.discount, H) / (1 - m.discount);
-    const double lo = vh + tail * m.R.minCoeff(), hi = vh + tail * m.R.maxCoeff();
+    const auto [vh, lo, hi] = exact_bracket(m, H);
     const SolveResult r = solve_hsvi(m, quick(200'000, 1e-5));
     EXPECT_EQ(r.status, SolveStatus::Converged);
     EXPECT_LE(r.final.lower, hi + 1e-9);
@@ -259,11 +256,8 @@ TEST(Hsvi, BlockVectorsBracketExactValuesOfSmallRandomPomdps) {
     for (const int block : {1, 2, 3}) {
       SCOPED_TRACE(::testing::Message() << "seed " << seed << ", blocks of " << block);
       Pomdp m = random_pomdp(seed, 4, 2, 2, 0.5);
-      BeliefUpdater up(m);
       const int H = 10;
-      const double vh = exact_finite_horizon(m, up, SparseVector::from_dense(m.initial), H);
-      const double tail = std::pow(m.discount, H) / (1 - m.discount);
-      const double lo = vh + tail * m.R.minCoeff(), hi = vh + tail * m.R.maxCoeff();
+      const auto [vh, lo, hi] = exact_bracket(m, H);
       m.block_size = block;
       SolverOptions o = quick(200'000, 1e-5);
       o.blocks = true;
@@ -311,11 +305,8 @@ TEST_P(HsviVariant, BracketsExactValuesOfSmallRandomPomdps) {
   for (std::uint64_t seed = 1; seed <= 4; ++seed) {
     SCOPED_TRACE(seed);
     const Pomdp m = random_pomdp(seed, 4, 2, 2, 0.5);
-    BeliefUpdater up(m);
     const int H = 10;
-    const double vh = exact_finite_horizon(m, up, SparseVector::from_dense(m.initial), H);
-    const double tail = std::pow(m.discount, H) / (1 - m.discount);
-    const double lo = vh + tail * m.R.minCoeff(), hi = vh + tail * m.R.maxCoeff();
+    const auto [vh, lo, hi] = exact_bracket(m, H);
     SolverOptions o = quick(200'000, 1e-5);
     set_algorithm(o, GetParam());
     const SolveResult r = solve_hsvi(m, o);

@@ -36,11 +36,8 @@ TEST(HsviThreads, TwoThreadsBracketExactValuesOfSmallRandomPomdps) {
     for (const bool blocks : {false, true}) {
       SCOPED_TRACE(::testing::Message() << "seed " << seed << (blocks ? ", blocks of 2" : ""));
       Pomdp m = random_pomdp(seed, 4, 2, 2, 0.5);
-      BeliefUpdater up(m);
       const int H = 10;
-      const double vh = exact_finite_horizon(m, up, SparseVector::from_dense(m.initial), H);
-      const double tail = std::pow(m.discount, H) / (1 - m.discount);
-      const double lo = vh + tail * m.R.minCoeff(), hi = vh + tail * m.R.maxCoeff();
+      const auto [vh, lo, hi] = exact_bracket(m, H);
       m.block_size = 2;
       SolverOptions o = threaded(200'000, 1e-5);
       o.blocks = blocks;
@@ -56,11 +53,8 @@ TEST(HsviThreads, TwoThreadsBracketExactValuesOfSmallRandomPomdps) {
 // the exact value's bracket at every report.
 TEST(HsviThreads, TheBoundsAreValidAtEveryInstant) {
   const Pomdp m = random_pomdp(11, 8, 2, 2, 0.9);
-  BeliefUpdater up(m);
   const int H = 10;
-  const double vh = exact_finite_horizon(m, up, SparseVector::from_dense(m.initial), H);
-  const double tail = std::pow(m.discount, H) / (1 - m.discount);
-  const double lo = vh + tail * m.R.minCoeff(), hi = vh + tail * m.R.maxCoeff();
+  const auto [vh, lo, hi] = exact_bracket(m, H);
   std::vector<SolverProgress> seen;
   SolverOptions o = threaded(20'000, 1e-7);
   o.progress_interval_s = 0;

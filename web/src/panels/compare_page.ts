@@ -16,17 +16,10 @@ import {
   type ComparisonRow,
   type Experiment,
 } from "../compare";
+import { downloadBlob } from "../download";
 import { confusionHtml } from "../experiments";
 import { problemText, type Panel } from "./panel";
 import type { Lab, LabState } from "../lab";
-
-function download(name: string, blob: Blob): void {
-  const link = document.createElement("a");
-  link.href = URL.createObjectURL(blob);
-  link.download = name;
-  link.click();
-  setTimeout(() => URL.revokeObjectURL(link.href), 60000);
-}
 
 // An SVG document drawn onto a canvas, as PNG.
 async function svgToPng(svg: string): Promise<Blob> {
@@ -148,9 +141,9 @@ export function comparePage(root: HTMLElement, lab: Lab): Panel {
           <h2>Side by side</h2>
           ${picked.length
             ? html`<div class="cmp-export">
-                  <button id="cmp-csv" type="button" @click=${() => download("aspectlab-comparison.csv", new Blob([comparisonCsv(picked)], { type: "text/csv" }))}>CSV</button>
-                  <button id="cmp-svg" type="button" @click=${() => download("aspectlab-comparison.svg", new Blob([comparisonSvg(picked)], { type: "image/svg+xml" }))}>SVG</button>
-                  <button id="cmp-png" type="button" @click=${async () => download("aspectlab-comparison.png", await svgToPng(comparisonSvg(picked)))}>PNG</button>
+                  <button id="cmp-csv" type="button" @click=${() => downloadBlob("aspectlab-comparison.csv", new Blob([comparisonCsv(picked)], { type: "text/csv" }))}>CSV</button>
+                  <button id="cmp-svg" type="button" @click=${() => downloadBlob("aspectlab-comparison.svg", new Blob([comparisonSvg(picked)], { type: "image/svg+xml" }))}>SVG</button>
+                  <button id="cmp-png" type="button" @click=${async () => downloadBlob("aspectlab-comparison.png", await svgToPng(comparisonSvg(picked)))}>PNG</button>
                 </div>
                 <div id="cmp-intervals" class="cmp-figure">${unsafeSVG(intervalsSvg(picked))}</div>
                 <div id="cmp-histograms" class="cmp-figure">${unsafeSVG(histogramsSvg(picked))}</div>

@@ -6,6 +6,7 @@ import { unsafeSVG } from "lit-html/directives/unsafe-svg.js";
 
 import { api, type Step } from "../api";
 import { barChart } from "../charts";
+import { downloadBlob } from "../download";
 import { trialToMcap } from "../mcap_export";
 import { TimeChart } from "../time_chart";
 import { bestObject, formatScores, observedPlus, positionText } from "../trace";
@@ -22,11 +23,7 @@ export function episodePanel(root: HTMLElement, lab: Lab): Panel {
     try {
       const messages = await api.messages(id);
       const bytes = await trialToMcap(messages);
-      const link = document.createElement("a");
-      link.href = URL.createObjectURL(new Blob([bytes as Uint8Array<ArrayBuffer>], { type: "application/octet-stream" }));
-      link.download = `aspectlab-trial-${id}.mcap`;
-      link.click();
-      setTimeout(() => URL.revokeObjectURL(link.href), 60000);
+      downloadBlob(`aspectlab-trial-${id}.mcap`, new Blob([bytes as Uint8Array<ArrayBuffer>], { type: "application/octet-stream" }));
       exportInfo = `${messages.messages.length} messages on ${messages.channels.length} channels, ${(bytes.length / 1e6).toFixed(1)} MB`;
     } catch (e) {
       exportInfo = `could not export: ${e instanceof Error ? e.message : String(e)}`;
