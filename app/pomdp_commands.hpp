@@ -19,7 +19,7 @@ struct SolveOptions {
   bool blocks = false;            // back vectors up over blocks (SolverOptions::blocks)
   std::optional<int> block_size;  // the blocks' size; default: the model's (POMDPX fullyObs)
   int simulate_runs = 0;          // then act by the policy this many times (seed 1) and report the mean
-  int threads = 1;                // solver threads over the one pair of bounds (SolverOptions::threads)
+  int threads = 1;                // threads sharing each node's work (SolverOptions::threads)
 };
 int run_solve(const SolveOptions& o);
 

@@ -9,6 +9,7 @@ add_library(aspectlab_core
   control/controller.cpp
   control/controller_state.cpp
   util/json_reader.cpp
+  util/team.cpp
   skills/q_learning.cpp
   skills/search_distribution.cpp
   skills/searchtrack.cpp
@@ -38,7 +39,7 @@ add_library(aspectlab_core
 )
 add_library(aspectlab::core ALIAS aspectlab_core)
 target_include_directories(aspectlab_core PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(aspectlab_core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json)
+target_link_libraries(aspectlab_core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json Threads::Threads)
 # POMDPX model files are XML (pomdp/pomdpx_format): libxml2 reports the line of every element.
 target_link_libraries(aspectlab_core PRIVATE LibXml2::LibXml2)
 target_compile_options(aspectlab_core PRIVATE -Wall -Wextra)

@@ -238,8 +238,8 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   solve_cmd
       ->add_option("--threads", solve_o.threads,
-                   "solver threads running trials over the one pair of bounds (1: the reproducible single-threaded "
-                   "solve; more: faster on several cores, what a --backups budget gives then varies)")
+                   "threads sharing the work at each belief node (a --backups budget gives the same solve on every "
+                   "run for a given count; 1 is what the benchmark tables compare with one-core solvers)")
       ->check(CLI::Range(1, 64))
       ->capture_default_str();
   solve_cmd->add_flag("--blocks", solve_o.blocks,

@@ -39,6 +39,7 @@ set(ASPECTLAB_TEST_LIBS aspectlab::core)
 aspectlab_test(core_tests
   core/model/model_json_test.cpp
   core/util/json_reader_test.cpp
+  core/util/team_test.cpp
   core/model/atg_test.cpp
   core/model/aspect_learning_test.cpp
   core/control/controller_test.cpp
@@ -60,7 +61,7 @@ aspectlab_test(core_tests
 )
 # The threaded solver's tests alone, small enough to build and run under ThreadSanitizer (CTest
 # runs them in core_tests).
-aspectlab_test_program(solver_threads_tests core/pomdp/hsvi_threads_test.cpp)
+aspectlab_test_program(solver_threads_tests core/pomdp/hsvi_threads_test.cpp core/util/team_test.cpp)
 
 set(ASPECTLAB_TEST_LIBS aspectlab::db)
 aspectlab_test(db_tests db/store_test.cpp)

@@ -4,7 +4,7 @@
 
 namespace aspectlab::pomdp {
 
-SparseVector BeliefUpdater::predict(const SparseVector& b, int a) {
+void BeliefUpdater::predict_into(const SparseVector& b, int a, SparseVector& out) {
   const SparseMatrix& T = m_.T[std::size_t(a)];
   touched_.clear();
   for (std::size_t i = 0; i < b.size(); ++i) {
@@ -19,9 +19,8 @@ SparseVector BeliefUpdater::predict(const SparseVector& b, int a) {
     }
   }
   std::sort(touched_.begin(), touched_.end());
-  SparseVector out;
-  out.index.reserve(touched_.size());
-  out.value.reserve(touched_.size());
+  out.index.clear();
+  out.value.clear();
   for (int sp : touched_) {
     if (scratch_[std::size_t(sp)] > 0) {
       out.index.push_back(sp);
@@ -30,35 +29,62 @@ SparseVector BeliefUpdater::predict(const SparseVector& b, int a) {
     scratch_[std::size_t(sp)] = 0;
     mark_[std::size_t(sp)] = 0;
   }
+}
+
+SparseVector BeliefUpdater::predict(const SparseVector& b, int a) {
+  SparseVector out;
+  predict_into(b, a, out);
   return out;
 }
 
 std::vector<Successor> BeliefUpdater::successors(const SparseVector& b, int a) {
-  const SparseVector ba = predict(b, a);
+  predict_into(b, a, predicted_);
+  const SparseVector& ba = predicted_;
   const SparseMatrix& Z = m_.Z[std::size_t(a)];
-  // Buckets by observation; s' is visited in increasing order, so each bucket stays sorted.
-  std::vector<Successor> by_o;
-  std::vector<int> slot(std::size_t(m_.num_observations), -1);
+  // Two passes over b^a, in the same order: the first counts each observation's states and sums
+  // P(o|b,a), the second fills beliefs of exactly that size (one allocation each). s' is visited
+  // in increasing order, so each belief comes out sorted.
+  if (count_.size() != std::size_t(m_.num_observations)) {
+    count_.assign(std::size_t(m_.num_observations), 0);
+    mass_.assign(std::size_t(m_.num_observations), 0.0);
+    slot_.assign(std::size_t(m_.num_observations), -1);
+  }
+  seen_.clear();
   for (std::size_t i = 0; i < ba.size(); ++i) {
     const int sp = ba.index[i];
     for (int k = Z.row_begin(sp); k < Z.row_end(sp); ++k) {
       const int o = Z.index[std::size_t(k)];
       const double w = Z.value[std::size_t(k)] * ba.value[i];
       if (w <= 0) continue;
-      if (slot[std::size_t(o)] < 0) {
-        slot[std::size_t(o)] = int(by_o.size());
-        by_o.push_back({o, 0.0, {}});
-      }
-      Successor& s = by_o[std::size_t(slot[std::size_t(o)])];
-      s.belief.index.push_back(sp);
-      s.belief.value.push_back(w);
-      s.probability += w;
+      if (count_[std::size_t(o)]++ == 0) seen_.push_back(o);
+      mass_[std::size_t(o)] += w;
     }
   }
-  for (Successor& s : by_o)
-    for (double& v : s.belief.value) v /= s.probability;
-  std::sort(by_o.begin(), by_o.end(),
-            [](const Successor& x, const Successor& y) { return x.observation < y.observation; });
+  std::sort(seen_.begin(), seen_.end());
+  std::vector<Successor> by_o(seen_.size());
+  for (std::size_t j = 0; j < seen_.size(); ++j) {
+    const int o = seen_[j];
+    by_o[j].observation = o;
+    by_o[j].probability = mass_[std::size_t(o)];
+    by_o[j].belief.index.reserve(std::size_t(count_[std::size_t(o)]));
+    by_o[j].belief.value.reserve(std::size_t(count_[std::size_t(o)]));
+    slot_[std::size_t(o)] = int(j);
+  }
+  for (std::size_t i = 0; i < ba.size(); ++i) {
+    const int sp = ba.index[i];
+    for (int k = Z.row_begin(sp); k < Z.row_end(sp); ++k) {
+      const double w = Z.value[std::size_t(k)] * ba.value[i];
+      if (w <= 0) continue;
+      Successor& s = by_o[std::size_t(slot_[std::size_t(Z.index[std::size_t(k)])])];
+      s.belief.index.push_back(sp);
+      s.belief.value.push_back(w / s.probability);
+    }
+  }
+  for (const int o : seen_) {
+    count_[std::size_t(o)] = 0;
+    mass_[std::size_t(o)] = 0.0;
+    slot_[std::size_t(o)] = -1;
+  }
   return by_o;
 }
 

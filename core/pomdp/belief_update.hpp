@@ -31,10 +31,16 @@ class BeliefUpdater {
   }
 
  private:
+  void predict_into(const SparseVector& b, int a, SparseVector& out);
+
   const Pomdp& m_;
   std::vector<double> scratch_;
   std::vector<char> mark_;
   std::vector<int> touched_;
+  // successors()' scratch: b^a, and per observation its states, P(o|b,a) and place in the answer
+  SparseVector predicted_;
+  std::vector<int> count_, slot_, seen_;
+  std::vector<double> mass_;
 };
 
 }  // namespace aspectlab::pomdp

@@ -55,10 +55,13 @@ struct SolverOptions {
   // covered x, as SARSOP's mixed observability keeps them. Off by default: on RockSample[11,11]
   // whole vectors reach the better lower bound (bench/results/pomdpx.md).
   bool blocks = false;
-  // Solver threads running trials over the one pair of bounds (shared reads, exclusive adds):
-  // the bounds stay valid at every instant. 1, the default, is the single-threaded solve, step
-  // for step the same on every machine; with more, what a budget of backups gives depends on
-  // how the threads interleave.
+  // Threads sharing the work at each belief node of the one sequence of trials: the successors'
+  // beliefs and bounds, and the backed-up vector's states (see hsvi.cpp). The bounds change only
+  // between those shares, so they are valid at every instant, and a budget of backups gives the
+  // same solve on every run and machine for a given thread count. Each thread keeps caches of its
+  // own, and the upper bound's cache may keep a value a fresh read would not give, so 1 and 2
+  // threads are not promised the same solve (on the shared benchmarks they gave it). 1, the
+  // default, is what the benchmark tables compare with one-core solvers.
   int threads = 1;
   // Descend to an observation drawn in proportion to its weighted excess uncertainty instead of
   // the one where it is largest (seeded: the same solve every run). Not in Smith & Simmons.

@@ -1,6 +1,7 @@
-// The solver with several threads over one pair of bounds (SolverOptions::threads): the same
-// validity checks as the single-threaded solve's, at every instant and at the end. Also built
-// alone as solver_threads_tests, which `./lab test` runs under ThreadSanitizer.
+// The solver with a team of threads sharing each node's work (SolverOptions::threads): the same
+// validity checks as the single-threaded solve's, at every instant and at the end, and the same
+// solve on every run. Also built alone as solver_threads_tests, which `./lab test` runs under
+// ThreadSanitizer.
 #include <cmath>
 #include <vector>
 
@@ -58,7 +59,7 @@ TEST(HsviThreads, TheBoundsAreValidAtEveryInstant) {
   std::vector<SolverProgress> seen;
   SolverOptions o = threaded(20'000, 1e-7);
   o.progress_interval_s = 0;
-  o.progress = [&](const SolverProgress& p) { seen.push_back(p); };  // called under the solver's lock
+  o.progress = [&](const SolverProgress& p) { seen.push_back(p); };
   solve_hsvi(m, o);
   ASSERT_GT(seen.size(), 10u);
   for (std::size_t i = 0; i < seen.size(); ++i) {
@@ -82,14 +83,33 @@ TEST(HsviThreads, ASimulatedClosedPolicyLiesBetweenTheBounds) {
     SolverOptions o = threaded(500, 1e-3);
     o.closed_policy = true;
     const SolveResult r = solve_hsvi(m, o);
-    if (r.status == SolveStatus::BudgetSpent) EXPECT_GE(r.final.backups, 500);  // the threads share one budget
+    if (r.status == SolveStatus::BudgetSpent) EXPECT_GE(r.final.backups, 500);  // the last trial backs up past it
     const Evaluation e = evaluate_policy(m, r.policy, 2000, 7);
     EXPECT_GE(e.mean_reward + e.ci95, r.final.lower) << "mean " << e.mean_reward << " ± " << e.ci95;
     EXPECT_LE(e.mean_reward - e.ci95, r.final.upper) << "mean " << e.mean_reward << " ± " << e.ci95;
   }
 }
 
-// Memory pressure makes the threads prune and drop vectors while others read: still valid.
+// A budget of backups gives the same solve on every run, whatever the threads' timing: the
+// same bounds and the same vectors, on the models the lab and the benchmarks solve.
+TEST(HsviThreads, TwoThreadsGiveTheSameSolveOnEveryRun) {
+  ASPECTLAB_NEEDS_POMDP_BENCHMARKS();
+  for (const char* name : {"RockSample_4_4.pomdp", "nova_tiger_grid.pomdp"})
+    for (const char* algorithm : {"hsvi2-mixed", "hsvi2-sampled"}) {
+      SCOPED_TRACE(::testing::Message() << name << ", " << algorithm);
+      const Pomdp m = load_pomdp(testing::pomdp_benchmarks() / name);
+      SolverOptions o = threaded(1'500, 1e-6);
+      set_algorithm(o, algorithm);
+      const SolveResult first = solve_hsvi(m, o), second = solve_hsvi(m, o);
+      EXPECT_EQ(first.final.lower, second.final.lower);
+      EXPECT_EQ(first.final.upper, second.final.upper);
+      EXPECT_EQ(first.final.trials, second.final.trials);
+      EXPECT_EQ(first.policy.alpha, second.policy.alpha);
+      EXPECT_EQ(first.policy.action, second.policy.action);
+    }
+}
+
+// Memory pressure makes the solver prune and drop vectors between the threads' shares: still valid.
 TEST(HsviThreads, PruningUnderAMemoryBudgetKeepsTheBoundsValid) {
   ASPECTLAB_NEEDS_POMDP_BENCHMARKS();
   const Pomdp m = load_pomdp(testing::pomdp_benchmarks() / "RockSample_4_4.pomdp");

@@ -1,0 +1,69 @@
+// The fork-join team (core/util/team.hpp): every member runs every job once, the caller sees
+// what the members wrote, an exception comes back to the caller, and a team that fell asleep
+// between jobs wakes for the next. Also in solver_threads_tests, run under ThreadSanitizer.
+#include "core/util/team.hpp"
+
+#include <chrono>
+#include <stdexcept>
+#include <thread>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+namespace aspectlab {
+namespace {
+
+TEST(Team, EveryMemberRunsEveryJobOnceAndTheCallerSeesWhatTheyWrote) {
+  for (const int size : {1, 2, 3}) {
+    SCOPED_TRACE(size);
+    Team team(size);
+    std::vector<long> sums(std::size_t(size), 0);  // each member writes its own slot only
+    for (int job = 0; job < 20'000; ++job) {
+      std::vector<int> ran(std::size_t(size), 0);
+      team.run([&](int k) {
+        ++ran[std::size_t(k)];
+        sums[std::size_t(k)] += job;
+      });
+      for (int k = 0; k < size; ++k) ASSERT_EQ(ran[std::size_t(k)], 1) << "job " << job << ", member " << k;
+    }
+    for (int k = 0; k < size; ++k) EXPECT_EQ(sums[std::size_t(k)], 20'000L * 19'999 / 2);
+  }
+}
+
+TEST(Team, TheCallerIsMemberZero) {
+  Team team(2);
+  std::thread::id at_zero, at_one;
+  team.run([&](int k) { (k == 0 ? at_zero : at_one) = std::this_thread::get_id(); });
+  EXPECT_EQ(at_zero, std::this_thread::get_id());
+  EXPECT_NE(at_one, std::this_thread::get_id());
+}
+
+TEST(Team, AMembersExceptionReachesTheCallerAndTheTeamGoesOn) {
+  Team team(2);
+  EXPECT_THROW(team.run([](int k) {
+    if (k == 1) throw std::runtime_error("member 1 failed");
+  }),
+               std::runtime_error);
+  int ran = 0;
+  team.run([&](int k) {
+    if (k == 0) ++ran;
+  });
+  EXPECT_EQ(ran, 1);
+}
+
+TEST(Team, AHelperAsleepBetweenJobsWakesForTheNext) {
+  Team team(2);
+  for (int round = 0; round < 3; ++round) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));  // long past the spinning
+    int helper_ran = 0;
+    team.run([&](int k) {
+      if (k == 1) ++helper_ran;
+    });
+    EXPECT_EQ(helper_ran, 1) << "round " << round;
+  }
+}
+
+TEST(Team, NoMembersIsAnError) { EXPECT_THROW(Team(0), std::invalid_argument); }
+
+}  // namespace
+}  // namespace aspectlab
