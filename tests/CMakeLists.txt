@@ -58,6 +58,7 @@ aspectlab_test(core_tests
   core/pomdp/hsvi_test.cpp
   core/pomdp/hsvi_threads_test.cpp
   core/pomdp/pomdp_fuzz_test.cpp
+  bench/make_rocksample_test.cpp
 )
 # The threaded solver's tests alone, small enough to build and run under ThreadSanitizer (CTest
 # runs them in core_tests).
