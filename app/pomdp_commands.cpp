@@ -12,6 +12,7 @@
 
 #include "core/pomdp/evaluate.hpp"
 #include "core/pomdp/hsvi.hpp"
+#include "core/pomdp/known_blocks.hpp"
 #include "core/pomdp/pomdp_format.hpp"
 
 namespace aspectlab::app {
@@ -47,20 +48,32 @@ int run_solve(const SolveOptions& o) {
   std::fprintf(table, "%s: %d states, %d actions, %d observations, discount %g (loaded in %.3f s)\n", o.file.c_str(),
                m.num_states, m.num_actions, m.num_observations, m.discount, load_s);
   for (const auto& n : notes) std::fprintf(table, "note: %s\n", n.c_str());
-  std::fprintf(table, "%10s %14s %14s %12s %8s %8s %8s\n", "time_s", "lower", "upper", "gap", "|alpha|", "|upper|",
-               "trials");
   if (o.block_size) {
     if (*o.block_size != 0 && m.num_states % *o.block_size != 0)
       throw std::invalid_argument("--block-size " + std::to_string(*o.block_size) + " does not divide the " +
                                   std::to_string(m.num_states) + " states");
     m.block_size = *o.block_size;
   }
+  // A flat file declares no fully observed part: look for one (blocks of states whose block
+  // stays known), offer it, and take it with --blocks.
+  std::optional<int> found;
+  if (m.block_size == 0) {
+    found = known_block_size(m);
+    if (found)
+      std::fprintf(table,
+                   "note: the states come in %d blocks of %d whose block stays known (mixed observability); "
+                   "--blocks backs alpha vectors up over them\n",
+                   m.num_states / *found, *found);
+    if (found && o.blocks) m.block_size = *found;
+  }
   const bool blocks = (o.blocks || o.block_size) && m.block_size > 0 && m.block_size < m.num_states;
   if ((o.blocks || o.block_size) && !blocks)
-    std::fprintf(table, "blocks: none (the model declares no fully observed part; give --block-size)\n");
+    std::fprintf(table, "blocks: none (no part of the state stays known; give --block-size)\n");
   if (blocks)
     std::fprintf(table, "blocks: %d of %d states (alpha vectors backed up over the blocks a belief touches)\n",
                  m.num_states / m.block_size, m.block_size);
+  std::fprintf(table, "%10s %14s %14s %12s %8s %8s %8s\n", "time_s", "lower", "upper", "gap", "|alpha|", "|upper|",
+               "trials");
   SolverOptions so;
   so.memory_mb = o.memory_mb;
   so.blocks = blocks;
@@ -111,6 +124,7 @@ int run_solve(const SolveOptions& o) {
                        {"load_s", load_s},
                        {"peak_rss_mb", peak_mb},
                        {"block_size", m.block_size},
+                       {"known_block_size", found ? json(*found) : json(nullptr)},
                        {"threads", o.threads},
                        {"simulation", simulation}};
   if (o.json)

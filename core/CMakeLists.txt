@@ -31,6 +31,7 @@ add_library(aspectlab_core
   pomdp/pomdp.cpp
   pomdp/pomdp_format.cpp
   pomdp/pomdpx_format.cpp
+  pomdp/known_blocks.cpp
   pomdp/belief_update.cpp
   pomdp/policy.cpp
   pomdp/bounds.cpp

@@ -244,7 +244,8 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   solve_cmd->add_flag("--blocks", solve_o.blocks,
                       "back alpha vectors up over the model's blocks of states that share their fully observed "
-                      "part (POMDPX fullyObs variables: mixed observability) instead of over every state");
+                      "part (POMDPX fullyObs variables, or the blocks a flat file is found to keep known: mixed "
+                      "observability) instead of over every state");
   solve_cmd
       ->add_option("--block-size", solve_o.block_size,
                    "with --blocks: blocks of this many consecutive states (a divisor of the states), for a "

@@ -207,6 +207,25 @@ TEST(Cli, SolveWithTwoThreadsKeepsItsBoundsValid) {
   std::filesystem::remove(tiger);
 }
 
+// A flat file whose blocks stay known is told so, and --blocks takes them; Tiger has none.
+TEST(Cli, SolveFindsTheBlocksAFlatFileKeepsKnown) {
+  const auto rooms =
+      std::filesystem::temp_directory_path() / ("aspectlab-rooms-" + std::to_string(getpid()) + ".pomdp");
+  std::ofstream(rooms) << aspectlab::testing::kRoomsPomdp;
+  const CliRun r = run("solve " + rooms.string() + " --blocks --backups 200 --json");
+  std::filesystem::remove(rooms);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const json j = json::parse(r.out);
+  EXPECT_EQ(j["known_block_size"], 2);
+  EXPECT_EQ(j["block_size"], 2);
+  EXPECT_NE(r.err.find("2 blocks of 2 whose block stays known"), std::string::npos) << r.err;
+  const auto tiger = tiger_file("no-blocks.pomdp", "0.95");
+  const CliRun t = run("solve " + tiger.string() + " --backups 50 --json");
+  std::filesystem::remove(tiger);
+  ASSERT_EQ(t.status, 0) << t.err;
+  EXPECT_TRUE(json::parse(t.out)["known_block_size"].is_null());
+}
+
 TEST(Cli, SolveRefusesBrokenFilesAndADiscountOfOneWithStatusTwo) {
   const auto bad = std::filesystem::temp_directory_path() / ("aspectlab-bad-" + std::to_string(getpid()) + ".pomdp");
   std::ofstream(bad) << "discount: 0.9\nstates: 2\nactions: 1\nobservations: 1\nT: 0 : 0 : 5 1\n";

@@ -17,6 +17,33 @@ inline pomdp::Pomdp unnamed(pomdp::Pomdp m) {
   return m;
 }
 
+// Two rooms × a hidden lamp (on or off). "look" names the room and reads the lamp right 80% of
+// the time; "move" swaps the rooms, keeps the lamp and sees nothing, so the room stays known by
+// dead reckoning. State = room * 2 + lamp: blocks of 2 are the rooms.
+inline constexpr const char* kRoomsPomdp = R"(discount: 0.9
+values: reward
+states: 4
+actions: move look
+observations: room0-on room0-off room1-on room1-off
+start: 0.5 0.5 0 0
+T: move : 0 : 2 1
+T: move : 1 : 3 1
+T: move : 2 : 0 1
+T: move : 3 : 1 1
+T: look
+identity
+O: move : * : room0-on 1
+O: look : 0 : room0-on 0.8
+O: look : 0 : room0-off 0.2
+O: look : 1 : room0-on 0.2
+O: look : 1 : room0-off 0.8
+O: look : 2 : room1-on 0.8
+O: look : 2 : room1-off 0.2
+O: look : 3 : room1-on 0.2
+O: look : 3 : room1-off 0.8
+R: look : 1 : * : * 1
+)";
+
 // Cassandra's tiger problem, by names, with matrix, identity and uniform forms.
 inline constexpr const char* kTigerPomdp = R"(# the tiger problem
 discount: 0.95
