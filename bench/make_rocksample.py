@@ -61,6 +61,20 @@ def main():
         return 1 << (k - 1 - i)
 
     rock_at = {r: i for i, r in enumerate(rocks)}
+    moves = {"amn": (0, 1), "ame": (1, 0), "ams": (0, -1), "amw": (-1, 0)}
+
+    def write_per_state(lines_of):
+        """Writes lines_of(s, x, y, bits, rock, reach) for every non-terminal state, a cell at a
+        time: rock is the cell's rock (or None), reach the cell each move leads to (None off
+        the grid)."""
+        for x in range(n):
+            for y in range(n):
+                reach = [(name, (x + dx, y + dy) if 0 <= x + dx < n and 0 <= y + dy < n else None)
+                         for name, (dx, dy) in moves.items()]
+                rock = rock_at.get((x, y))
+                w("".join(line for bits in range(combos)
+                          for line in lines_of(state(x, y, bits), x, y, bits, rock, reach)))
+
     checks = [f"ac{i}" for i in range(k)]
     out = open(a.out, "w") if a.out else sys.stdout
     w = out.write
@@ -79,25 +93,18 @@ def main():
     # Transitions: checks stay; the terminal state stays under every action.
     for c in checks:
         w(f"T: {c}\nidentity\n")
-    moves = {"amn": (0, 1), "ame": (1, 0), "ams": (0, -1), "amw": (-1, 0)}
-    lines = []
-    for x in range(n):
-        for y in range(n):
-            rock = rock_at.get((x, y))
-            for bits in range(combos):
-                s = state(x, y, bits)
-                for name, (dx, dy) in moves.items():
-                    nx, ny = x + dx, y + dy
-                    to = state(nx, ny, bits) if 0 <= nx < n and 0 <= ny < n else terminal
-                    lines.append(f"T: {name} : {s} : {to} 1\n")
-                to = state(x, y, bits & ~bit(rock)) if rock is not None else terminal
-                lines.append(f"T: as : {s} : {to} 1\n")
-        w("".join(lines))
-        lines.clear()
+
+    def transitions(s, x, y, bits, rock, reach):
+        for name, cell in reach:
+            yield f"T: {name} : {s} : {state(*cell, bits) if cell else terminal} 1\n"
+        yield f"T: as : {s} : {state(x, y, bits & ~bit(rock)) if rock is not None else terminal} 1\n"
+
+    write_per_state(transitions)
     w(f"T: * : {terminal} : {terminal} 1\n\n")
 
     # Observations: ogood but for checks, whose reading is right with probability (1 + e^-d) / 2.
     w("O: * : * : ogood 1\n")
+    lines = []
     for x in range(n):
         for y in range(n):
             for i, (rx, ry) in enumerate(rocks):
@@ -107,24 +114,18 @@ def main():
                     s = state(x, y, bits)
                     lines.append(f"O: ac{i} : {s} : ogood {right if good else 1 - right:.6f}\n")
                     lines.append(f"O: ac{i} : {s} : obad {1 - right if good else right:.6f}\n")
-        w("".join(lines))
-        lines.clear()
+            w("".join(lines))
+            lines.clear()
     w(f"O: * : {terminal} : ogood 1\nO: * : {terminal} : obad 0\n\n")
 
     # Rewards.
-    for x in range(n):
-        for y in range(n):
-            rock = rock_at.get((x, y))
-            for bits in range(combos):
-                s = state(x, y, bits)
-                for name, (dx, dy) in moves.items():
-                    nx, ny = x + dx, y + dy
-                    if not (0 <= nx < n and 0 <= ny < n):
-                        lines.append(f"R: {name} : {s} : * : * {10 if name == 'ame' else -100}\n")
-                value = -100 if rock is None else (10 if bits & bit(rock) else -10)
-                lines.append(f"R: as : {s} : * : * {value}\n")
-        w("".join(lines))
-        lines.clear()
+    def rewards(s, x, y, bits, rock, reach):
+        for name, cell in reach:
+            if cell is None:
+                yield f"R: {name} : {s} : * : * {10 if name == 'ame' else -100}\n"
+        yield f"R: as : {s} : * : * {-100 if rock is None else (10 if bits & bit(rock) else -10)}\n"
+
+    write_per_state(rewards)
     if out is not sys.stdout:
         out.close()
 

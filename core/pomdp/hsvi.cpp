@@ -196,9 +196,11 @@ class Hsvi {
     std::vector<std::vector<double>> upper;    // [a][k]: V_up at next[a][k], as last computed
   };
 
-  // The successors of every action (member t takes the actions a ≡ t mod n).
+  // The successors of every action, and unless the node has them already its rewards (member t
+  // takes the actions a ≡ t mod n).
   void expand(const SparseVector& b, Node& n) {
     const std::size_t A = std::size_t(m_.num_actions);
+    const bool rewards = n.reward.size() != A;
     n.next.resize(A);
     n.reward.resize(A);
     n.upper.resize(A);
@@ -206,7 +208,7 @@ class Hsvi {
       Worker& w = *workers_[std::size_t(t)];
       for (int a = t; a < m_.num_actions; a += members()) {
         n.next[std::size_t(a)] = w.up.successors(b, a);
-        n.reward[std::size_t(a)] = w.up.reward(b, a);
+        if (rewards) n.reward[std::size_t(a)] = w.up.reward(b, a);
       }
     });
   }
@@ -291,9 +293,7 @@ class Hsvi {
       // where it gains), but gives up if that would overrun the deadline by more than 5%.
       if (opt_.stop.cancelled() || opt_.stop.past_deadline(0.05 * opt_.stop.deadline_span_s().value_or(0) + 0.1))
         return;
-      Node again;
-      expand(b, again);
-      n.next = std::move(again.next);
+      expand(b, n);  // the successors again; the rewards and upper values stay
     }
     backup(b, n, best_a, owner);
   }

@@ -18,8 +18,9 @@ bool classes_stay_known(const Pomdp& m, const std::vector<int>& class_of) {
   // states of a class are visited together when classes are blocks; otherwise by a sort.
   std::vector<int> order(std::size_t(m.num_states));
   for (int s = 0; s < m.num_states; ++s) order[std::size_t(s)] = s;
-  std::stable_sort(order.begin(), order.end(),
-                   [&](int x, int y) { return class_of[std::size_t(x)] < class_of[std::size_t(y)]; });
+  if (!std::is_sorted(class_of.begin(), class_of.end()))  // blocks are in order already
+    std::stable_sort(order.begin(), order.end(),
+                     [&](int x, int y) { return class_of[std::size_t(x)] < class_of[std::size_t(y)]; });
   std::vector<int> lead(std::size_t(m.num_observations), -1), touched;
   for (int a = 0; a < m.num_actions; ++a) {
     const SparseMatrix& T = m.T[std::size_t(a)];
