@@ -36,6 +36,7 @@ find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs calib3d)
 find_package(apriltag CONFIG REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(ODE REQUIRED IMPORTED_TARGET ode)
+pkg_check_modules(LIBPQ REQUIRED IMPORTED_TARGET libpq)  # the PostgreSQL backend of the store
 find_package(GTest REQUIRED)
 find_package(benchmark REQUIRED)
 

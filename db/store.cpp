@@ -98,7 +98,7 @@ std::optional<std::string> opt_text(const Statement& s, int col) {
 constexpr const char* kTrialColumns =
     "t.id, t.experiment_id, t.model_id, t.scenario, t.planner, t.parameters, t.root_seed, t.git_version, t.host, "
     "t.status, t.status_detail, t.started_at, t.ended_at, t.result, "
-    "(SELECT count(*) FROM trial_steps s WHERE s.trial_id = t.id)";
+    "(SELECT count(*) FROM trial_steps s WHERE s.trial_id = t.id), t.trial_index";
 
 TrialRecord read_trial(const Statement& s) {
   TrialRecord t;
@@ -117,6 +117,7 @@ TrialRecord read_trial(const Statement& s) {
   t.ended_at = opt_text(s, 12);
   t.result = s.is_null(13) ? json(nullptr) : json::parse(s.text(13));
   t.step_count = s.int64(14);
+  if (!s.is_null(15)) t.trial_index = int(s.int64(15));
   return t;
 }
 
@@ -162,7 +163,7 @@ std::int64_t decode_token(char listing, const std::string& tok, const std::strin
 
 constexpr const char* kExperimentColumns =
     "e.id, e.name, e.parameters, e.status, e.summary, e.created_at, e.ended_at, "
-    "(SELECT COUNT(*) FROM trials t WHERE t.experiment_id = e.id)";
+    "(SELECT COUNT(*) FROM trials t WHERE t.experiment_id = e.id), e.key";
 
 ExperimentRecord read_experiment(const Statement& s) {
   ExperimentRecord e;
@@ -174,6 +175,7 @@ ExperimentRecord read_experiment(const Statement& s) {
   e.created_at = s.text(5);
   e.ended_at = opt_text(s, 6);
   e.trial_count = s.int64(7);
+  e.key = opt_text(s, 8);
   return e;
 }
 
@@ -190,7 +192,7 @@ class Store::Reader {
         s_.readers_.pop_back();
       }
     }
-    if (!c_) c_ = std::make_unique<Connection>(s_.file_.string(), Connection::Mode::ReadOnly);
+    if (!c_) c_ = std::make_unique<Connection>(s_.location_, Connection::Mode::ReadOnly);
   }
   ~Reader() {
     std::lock_guard lock(s_.readers_mutex_);
@@ -205,13 +207,17 @@ class Store::Reader {
   std::unique_ptr<Connection> c_;
 };
 
-Store::Store(const std::filesystem::path& file) : file_(file), c_(file.string()) {
+Store::Store(const std::string& location) : location_(location), c_(location) {
   std::lock_guard lock(mutex_);
-  Statement(c_, "PRAGMA journal_mode = WAL").run();
-  Statement(c_, "PRAGMA synchronous = NORMAL").run();  // WAL + NORMAL: a killed process loses no commit
-  Statement(c_, "PRAGMA foreign_keys = ON").run();
+  if (c_.dialect() == Dialect::Sqlite) {
+    Statement(c_, "PRAGMA journal_mode = WAL").run();
+    Statement(c_, "PRAGMA synchronous = NORMAL").run();  // WAL + NORMAL: a killed process loses no commit
+    Statement(c_, "PRAGMA foreign_keys = ON").run();
+  }
   migrate();
-  interrupted_at_open_ = mark_interrupted(true);
+  // A file is this host's alone, so at open its RUNNING trials of other hosts are stale too; a
+  // shared database's trials of other hosts may be running there now.
+  interrupted_at_open_ = mark_interrupted(c_.dialect() == Dialect::Sqlite);
 }
 
 int Store::mark_dead_runners() {
@@ -220,14 +226,14 @@ int Store::mark_dead_runners() {
 }
 
 void Store::migrate() {
+  Transaction tx(c_);  // the write lock first: processes that open one new database at once take turns
   Statement(c_, "CREATE TABLE IF NOT EXISTS schema_version (version INTEGER NOT NULL)").run();
-  Transaction tx(c_);
   int version = 0;
   {
     Statement q(c_, "SELECT max(version) FROM schema_version");
     if (q.step() && !q.is_null(0)) version = int(q.int64(0));
   }
-  const auto& m = migrations();
+  const auto& m = migrations(c_.dialect());
   if (version > int(m.size()))
     throw DbError("database schema version " + std::to_string(version) + " is newer than this build knows (" +
                   std::to_string(m.size()) + ")");
@@ -255,11 +261,30 @@ int Store::mark_interrupted(bool other_hosts) {
         .bind(1, utc_now_iso8601())
         .bind(2, id)
         .run();
+  // A sharded experiment stays RUNNING between its shards; its shards are marked instead.
   Statement(c_,
             "UPDATE experiments SET status = 'FAILED', ended_at = ? WHERE status = 'RUNNING' AND NOT EXISTS "
-            "(SELECT 1 FROM trials t WHERE t.experiment_id = experiments.id AND t.status = 'RUNNING')")
+            "(SELECT 1 FROM trials t WHERE t.experiment_id = experiments.id AND t.status = 'RUNNING') AND NOT EXISTS "
+            "(SELECT 1 FROM experiment_shards h WHERE h.experiment_id = experiments.id)")
       .bind(1, utc_now_iso8601())
       .run();
+  std::vector<std::pair<std::int64_t, std::int64_t>> dead_shards;
+  {
+    Statement q(c_,
+                "SELECT experiment_id, shard_index, host, runner_pid, runner FROM experiment_shards "
+                "WHERE status = 'RUNNING'");
+    while (q.step())
+      if (q.text(2) != host ? other_hosts : !runner_alive(q.int64(3), opt_text(q, 4)))
+        dead_shards.emplace_back(q.int64(0), q.int64(1));
+  }
+  for (const auto& [experiment, index] : dead_shards)
+    Statement(c_,
+              "UPDATE experiment_shards SET status = 'FAILED', status_detail = 'interrupted', ended_at = ? "
+              "WHERE experiment_id = ? AND shard_index = ? AND status = 'RUNNING'")
+        .bind(1, utc_now_iso8601())
+        .bind(2, experiment)
+        .bind(3, index)
+        .run();
   return int(dead.size());
 }
 
@@ -282,14 +307,14 @@ std::int64_t Store::put_model(const std::string& name, const std::string& source
       latest = int(q.int64(1));
     }
   }
-  Statement(c_, "INSERT INTO models (name, version, source, body, created_at) VALUES (?, ?, ?, ?, ?)")
-      .bind(1, name)
-      .bind(2, latest + 1)
-      .bind(3, source)
-      .bind(4, text)
-      .bind(5, utc_now_iso8601())
-      .run();
-  const std::int64_t id = c_.last_insert_id();
+  const std::int64_t id =
+      Statement(c_, "INSERT INTO models (name, version, source, body, created_at) VALUES (?, ?, ?, ?, ?) RETURNING id")
+          .bind(1, name)
+          .bind(2, latest + 1)
+          .bind(3, source)
+          .bind(4, text)
+          .bind(5, utc_now_iso8601())
+          .returning_id();
   tx.commit();
   return id;
 }
@@ -325,8 +350,8 @@ void Store::put_policy(std::int64_t model_id, const std::string& task, const std
                        double upper, const json& body) {
   std::lock_guard lock(mutex_);
   Statement(c_,
-            "INSERT OR IGNORE INTO policies (model_id, task, solver, lower, upper, body, created_at) "
-            "VALUES (?, ?, ?, ?, ?, ?, ?)")
+            "INSERT INTO policies (model_id, task, solver, lower, upper, body, created_at) "
+            "VALUES (?, ?, ?, ?, ?, ?, ?) ON CONFLICT DO NOTHING")
       .bind(1, model_id)
       .bind(2, task)
       .bind(3, solver)
@@ -339,12 +364,11 @@ void Store::put_policy(std::int64_t model_id, const std::string& task, const std
 
 std::int64_t Store::put_skill_memory(const std::string& name, const json& body) {
   std::lock_guard lock(mutex_);
-  Statement(c_, "INSERT INTO skill_memories (name, body, created_at) VALUES (?, ?, ?)")
+  return Statement(c_, "INSERT INTO skill_memories (name, body, created_at) VALUES (?, ?, ?) RETURNING id")
       .bind(1, name)
       .bind(2, body.dump())
       .bind(3, utc_now_iso8601())
-      .run();
-  return c_.last_insert_id();
+      .returning_id();
 }
 
 std::optional<json> Store::latest_skill_memory(const std::string& name) {
@@ -365,12 +389,13 @@ int Store::skill_memory_versions(const std::string& name) {
 
 std::int64_t Store::begin_experiment(const std::string& name, const json& parameters) {
   std::lock_guard lock(mutex_);
-  Statement(c_, "INSERT INTO experiments (name, parameters, status, created_at) VALUES (?, ?, 'RUNNING', ?)")
+  return Statement(c_,
+                   "INSERT INTO experiments (name, parameters, status, created_at) VALUES (?, ?, 'RUNNING', ?) "
+                   "RETURNING id")
       .bind(1, name)
       .bind(2, parameters.dump())
       .bind(3, utc_now_iso8601())
-      .run();
-  return c_.last_insert_id();
+      .returning_id();
 }
 
 void Store::finish_experiment(std::int64_t id, RunStatus status, const json& summary) {
@@ -409,20 +434,158 @@ ExperimentPage Store::experiments(const std::optional<std::string>& name, int pa
   return page;
 }
 
+std::int64_t Store::join_experiment(const std::string& key, const std::string& name, const json& parameters) {
+  std::lock_guard lock(mutex_);
+  Transaction tx(c_);
+  {
+    Statement q(c_, "SELECT id, name, parameters FROM experiments WHERE key = ?");
+    q.bind(1, key);
+    if (q.step()) {
+      if (q.text(1) != name || json::parse(q.text(2)) != parameters)
+        throw DbError("experiment key '" + key + "' belongs to experiment " + std::to_string(q.int64(0)) + " (" +
+                      q.text(1) + ") with other parameters: " + q.text(2));
+      return q.int64(0);
+    }
+  }
+  const std::int64_t id = Statement(c_,
+                                    "INSERT INTO experiments (name, parameters, status, created_at, key) "
+                                    "VALUES (?, ?, 'RUNNING', ?, ?) RETURNING id")
+                              .bind(1, name)
+                              .bind(2, parameters.dump())
+                              .bind(3, utc_now_iso8601())
+                              .bind(4, key)
+                              .returning_id();
+  tx.commit();
+  return id;
+}
+
+Store::ShardClaim Store::claim_shard(std::int64_t experiment_id, int index, int count) {
+  if (count < 1 || index < 0 || index >= count)
+    throw std::invalid_argument("shard " + std::to_string(index) + " of " + std::to_string(count) + " does not exist");
+  std::lock_guard lock(mutex_);
+  Transaction tx(c_);
+  {
+    Statement q(c_, "SELECT DISTINCT shard_count FROM experiment_shards WHERE experiment_id = ?");
+    q.bind(1, experiment_id);
+    while (q.step())
+      if (q.int64(0) != count)
+        throw DbError("experiment " + std::to_string(experiment_id) + " is split into " + std::to_string(q.int64(0)) +
+                      " shards, not " + std::to_string(count));
+  }
+  {
+    Statement q(c_,
+                "SELECT status, host, runner_pid, runner FROM experiment_shards WHERE experiment_id = ? AND "
+                "shard_index = ?");
+    q.bind(1, experiment_id).bind(2, index);
+    if (q.step()) {
+      const std::string status = q.text(0);
+      if (status == "SUCCEEDED") return ShardClaim::AlreadyDone;
+      if (status == "RUNNING" && (q.text(1) != this_host() || runner_alive(q.int64(2), opt_text(q, 3))))
+        throw DbError("shard " + std::to_string(index) + "/" + std::to_string(count) + " of experiment " +
+                      std::to_string(experiment_id) + " is running on " + q.text(1) + " (pid " +
+                      std::to_string(q.int64(2)) + ")");
+    }
+  }
+  // What a failed or interrupted attempt left goes (its steps and frames with it): the shard
+  // runs again from its first trial, so no place ends up with two trials.
+  Statement(c_, "DELETE FROM trials WHERE experiment_id = ? AND trial_index % ? = ?")
+      .bind(1, experiment_id)
+      .bind(2, count)
+      .bind(3, index)
+      .run();
+  Statement(c_, "DELETE FROM experiment_shards WHERE experiment_id = ? AND shard_index = ?")
+      .bind(1, experiment_id)
+      .bind(2, index)
+      .run();
+  Statement(c_,
+            "INSERT INTO experiment_shards (experiment_id, shard_index, shard_count, status, host, runner_pid, runner, "
+            "started_at) VALUES (?, ?, ?, 'RUNNING', ?, ?, ?, ?)")
+      .bind(1, experiment_id)
+      .bind(2, index)
+      .bind(3, count)
+      .bind(4, this_host())
+      .bind(5, std::int64_t(getpid()))
+      .bind(6, process_identity(getpid()))
+      .bind(7, utc_now_iso8601())
+      .run();
+  Statement(c_, "UPDATE experiments SET status = 'RUNNING', ended_at = NULL WHERE id = ?").bind(1, experiment_id).run();
+  tx.commit();
+  return ShardClaim::Claimed;
+}
+
+std::optional<std::vector<json>> Store::finish_shard(std::int64_t experiment_id, int index, RunStatus status,
+                                                     const std::optional<std::string>& detail, const json& summary) {
+  std::lock_guard lock(mutex_);
+  Transaction tx(c_);
+  Statement q(c_,
+              "UPDATE experiment_shards SET status = ?, status_detail = ?, summary = ?, ended_at = ? "
+              "WHERE experiment_id = ? AND shard_index = ?");
+  q.bind(1, to_string(status)).bind(2, detail);
+  if (summary.is_null())
+    q.bind(3, nullptr);
+  else
+    q.bind(3, summary.dump());
+  q.bind(4, utc_now_iso8601()).bind(5, experiment_id).bind(6, index).run();
+  std::optional<std::vector<json>> all = std::vector<json>{};
+  int count = 0;
+  {
+    Statement r(c_,
+                "SELECT shard_count, status, summary FROM experiment_shards WHERE experiment_id = ? "
+                "ORDER BY shard_index");
+    r.bind(1, experiment_id);
+    while (r.step()) {
+      count = int(r.int64(0));
+      if (r.text(1) != "SUCCEEDED" || r.is_null(2))
+        all.reset();
+      else if (all)
+        all->push_back(json::parse(r.text(2)));
+    }
+  }
+  if (all && int(all->size()) != count) all.reset();
+  if (status != RunStatus::Succeeded)
+    Statement(c_, "UPDATE experiments SET status = 'FAILED', ended_at = ? WHERE id = ?")
+        .bind(1, utc_now_iso8601())
+        .bind(2, experiment_id)
+        .run();
+  tx.commit();
+  return all;
+}
+
+std::vector<ShardRecord> Store::shards(std::int64_t experiment_id) {
+  Reader reader(*this);
+  Statement q(*reader,
+              "SELECT h.shard_index, h.shard_count, h.status, h.status_detail, h.host, h.started_at, h.ended_at, "
+              "h.summary, (SELECT count(*) FROM trials t WHERE t.experiment_id = h.experiment_id AND "
+              "t.trial_index % h.shard_count = h.shard_index) FROM experiment_shards h WHERE h.experiment_id = ? "
+              "ORDER BY h.shard_index");
+  q.bind(1, experiment_id);
+  std::vector<ShardRecord> out;
+  while (q.step())
+    out.push_back({int(q.int64(0)), int(q.int64(1)), parse_run_status(q.text(2)).value_or(RunStatus::Failed),
+                   opt_text(q, 3), q.text(4), q.text(5), opt_text(q, 6),
+                   q.is_null(7) ? json(nullptr) : json::parse(q.text(7)), q.int64(8)});
+  return out;
+}
+
+std::vector<TrialRecord> Store::experiment_trials(std::int64_t experiment_id) {
+  Reader reader(*this);
+  Statement q(*reader, std::string("SELECT ") + kTrialColumns +
+                           " FROM trials t WHERE t.experiment_id = ? ORDER BY t.trial_index IS NULL, t.trial_index, "
+                           "t.id");
+  q.bind(1, experiment_id);
+  std::vector<TrialRecord> out;
+  while (q.step()) out.push_back(read_trial(q));
+  return out;
+}
+
 std::int64_t Store::begin_trial(const NewTrial& t) {
   if (t.root_seed > std::uint64_t(INT64_MAX)) throw std::invalid_argument("root_seed must be below 2^63");
   std::lock_guard lock(mutex_);
   Statement q(c_,
               "INSERT INTO trials (experiment_id, model_id, scenario, planner, parameters, root_seed, git_version, "
-              "host, runner_pid, runner, status, started_at) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, 'RUNNING', ?)");
-  if (t.experiment_id)
-    q.bind(1, *t.experiment_id);
-  else
-    q.bind(1, nullptr);
-  if (t.model_id)
-    q.bind(2, *t.model_id);
-  else
-    q.bind(2, nullptr);
+              "host, runner_pid, runner, status, started_at, trial_index) "
+              "VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, 'RUNNING', ?, ?) RETURNING id");
+  q.bind(1, t.experiment_id).bind(2, t.model_id);
   q.bind(3, t.scenario)
       .bind(4, t.planner)
       .bind(5, t.parameters.dump())
@@ -431,9 +594,9 @@ std::int64_t Store::begin_trial(const NewTrial& t) {
       .bind(8, t.host.empty() ? this_host() : t.host)
       .bind(9, std::int64_t(getpid()))
       .bind(10, process_identity(getpid()))
-      .bind(11, utc_now_iso8601());
-  q.run();
-  return c_.last_insert_id();
+      .bind(11, utc_now_iso8601())
+      .bind(12, t.trial_index ? std::optional<std::int64_t>(*t.trial_index) : std::nullopt);
+  return q.returning_id();
 }
 
 void Store::append_step(std::int64_t trial_id, int index, const std::optional<std::string>& action, const json& data) {
@@ -478,15 +641,8 @@ TrialPage Store::trials(const TrialFilter& f, int page_size, const std::optional
                      "(?3 IS NULL OR t.planner = ?3) AND (?4 IS NULL OR t.status = ?4) AND "
                      "(?5 IS NULL OR t.experiment_id = ?5) ORDER BY t.id DESC LIMIT ?6");
   q.bind(1, before).bind(2, f.scenario).bind(3, f.planner);
-  if (f.status)
-    q.bind(4, to_string(*f.status));
-  else
-    q.bind(4, nullptr);
-  if (f.experiment_id)
-    q.bind(5, *f.experiment_id);
-  else
-    q.bind(5, nullptr);
-  q.bind(6, std::int64_t(page_size) + 1);
+  q.bind(4, f.status ? std::optional<std::string>(std::string(to_string(*f.status))) : std::nullopt);
+  q.bind(5, f.experiment_id).bind(6, std::int64_t(page_size) + 1);
   TrialPage page;
   while (q.step()) page.trials.push_back(read_trial(q));
   if (int(page.trials.size()) > page_size) {
@@ -575,9 +731,9 @@ constexpr const char* kTaskColumns =
 
 std::int64_t Store::add_task(const TaskRow& t) {
   std::lock_guard lock(mutex_);
-  Statement(c_,
-            "INSERT INTO tasks (kind, request, status, progress, error, result, created_at) "
-            "VALUES (?, ?, ?, ?, ?, ?, ?)")
+  return Statement(c_,
+                   "INSERT INTO tasks (kind, request, status, progress, error, result, created_at) "
+                   "VALUES (?, ?, ?, ?, ?, ?, ?) RETURNING id")
       .bind(1, t.kind)
       .bind(2, t.request.dump())
       .bind(3, t.status)
@@ -585,8 +741,7 @@ std::int64_t Store::add_task(const TaskRow& t) {
       .bind(5, t.error.dump())
       .bind(6, t.result.dump())
       .bind(7, t.created_at)
-      .run();
-  return c_.last_insert_id();
+      .returning_id();
 }
 
 void Store::update_task(const TaskRow& t) {

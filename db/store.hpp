@@ -1,7 +1,8 @@
-// The SQLite store: immutable model versions, experiments, trials and their steps.
-// WAL journal, foreign keys on, schema migrated at open (db/migrations.hpp). Steps are
-// committed as they happen, so a killed process loses at most the step in flight; trials
-// left RUNNING by a process that no longer exists are marked FAILED ("interrupted") at open.
+// The store: immutable model versions, experiments (whole or in shards), trials and their steps,
+// in an SQLite file (WAL journal, foreign keys on) or a PostgreSQL database shared by many
+// processes and hosts (db/sql.hpp); the schema migrated at open (db/migrations.hpp). Steps are
+// committed as they happen, so a killed process loses at most the step in flight; trials left
+// RUNNING by a process of this host that no longer exists are marked FAILED ("interrupted").
 // Thread-safe: writes go through one connection under one mutex; reads (what REST serves) each
 // take a read-only connection from a pool, so they run beside one another and beside writes.
 #pragma once
@@ -15,7 +16,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "db/sqlite.hpp"
+#include "db/sql.hpp"
 
 namespace aspectlab::db {
 
@@ -41,6 +42,7 @@ struct NewTrial {
   std::uint64_t root_seed = 0;  // must be < 2^63
   std::string git_version;
   std::string host;
+  std::optional<int> trial_index;  // its place in a batch experiment (what a shard runs by)
 };
 
 struct TrialRecord {
@@ -51,6 +53,7 @@ struct TrialRecord {
   nlohmann::json parameters;
   std::uint64_t root_seed = 0;
   std::string git_version, host;
+  std::optional<int> trial_index;
   RunStatus status = RunStatus::Running;
   std::optional<std::string> status_detail;
   std::string started_at;
@@ -78,7 +81,20 @@ struct ExperimentRecord {
   nlohmann::json summary;  // the findings; null until it ends
   std::string created_at;
   std::optional<std::string> ended_at;
-  std::int64_t trial_count = 0;  // trials stored under it
+  std::int64_t trial_count = 0;    // trials stored under it
+  std::optional<std::string> key;  // a sharded experiment's: what its shards join it by
+};
+
+// One shard of a sharded experiment: shard i of n runs the trials k with k mod n = i.
+struct ShardRecord {
+  int index = 0, count = 0;
+  RunStatus status = RunStatus::Running;
+  std::optional<std::string> detail;
+  std::string host;
+  std::string started_at;
+  std::optional<std::string> ended_at;
+  nlohmann::json summary;  // the shard's own findings; null until it ends
+  std::int64_t trial_count = 0;
 };
 
 struct ExperimentPage {
@@ -123,7 +139,10 @@ class InvalidPageToken : public std::invalid_argument {
 
 class Store {
  public:
-  explicit Store(const std::filesystem::path& file);
+  // A file path (SQLite) or a postgresql:// URL.
+  explicit Store(const std::string& location);
+  const std::string& location() const { return location_; }
+  Dialect dialect() const { return c_.dialect(); }
 
   int schema_version();
   int interrupted_at_open() const { return interrupted_at_open_; }
@@ -158,6 +177,24 @@ class Store {
   ExperimentPage experiments(const std::optional<std::string>& name, int page_size,
                              const std::optional<std::string>& page_token);
 
+  // Sharded experiments. join_experiment gives the experiment of that key, made with these
+  // parameters if it is new; a key already used with other parameters or another name throws.
+  std::int64_t join_experiment(const std::string& key, const std::string& name, const nlohmann::json& parameters);
+  enum class ShardClaim { Claimed, AlreadyDone };
+  // Claims shard `index` of `count` for this process. A shard that SUCCEEDED is left as it is
+  // (AlreadyDone: running it again adds nothing); a failed, cancelled or interrupted one loses
+  // its trials and is claimed afresh; one whose runner still lives, or another shard count than
+  // the experiment's, throws DbError.
+  ShardClaim claim_shard(std::int64_t experiment_id, int index, int count);
+  // Records the shard's end. When every shard of the experiment has SUCCEEDED, gives their
+  // summaries in shard order (for the caller to merge and finish the experiment with).
+  std::optional<std::vector<nlohmann::json>> finish_shard(std::int64_t experiment_id, int index, RunStatus status,
+                                                          const std::optional<std::string>& detail,
+                                                          const nlohmann::json& summary);
+  std::vector<ShardRecord> shards(std::int64_t experiment_id);  // in shard order
+  // Trials of a batch experiment in trial order (trial_index; those without one last, by id).
+  std::vector<TrialRecord> experiment_trials(std::int64_t experiment_id);
+
   std::int64_t begin_trial(const NewTrial& t);
   void append_step(std::int64_t trial_id, int index, const std::optional<std::string>& action,
                    const nlohmann::json& data);
@@ -185,7 +222,7 @@ class Store {
   int mark_interrupted(bool other_hosts);
 
   class Reader;
-  std::filesystem::path file_;
+  std::string location_;
   std::mutex mutex_;
   Connection c_;
   std::mutex readers_mutex_;

@@ -56,9 +56,9 @@ struct ServeOptions {
 };
 
 int serve(const ServeOptions& o) {
-  const std::filesystem::path db_path(o.db);
-  if (db_path.has_parent_path()) std::filesystem::create_directories(db_path.parent_path());
-  db::Store store(db_path);
+  if (const std::filesystem::path db_path(o.db); !db::is_postgres_url(o.db) && db_path.has_parent_path())
+    std::filesystem::create_directories(db_path.parent_path());
+  db::Store store(o.db);
   if (store.interrupted_at_open())
     spdlog::warn("{} trial(s) were running when the last server stopped; marked FAILED (interrupted)",
                  store.interrupted_at_open());
@@ -110,7 +110,7 @@ int serve(const ServeOptions& o) {
   net.run([&](std::uint16_t port) {
     // This line is what scripts wait for; keep its form.
     std::printf("aspectlab serving on http://%s:%u (db %s, %zu scenario(s))\n", o.host.c_str(), unsigned(port),
-                o.db.c_str(), catalog.scenarios().size());
+                db::printable_location(o.db).c_str(), catalog.scenarios().size());
     if (const std::string code = net.issue_login_code(); !code.empty()) {
       const std::string at = o.host == "0.0.0.0" || o.host == "::" ? "THIS-HOST" : o.host;
       std::printf("open once to log in: http://%s:%u/login?code=%s\n", at.c_str(), unsigned(port), code.c_str());
@@ -136,7 +136,9 @@ int main(int argc, char** argv) {
   serve_cmd->add_option("--port", so.port, "port (0 picks a free one)")
       ->check(CLI::Range(0, 65535))
       ->capture_default_str();
-  serve_cmd->add_option("--db", so.db, "SQLite store (created and migrated if needed)")->capture_default_str();
+  serve_cmd
+      ->add_option("--db", so.db, "the store: an SQLite file or a postgresql:// URL (created or migrated as needed)")
+      ->capture_default_str();
   serve_cmd->add_option("--data", so.data, "data directory (models/, scenes/)")->capture_default_str();
   serve_cmd->add_option("--web", so.web, "built web app to serve at /")->capture_default_str();
   serve_cmd->add_option("--report", so.report, "the report (aspectlab report --out) to serve at /report/")

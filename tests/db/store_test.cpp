@@ -11,6 +11,7 @@
 
 #include <gtest/gtest.h>
 
+#include "../support/postgres.hpp"
 #include "db/migrations.hpp"
 #include "db/trial_recorder.hpp"
 
@@ -20,15 +21,28 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-class StoreTest : public ::testing::Test {
+// Each test runs on both backends: a fresh SQLite file, and a fresh database of the throwaway
+// PostgreSQL cluster (tests/support/postgres.hpp).
+class StoreTest : public ::testing::TestWithParam<Dialect> {
  protected:
   void SetUp() override {
+    const std::string test = ::testing::UnitTest::GetInstance()->current_test_info()->name();
     dir_ = fs::temp_directory_path() / ("aspectlab-store-" + std::to_string(getpid()) + "-" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
+                                        test.substr(test.rfind('/') + 1) + (sqlite() ? "" : "-pg"));
     fs::remove_all(dir_);
     fs::create_directories(dir_);
-    file_ = dir_ / "lab.db";
+    if (sqlite()) {
+      where_ = (dir_ / "lab.db").string();
+      return;
+    }
+    const auto cluster = aspectlab::testing::postgres_for_tests();
+    if (!cluster) {
+      if (aspectlab::testing::postgres_required()) FAIL() << "ASPECTLAB_TEST_POSTGRES is not set";
+      GTEST_SKIP() << "no PostgreSQL for tests (ASPECTLAB_TEST_POSTGRES; ./lab test starts one)";
+    }
+    where_ = aspectlab::testing::fresh_postgres_database(*cluster, "store_" + test.substr(test.rfind('/') + 1));
   }
+  bool sqlite() const { return GetParam() == Dialect::Sqlite; }
   void TearDown() override { fs::remove_all(dir_); }
 
   NewTrial trial(const std::string& planner = "mi") {
@@ -41,31 +55,46 @@ class StoreTest : public ::testing::Test {
     return t;
   }
 
-  fs::path dir_, file_;
+  fs::path dir_;
+  std::string where_;  // the file, or the database's URL
 };
 
-TEST_F(StoreTest, MigratesAnEmptyFileToTheLatestSchema) {
-  Store s(file_);
-  EXPECT_EQ(s.schema_version(), int(migrations().size()));
-  // Opening again applies nothing twice.
-  Store again(file_);
-  EXPECT_EQ(again.schema_version(), int(migrations().size()));
-  EXPECT_TRUE(fs::exists(dir_ / "lab.db-wal"));  // WAL journal
+void PrintTo(Dialect d, std::ostream* os) { *os << (d == Dialect::Sqlite ? "SQLite" : "PostgreSQL"); }
+
+std::string backend_name(const ::testing::TestParamInfo<Dialect>& info) {
+  return info.param == Dialect::Sqlite ? "SQLite" : "PostgreSQL";
 }
 
-TEST_F(StoreTest, RefusesADatabaseFromANewerBuild) {
-  { Store s(file_); }
+INSTANTIATE_TEST_SUITE_P(Backends, StoreTest, ::testing::Values(Dialect::Sqlite, Dialect::Postgres), backend_name);
+
+TEST_P(StoreTest, MigratesAnEmptyFileToTheLatestSchema) {
+  Store s(where_);
+  EXPECT_EQ(s.dialect(), GetParam());
+  EXPECT_EQ(s.schema_version(), int(migrations(GetParam()).size()));
+  // Opening again applies nothing twice.
+  Store again(where_);
+  EXPECT_EQ(again.schema_version(), int(migrations(GetParam()).size()));
+  if (sqlite()) EXPECT_TRUE(fs::exists(dir_ / "lab.db-wal"));  // WAL journal
+}
+
+// One schema version means one schema on either backend.
+TEST(StoreMigrations, BothBackendsHaveTheSameVersions) {
+  EXPECT_EQ(sqlite_migrations().size(), postgres_migrations().size());
+}
+
+TEST_P(StoreTest, RefusesADatabaseFromANewerBuild) {
+  { Store s(where_); }
   {
-    Connection c(file_.string());
+    Connection c(where_);
     Statement(c, "INSERT INTO schema_version (version) VALUES (99)").run();
   }
-  EXPECT_THROW(Store s(file_), DbError);
+  EXPECT_THROW(Store s(where_), DbError);
 }
 
 // A sim trial's frames: binary JPEGs (zero bytes inside) come back byte for byte, in order,
 // with their step, time, tags and scene; another trial has none.
-TEST_F(StoreTest, FramesOfATrialComeBackByteForByte) {
-  Store s(file_);
+TEST_P(StoreTest, FramesOfATrialComeBackByteForByte) {
+  Store s(where_);
   const auto id = s.begin_trial(trial());
   const auto other = s.begin_trial(trial());
   const std::string jpeg("\xff\xd8\x00\x01\xff\xd9", 6);
@@ -91,8 +120,8 @@ TEST_F(StoreTest, FramesOfATrialComeBackByteForByte) {
   EXPECT_EQ(s.frame_count(id), 3);
 }
 
-TEST_F(StoreTest, ModelsAreImmutableVersions) {
-  Store s(file_);
+TEST_P(StoreTest, ModelsAreImmutableVersions) {
+  Store s(where_);
   const json v1 = {{"a", 1}};
   const auto id1 = s.put_model("boxes", "file:boxes.json", v1);
   EXPECT_EQ(s.put_model("boxes", "file:boxes.json", v1), id1);  // unchanged: same version
@@ -108,24 +137,24 @@ TEST_F(StoreTest, ModelsAreImmutableVersions) {
 }
 
 // What skills learned is kept by name, every save a version; reopened, the latest is there.
-TEST_F(StoreTest, SkillMemoriesKeepEveryVersionAndReadTheLatest) {
+TEST_P(StoreTest, SkillMemoriesKeepEveryVersionAndReadTheLatest) {
   {
-    Store s(file_);
+    Store s(where_);
     EXPECT_FALSE(s.latest_skill_memory("mallet-skills"));
     s.put_skill_memory("mallet-skills", {{"v", 1}});
     s.put_skill_memory("other", {{"v", 9}});
     s.put_skill_memory("mallet-skills", {{"v", 2}});
   }
-  Store s(file_);
+  Store s(where_);
   EXPECT_EQ(s.latest_skill_memory("mallet-skills"), json({{"v", 2}}));
   EXPECT_EQ(s.skill_memory_versions("mallet-skills"), 2);
   EXPECT_EQ(s.latest_skill_memory("other"), json({{"v", 9}}));
 }
 
-TEST_F(StoreTest, TasksAreNumberedOnceAndRecoveredAfterARestart) {
+TEST_P(StoreTest, TasksAreNumberedOnceAndRecoveredAfterARestart) {
   std::int64_t running = 0, queued = 0, done = 0;
   {
-    Store s(file_);
+    Store s(where_);
     const auto add = [&](const char* status) {
       TaskRow t;
       t.kind = "recognize";
@@ -153,10 +182,10 @@ TEST_F(StoreTest, TasksAreNumberedOnceAndRecoveredAfterARestart) {
     EXPECT_FALSE(back.ended_at.has_value());
   }
   {
-    Connection c(file_.string());
+    Connection c(where_);
     Statement(c, "DELETE FROM tasks WHERE id = ?").bind(1, queued).run();  // the newest is gone
   }
-  Store s(file_);
+  Store s(where_);
   const auto again = [&] {
     TaskRow t;
     t.kind = "recognize";
@@ -177,8 +206,8 @@ TEST_F(StoreTest, TasksAreNumberedOnceAndRecoveredAfterARestart) {
   EXPECT_EQ(s.tasks(10).front().id, queued2);  // newest first
 }
 
-TEST_F(StoreTest, RecordsATrialWithItsStepsAndResult) {
-  Store s(file_);
+TEST_P(StoreTest, RecordsATrialWithItsStepsAndResult) {
+  Store s(where_);
   const auto id = s.begin_trial(trial());
   s.append_step(id, 0, std::nullopt, {{"index", 0}});
   s.append_step(id, 1, "PULL", {{"index", 1}});
@@ -197,8 +226,8 @@ TEST_F(StoreTest, RecordsATrialWithItsStepsAndResult) {
   EXPECT_EQ(steps[1].action, "PULL");
 }
 
-TEST_F(StoreTest, PagesAndFiltersTrialsNewestFirst) {
-  Store s(file_);
+TEST_P(StoreTest, PagesAndFiltersTrialsNewestFirst) {
+  Store s(where_);
   for (int i = 0; i < 7; ++i) {
     const auto id = s.begin_trial(trial(i % 2 ? "random" : "mi"));
     s.finish_trial(id, RunStatus::Succeeded, std::nullopt, nullptr);
@@ -223,8 +252,8 @@ TEST_F(StoreTest, PagesAndFiltersTrialsNewestFirst) {
   EXPECT_THROW(s.trials({}, 3, std::string("garbage")), InvalidPageToken);
 }
 
-TEST_F(StoreTest, ExperimentsComeBackWithTheirFindingsAndTrialCountsNewestFirst) {
-  Store s(file_);
+TEST_P(StoreTest, ExperimentsComeBackWithTheirFindingsAndTrialCountsNewestFirst) {
+  Store s(where_);
   std::vector<std::int64_t> ids;
   for (int i = 0; i < 5; ++i) {
     ids.push_back(s.begin_experiment(i % 2 ? "box-goal" : "box-recognition", {{"planner", "mi"}, {"trials", i}}));
@@ -264,8 +293,8 @@ TEST_F(StoreTest, ExperimentsComeBackWithTheirFindingsAndTrialCountsNewestFirst)
   EXPECT_THROW(s.trials({}, 1, p1.next_page_token), InvalidPageToken);
 }
 
-TEST_F(StoreTest, RefusesASeedThatDoesNotFitAnSqliteInteger) {
-  Store s(file_);
+TEST_P(StoreTest, RefusesASeedThatDoesNotFitAnSqliteInteger) {
+  Store s(where_);
   NewTrial t = trial();
   t.root_seed = ~0ULL;
   EXPECT_THROW(s.begin_trial(t), std::invalid_argument);
@@ -273,12 +302,12 @@ TEST_F(StoreTest, RefusesASeedThatDoesNotFitAnSqliteInteger) {
 
 // A real process writes steps and is killed with SIGKILL mid-trial: what it committed is
 // there, nothing is corrupt, and the trial reads FAILED (interrupted) once reopened.
-TEST_F(StoreTest, ATrialOfAKilledProcessIsMarkedInterruptedAndKeepsItsSteps) {
-  { Store s(file_); }
+TEST_P(StoreTest, ATrialOfAKilledProcessIsMarkedInterruptedAndKeepsItsSteps) {
+  { Store s(where_); }
   const pid_t child = fork();
   ASSERT_GE(child, 0);
   if (child == 0) {
-    Store s(file_);
+    Store s(where_);
     const auto id = s.begin_trial(trial());
     for (int i = 0; i < 3; ++i) s.append_step(id, i, std::nullopt, {{"index", i}});
     ::raise(SIGKILL);  // no destructor, no rollback, no clean close
@@ -289,27 +318,28 @@ TEST_F(StoreTest, ATrialOfAKilledProcessIsMarkedInterruptedAndKeepsItsSteps) {
   ASSERT_TRUE(WIFSIGNALED(status));
   ASSERT_EQ(WTERMSIG(status), SIGKILL);
 
-  Store s(file_);
+  Store s(where_);
   EXPECT_EQ(s.interrupted_at_open(), 1);
   const auto t = s.trial(1);
   ASSERT_TRUE(t);
   EXPECT_EQ(t->status, RunStatus::Failed);
   EXPECT_EQ(t->status_detail, "interrupted");
   EXPECT_EQ(s.steps(1).size(), 3u);
-  Connection c(file_.string());
+  if (!sqlite()) return;
+  Connection c(where_);
   Statement q(c, "PRAGMA integrity_check");
   ASSERT_TRUE(q.step());
   EXPECT_EQ(q.text(0), "ok");
 }
 
-TEST_F(StoreTest, ATrialOfALiveProcessIsLeftRunningUntilThatProcessDies) {
-  { Store s(file_); }
+TEST_P(StoreTest, ATrialOfALiveProcessIsLeftRunningUntilThatProcessDies) {
+  { Store s(where_); }
   int ready[2];
   ASSERT_EQ(pipe(ready), 0);
   const pid_t child = fork();
   ASSERT_GE(child, 0);
   if (child == 0) {
-    Store s(file_);
+    Store s(where_);
     s.begin_trial(trial());
     (void)!write(ready[1], "x", 1);
     for (;;) pause();  // a long trial
@@ -317,13 +347,13 @@ TEST_F(StoreTest, ATrialOfALiveProcessIsLeftRunningUntilThatProcessDies) {
   char c;
   ASSERT_EQ(read(ready[0], &c, 1), 1);
   {
-    Store s(file_);
+    Store s(where_);
     EXPECT_EQ(s.interrupted_at_open(), 0);
     EXPECT_EQ(s.trial(1)->status, RunStatus::Running);
   }
   kill(child, SIGKILL);
   waitpid(child, nullptr, 0);
-  Store s(file_);
+  Store s(where_);
   EXPECT_EQ(s.trial(1)->status, RunStatus::Failed);
   close(ready[0]);
   close(ready[1]);
@@ -331,11 +361,11 @@ TEST_F(StoreTest, ATrialOfALiveProcessIsLeftRunningUntilThatProcessDies) {
 
 // A runner is a process, not a pid: a container restarted after kill -9 runs its server as PID
 // 1 again, and the trial the old PID 1 left must not look alive to the new one.
-TEST_F(StoreTest, ATrialWhoseRunnerHadThisPidButStartedAtAnotherTimeIsInterrupted) {
+TEST_P(StoreTest, ATrialWhoseRunnerHadThisPidButStartedAtAnotherTimeIsInterrupted) {
   {
-    Store s(file_);
+    Store s(where_);
     s.begin_trial(trial());
-    Connection c(file_.string());
+    Connection c(where_);
     Statement q(c, "SELECT runner FROM trials WHERE id = 1");
     ASSERT_TRUE(q.step());
     const std::string runner = q.text(0);  // boot:pid:start of this very process
@@ -344,21 +374,21 @@ TEST_F(StoreTest, ATrialWhoseRunnerHadThisPidButStartedAtAnotherTimeIsInterrupte
     const std::string other_start = runner.substr(0, runner.rfind(':') + 1) + "1";
     Statement(c, "UPDATE trials SET runner = ? WHERE id = 1").bind(1, other_start).run();
   }
-  Store s(file_);
+  Store s(where_);
   EXPECT_EQ(s.interrupted_at_open(), 1);
   EXPECT_EQ(s.trial(1)->status_detail, "interrupted");
 }
 
 // A server that keeps its store open still sees a CLI experiment's trial end when that process
 // is killed: mark_dead_runners finds it without the store being opened again.
-TEST_F(StoreTest, AnOpenStoreFindsATrialWhoseRunnerDied) {
-  Store s(file_);
+TEST_P(StoreTest, AnOpenStoreFindsATrialWhoseRunnerDied) {
+  Store s(where_);
   int ready[2];
   ASSERT_EQ(pipe(ready), 0);
   const pid_t child = fork();
   ASSERT_GE(child, 0);
   if (child == 0) {
-    Store mine(file_);
+    Store mine(where_);
     mine.begin_trial(trial());
     (void)!write(ready[1], "x", 1);
     for (;;) pause();
@@ -376,8 +406,140 @@ TEST_F(StoreTest, AnOpenStoreFindsATrialWhoseRunnerDied) {
   close(ready[1]);
 }
 
-TEST_F(StoreTest, ARecorderThatIsNotFinishedMarksItsTrialFailed) {
-  Store s(file_);
+// Shards join one experiment by its key; a shard that succeeded is not run again; a failed one
+// loses its trials when claimed again; the summaries come back once every shard succeeded.
+TEST_P(StoreTest, ShardsJoinOneExperimentAndEachPlaceHoldsOneTrial) {
+  Store s(where_);
+  const json params = {{"trials", 4}, {"seed", 1}};
+  const auto id = s.join_experiment("sweep-1/box", "box-recognition", params);
+  EXPECT_EQ(s.join_experiment("sweep-1/box", "box-recognition", params), id);
+  EXPECT_THROW(s.join_experiment("sweep-1/box", "box-recognition", {{"trials", 5}}), DbError);
+  EXPECT_THROW(s.join_experiment("sweep-1/box", "box-goal", params), DbError);
+  const auto run_shard = [&](int index, int count) {
+    for (int k = index; k < 4; k += count) {
+      NewTrial t = trial();
+      t.experiment_id = id;
+      t.trial_index = k;
+      s.finish_trial(s.begin_trial(t), RunStatus::Succeeded, std::nullopt, {{"k", k}});
+    }
+  };
+  ASSERT_EQ(s.claim_shard(id, 0, 2), Store::ShardClaim::Claimed);
+  run_shard(0, 2);
+  EXPECT_FALSE(s.finish_shard(id, 0, RunStatus::Succeeded, std::nullopt, {{"shard", 0}}));  // shard 1 missing
+  EXPECT_EQ(s.claim_shard(id, 0, 2), Store::ShardClaim::AlreadyDone);
+  EXPECT_THROW(s.claim_shard(id, 1, 3), DbError);  // another split
+  EXPECT_THROW(s.claim_shard(id, 2, 2), std::invalid_argument);
+  ASSERT_EQ(s.claim_shard(id, 1, 2), Store::ShardClaim::Claimed);
+  {  // a place holds one trial
+    NewTrial t = trial();
+    t.experiment_id = id;
+    t.trial_index = 0;
+    EXPECT_THROW(s.begin_trial(t), DbError);
+  }
+  run_shard(1, 2);
+  EXPECT_FALSE(s.finish_shard(id, 1, RunStatus::Failed, "killed", nullptr));
+  EXPECT_EQ(s.experiment(id)->status, RunStatus::Failed);
+  EXPECT_EQ(s.experiment(id)->trial_count, 4);
+  ASSERT_EQ(s.claim_shard(id, 1, 2), Store::ShardClaim::Claimed);  // again: its trials go
+  EXPECT_EQ(s.experiment(id)->trial_count, 2);
+  EXPECT_EQ(s.experiment(id)->status, RunStatus::Running);
+  run_shard(1, 2);
+  const auto all = s.finish_shard(id, 1, RunStatus::Succeeded, std::nullopt, {{"shard", 1}});
+  ASSERT_TRUE(all);
+  EXPECT_EQ(*all, (std::vector<json>{{{"shard", 0}}, {{"shard", 1}}}));
+  const auto shards = s.shards(id);
+  ASSERT_EQ(shards.size(), 2u);
+  EXPECT_EQ(shards[1].status, RunStatus::Succeeded);
+  EXPECT_EQ(shards[1].trial_count, 2);
+  const auto trials = s.experiment_trials(id);
+  ASSERT_EQ(trials.size(), 4u);
+  for (int k = 0; k < 4; ++k) {
+    EXPECT_EQ(trials[std::size_t(k)].trial_index, k);
+    EXPECT_EQ(trials[std::size_t(k)].result["k"], k);
+  }
+  EXPECT_EQ(s.experiment(id)->key, "sweep-1/box");
+}
+
+// A shard whose process was killed reads FAILED (interrupted) once the store looks, and can be
+// claimed again; until then it is running, and a second claim is refused.
+TEST_P(StoreTest, AShardOfAKilledProcessIsInterruptedAndClaimedAgain) {
+  std::int64_t id = 0;
+  {
+    Store s(where_);
+    id = s.join_experiment("k", "box-recognition", json::object());
+  }
+  int ready[2];
+  ASSERT_EQ(pipe(ready), 0);
+  const pid_t child = fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    Store mine(where_);
+    mine.claim_shard(id, 0, 1);
+    (void)!write(ready[1], "x", 1);
+    for (;;) pause();
+  }
+  char c;
+  ASSERT_EQ(read(ready[0], &c, 1), 1);
+  Store s(where_);
+  EXPECT_THROW(s.claim_shard(id, 0, 1), DbError);  // its runner lives
+  kill(child, SIGKILL);
+  waitpid(child, nullptr, 0);
+  s.mark_dead_runners();
+  ASSERT_EQ(s.shards(id).size(), 1u);
+  EXPECT_EQ(s.shards(id)[0].status, RunStatus::Failed);
+  EXPECT_EQ(s.shards(id)[0].detail, "interrupted");
+  EXPECT_EQ(s.experiment(id)->status, RunStatus::Running);  // a sharded experiment waits for its shards
+  EXPECT_EQ(s.claim_shard(id, 0, 1), Store::ShardClaim::Claimed);
+  close(ready[0]);
+  close(ready[1]);
+}
+
+// Four processes write at once: each puts model versions and trials with their steps. Every
+// version number is given once, and every trial has all its steps.
+TEST_P(StoreTest, ConcurrentWritersGiveEachVersionOnceAndKeepEveryTrialWhole) {
+  { Store s(where_); }
+  std::vector<pid_t> children;
+  for (int w = 0; w < 4; ++w) {
+    const pid_t child = fork();
+    ASSERT_GE(child, 0);
+    if (child == 0) {
+      int code = 0;
+      try {
+        Store mine(where_);
+        for (int i = 0; i < 10; ++i) {
+          mine.put_model("shared", "test", {{"writer", w}, {"i", i}});
+          NewTrial t = trial();
+          const auto id = mine.begin_trial(t);
+          for (int k = 0; k < 5; ++k) mine.append_step(id, k, std::nullopt, {{"k", k}});
+          mine.finish_trial(id, RunStatus::Succeeded, std::nullopt, {{"writer", w}});
+        }
+      } catch (const std::exception& e) {
+        std::fprintf(stderr, "writer %d: %s\n", w, e.what());
+        code = 1;
+      }
+      _exit(code);
+    }
+    children.push_back(child);
+  }
+  for (pid_t child : children) {
+    int status = 0;
+    waitpid(child, &status, 0);
+    EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0);
+  }
+  Store s(where_);
+  const auto models = s.models();
+  ASSERT_EQ(models.size(), 40u);
+  for (std::size_t i = 0; i < models.size(); ++i) EXPECT_EQ(models[i].version, int(i) + 1);
+  const auto page = s.trials({}, 100, std::nullopt);
+  ASSERT_EQ(page.trials.size(), 40u);
+  for (const TrialRecord& t : page.trials) {
+    EXPECT_EQ(t.status, RunStatus::Succeeded);
+    EXPECT_EQ(t.step_count, 5);
+  }
+}
+
+TEST_P(StoreTest, ARecorderThatIsNotFinishedMarksItsTrialFailed) {
+  Store s(where_);
   std::int64_t id;
   {
     ObjectModel m;

@@ -8,7 +8,7 @@
 #include <map>
 
 #include "db/migrations.hpp"
-#include "db/sqlite.hpp"
+#include "db/sql.hpp"
 #include "server/problem.hpp"
 #include "test_client.hpp"
 
@@ -48,7 +48,7 @@ TEST_F(Api, HealthzReportsTheSchemaAndScenarios) {
   ASSERT_EQ(r.status, 200);
   const json j = r.json();
   EXPECT_EQ(j["status"], "ok");
-  EXPECT_EQ(j["schema_version"], int(aspectlab::db::migrations().size()));
+  EXPECT_EQ(j["schema_version"], int(aspectlab::db::sqlite_migrations().size()));
   EXPECT_EQ(j["scenarios"], json::array({"four-objects", "mallet", "two-boxes"}));
 }
 
@@ -208,7 +208,7 @@ TEST_F(Api, APomdpTaskSolvesOncePerModelAndRecognisesByItsRecognizeAction) {
                                                {"object", "box2"},
                                                {"seed", 12}})["id"]);
   ASSERT_EQ(second["status"], "SUCCEEDED");
-  aspectlab::db::Connection c(server_->db().string());
+  aspectlab::db::Connection c(server_->db());
   aspectlab::db::Statement q(c, "SELECT count(*) FROM policies");
   ASSERT_TRUE(q.step());
   EXPECT_EQ(q.int64(0), 1);

@@ -15,7 +15,7 @@
 
 #include <gtest/gtest.h>
 
-#include "db/sqlite.hpp"
+#include "db/sql.hpp"
 #include "test_client.hpp"
 
 namespace aspectlab::testing {

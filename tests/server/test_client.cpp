@@ -11,9 +11,11 @@
 #include <utility>
 
 #include <boost/asio.hpp>
+
 #include <boost/beast/core.hpp>
 #include <boost/beast/http.hpp>
 #include <boost/beast/websocket.hpp>
+#include "../support/postgres.hpp"
 
 namespace aspectlab::testing {
 
@@ -24,13 +26,27 @@ namespace net = boost::asio;
 using tcp = net::ip::tcp;
 namespace fs = std::filesystem;
 
+namespace {
+
+// A fresh store for a test server: the given file, or a fresh PostgreSQL database when the
+// suite runs against that backend.
+std::string fresh_store(const fs::path& file, int counter) {
+  const char* backend = std::getenv("ASPECTLAB_TEST_STORE");
+  if (!backend || std::string(backend) != "postgresql") return file.string();
+  const auto cluster = postgres_for_tests();
+  if (!cluster) throw std::runtime_error("ASPECTLAB_TEST_STORE=postgresql needs ASPECTLAB_TEST_POSTGRES");
+  return fresh_postgres_database(*cluster, "server_" + std::to_string(counter));
+}
+
+}  // namespace
+
 ServerProcess::ServerProcess(fs::path db, std::vector<std::string> extra, int max_open_files) {
   static int counter = 0;
   dir_ = fs::temp_directory_path() /
          ("aspectlab-server-test-" + std::to_string(getpid()) + "-" + std::to_string(++counter));
   fs::create_directories(dir_ / "web" / "assets");
   own_dir_ = true;
-  db_ = db.empty() ? dir_ / "lab.db" : db;
+  db_ = db.empty() ? fresh_store(dir_ / "lab.db", counter) : db.string();
   {
     std::FILE* f = std::fopen((dir_ / "web" / "index.html").c_str(), "w");
     std::fputs("<!doctype html><title>t</title>", f);
@@ -46,7 +62,7 @@ ServerProcess::ServerProcess(fs::path db, std::vector<std::string> extra, int ma
   if (pipe(out) != 0) throw std::runtime_error("pipe");
   std::vector<std::string> args = {ASPECTLAB_BINARY, "serve",
                                    "--port",         "0",
-                                   "--db",           db_.string(),
+                                   "--db",           db_,
                                    "--web",          (dir_ / "web").string(),
                                    "--data",         std::string(ASPECTLAB_SOURCE_DIR) + "/data"};
   args.insert(args.end(), extra.begin(), extra.end());

@@ -18,8 +18,9 @@ namespace aspectlab::testing {
 
 class ServerProcess {
  public:
-  // Starts the server on the given database (a fresh temporary one if empty); with
-  // `max_open_files`, under that descriptor limit (as `ulimit -n`).
+  // Starts the server on the given database (a fresh temporary one if empty: an SQLite file,
+  // or with ASPECTLAB_TEST_STORE=postgresql a fresh database of the test cluster,
+  // tests/support/postgres.hpp); with `max_open_files`, under that descriptor limit (as `ulimit -n`).
   explicit ServerProcess(std::filesystem::path db = {}, std::vector<std::string> extra_args = {},
                          int max_open_files = 0);
   ~ServerProcess();
@@ -27,7 +28,7 @@ class ServerProcess {
   ServerProcess& operator=(const ServerProcess&) = delete;
 
   std::uint16_t port() const { return port_; }
-  const std::filesystem::path& db() const { return db_; }
+  const std::string& db() const { return db_; }  // a file path or a postgresql:// URL
   const std::filesystem::path& dir() const { return dir_; }
   void kill_hard();  // SIGKILL: no shutdown, no cleanup
   // SIGTERM, then waits up to `patience` for the process to end; true if it did.
@@ -37,7 +38,8 @@ class ServerProcess {
   const std::string& login_path() const { return login_path_; }  // "/login?code=..." with --token
 
  private:
-  std::filesystem::path dir_, db_;
+  std::filesystem::path dir_;
+  std::string db_;
   int pid_ = -1;
   std::uint16_t port_ = 0;
   bool own_dir_ = false;
