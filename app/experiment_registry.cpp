@@ -30,6 +30,20 @@ Parameter number_parameter(std::string name, double default_value, std::string d
           .max = max};
 }
 
+Shard parse_shard(const std::string& text) {
+  const auto slash = text.find('/');
+  const auto number = [&](const std::string& s) {
+    if (s.empty() || s.size() > 6 || s.find_first_not_of("0123456789") != std::string::npos)
+      throw std::invalid_argument("shard '" + text + "' is not I/N (e.g. 0/4)");
+    return std::stoi(s);
+  };
+  if (slash == std::string::npos) throw std::invalid_argument("shard '" + text + "' is not I/N (e.g. 0/4)");
+  const Shard s{number(text.substr(0, slash)), number(text.substr(slash + 1))};
+  if (s.count < 1 || s.index >= s.count)
+    throw std::invalid_argument("shard '" + text + "': I must be in [0, N) and N at least 1");
+  return s;
+}
+
 std::string Parameter::cli_name() const {
   std::string s = "--" + name;
   std::replace(s.begin(), s.end(), '_', '-');

@@ -31,13 +31,28 @@ struct Parameter {
   std::string cli_name() const;
 };
 
+// Shard `index` of `count` of a batch experiment: the trials k with k mod count = index
+// (docs/architecture.md, "Sweeps"). Trial k's seed is the whole batch's, so the shards together
+// are the unsharded batch.
+struct Shard {
+  int index = 0, count = 1;
+  bool takes(int trial) const { return trial % count == index; }
+  int trials_of(int total) const { return total > index ? (total - index + count - 1) / count : 0; }
+  std::string text() const { return std::to_string(index) + "/" + std::to_string(count); }
+};
+// "I/N" with 0 <= I < N; throws std::invalid_argument saying what is wrong.
+Shard parse_shard(const std::string& text);
+
 // What an experiment runs with: where it stores (or nullptr), where data lives, when to stop,
-// and who hears its progress (CLI progress lines, a task's progress on the WebSocket).
+// and who hears its progress (CLI progress lines, a task's progress on the WebSocket). A shard's
+// run has its shard and the experiment it joined (the command claims it, db::Store::claim_shard).
 struct ExperimentContext {
   db::Store* store = nullptr;
   std::string data_dir;
   Termination stop;
   std::function<void(const nlohmann::json&)> progress = [](const nlohmann::json&) {};
+  std::optional<Shard> shard;
+  std::optional<std::int64_t> experiment_id;
 };
 
 struct ExperimentSpec {
@@ -52,6 +67,9 @@ struct ExperimentSpec {
   // event for pictures, e.g. a curve's point, whose words another event already gave).
   std::function<std::string(const nlohmann::json& progress)> progress_line;
   bool over_rest = true;  // offered as a server task
+  // Set for a batch whose trials are independent: it runs in shards (--shard I/N), and this
+  // merges the shards' findings, in shard order, into the whole batch's.
+  std::function<nlohmann::json(const std::vector<nlohmann::json>& shards)> merge;
 };
 
 // A request that does not fit the declaration: the field, a stable code (unknown_field,

@@ -52,6 +52,29 @@ void finish_experiment(db::Store* store, std::optional<std::int64_t> experiment_
   store->finish_experiment(*experiment_id, db::RunStatus::Succeeded, out);
 }
 
+std::optional<std::int64_t> begin_experiment(const ExperimentContext& ctx, const std::string& name,
+                                             const json& parameters) {
+  if (ctx.experiment_id) return ctx.experiment_id;
+  if (!ctx.store) return std::nullopt;
+  return ctx.store->begin_experiment(name, parameters);
+}
+
+void finish_experiment(const ExperimentContext& ctx, std::optional<std::int64_t> experiment_id, json& out) {
+  if (experiment_id) out["experiment_id"] = *experiment_id;
+  if (ctx.shard) {
+    out["shard"] = ctx.shard->text();
+    return;
+  }
+  finish_experiment(ctx.store, experiment_id, out);
+}
+
+RecordedTrials::RecordedTrials(const ExperimentContext& ctx, const ObjectModel& model,
+                               std::function<db::NewTrial(std::uint64_t)> row,
+                               std::function<void(int, const RecognitionSummary&)> after)
+    : RecordedTrials(ctx.store, model, std::move(row), std::move(after)) {
+  shard_ = ctx.shard;
+}
+
 RecordedTrials::RecordedTrials(db::Store* store, const ObjectModel& model,
                                std::function<db::NewTrial(std::uint64_t)> row,
                                std::function<void(int, const RecognitionSummary&)> after)
@@ -59,11 +82,14 @@ RecordedTrials::RecordedTrials(db::Store* store, const ObjectModel& model,
 
 TrialHooks RecordedTrials::hooks() {
   TrialHooks h;
-  h.begin = [this](int, std::uint64_t seed) -> EventSink& {
+  h.begin = [this](int index, std::uint64_t seed) -> EventSink& {
     if (!store_) return nobody_;
-    recorder_ = std::make_unique<db::TrialRecorder>(*store_, model_, row_(seed));
+    db::NewTrial row = row_(seed);
+    if (shard_) row.trial_index = index;  // a place per experiment: some run several batches under one
+    recorder_ = std::make_unique<db::TrialRecorder>(*store_, model_, row);
     return *recorder_;
   };
+  if (shard_) h.runs = [shard = *shard_](int i) { return shard.takes(i); };
   h.end = [this](int i, const EpisodeResult& r) {
     if (recorder_) recorder_->finish(r);
     recorder_.reset();

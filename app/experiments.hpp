@@ -12,6 +12,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "app/experiment_registry.hpp"
 #include "core/experiment/recognition_experiment.hpp"
 #include "core/plan/object_pomdp.hpp"
 #include "core/plan/planner_registry.hpp"
@@ -33,12 +34,20 @@ db::NewTrial batch_trial(std::optional<std::int64_t> experiment_id, std::optiona
 std::unique_ptr<db::Store> open_store(const std::optional<std::string>& file);
 // With a store, records `out` as the experiment's findings and adds its experiment_id to it.
 void finish_experiment(db::Store* store, std::optional<std::int64_t> experiment_id, nlohmann::json& out);
+// The same for an experiment that may run as a shard: a shard's run stores under the experiment
+// its command joined, and leaves the experiment's end to that command (it merges the shards).
+std::optional<std::int64_t> begin_experiment(const ExperimentContext& ctx, const std::string& name,
+                                             const nlohmann::json& parameters);
+void finish_experiment(const ExperimentContext& ctx, std::optional<std::int64_t> experiment_id, nlohmann::json& out);
 
 // The hooks of a batch of recognition trials: each trial stored (when there is a store) under
 // the row `row` gives for its seed, the running summary kept, `after` told of each trial.
 class RecordedTrials {
  public:
   RecordedTrials(db::Store* store, const ObjectModel& model, std::function<db::NewTrial(std::uint64_t)> row,
+                 std::function<void(int index, const RecognitionSummary& so_far)> after = {});
+  // The context's store and shard: only the shard's trials run, each stored with its place.
+  RecordedTrials(const ExperimentContext& ctx, const ObjectModel& model, std::function<db::NewTrial(std::uint64_t)> row,
                  std::function<void(int index, const RecognitionSummary& so_far)> after = {});
   TrialHooks hooks();
 
@@ -47,6 +56,7 @@ class RecordedTrials {
   const ObjectModel& model_;
   std::function<db::NewTrial(std::uint64_t)> row_;
   std::function<void(int, const RecognitionSummary&)> after_;
+  std::optional<Shard> shard_;
   NullSink nobody_;
   std::unique_ptr<db::TrialRecorder> recorder_;
   RecognitionSummary running_;

@@ -526,22 +526,7 @@ std::optional<std::vector<json>> Store::finish_shard(std::int64_t experiment_id,
   else
     q.bind(3, summary.dump());
   q.bind(4, utc_now_iso8601()).bind(5, experiment_id).bind(6, index).run();
-  std::optional<std::vector<json>> all = std::vector<json>{};
-  int count = 0;
-  {
-    Statement r(c_,
-                "SELECT shard_count, status, summary FROM experiment_shards WHERE experiment_id = ? "
-                "ORDER BY shard_index");
-    r.bind(1, experiment_id);
-    while (r.step()) {
-      count = int(r.int64(0));
-      if (r.text(1) != "SUCCEEDED" || r.is_null(2))
-        all.reset();
-      else if (all)
-        all->push_back(json::parse(r.text(2)));
-    }
-  }
-  if (all && int(all->size()) != count) all.reset();
+  std::optional<std::vector<json>> all = completed_shards(c_, experiment_id);
   if (status != RunStatus::Succeeded)
     Statement(c_, "UPDATE experiments SET status = 'FAILED', ended_at = ? WHERE id = ?")
         .bind(1, utc_now_iso8601())
@@ -549,6 +534,29 @@ std::optional<std::vector<json>> Store::finish_shard(std::int64_t experiment_id,
         .run();
   tx.commit();
   return all;
+}
+
+std::optional<std::vector<json>> Store::completed_shards(Connection& c, std::int64_t experiment_id) {
+  std::optional<std::vector<json>> all = std::vector<json>{};
+  int count = 0;
+  Statement r(c,
+              "SELECT shard_count, status, summary FROM experiment_shards WHERE experiment_id = ? "
+              "ORDER BY shard_index");
+  r.bind(1, experiment_id);
+  while (r.step()) {
+    count = int(r.int64(0));
+    if (r.text(1) != "SUCCEEDED" || r.is_null(2))
+      all.reset();
+    else if (all)
+      all->push_back(json::parse(r.text(2)));
+  }
+  if (all && (count == 0 || int(all->size()) != count)) all.reset();
+  return all;
+}
+
+std::optional<std::vector<json>> Store::completed_shards(std::int64_t experiment_id) {
+  Reader reader(*this);
+  return completed_shards(*reader, experiment_id);
 }
 
 std::vector<ShardRecord> Store::shards(std::int64_t experiment_id) {

@@ -192,6 +192,8 @@ class Store {
                                                           const std::optional<std::string>& detail,
                                                           const nlohmann::json& summary);
   std::vector<ShardRecord> shards(std::int64_t experiment_id);  // in shard order
+  // Every shard's summary, in shard order, once all have SUCCEEDED.
+  std::optional<std::vector<nlohmann::json>> completed_shards(std::int64_t experiment_id);
   // Trials of a batch experiment in trial order (trial_index; those without one last, by id).
   std::vector<TrialRecord> experiment_trials(std::int64_t experiment_id);
 
@@ -219,6 +221,7 @@ class Store {
 
  private:
   void migrate();
+  static std::optional<std::vector<nlohmann::json>> completed_shards(Connection& c, std::int64_t experiment_id);
   int mark_interrupted(bool other_hosts);
 
   class Reader;

@@ -197,6 +197,7 @@ int main(int argc, char** argv) {
   std::vector<std::unique_ptr<ExperimentCommand>> experiments;
   for (const ExperimentSpec& spec : ExperimentRegistry::instance().all())
     experiments.push_back(std::make_unique<ExperimentCommand>(*exp_cmd, spec));
+  const ExperimentResultsCommand results_cmd(*exp_cmd);
 
   ExportPomdpOptions eo;
   eo.data_dir = default_data_dir().string();
@@ -349,6 +350,7 @@ int main(int argc, char** argv) {
       }
       for (const auto& e : experiments)
         if (e->parsed()) return e->run();
+      if (results_cmd.parsed()) return results_cmd.run();
       for (const ExperimentSpec& e : ExperimentRegistry::instance().all())
         std::printf("%-18s %s\n", e.name.c_str(), e.description.c_str());
       return list ? 0 : 2;

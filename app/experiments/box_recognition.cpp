@@ -19,16 +19,16 @@ json run(const json& p, const ExperimentContext& ctx) {
   const ResolvedModel resolved = resolve_model(p["model"], ctx.data_dir, ctx.store);
   const auto& model = resolved.model;
   std::optional<std::int64_t> experiment_id;
-  if (ctx.store) experiment_id = ctx.store->begin_experiment("box-recognition", p);
+  experiment_id = begin_experiment(ctx, "box-recognition", p);
 
-  const int every = std::max(1, trials / 10);
+  const int mine = ctx.shard ? ctx.shard->trials_of(trials) : trials;  // this run's trials
+  const int every = std::max(1, mine / 10);
   RecordedTrials recorded(
-      ctx.store, *model,
-      [&](std::uint64_t s) { return batch_trial(experiment_id, resolved.id, model->name, planner, p, s); },
-      [&](int i, const RecognitionSummary& so_far) {
-        if ((i + 1) % every == 0 || i + 1 == trials)
-          ctx.progress({{"trials_done", i + 1},
-                        {"trials", trials},
+      ctx, *model, [&](std::uint64_t s) { return batch_trial(experiment_id, resolved.id, model->name, planner, p, s); },
+      [&](int, const RecognitionSummary& so_far) {
+        if (so_far.trials % every == 0 || so_far.trials == mine)
+          ctx.progress({{"trials_done", so_far.trials},
+                        {"trials", mine},
                         {"accuracy", so_far.accuracy()},
                         {"mean_actions", so_far.mean_actions()}});
       });
@@ -45,7 +45,7 @@ json run(const json& p, const ExperimentContext& ctx) {
   out["planner"] = planner;
   out["seed"] = seed;
   out["world"] = world_name;
-  finish_experiment(ctx.store, experiment_id, out);
+  finish_experiment(ctx, experiment_id, out);
   return out;
 }
 
@@ -75,6 +75,7 @@ const ExperimentRegistration registration{{
           return format("box-recognition: trial %d/%d  accuracy %.3f  mean actions %.2f", p["trials_done"].get<int>(),
                         p["trials"].get<int>(), p["accuracy"].get<double>(), p["mean_actions"].get<double>());
         },
+    .merge = merge_recognition_findings,
 }};
 
 }  // namespace

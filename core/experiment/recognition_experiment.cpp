@@ -39,6 +39,8 @@ nlohmann::json RecognitionSummary::to_json(const ObjectModel& m) const {
     conf[m.objects[t].name]["undecided"] = confusion[t][m.num_objects()];
   }
   return {{"trials", trials},
+          {"correct", correct},
+          {"total_actions", total_actions},
           {"accuracy", accuracy()},
           {"accuracy_ci95", wilson_interval(correct, trials)},
           {"undecided", undecided},
@@ -50,6 +52,56 @@ nlohmann::json RecognitionSummary::to_json(const ObjectModel& m) const {
           {"confusion", conf},
           {"sequences", sequences.to_json(m)},
           {"information", information}};
+}
+
+nlohmann::json merge_recognition_findings(const std::vector<nlohmann::json>& shards) {
+  using nlohmann::json;
+  if (shards.empty()) throw std::invalid_argument("no shard findings to merge");
+  RecognitionSummary s;
+  json confusion = json::object(), sequences = json::array(), information = nullptr;
+  for (const json& f : shards) {
+    s.trials += f.at("trials").get<int>();
+    s.correct += f.at("correct").get<int>();
+    s.undecided += f.at("undecided").get<int>();
+    s.total_actions += f.at("total_actions").get<long>();
+    const auto hist = f.at("actions_histogram").get<std::vector<int>>();
+    if (s.actions_histogram.size() < hist.size()) s.actions_histogram.resize(hist.size(), 0);
+    for (std::size_t k = 0; k < hist.size(); ++k) s.actions_histogram[k] += hist[k];
+    for (const auto& [truth, row] : f.at("confusion").items())
+      for (const auto& [recognized, n] : row.items())
+        if (json& cell = confusion[truth][recognized]; cell.is_null())
+          cell = n;
+        else
+          cell = cell.get<int>() + n.get<int>();
+    for (const json& row : f.at("sequences")) sequences.push_back(row);
+    if (const json& info = f.value("information", json(nullptr)); info.is_object()) {
+      if (information.is_null()) {
+        information = info;
+        continue;
+      }
+      information["actions"] = information["actions"].get<long>() + info["actions"].get<long>();
+      information["uninformative_actions"] =
+          information["uninformative_actions"].get<long>() + info["uninformative_actions"].get<long>();
+      information["longest_uninformative_run"] =
+          std::max(information["longest_uninformative_run"].get<int>(), info["longest_uninformative_run"].get<int>());
+    }
+  }
+  json out = shards.front();
+  out["trials"] = s.trials;
+  out["correct"] = s.correct;
+  out["total_actions"] = s.total_actions;
+  out["accuracy"] = s.accuracy();
+  out["accuracy_ci95"] = wilson_interval(s.correct, s.trials);
+  out["undecided"] = s.undecided;
+  out["undecided_rate"] = s.undecided_rate();
+  out["accuracy_decided"] = s.accuracy_decided();
+  out["accuracy_decided_ci95"] = wilson_interval(s.correct, s.decided());
+  out["mean_actions"] = s.mean_actions();
+  out["actions_histogram"] = s.actions_histogram;
+  out["confusion"] = confusion;
+  out["sequences"] = SequenceTally::merge_json(sequences);
+  out["information"] = information;
+  return out;
 }
 
 RecognitionSummary run_recognition_experiment(const ObjectModel& model, World& world, const std::string& planner_name,
@@ -89,6 +141,7 @@ void run_trials(World& world, Planner& planner, BeliefFilter& filter, int trials
                 const EpisodeConfig& config, const TrialHooks& hooks) {
   NullSink nobody;
   for (int i = 0; i < trials && !config.stop.should_stop(); ++i) {
+    if (hooks.runs && !hooks.runs(i)) continue;
     const std::uint64_t seed = trial_seed(root_seed, std::uint64_t(i));
     EventSink& sink = hooks.begin ? hooks.begin(i, seed) : nobody;
     const Presentation presentation = hooks.present ? hooks.present(i) : Presentation{};

@@ -52,10 +52,17 @@ struct TrialHooks {
   std::function<EventSink&(int index, std::uint64_t seed)> begin;
   std::function<void(int index, const EpisodeResult&)> end;
   std::function<Presentation(int index)> present;  // unset: the object is drawn from the trial's seed
+  std::function<bool(int index)> runs;             // unset: every trial; else only those it takes (a shard's)
 };
 
-// A batch of episodes through the one loop: trial i gets trial_seed(root, i); stops early when
-// a trial is cancelled. Recognition, goal and ATG batches alike; the hooks keep the score.
+// The findings of several shards of one batch (each a RecognitionSummary::to_json over its own
+// trials, with the experiment's fields beside) as the one batch's: counts added, the proportions,
+// intervals and orderings computed again from them. The other fields are the first shard's.
+nlohmann::json merge_recognition_findings(const std::vector<nlohmann::json>& shards);
+
+// A batch of episodes through the one loop: trial i gets trial_seed(root, i) (whichever trials
+// hooks.runs leaves out, so a shard's trial is the whole batch's); stops early when a trial is
+// cancelled. Recognition, goal and ATG batches alike; the hooks keep the score.
 void run_trials(World& world, Planner& planner, BeliefFilter& filter, int trials, std::uint64_t root_seed,
                 const EpisodeConfig& config, const TrialHooks& hooks);
 

@@ -30,14 +30,31 @@ int SequenceTally::count(const ObjectModel& m, const std::string& sequence, std:
   return n;
 }
 
-nlohmann::json SequenceTally::to_json(const ObjectModel& m) const {
-  std::vector<std::pair<const Key*, int>> rows;
-  for (const auto& [k, c] : counts_) rows.emplace_back(&k, c);
+namespace {
+
+// Most trials first; ties by object, then by sequence, so that the order follows from the rows
+// alone (and shards merged give the whole batch's order).
+nlohmann::json in_order(std::map<std::pair<std::string, std::string>, int> counts) {
+  std::vector<std::pair<std::pair<std::string, std::string>, int>> rows(counts.begin(), counts.end());
   std::stable_sort(rows.begin(), rows.end(), [](const auto& a, const auto& b) { return a.second > b.second; });
   nlohmann::json out = nlohmann::json::array();
-  for (const auto& [k, c] : rows)
-    out.push_back({{"sequence", written(m, *k)}, {"object", m.objects[k->truth].name}, {"trials", c}});
+  for (const auto& [key, c] : rows) out.push_back({{"sequence", key.second}, {"object", key.first}, {"trials", c}});
   return out;
+}
+
+}  // namespace
+
+nlohmann::json SequenceTally::to_json(const ObjectModel& m) const {
+  std::map<std::pair<std::string, std::string>, int> counts;  // (object, sequence)
+  for (const auto& [k, c] : counts_) counts[{m.objects[k.truth].name, written(m, k)}] += c;
+  return in_order(std::move(counts));
+}
+
+nlohmann::json SequenceTally::merge_json(const nlohmann::json& rows) {
+  std::map<std::pair<std::string, std::string>, int> counts;
+  for (const nlohmann::json& r : rows)
+    counts[{r.at("object").get<std::string>(), r.at("sequence").get<std::string>()}] += r.at("trials").get<int>();
+  return in_order(std::move(counts));
 }
 
 }  // namespace aspectlab

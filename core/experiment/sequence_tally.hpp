@@ -25,6 +25,9 @@ class SequenceTally {
   int count(const ObjectModel& m, const std::string& sequence, std::size_t truth) const;
   // [{"sequence": "PULL ROTATE-X", "object": "box1", "trials": 12}, ...], most frequent first.
   nlohmann::json to_json(const ObjectModel& m) const;
+  // Rows of several to_json's (shards of one batch) as one: the same sequence and object added,
+  // in to_json's order (most trials first, then by object, then by sequence).
+  static nlohmann::json merge_json(const nlohmann::json& rows);
 
  private:
   struct Key {

@@ -16,6 +16,10 @@
 #include "db/trial_recorder.hpp"
 
 namespace aspectlab::db {
+
+// Test names say the backend (gtest finds this by the type's namespace).
+void PrintTo(Dialect d, std::ostream* os) { *os << (d == Dialect::Sqlite ? "SQLite" : "PostgreSQL"); }
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -58,8 +62,6 @@ class StoreTest : public ::testing::TestWithParam<Dialect> {
   fs::path dir_;
   std::string where_;  // the file, or the database's URL
 };
-
-void PrintTo(Dialect d, std::ostream* os) { *os << (d == Dialect::Sqlite ? "SQLite" : "PostgreSQL"); }
 
 std::string backend_name(const ::testing::TestParamInfo<Dialect>& info) {
   return info.param == Dialect::Sqlite ? "SQLite" : "PostgreSQL";

@@ -1,0 +1,56 @@
+#include "app/experiment_shards.hpp"
+
+#include <cstdio>
+
+#include "app/experiment_registry.hpp"
+
+namespace aspectlab::app {
+
+using nlohmann::json;
+
+std::string default_experiment_key(const std::string& name, const json& parameters) {
+  std::uint64_t h = 1469598103934665603ull;  // FNV-1a of the parameters as stored
+  for (const unsigned char c : parameters.dump()) h = (h ^ c) * 1099511628211ull;
+  char hex[17];
+  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(h));
+  return name + ":" + hex;
+}
+
+json shard_report(db::Store& store, const db::ExperimentRecord& experiment) {
+  const std::vector<db::ShardRecord> shards = store.shards(experiment.id);
+  if (shards.empty()) return nullptr;
+  const int count = shards.front().count;
+  json succeeded = json::array(), running = json::array(), failed = json::array(), missing = json::array();
+  std::vector<json> done;
+  std::vector<bool> seen(std::size_t(count), false);
+  for (const db::ShardRecord& s : shards) {
+    seen[std::size_t(s.index)] = true;
+    switch (s.status) {
+      case db::RunStatus::Succeeded:
+        succeeded.push_back(s.index);
+        if (!s.summary.is_null()) done.push_back(s.summary);
+        break;
+      case db::RunStatus::Running:
+        running.push_back(s.index);
+        break;
+      case db::RunStatus::Failed:
+      case db::RunStatus::Cancelled:
+        failed.push_back({{"index", s.index}, {"detail", s.detail ? json(*s.detail) : json(nullptr)}});
+        break;
+    }
+  }
+  for (int i = 0; i < count; ++i)
+    if (!seen[std::size_t(i)]) missing.push_back(i);
+  json findings = nullptr;
+  const ExperimentSpec* spec = ExperimentRegistry::instance().find(experiment.name);
+  if (!done.empty() && spec && spec->merge) {
+    findings = spec->merge(done);
+    findings.erase("shard");
+    findings["experiment_id"] = experiment.id;
+  }
+  return {{"count", count},      {"succeeded", succeeded}, {"running", running},
+          {"failed", failed},    {"missing", missing},     {"complete", int(succeeded.size()) == count},
+          {"findings", findings}};
+}
+
+}  // namespace aspectlab::app

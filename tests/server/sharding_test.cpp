@@ -1,0 +1,205 @@
+// Experiments in shards, run as a sweep runs them: several aspectlab processes at once, each
+// `experiment box-recognition --shard I/N` into one store (an SQLite file, or a database of the
+// throwaway PostgreSQL cluster), merged by `experiment results`, against one unsharded run.
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <csignal>
+#include <filesystem>
+#include <thread>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "../support/cli_run.hpp"
+#include "../support/postgres.hpp"
+#include "db/store.hpp"
+
+namespace aspectlab::db {
+
+// Test names say the backend (gtest finds this by the type's namespace).
+void PrintTo(Dialect d, std::ostream* os) { *os << (d == Dialect::Sqlite ? "SQLite" : "PostgreSQL"); }
+
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+class Sharding : public ::testing::TestWithParam<Dialect> {
+ protected:
+  void SetUp() override {
+    const std::string test = ::testing::UnitTest::GetInstance()->current_test_info()->name();
+    const std::string name = test.substr(0, test.find('/'));
+    dir_ = fs::temp_directory_path() / ("aspectlab-sharding-" + std::to_string(getpid()) + "-" + name +
+                                        (GetParam() == Dialect::Sqlite ? "" : "-pg"));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+    if (GetParam() == Dialect::Sqlite) {
+      where_ = (dir_ / "lab.db").string();
+      return;
+    }
+    const auto cluster = aspectlab::testing::postgres_for_tests();
+    if (!cluster) {
+      if (aspectlab::testing::postgres_required()) FAIL() << "ASPECTLAB_TEST_POSTGRES is not set";
+      GTEST_SKIP() << "no PostgreSQL for tests (ASPECTLAB_TEST_POSTGRES; ./lab test starts one)";
+    }
+    where_ = aspectlab::testing::fresh_postgres_database(*cluster, "sharding_" + name);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  // `aspectlab ARGS --db WHERE` started in the background, its output thrown away.
+  pid_t start(const std::vector<std::string>& args) const {
+    std::vector<std::string> argv = {ASPECTLAB_BINARY};
+    argv.insert(argv.end(), args.begin(), args.end());
+    argv.insert(argv.end(), {"--db", where_});
+    const pid_t pid = fork();
+    if (pid == 0) {
+      std::freopen("/dev/null", "w", stdout);
+      std::freopen((dir_ / ("stderr-" + std::to_string(getpid()))).c_str(), "w", stderr);
+      std::vector<char*> c;
+      for (auto& a : argv) c.push_back(a.data());
+      c.push_back(nullptr);
+      execv(c[0], c.data());
+      _exit(127);
+    }
+    return pid;
+  }
+  static int exit_status(pid_t pid) {
+    int status = 0;
+    waitpid(pid, &status, 0);
+    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  }
+  std::vector<std::string> shard(int trials, const std::string& key, int index, int count) const {
+    return {"experiment",       "box-recognition",
+            "--planner",        "mi",
+            "--trials",         std::to_string(trials),
+            "--seed",           "1",
+            "--experiment-key", key,
+            "--shard",          std::to_string(index) + "/" + std::to_string(count)};
+  }
+  json results(std::int64_t id) const {
+    const CliRun r = run("experiment results " + std::to_string(id) + " --db '" + where_ + "' --json");
+    EXPECT_EQ(r.status, 0) << r.err;
+    return json::parse(r.out);
+  }
+  std::int64_t experiment_of(const std::string& key) const {
+    Store s(where_);
+    for (const ExperimentRecord& e : s.experiments(std::string("box-recognition"), 100, std::nullopt).experiments)
+      if (e.key == key) return e.id;
+    return 0;
+  }
+  // The merged experiment against one unsharded run of the same batch: the same findings, and
+  // trial k of the merge (by place) is trial k of the run (in order), seed and result.
+  void expect_the_unsharded_batch(std::int64_t merged, int trials) const {
+    const CliRun whole = run("experiment box-recognition --planner mi --seed 1 --trials " + std::to_string(trials) +
+                             " --db '" + where_ + "' --json");
+    ASSERT_EQ(whole.status, 0) << whole.err;
+    json expected = json::parse(whole.out);
+    const json got = results(merged);
+    EXPECT_EQ(got["status"], "SUCCEEDED");
+    EXPECT_TRUE(got["shards"]["complete"].get<bool>()) << got["shards"].dump();
+    json findings = got["findings"];
+    ASSERT_TRUE(findings.is_object()) << got.dump();
+    EXPECT_EQ(findings["experiment_id"], merged);
+    const std::int64_t whole_id = expected["experiment_id"];
+    findings.erase("experiment_id");
+    expected.erase("experiment_id");
+    EXPECT_EQ(findings, expected);
+    Store s(where_);
+    const auto by_place = s.experiment_trials(merged);
+    const auto in_order = s.experiment_trials(whole_id);
+    ASSERT_EQ(by_place.size(), std::size_t(trials));
+    ASSERT_EQ(in_order.size(), std::size_t(trials));
+    for (int k = 0; k < trials; ++k) {
+      const TrialRecord &a = by_place[std::size_t(k)], &b = in_order[std::size_t(k)];
+      EXPECT_EQ(a.trial_index, k);
+      EXPECT_EQ(a.status, RunStatus::Succeeded);
+      EXPECT_EQ(a.root_seed, b.root_seed) << "trial " << k;
+      EXPECT_EQ(a.result, b.result) << "trial " << k;
+      EXPECT_EQ(a.step_count, b.step_count) << "trial " << k;
+    }
+  }
+
+  fs::path dir_;
+  std::string where_;
+};
+
+std::string backend_name(const ::testing::TestParamInfo<Dialect>& info) {
+  return info.param == Dialect::Sqlite ? "SQLite" : "PostgreSQL";
+}
+
+INSTANTIATE_TEST_SUITE_P(Backends, Sharding, ::testing::Values(Dialect::Sqlite, Dialect::Postgres), backend_name);
+
+TEST_P(Sharding, FourShardsAtOnceAreTheUnshardedBatchTrialForTrial) {
+  std::vector<pid_t> shards;
+  for (int i = 0; i < 4; ++i) shards.push_back(start(shard(200, "four", i, 4)));
+  for (pid_t p : shards) EXPECT_EQ(exit_status(p), 0);
+  const std::int64_t id = experiment_of("four");
+  ASSERT_NE(id, 0);
+  expect_the_unsharded_batch(id, 200);
+  // Again: a shard that succeeded runs nothing and adds no trial.
+  const CliRun again =
+      run("experiment box-recognition --planner mi --trials 200 --seed 1 --experiment-key four "
+          "--shard 2/4 --db '" +
+          where_ + "'");
+  EXPECT_EQ(again.status, 0) << again.err;
+  EXPECT_NE(again.err.find("has succeeded already"), std::string::npos) << again.err;
+  EXPECT_EQ(results(id)["trials"], 200);  // the merged experiment's trials, none added
+}
+
+// A shard killed with SIGKILL mid-run reads failed (interrupted) with its partial trials; run
+// again, it replaces them, and the whole is the unsharded batch with no place held twice.
+TEST_P(Sharding, AShardKilledMidRunAndRunAgainGivesTheSameBatch) {
+  constexpr int kTrials = 800;
+  const pid_t doomed = start(shard(kTrials, "killed", 1, 4));
+  std::int64_t id = 0, stored = 0;
+  for (int i = 0; i < 4000 && stored < 20; ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    if (!id) id = experiment_of("killed");
+    if (id) {
+      Store s(where_);
+      stored = s.experiment(id)->trial_count;
+    }
+  }
+  ASSERT_GE(stored, 20) << "the shard stored too few trials to be killed mid-run";
+  kill(doomed, SIGKILL);
+  waitpid(doomed, nullptr, 0);
+  const json after_kill = results(id);
+  ASSERT_EQ(after_kill["shards"]["failed"].size(), 1u) << after_kill.dump();
+  EXPECT_EQ(after_kill["shards"]["failed"][0]["index"], 1);
+  EXPECT_EQ(after_kill["shards"]["failed"][0]["detail"], "interrupted");
+  EXPECT_EQ(after_kill["shards"]["missing"], json::array({0, 2, 3}));
+  EXPECT_LT(after_kill["trials"].get<int>(), kTrials / 4);  // killed before its end
+
+  std::vector<pid_t> rest;
+  for (int i : {0, 1, 2, 3}) rest.push_back(start(shard(kTrials, "killed", i, 4)));
+  for (pid_t p : rest) EXPECT_EQ(exit_status(p), 0);
+  expect_the_unsharded_batch(id, kTrials);
+}
+
+TEST_P(Sharding, RefusesAShardThatDoesNotExistAndAnExperimentThatDoesNotShard) {
+  const std::string db = " --db '" + where_ + "'";
+  const CliRun bad = run("experiment box-recognition --trials 4 --shard 4/4" + db);
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_NE(bad.err.find("I must be in [0, N)"), std::string::npos) << bad.err;
+  const CliRun words = run("experiment box-recognition --trials 4 --shard one/4" + db);
+  EXPECT_EQ(words.status, 2);
+  EXPECT_NE(words.err.find("is not I/N"), std::string::npos) << words.err;
+  const CliRun no_store = run("experiment box-recognition --trials 4 --shard 0/2");
+  EXPECT_EQ(no_store.status, 2);
+  EXPECT_NE(no_store.err.find("needs --db"), std::string::npos) << no_store.err;
+  const CliRun other_split = run("experiment box-recognition --trials 4 --experiment-key k --shard 0/2" + db);
+  ASSERT_EQ(other_split.status, 0) << other_split.err;
+  const CliRun resplit = run("experiment box-recognition --trials 4 --experiment-key k --shard 1/3" + db);
+  EXPECT_EQ(resplit.status, 1);
+  EXPECT_NE(resplit.err.find("is split into 2 shards, not 3"), std::string::npos) << resplit.err;
+  const CliRun changed = run("experiment box-recognition --trials 5 --experiment-key k --shard 1/2" + db);
+  EXPECT_EQ(changed.status, 1);
+  EXPECT_NE(changed.err.find("with other parameters"), std::string::npos) << changed.err;
+  const CliRun searchtrack = run("experiment searchtrack --shard 0/2" + db);
+  EXPECT_NE(searchtrack.status, 0);  // a learning run is one sequence: it has no --shard
+}
+
+}  // namespace
+}  // namespace aspectlab::db
