@@ -6,6 +6,7 @@
 #include <set>
 #include <sstream>
 
+#include "app/experiment_shards.hpp"
 #include "app/model_source.hpp"
 #include "core/model/atg.hpp"
 #include "core/model/model_json.hpp"
@@ -97,9 +98,12 @@ json trial_json(db::TrialRecord t) {
   return j;
 }
 
-json experiment_json(db::ExperimentRecord e) {
+json experiment_json(db::Store& store, db::ExperimentRecord e) {
   const std::string self = "/api/v1/experiments/" + std::to_string(e.id);
+  json shards = app::shard_report(store, e);
   return {{"id", e.id},
+          {"key", e.key ? json(*e.key) : json(nullptr)},
+          {"shards", std::move(shards)},
           {"name", std::move(e.name)},
           {"parameters", std::move(e.parameters)},
           {"status", db::to_string(e.status)},
@@ -319,7 +323,7 @@ HttpResponse list_experiments(const ApiDeps& d, const Call& c) {
   db::ExperimentPage page = d.store.experiments(q.get("name"), page_size, q.get("page_token"));
   json body = json::object();
   json& list = body["experiments"] = json::array();
-  for (auto& e : page.experiments) list.push_back(experiment_json(std::move(e)));
+  for (auto& e : page.experiments) list.push_back(experiment_json(d.store, std::move(e)));
   body["next_page_token"] = page.next_page_token ? json(*page.next_page_token) : json(nullptr);
   return json_response(200, body);
 }
@@ -328,7 +332,7 @@ HttpResponse get_experiment(const ApiDeps& d, const Call& c) {
   QueryParams(c.target.query, {});
   auto e = d.store.experiment(parse_id(c.params.at("id"), "experiment"));
   if (!e) throw ApiError(404, "not_found", "no experiment '" + c.params.at("id") + "'");
-  return json_response(200, experiment_json(std::move(*e)));
+  return json_response(200, experiment_json(d.store, std::move(*e)));
 }
 
 HttpResponse get_trial(const ApiDeps& d, const Call& c) {

@@ -830,6 +830,21 @@ export interface components {
         /** @description an experiment of the registry as run and stored (aspectlab experiment NAME, or a task of kind experiment) */
         Experiment: {
             id: number;
+            /** @description a sharded experiment's key, which its shards join it by (--experiment-key); null for one run whole */
+            key: string | null;
+            /** @description a sharded experiment's shards (aspectlab experiment NAME --shard I/N): which succeeded, run, failed or are missing, and the findings of those that succeeded, merged (the summary once all have); null for one run whole */
+            shards: {
+                count: number;
+                succeeded: number[];
+                running: number[];
+                failed: {
+                    index: number;
+                    detail: string | null;
+                }[];
+                missing: number[];
+                complete: boolean;
+                findings: Record<string, unknown> | null;
+            } | null;
             name: string;
             /** @description every declared parameter, defaults filled in */
             parameters: Record<string, unknown>;

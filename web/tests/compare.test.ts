@@ -4,6 +4,8 @@ import { comparisonCsv, comparisonRow, comparisonSvg, histogramsSvg, intervalsSv
 
 const experiment = (id: number, planner: string, world: string, summary: Record<string, unknown> | null, status = "SUCCEEDED"): Experiment => ({
   id,
+  key: null,
+  shards: null,
   name: "box-recognition",
   parameters: { planner, world, seed: 1, model: "two-boxes", trials: 10 },
   status: status as Experiment["status"],
