@@ -6,7 +6,7 @@
 file(GLOB EXPERIMENT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/experiments/*.cpp)
 add_library(aspectlab_app STATIC
   catalog.cpp model_source.cpp policy_cache.cpp worlds.cpp experiments.cpp atg_goal.cpp
-  pomdp_commands.cpp model_commands.cpp sim_commands.cpp experiment_registry.cpp experiment_shards.cpp report.cpp
+  pomdp_commands.cpp model_commands.cpp sim_commands.cpp experiment_registry.cpp experiment_shards.cpp sweep.cpp report.cpp
   ${EXPERIMENT_SOURCES})
 add_library(aspectlab::app ALIAS aspectlab_app)
 target_include_directories(aspectlab_app PUBLIC ${PROJECT_SOURCE_DIR})

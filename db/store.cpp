@@ -559,6 +559,48 @@ std::optional<std::vector<json>> Store::completed_shards(std::int64_t experiment
   return completed_shards(*reader, experiment_id);
 }
 
+std::optional<ExperimentRecord> Store::experiment_by_key(const std::string& key) {
+  Reader reader(*this);
+  Statement q(*reader, std::string("SELECT ") + kExperimentColumns + " FROM experiments e WHERE e.key = ?");
+  q.bind(1, key);
+  if (!q.step()) return std::nullopt;
+  return read_experiment(q);
+}
+
+std::int64_t Store::add_sweep(const std::string& name, const json& spec, const std::string& engine) {
+  std::lock_guard lock(mutex_);
+  return Statement(c_,
+                   "INSERT INTO sweeps (name, spec, engine, jobs, created_at) VALUES (?, ?, ?, '[]', ?) RETURNING id")
+      .bind(1, name)
+      .bind(2, spec.dump())
+      .bind(3, engine)
+      .bind(4, utc_now_iso8601())
+      .returning_id();
+}
+
+void Store::add_sweep_job(std::int64_t sweep_id, const std::string& job) {
+  std::lock_guard lock(mutex_);
+  Transaction tx(c_);
+  json jobs = json::array();
+  {
+    Statement q(c_, "SELECT jobs FROM sweeps WHERE id = ?");
+    q.bind(1, sweep_id);
+    if (!q.step()) throw DbError("no sweep " + std::to_string(sweep_id));
+    jobs = json::parse(q.text(0));
+  }
+  jobs.push_back(job);
+  Statement(c_, "UPDATE sweeps SET jobs = ? WHERE id = ?").bind(1, jobs.dump()).bind(2, sweep_id).run();
+  tx.commit();
+}
+
+std::optional<SweepRecord> Store::sweep(std::int64_t id) {
+  Reader reader(*this);
+  Statement q(*reader, "SELECT id, name, spec, engine, jobs, created_at FROM sweeps WHERE id = ?");
+  q.bind(1, id);
+  if (!q.step()) return std::nullopt;
+  return SweepRecord{q.int64(0), q.text(1), json::parse(q.text(2)), q.text(3), json::parse(q.text(4)), q.text(5)};
+}
+
 std::vector<ShardRecord> Store::shards(std::int64_t experiment_id) {
   Reader reader(*this);
   Statement q(*reader,

@@ -109,6 +109,16 @@ struct StepRecord {
   std::string created_at;
 };
 
+// A sweep (app/sweep.hpp) as stored: what it was given, how it runs, the scheduler's job ids.
+struct SweepRecord {
+  std::int64_t id = 0;
+  std::string name;
+  nlohmann::json spec;
+  std::string engine;                             // local | slurm
+  nlohmann::json jobs = nlohmann::json::array();  // Slurm job ids, the first submission's first
+  std::string created_at;
+};
+
 // A server task as the store keeps it (the server's TaskInfo, without the server's types).
 // One camera frame of a sim trial as it was streamed: step_index is the step the frame leads to
 // (frames while an action runs belong to the step that action reaches).
@@ -192,6 +202,11 @@ class Store {
                                                           const std::optional<std::string>& detail,
                                                           const nlohmann::json& summary);
   std::vector<ShardRecord> shards(std::int64_t experiment_id);  // in shard order
+  std::optional<ExperimentRecord> experiment_by_key(const std::string& key);
+
+  std::int64_t add_sweep(const std::string& name, const nlohmann::json& spec, const std::string& engine);
+  void add_sweep_job(std::int64_t sweep_id, const std::string& job);
+  std::optional<SweepRecord> sweep(std::int64_t id);
   // Every shard's summary, in shard order, once all have SUCCEEDED.
   std::optional<std::vector<nlohmann::json>> completed_shards(std::int64_t experiment_id);
   // Trials of a batch experiment in trial order (trial_index; those without one last, by id).

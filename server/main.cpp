@@ -22,6 +22,7 @@
 #include "app/pomdp_commands.hpp"
 #include "app/report.hpp"
 #include "app/sim_commands.hpp"
+#include "app/sweep.hpp"
 #include "app/worlds.hpp"
 #include "core/model/model_json.hpp"
 #include "core/pomdp/pomdp_format.hpp"
@@ -199,6 +200,38 @@ int main(int argc, char** argv) {
     experiments.push_back(std::make_unique<ExperimentCommand>(*exp_cmd, spec));
   const ExperimentResultsCommand results_cmd(*exp_cmd);
 
+  SweepOptions sweep_o;
+  sweep_o.data_dir = default_data_dir().string();
+  auto* sweep_cmd = app.add_subcommand(
+      "sweep", "run a grid of sharded experiments (a sweep file) on this machine or as a Slurm array job");
+  sweep_cmd->add_option("file", sweep_o.file, "the sweep file (JSON; see app/sweep.hpp)");
+  sweep_cmd->add_option("--engine", sweep_o.engine, "local (worker processes here) or slurm (sbatch --array)")
+      ->check(CLI::IsMember({"local", "slurm"}))
+      ->capture_default_str();
+  sweep_cmd->add_option("--workers", sweep_o.workers, "local: processes at once")
+      ->check(CLI::Range(1, 256))
+      ->capture_default_str();
+  const std::string sweep_db_help =
+      "the store every task writes: a postgresql:// URL (or an SQLite file on one machine)";
+  const std::string sweep_out_help = "where the Slurm script and the task logs go (OUT/sweep-ID/)";
+  sweep_cmd->add_option("--db", sweep_o.db, sweep_db_help);
+  sweep_cmd->add_option("--out", sweep_o.out, sweep_out_help)->capture_default_str();
+  sweep_cmd->add_option("--data", sweep_o.data_dir, "data directory (models/, scenes/)")->capture_default_str();
+  std::int64_t sweep_id = 0;
+  auto* sweep_status_cmd = sweep_cmd->add_subcommand("status", "each task's state and each experiment's, merged");
+  sweep_status_cmd->add_option("id", sweep_id, "the sweep's id")->required();
+  sweep_status_cmd->add_flag("--json", sweep_o.json, "print one JSON object");
+  sweep_status_cmd->add_option("--db", sweep_o.db, sweep_db_help);
+  std::vector<int> resubmit_tasks;
+  auto* sweep_resubmit_cmd =
+      sweep_cmd->add_subcommand("resubmit", "run again the tasks given, or every task that failed or never ran");
+  sweep_resubmit_cmd->add_option("id", sweep_id, "the sweep's id")->required();
+  sweep_resubmit_cmd->add_option("--task", resubmit_tasks, "a task's number (repeatable)");
+  sweep_resubmit_cmd->add_option("--db", sweep_o.db, sweep_db_help);
+  sweep_resubmit_cmd->add_option("--out", sweep_o.out, sweep_out_help)->capture_default_str();
+  sweep_resubmit_cmd->add_option("--workers", sweep_o.workers, "local: processes at once")->check(CLI::Range(1, 256));
+  sweep_cmd->require_subcommand(0, 1);
+
   ExportPomdpOptions eo;
   eo.data_dir = default_data_dir().string();
   auto* export_cmd = app.add_subcommand("export-pomdp", "write a task's POMDP in Cassandra's .pomdp format on stdout");
@@ -342,6 +375,19 @@ int main(int argc, char** argv) {
       for (std::string a; std::getline(list_in, a, ',');)
         if (!a.empty()) run_o.actions.push_back(a);
       return run_sim(run_o);
+    }
+    if (sweep_cmd->parsed()) {
+      if (sweep_o.db.empty()) {
+        std::fprintf(stderr, "aspectlab: sweep: --db is required: the store every task writes\n");
+        return 2;
+      }
+      if (sweep_status_cmd->parsed()) return sweep_status(sweep_o, sweep_id);
+      if (sweep_resubmit_cmd->parsed()) return sweep_resubmit(sweep_o, sweep_id, resubmit_tasks);
+      if (sweep_o.file.empty()) {
+        std::fprintf(stderr, "aspectlab: sweep: give a sweep file, or status ID, or resubmit ID\n");
+        return 2;
+      }
+      return run_sweep(sweep_o);
     }
     if (exp_cmd->parsed()) {
       if (openapi) {
