@@ -366,7 +366,8 @@ json task_states(db::Store& store, const db::SweepRecord& r, const std::vector<S
                                                      : "failed";
         if (s.status == db::RunStatus::Running && r.engine == "slurm" && !queued.contains(t.index)) state = "lost";
       }
-    if (state == "not run" && queued.contains(t.index))
+    // Not run yet, or failed and submitted again: the scheduler's word.
+    if ((state == "not run" || state == "failed") && queued.contains(t.index))
       state = queued.at(t.index) == "PENDING" ? "pending" : "starting";
     out.push_back({{"task", t.index},
                    {"experiment", t.experiment},
@@ -381,16 +382,9 @@ json task_states(db::Store& store, const db::SweepRecord& r, const std::vector<S
 
 }  // namespace
 
-int sweep_status(const SweepOptions& o, std::int64_t sweep_id) {
-  db::Store store(o.db);
-  const auto r = store.sweep(sweep_id);
-  if (!r) {
-    std::fprintf(stderr, "aspectlab: sweep status: no sweep %lld in %s\n", static_cast<long long>(sweep_id),
-                 db::printable_location(o.db).c_str());
-    return 1;
-  }
-  const std::vector<SweepTask> tasks = sweep_tasks(stored_spec(*r), r->id);
-  const json states = task_states(store, *r, tasks);
+json sweep_report(db::Store& store, const db::SweepRecord& r) {
+  const std::vector<SweepTask> tasks = sweep_tasks(stored_spec(r), r.id);
+  const json states = task_states(store, r, tasks);
   std::map<std::string, int> counts;
   for (const json& s : states) ++counts[s["state"].get<std::string>()];
   json experiments = json::array();
@@ -398,7 +392,10 @@ int sweep_status(const SweepOptions& o, std::int64_t sweep_id) {
   for (const SweepTask& t : tasks) {
     if (!seen.insert(t.key).second) continue;
     const auto e = store.experiment_by_key(t.key);
-    json row = {{"key", t.key}, {"experiment", t.experiment}, {"point", t.point}};
+    json row = {{"key", t.key},      {"experiment", t.experiment},
+                {"point", t.point},  {"experiment_id", nullptr},
+                {"status", nullptr}, {"trials", 0},
+                {"shards", nullptr}};
     if (e) {
       row["experiment_id"] = e->id;
       row["status"] = db::to_string(e->status);
@@ -407,14 +404,33 @@ int sweep_status(const SweepOptions& o, std::int64_t sweep_id) {
     }
     experiments.push_back(row);
   }
-  const bool finished = counts["succeeded"] == int(tasks.size());
+  return {{"sweep", r.id},
+          {"name", r.name},
+          {"engine", r.engine},
+          {"created_at", r.created_at},
+          {"jobs", r.jobs},
+          {"tasks", states},
+          {"counts", counts},
+          {"finished", counts["succeeded"] == int(tasks.size())},
+          {"experiments", experiments}};
+}
+
+int sweep_status(const SweepOptions& o, std::int64_t sweep_id) {
+  db::Store store(o.db);
+  const auto r = store.sweep(sweep_id);
+  if (!r) {
+    std::fprintf(stderr, "aspectlab: sweep status: no sweep %lld in %s\n", static_cast<long long>(sweep_id),
+                 db::printable_location(o.db).c_str());
+    return 1;
+  }
+  const json report = sweep_report(store, *r);
   if (o.json) {
-    std::cout << json{{"sweep", r->id},  {"name", r->name},  {"engine", r->engine},  {"jobs", r->jobs},
-                      {"tasks", states}, {"counts", counts}, {"finished", finished}, {"experiments", experiments}}
-                     .dump()
-              << '\n';
+    std::cout << report.dump() << '\n';
     return 0;
   }
+  const json& states = report["tasks"];
+  const json& experiments = report["experiments"];
+  const std::size_t total = states.size();
   std::string jobs;
   for (const json& j : r->jobs) jobs += (jobs.empty() ? "" : ", ") + j.get<std::string>();
   std::printf("sweep %lld (%s), engine %s%s\n", static_cast<long long>(r->id), r->name.c_str(), r->engine.c_str(),
@@ -426,7 +442,7 @@ int sweep_status(const SweepOptions& o, std::int64_t sweep_id) {
                 s["state"].get<std::string>().c_str());
   for (const json& e : experiments) {
     std::printf("%s %s: ", e["experiment"].get<std::string>().c_str(), e["point"].get<std::string>().c_str());
-    if (!e.contains("experiment_id")) {
+    if (e["experiment_id"].is_null()) {
       std::printf("not started\n");
       continue;
     }
@@ -439,8 +455,9 @@ int sweep_status(const SweepOptions& o, std::int64_t sweep_id) {
     std::printf("\n");
   }
   std::string summary;
-  for (const auto& [state, n] : counts) summary += (summary.empty() ? "" : ", ") + std::to_string(n) + " " + state;
-  std::printf("%zu task(s): %s\n", tasks.size(), summary.c_str());
+  for (const auto& [state, n] : report["counts"].items())
+    summary += (summary.empty() ? "" : ", ") + std::to_string(n.get<int>()) + " " + state;
+  std::printf("%zu task(s): %s\n", total, summary.c_str());
   return 0;
 }
 

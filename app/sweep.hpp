@@ -65,7 +65,11 @@ struct SweepOptions {
 
 // `aspectlab sweep FILE`: stores the sweep, then runs it (local: waits; slurm: submits).
 int run_sweep(const SweepOptions& o);
-// `aspectlab sweep status ID`: each task's state (store and scheduler) and each experiment's.
+// A sweep as `sweep status --json` and GET /api/v1/sweeps/{id} give it: each task's state (the
+// store's shard row and, on Slurm, squeue), the counts, and each experiment with its shards
+// merged (app/experiment_shards.hpp).
+nlohmann::json sweep_report(db::Store& store, const db::SweepRecord& sweep);
+// `aspectlab sweep status ID`: sweep_report, as a table or as its JSON.
 int sweep_status(const SweepOptions& o, std::int64_t sweep_id);
 // `aspectlab sweep resubmit ID [--task K ...]`: the tasks given, or every task that failed or
 // never ran, run again (local) or submitted again (slurm).

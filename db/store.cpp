@@ -601,6 +601,16 @@ std::optional<SweepRecord> Store::sweep(std::int64_t id) {
   return SweepRecord{q.int64(0), q.text(1), json::parse(q.text(2)), q.text(3), json::parse(q.text(4)), q.text(5)};
 }
 
+std::vector<SweepRecord> Store::sweeps(int limit) {
+  Reader reader(*this);
+  Statement q(*reader, "SELECT id, name, spec, engine, jobs, created_at FROM sweeps ORDER BY id DESC LIMIT ?");
+  q.bind(1, limit);
+  std::vector<SweepRecord> out;
+  while (q.step())
+    out.push_back({q.int64(0), q.text(1), json::parse(q.text(2)), q.text(3), json::parse(q.text(4)), q.text(5)});
+  return out;
+}
+
 std::vector<ShardRecord> Store::shards(std::int64_t experiment_id) {
   Reader reader(*this);
   Statement q(*reader,

@@ -207,6 +207,7 @@ class Store {
   std::int64_t add_sweep(const std::string& name, const nlohmann::json& spec, const std::string& engine);
   void add_sweep_job(std::int64_t sweep_id, const std::string& job);
   std::optional<SweepRecord> sweep(std::int64_t id);
+  std::vector<SweepRecord> sweeps(int limit);  // newest first
   // Every shard's summary, in shard order, once all have SUCCEEDED.
   std::optional<std::vector<nlohmann::json>> completed_shards(std::int64_t experiment_id);
   // Trials of a batch experiment in trial order (trial_index; those without one last, by id).

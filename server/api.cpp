@@ -8,6 +8,7 @@
 
 #include "app/experiment_shards.hpp"
 #include "app/model_source.hpp"
+#include "app/sweep.hpp"
 #include "core/model/atg.hpp"
 #include "core/model/model_json.hpp"
 #include "core/plan/planner_registry.hpp"
@@ -335,6 +336,31 @@ HttpResponse get_experiment(const ApiDeps& d, const Call& c) {
   return json_response(200, experiment_json(d.store, std::move(*e)));
 }
 
+HttpResponse list_sweeps(const ApiDeps& d, const Call& c) {
+  QueryParams q(c.target.query, {"limit"});
+  const int limit = q.integer("limit", 1, 200, 20);
+  json list = json::array();
+  for (const db::SweepRecord& r : d.store.sweeps(limit)) {
+    const json report = app::sweep_report(d.store, r);
+    list.push_back({{"sweep", r.id},
+                    {"name", r.name},
+                    {"engine", r.engine},
+                    {"created_at", r.created_at},
+                    {"tasks", report["tasks"].size()},
+                    {"counts", report["counts"]},
+                    {"finished", report["finished"]},
+                    {"links", {{"self", "/api/v1/sweeps/" + std::to_string(r.id)}}}});
+  }
+  return json_response(200, {{"sweeps", list}});
+}
+
+HttpResponse get_sweep(const ApiDeps& d, const Call& c) {
+  QueryParams(c.target.query, {});
+  const auto r = d.store.sweep(parse_id(c.params.at("id"), "sweep"));
+  if (!r) throw ApiError(404, "not_found", "no sweep '" + c.params.at("id") + "'");
+  return json_response(200, app::sweep_report(d.store, *r));
+}
+
 HttpResponse get_trial(const ApiDeps& d, const Call& c) {
   QueryParams(c.target.query, {});
   auto t = d.store.trial(parse_id(c.params.at("id"), "trial"));
@@ -429,6 +455,8 @@ const std::vector<Route>& route_table() {
       {{"POST", "/api/v1/tasks/{id}:cancel"}, &cancel_task},
       {{"GET", "/api/v1/experiments"}, &list_experiments},
       {{"GET", "/api/v1/experiments/{id}"}, &get_experiment},
+      {{"GET", "/api/v1/sweeps"}, &list_sweeps},
+      {{"GET", "/api/v1/sweeps/{id}"}, &get_sweep},
       {{"GET", "/api/v1/trials"}, &list_trials},
       {{"GET", "/api/v1/trials/{id}"}, &get_trial},
       {{"GET", "/api/v1/trials/{id}/steps"}, &get_trial_steps},

@@ -89,6 +89,7 @@ aspectlab_test(server_tests
   server/openapi_test.cpp
   server/cli_test.cpp
   server/sharding_test.cpp
+  server/sweep_test.cpp
 )
 # They load every core themselves: alone, so no other test is timed under their load.
 set(ASPECTLAB_TEST_LIBS nlohmann_json::nlohmann_json Threads::Threads)

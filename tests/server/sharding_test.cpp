@@ -14,6 +14,7 @@
 
 #include "../support/cli_run.hpp"
 #include "../support/postgres.hpp"
+#include "../support/sharded_runs.hpp"
 #include "db/store.hpp"
 
 namespace aspectlab::db {
@@ -78,47 +79,15 @@ class Sharding : public ::testing::TestWithParam<Dialect> {
             "--experiment-key", key,
             "--shard",          std::to_string(index) + "/" + std::to_string(count)};
   }
-  json results(std::int64_t id) const {
-    const CliRun r = run("experiment results " + std::to_string(id) + " --db '" + where_ + "' --json");
-    EXPECT_EQ(r.status, 0) << r.err;
-    return json::parse(r.out);
-  }
+  json results(std::int64_t id) const { return aspectlab::testing::experiment_results(where_, id); }
   std::int64_t experiment_of(const std::string& key) const {
     Store s(where_);
-    for (const ExperimentRecord& e : s.experiments(std::string("box-recognition"), 100, std::nullopt).experiments)
-      if (e.key == key) return e.id;
-    return 0;
+    const auto e = s.experiment_by_key(key);
+    return e ? e->id : 0;
   }
-  // The merged experiment against one unsharded run of the same batch: the same findings, and
-  // trial k of the merge (by place) is trial k of the run (in order), seed and result.
   void expect_the_unsharded_batch(std::int64_t merged, int trials) const {
-    const CliRun whole = run("experiment box-recognition --planner mi --seed 1 --trials " + std::to_string(trials) +
-                             " --db '" + where_ + "' --json");
-    ASSERT_EQ(whole.status, 0) << whole.err;
-    json expected = json::parse(whole.out);
-    const json got = results(merged);
-    EXPECT_EQ(got["status"], "SUCCEEDED");
-    EXPECT_TRUE(got["shards"]["complete"].get<bool>()) << got["shards"].dump();
-    json findings = got["findings"];
-    ASSERT_TRUE(findings.is_object()) << got.dump();
-    EXPECT_EQ(findings["experiment_id"], merged);
-    const std::int64_t whole_id = expected["experiment_id"];
-    findings.erase("experiment_id");
-    expected.erase("experiment_id");
-    EXPECT_EQ(findings, expected);
-    Store s(where_);
-    const auto by_place = s.experiment_trials(merged);
-    const auto in_order = s.experiment_trials(whole_id);
-    ASSERT_EQ(by_place.size(), std::size_t(trials));
-    ASSERT_EQ(in_order.size(), std::size_t(trials));
-    for (int k = 0; k < trials; ++k) {
-      const TrialRecord &a = by_place[std::size_t(k)], &b = in_order[std::size_t(k)];
-      EXPECT_EQ(a.trial_index, k);
-      EXPECT_EQ(a.status, RunStatus::Succeeded);
-      EXPECT_EQ(a.root_seed, b.root_seed) << "trial " << k;
-      EXPECT_EQ(a.result, b.result) << "trial " << k;
-      EXPECT_EQ(a.step_count, b.step_count) << "trial " << k;
-    }
+    aspectlab::testing::expect_the_unsharded_batch(where_, merged,
+                                                   "--planner mi --seed 1 --trials " + std::to_string(trials), trials);
   }
 
   fs::path dir_;

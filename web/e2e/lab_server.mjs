@@ -2,7 +2,7 @@
 // database, the built web app. ASPECTLAB_BINARY names the binary (default build/aspectlab).
 // And the browser: Debian's Chromium (CHROMIUM names another), headless, with nothing of its own
 // reaching for the network.
-import { spawn } from "node:child_process";
+import { spawn, spawnSync } from "node:child_process";
 import { chromium } from "playwright-core";
 import net from "node:net";
 import path from "node:path";
@@ -10,6 +10,11 @@ import { fileURLToPath } from "node:url";
 
 export const repo = path.resolve(path.dirname(fileURLToPath(import.meta.url)), "..", "..");
 const binary = process.env.ASPECTLAB_BINARY ?? path.join(repo, "build", "aspectlab");
+
+// `aspectlab ARGS` run to its end: { status, stdout, stderr }.
+export function runLab(args) {
+  return spawnSync(binary, args, { encoding: "utf8", env: { ...process.env, ASPECTLAB_DATA: path.join(repo, "data") } });
+}
 
 export function freePort() {
   return new Promise((resolve, reject) => {

@@ -4,13 +4,13 @@
 // model it learned (heat map, transitions, provenance, a diff against the shipped model), the
 // SEARCHTRACK policy graph, the layout at 1366x768 and 1920x1080, and the page's state when the
 // server goes away and comes back. Saves a screenshot of each under build/e2e.
-import { mkdirSync, mkdtempSync, readFileSync, rmSync } from "node:fs";
+import { mkdirSync, mkdtempSync, readFileSync, rmSync, writeFileSync } from "node:fs";
 import os from "node:os";
 import path from "node:path";
 import test from "node:test";
 import assert from "node:assert/strict";
 
-import { e2eOut, freePort, launchBrowser, startServer } from "./lab_server.mjs";
+import { e2eOut, freePort, launchBrowser, runLab, startServer } from "./lab_server.mjs";
 
 const outDir = e2eOut;
 
@@ -130,6 +130,28 @@ test("comparison, learning, model inspector, layout and reconnection", { timeout
     assert.ok((await page.locator("#exp-result svg.policy-graph .atg-node").count()) >= 2);
     assert.ok(Number(await page.getAttribute("#learning-search", "data-presentations")) > 0, "Fig. 2.1b, live");
     await page.screenshot({ path: path.join(outDir, "searchtrack.png"), fullPage: true });
+
+    // ---------------------------------------------------------------- a sweep, run beside the server into its store
+    const sweepFile = path.join(dir, "sweep.json");
+    writeFileSync(sweepFile, JSON.stringify({
+      name: "e2e",
+      experiments: [{ experiment: "box-recognition", shards: 2, parameters: { trials: 20, seed: 1 }, grid: { planner: ["mi", "random"] } }],
+    }));
+    const swept = runLab(["sweep", sweepFile, "--engine", "local", "--workers", "2", "--db", path.join(dir, "e2e.db"),
+                          "--out", path.join(dir, "sweeps")]);
+    assert.equal(swept.status, 0, swept.stderr);
+    await page.click("#sweeps-refresh");
+    await page.waitForSelector("#sweeps-list li.sweep[data-finished=true]", { timeout: 15000 });
+    assert.equal(await page.locator("#sweeps-list .sweep-bar rect[data-state=succeeded]").count(), 1);
+    assert.equal(await page.textContent("#sweeps-list .sweep-progress"), "4 of 4 tasks succeeded");
+    const sweepLines = await page.locator("#sweeps-list .sweep-experiment").allTextContents();
+    assert.equal(sweepLines.length, 2);
+    const storedSweep = await rest(`/api/v1/sweeps/${await page.getAttribute("#sweeps-list li.sweep", "data-sweep")}`);
+    for (const [i, e] of storedSweep.experiments.entries()) {
+      assert.ok(sweepLines[i].includes(`shards 2/2`), sweepLines[i]);
+      assert.ok(sweepLines[i].includes(`accuracy ${e.shards.findings.accuracy.toFixed(3)}`), `${sweepLines[i]} against the store`);
+    }
+    await page.locator("[data-panel=sweeps]").screenshot({ path: path.join(outDir, "sweeps.png") });
 
     // ---------------------------------------------------------------- 1920x1080
     await page.setViewportSize({ width: 1920, height: 1080 });

@@ -3,7 +3,7 @@
 // what server/openapi.json says for that route and status. A stored sim trial's replayed
 // messages (/messages) validate against the schemas their channels advertise, and /camera and
 // /scene against the official Foxglove schemas, as the live stream's do.
-import { mkdtempSync, readFileSync, rmSync } from "node:fs";
+import { mkdtempSync, readFileSync, rmSync, writeFileSync } from "node:fs";
 import os from "node:os";
 import path from "node:path";
 import test from "node:test";
@@ -12,7 +12,7 @@ import Ajv2020 from "ajv/dist/2020.js";
 import Ajv from "ajv";
 import foxgloveSchemas from "@foxglove/schemas/jsonschema.js";
 
-import { freePort, repo, startServer } from "./lab_server.mjs";
+import { freePort, repo, runLab, startServer } from "./lab_server.mjs";
 
 const spec = JSON.parse(readFileSync(path.join(repo, "server", "openapi.json"), "utf8"));
 const ajv = new Ajv2020({ strict: false, allErrors: true });
@@ -105,6 +105,25 @@ test("every REST response validates against server/openapi.json", { timeout: 300
     assert.deepEqual(stored.summary, (await waitTask(base, exp.id)).result, "the stored findings are the task's");
     await call(base, "GET", "/api/v1/experiments/{id}", "/api/v1/experiments/999999", { status: 404 });
     await call(base, "GET", "/api/v1/experiments", "/api/v1/experiments?page_token=x", { status: 400 });
+
+    // A sweep (box-recognition in two shards, two local workers) into the server's own store.
+    writeFileSync(path.join(dir, "sweep.json"), JSON.stringify({
+      name: "contract",
+      experiments: [{ experiment: "box-recognition", shards: 2, parameters: { trials: 4, seed: 1 } }],
+    }));
+    const swept = runLab(["sweep", path.join(dir, "sweep.json"), "--engine", "local", "--workers", "2",
+                          "--db", path.join(dir, "e2e.db"), "--out", path.join(dir, "sweeps")]);
+    assert.equal(swept.status, 0, swept.stderr);
+    const { sweeps } = await call(base, "GET", "/api/v1/sweeps", "/api/v1/sweeps", { status: 200 });
+    assert.equal(sweeps.length, 1);
+    assert.equal(sweeps[0].finished, true);
+    const sweep = await call(base, "GET", "/api/v1/sweeps/{id}", `/api/v1/sweeps/${sweeps[0].sweep}`, { status: 200 });
+    assert.equal(sweep.experiments[0].shards.complete, true);
+    assert.equal(sweep.experiments[0].shards.findings.trials, 4);
+    const merged = await call(base, "GET", "/api/v1/experiments/{id}", `/api/v1/experiments/${sweep.experiments[0].experiment_id}`, { status: 200 });
+    assert.equal(merged.shards.count, 2);
+    await call(base, "GET", "/api/v1/sweeps/{id}", "/api/v1/sweeps/999999", { status: 404 });
+    await call(base, "GET", "/api/v1/sweeps", "/api/v1/sweeps?limit=0", { status: 400 });
     const { models } = await call(base, "GET", "/api/v1/models", "/api/v1/models", { status: 200 });
     await call(base, "GET", "/api/v1/models/{id}", `/api/v1/models/${models[0].id}`, { status: 200 });
     await call(base, "GET", "/api/v1/models/{id}/atg", `/api/v1/models/${scenarios[0].model_id}/atg`, { status: 200 });

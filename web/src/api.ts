@@ -55,6 +55,8 @@ export const api = {
     ),
   experiments: (query: Record<string, string>) =>
     call<Schemas["ExperimentPage"]>("GET", `/api/v1/experiments?${new URLSearchParams(query)}`),
+  sweeps: (limit = 10) => call<Schemas["SweepList"]>("GET", `/api/v1/sweeps?limit=${limit}`),
+  sweep: (id: number) => call<Schemas["Sweep"]>("GET", `/api/v1/sweeps/${id}`),
   steps: (id: number) => call<Schemas["StepList"]>("GET", `/api/v1/trials/${id}/steps`),
   messages: (id: number) => call<TrialMessages>("GET", `/api/v1/trials/${id}/messages`),
 };

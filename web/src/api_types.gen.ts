@@ -157,6 +157,40 @@ export interface paths {
         patch?: never;
         trace?: never;
     };
+    "/api/v1/sweeps": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        /** Stored sweeps (aspectlab sweep), newest first: each task's state counted */
+        get: operations["listSweeps"];
+        put?: never;
+        post?: never;
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/api/v1/sweeps/{id}": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        /** One sweep: each task's state (the store's shard and, on Slurm, the queue) and each experiment with its shards merged */
+        get: operations["getSweep"];
+        put?: never;
+        post?: never;
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
     "/api/v1/trials": {
         parameters: {
             query?: never;
@@ -833,18 +867,7 @@ export interface components {
             /** @description a sharded experiment's key, which its shards join it by (--experiment-key); null for one run whole */
             key: string | null;
             /** @description a sharded experiment's shards (aspectlab experiment NAME --shard I/N): which succeeded, run, failed or are missing, and the findings of those that succeeded, merged (the summary once all have); null for one run whole */
-            shards: {
-                count: number;
-                succeeded: number[];
-                running: number[];
-                failed: {
-                    index: number;
-                    detail: string | null;
-                }[];
-                missing: number[];
-                complete: boolean;
-                findings: Record<string, unknown> | null;
-            } | null;
+            shards: null | components["schemas"]["ExperimentShards"];
             name: string;
             /** @description every declared parameter, defaults filled in */
             parameters: Record<string, unknown>;
@@ -863,6 +886,72 @@ export interface components {
         ExperimentPage: {
             experiments: components["schemas"]["Experiment"][];
             next_page_token: string | null;
+        };
+        SweepList: {
+            sweeps: {
+                sweep: number;
+                name: string;
+                /** @enum {string} */
+                engine: "local" | "slurm";
+                created_at: string;
+                tasks: number;
+                /** @description tasks per state */
+                counts: {
+                    [key: string]: number;
+                };
+                finished: boolean;
+                links: {
+                    self: string;
+                };
+            }[];
+        };
+        /** @description a sweep of sharded experiments (app/sweep.hpp), as aspectlab sweep status --json prints it */
+        Sweep: {
+            sweep: number;
+            name: string;
+            /** @enum {string} */
+            engine: "local" | "slurm";
+            created_at: string;
+            /** @description the Slurm job ids: the array job, then each resubmission */
+            jobs: string[];
+            tasks: {
+                task: number;
+                experiment: string;
+                point: string;
+                shard: string;
+                key: string;
+                /** @enum {string} */
+                state: "not run" | "pending" | "starting" | "running" | "succeeded" | "failed" | "lost";
+                /** @description the task's state in squeue, while it is queued */
+                scheduler: string | null;
+            }[];
+            /** @description tasks per state */
+            counts: {
+                [key: string]: number;
+            };
+            finished: boolean;
+            experiments: {
+                key: string;
+                experiment: string;
+                point: string;
+                experiment_id: number | null;
+                status: string | null;
+                trials: number;
+                shards: null | components["schemas"]["ExperimentShards"];
+            }[];
+        };
+        /** @description which shards of a sharded experiment succeeded, run, failed or are missing, and the merge of those that succeeded */
+        ExperimentShards: {
+            count: number;
+            succeeded: number[];
+            running: number[];
+            failed: {
+                index: number;
+                detail: string | null;
+            }[];
+            missing: number[];
+            complete: boolean;
+            findings: Record<string, unknown> | null;
         };
     };
     responses: {
@@ -1130,6 +1219,52 @@ export interface operations {
                 };
                 content: {
                     "application/json": components["schemas"]["Experiment"];
+                };
+            };
+            404: components["responses"]["Problem"];
+        };
+    };
+    listSweeps: {
+        parameters: {
+            query?: {
+                limit?: number;
+            };
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description OK */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["SweepList"];
+                };
+            };
+            400: components["responses"]["Problem"];
+        };
+    };
+    getSweep: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path: {
+                id: number;
+            };
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description OK */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["Sweep"];
                 };
             };
             404: components["responses"]["Problem"];

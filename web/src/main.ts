@@ -18,6 +18,7 @@ import type { PanelFactory } from "./panels/panel";
 import { reportPanel } from "./panels/report_panel";
 import { scenePanel } from "./panels/scene_panel";
 import { solverPanel } from "./panels/solver_panel";
+import { sweepsPanel } from "./panels/sweeps_panel";
 import { taskPanel } from "./panels/task_panel";
 import { trialsPanel } from "./panels/trials_panel";
 
@@ -34,6 +35,7 @@ const layout: [string, PanelFactory][] = [
   ["learning", learningPanel],
   ["findings", experimentFindingsPanel],
   ["trials", trialsPanel],
+  ["sweeps", sweepsPanel],
   ["report", reportPanel],
   ["compare", comparePage],
   ["models", modelsPage],
