@@ -14,6 +14,7 @@ as_owner=()
 case $cmd in
   start)
     mkdir -p "$dir"
+    # (When root runs this, nobody owns the cluster: every folder above DIR must let it through.)
     [[ $(id -u) == 0 ]] && chown nobody:nogroup "$dir"
     port=$(python3 -c 'import socket; s=socket.socket(); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1])')
     "${as_owner[@]}" "$bin/initdb" -D "$dir/data" --username=aspectlab --auth=trust --encoding=UTF8 --no-locale \
