@@ -142,7 +142,8 @@ Parameter model_parameter(std::string default_model, const std::string& more) {
           .type = Parameter::Type::String,
           .default_value = std::move(default_model),
           .description =
-              "the object model: a file, a name under data/models, or a stored model id (with a store); "
+              "the object model: a file, a name under data/models, a stored model id or stored:NAME (its newest "
+              "version; with a store); "
               "over REST a name or an id only" +
               more,
           .rest_pattern = "^[a-z0-9_-]+$"};

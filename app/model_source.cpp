@@ -13,6 +13,16 @@ bool is_model_id(const std::string& spec) {
 
 ResolvedModel resolve_model(const std::string& spec, const std::string& data_dir, db::Store* store) {
   ResolvedModel r;
+  if (spec.starts_with("stored:")) {  // the newest stored version of a name (a sweep's learned model)
+    const std::string name = spec.substr(7);
+    if (!store) throw std::invalid_argument("--model " + spec + ": a stored model needs --db");
+    const auto row = store->latest_model(name);
+    if (!row) throw std::invalid_argument("--model " + spec + ": no model named '" + name + "' in the store");
+    r.model = std::make_shared<ObjectModel>(model_from_json(row->body, "model " + spec));
+    r.id = row->id;
+    r.source = "store:" + std::to_string(row->id);
+    return r;
+  }
   if (!std::filesystem::exists(spec) && is_model_id(spec)) {
     if (!store) throw std::invalid_argument("--model " + spec + ": a stored model id needs --db");
     const auto row = store->model(std::stoll(spec));

@@ -20,7 +20,9 @@ struct ResolvedModel {
 };
 
 bool is_model_id(const std::string& spec);
-// Throws std::invalid_argument naming the spec when it is none of the three.
+// A file, a name under data/models (then data/models/baselines), a stored model id, or
+// stored:NAME (the newest stored version of that name, as a sweep's learn step writes it).
+// Throws std::invalid_argument naming the spec when it is none of these.
 ResolvedModel resolve_model(const std::string& spec, const std::string& data_dir, db::Store* store);
 
 }  // namespace aspectlab::app

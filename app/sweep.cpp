@@ -53,6 +53,27 @@ std::vector<json> grid_points(const json& grid) {
   return points;
 }
 
+std::string learned_model_name(std::int64_t sweep_id, const std::string& scene, std::int64_t seed) {
+  return "sweep-" + std::to_string(sweep_id) + "-" + scene + "-s" + std::to_string(seed);
+}
+
+// "learn:SCENE/SEED" -> (scene, seed), or nullopt for any other value.
+std::optional<std::pair<std::string, std::int64_t>> learn_reference(const json& v) {
+  if (!v.is_string()) return std::nullopt;
+  const std::string s = v.get<std::string>();
+  const auto slash = s.rfind('/');
+  if (!s.starts_with("learn:") || slash == std::string::npos || slash < 7) return std::nullopt;
+  try {
+    std::size_t used = 0;
+    const std::string seed = s.substr(slash + 1);
+    const long long n = std::stoll(seed, &used);
+    if (used != seed.size() || n < 0) return std::nullopt;
+    return std::pair{s.substr(6, slash - 6), std::int64_t(n)};
+  } catch (const std::exception&) {
+    return std::nullopt;
+  }
+}
+
 std::string point_text(const json& point) {
   std::string s;
   for (const auto& [field, v] : point.items()) s += (s.empty() ? "" : ",") + field + "=" + value_text(v);
@@ -94,7 +115,7 @@ std::optional<std::string> output_of(const std::string& command) {
 fs::path sweep_dir(const SweepOptions& o, std::int64_t id) { return fs::path(o.out) / ("sweep-" + std::to_string(id)); }
 
 // Runs the tasks on this machine, `workers` at a time; true if every one exited 0.
-bool run_locally(const SweepOptions& o, std::int64_t id, const std::vector<SweepTask>& tasks) {
+bool run_batch(const SweepOptions& o, std::int64_t id, const std::vector<SweepTask>& tasks) {
   const fs::path logs = sweep_dir(o, id) / "logs";
   fs::create_directories(logs);
   const std::string binary = this_binary();
@@ -132,6 +153,17 @@ bool run_locally(const SweepOptions& o, std::int64_t id, const std::vector<Sweep
   return failed.empty();
 }
 
+// The learn steps first (the experiments may use what they learn), then the experiments.
+bool run_locally(const SweepOptions& o, std::int64_t id, const std::vector<SweepTask>& tasks) {
+  std::vector<SweepTask> learn, rest;
+  for (const SweepTask& t : tasks) (t.learns ? learn : rest).push_back(t);
+  if (!learn.empty() && !run_batch(o, id, learn)) {
+    std::fprintf(stderr, "sweep %lld: a learn step failed; its experiments were not run\n", static_cast<long long>(id));
+    return false;
+  }
+  return rest.empty() || run_batch(o, id, rest);
+}
+
 // Writes the array job's script: task k runs tasks[k]'s command.
 fs::path write_slurm_script(const SweepOptions& o, const SweepSpec& spec, std::int64_t id,
                             const std::vector<SweepTask>& tasks) {
@@ -166,8 +198,11 @@ fs::path write_slurm_script(const SweepOptions& o, const SweepSpec& spec, std::i
   return script;
 }
 
-std::optional<std::string> submit(const fs::path& script, const std::string& array) {
-  const auto out = output_of("sbatch --parsable --array=" + array + " " + shell_quoted(script.string()));
+std::optional<std::string> submit(const fs::path& script, const std::string& array,
+                                  const std::optional<std::string>& after = std::nullopt) {
+  const std::string dependency = after ? " --dependency=afterok:" + *after : "";
+  const auto out =
+      output_of("sbatch --parsable --array=" + array + dependency + " " + shell_quoted(script.string()));
   if (!out) return std::nullopt;
   std::string job = out->substr(0, out->find_first_of(";\n"));
   return job.empty() ? std::nullopt : std::optional(job);
@@ -185,6 +220,7 @@ SweepSpec stored_spec(const db::SweepRecord& r) { return read_sweep(r.spec, "swe
 
 std::vector<std::string> SweepTask::arguments(const std::string& db, const std::string& data_dir) const {
   std::vector<std::string> a = {"experiment", experiment};
+  if (learns) a = {"learn"};
   const ExperimentSpec* spec = ExperimentRegistry::instance().find(experiment);
   for (const auto& [name, v] : parameters.items()) {
     const auto p = std::find_if(spec->parameters.begin(), spec->parameters.end(),
@@ -196,9 +232,11 @@ std::vector<std::string> SweepTask::arguments(const std::string& db, const std::
     a.push_back(p->cli_name());
     a.push_back(value_text(v));
   }
-  for (const std::string& s :
-       {std::string("--experiment-key"), key, std::string("--shard"), shard.text(), std::string("--db"), db})
-    a.push_back(s);
+  if (!learns)
+    for (const std::string& s : {std::string("--experiment-key"), key, std::string("--shard"), shard.text()})
+      a.push_back(s);
+  a.push_back("--db");
+  a.push_back(db);
   if (!data_dir.empty()) {
     a.push_back("--data");
     a.push_back(data_dir);
@@ -212,6 +250,23 @@ SweepSpec read_sweep(const json& document, const std::string& source) {
   s.document = document;
   s.name = r.string("name");
   if (s.name.empty() || s.name.size() > 100) r.invalid("must be 1 to 100 characters", "name");
+  std::set<std::pair<std::string, std::int64_t>> learned;  // (scene, seed) the learn step writes
+  if (r.has("learn")) {
+    for (std::size_t i = 0; i < r.count("learn"); ++i) {
+      const JsonReader l = r.element("learn", i);
+      const std::string scene = l.string("scene");
+      if (scene.empty() || scene.find_first_not_of("abcdefghijklmnopqrstuvwxyz0123456789_-") != std::string::npos)
+        l.invalid("must be a scene's name (a-z, 0-9, _ and -)", "scene");
+      l.integer("episodes", 1, 1'000'000, 240);
+      const json& seeds = l.raw("seeds");
+      if (!seeds.is_array() || seeds.empty()) l.invalid("must be a non-empty array of seeds", "seeds");
+      for (const json& s : seeds) {
+        if (!s.is_number_integer() || s.get<std::int64_t>() < 0) l.invalid("must hold seeds (integers >= 0)", "seeds");
+        learned.insert({scene, s.get<std::int64_t>()});
+      }
+      l.done();
+    }
+  }
   const std::size_t n = r.count("experiments");
   if (n == 0) r.invalid("must list at least one experiment", "experiments");
   for (std::size_t i = 0; i < n; ++i) {
@@ -236,6 +291,13 @@ SweepSpec read_sweep(const json& document, const std::string& source) {
     for (const json& point : grid_points(grid)) {
       json given = parameters;
       given.update(point);
+      if (given.contains("model") && given["model"].is_string() &&
+          given["model"].get<std::string>().starts_with("learn:")) {
+        const auto ref = learn_reference(given["model"]);
+        if (!ref || !learned.contains(*ref))
+          e.invalid("model " + given["model"].dump() + " names no learn step's scene and seed (learn:SCENE/SEED)",
+                    "parameters");
+      }
       try {
         ExperimentRegistry::read_parameters(*spec, given, false);
       } catch (const ParameterError& err) {
@@ -258,6 +320,21 @@ SweepSpec read_sweep(const json& document, const std::string& source) {
 
 std::vector<SweepTask> sweep_tasks(const SweepSpec& spec, std::int64_t sweep_id) {
   std::vector<SweepTask> tasks;
+  for (const json& l : spec.document.value("learn", json::array())) {
+    const std::string scene = l.at("scene");
+    const int episodes = l.value("episodes", 240);
+    for (const json& seed : l.at("seeds")) {
+      const std::string name = learned_model_name(sweep_id, scene, seed.get<std::int64_t>());
+      SweepTask t;
+      t.index = int(tasks.size());
+      t.learns = true;
+      t.experiment = "learn";
+      t.parameters = {{"scene", scene}, {"seed", seed}, {"episodes", episodes}, {"name", name}};
+      t.point = "scene=" + scene + ",seed=" + seed.dump();
+      t.key = name;
+      tasks.push_back(std::move(t));
+    }
+  }
   const json& experiments = spec.document.at("experiments");
   for (std::size_t i = 0; i < experiments.size(); ++i) {
     const json& e = experiments[i];
@@ -266,10 +343,12 @@ std::vector<SweepTask> sweep_tasks(const SweepSpec& spec, std::int64_t sweep_id)
     for (const json& point : grid_points(e.value("grid", json::object()))) {
       json given = parameters;
       given.update(point);
+      if (const auto ref = given.contains("model") ? learn_reference(given["model"]) : std::nullopt)
+        given["model"] = "stored:" + learned_model_name(sweep_id, ref->first, ref->second);
       const std::string key = "sweep-" + std::to_string(sweep_id) + "/" + std::to_string(i) + "/" + point_text(point);
       for (int k = 0; k < shards; ++k)
-        tasks.push_back({int(tasks.size()), e.at("experiment").get<std::string>(), given, point_text(point), key,
-                         Shard{k, shards}});
+        tasks.push_back({int(tasks.size()), false, e.at("experiment").get<std::string>(), given, point_text(point),
+                         key, Shard{k, shards}});
     }
   }
   return tasks;
@@ -312,13 +391,24 @@ int run_sweep(const SweepOptions& o) {
     return ok ? 0 : 1;
   }
   const fs::path script = write_slurm_script(o, spec, id, tasks);
-  const auto job = submit(script, "0-" + std::to_string(tasks.size() - 1));
+  std::vector<SweepTask> learn, rest;
+  for (const SweepTask& t : tasks) (t.learns ? learn : rest).push_back(t);
+  // The learn steps as one array job, the experiments as another that starts once all of it succeeded.
+  std::optional<std::string> learn_job, job;
+  if (!learn.empty()) {
+    learn_job = submit(script, task_list(learn));
+    if (learn_job) store.add_sweep_job(id, *learn_job);
+  }
+  if (learn.empty() || learn_job) job = submit(script, task_list(rest), learn_job);
   if (!job) {
     std::fprintf(stderr, "aspectlab: sweep %lld: sbatch refused %s (is Slurm reachable? SLURM_CONF)\n",
                  static_cast<long long>(id), script.c_str());
     return 1;
   }
   store.add_sweep_job(id, *job);
+  if (learn_job)
+    std::fprintf(stderr, "sweep %lld: the learn steps are Slurm array job %s; the experiments wait for it\n",
+                 static_cast<long long>(id), learn_job->c_str());
   std::fprintf(stderr,
                "sweep %lld: submitted as Slurm array job %s (%zu tasks, script %s); follow it with "
                "aspectlab sweep status %lld --db ...\n",
@@ -354,11 +444,24 @@ json task_states(db::Store& store, const db::SweepRecord& r, const std::vector<S
   std::map<std::string, std::vector<db::ShardRecord>> shards_of;
   json out = json::array();
   for (const SweepTask& t : tasks) {
-    if (!shards_of.contains(t.key)) {
+    if (!t.learns && !shards_of.contains(t.key)) {
       const auto e = store.experiment_by_key(t.key);
       shards_of[t.key] = e ? store.shards(e->id) : std::vector<db::ShardRecord>{};
     }
     std::string state = "not run";
+    if (t.learns) {
+      state = store.latest_model(t.key) ? "succeeded" : "not run";
+      if (state == "not run" && queued.contains(t.index))
+        state = queued.at(t.index) == "PENDING" ? "pending" : queued.at(t.index) == "RUNNING" ? "running" : "starting";
+      out.push_back({{"task", t.index},
+                     {"experiment", t.experiment},
+                     {"point", t.point},
+                     {"shard", "-"},
+                     {"key", t.key},
+                     {"state", state},
+                     {"scheduler", queued.contains(t.index) ? json(queued.at(t.index)) : json(nullptr)}});
+      continue;
+    }
     for (const db::ShardRecord& s : shards_of[t.key])
       if (s.index == t.shard.index) {
         state = s.status == db::RunStatus::Succeeded ? "succeeded"
@@ -389,7 +492,13 @@ json sweep_report(db::Store& store, const db::SweepRecord& r) {
   for (const json& s : states) ++counts[s["state"].get<std::string>()];
   json experiments = json::array();
   std::set<std::string> seen;
+  json models = json::array();
   for (const SweepTask& t : tasks) {
+    if (t.learns) {
+      const auto m = store.latest_model(t.key);
+      models.push_back({{"name", t.key}, {"point", t.point}, {"model_id", m ? json(m->id) : json(nullptr)}});
+      continue;
+    }
     if (!seen.insert(t.key).second) continue;
     const auto e = store.experiment_by_key(t.key);
     json row = {{"key", t.key},      {"experiment", t.experiment},
@@ -412,6 +521,7 @@ json sweep_report(db::Store& store, const db::SweepRecord& r) {
           {"tasks", states},
           {"counts", counts},
           {"finished", counts["succeeded"] == int(tasks.size())},
+          {"models", models},
           {"experiments", experiments}};
 }
 
@@ -440,6 +550,9 @@ int sweep_status(const SweepOptions& o, std::int64_t sweep_id) {
     std::printf("%-5d %-18s %-24s %-6s %s\n", s["task"].get<int>(), s["experiment"].get<std::string>().c_str(),
                 s["point"].get<std::string>().c_str(), s["shard"].get<std::string>().c_str(),
                 s["state"].get<std::string>().c_str());
+  for (const json& m : report["models"])
+    std::printf("learn %s: model %s\n", m["point"].get<std::string>().c_str(),
+                m["model_id"].is_null() ? "not yet stored" : ("#" + m["model_id"].dump() + " (" + m["name"].get<std::string>() + ")").c_str());
   for (const json& e : experiments) {
     std::printf("%s %s: ", e["experiment"].get<std::string>().c_str(), e["point"].get<std::string>().c_str());
     if (e["experiment_id"].is_null()) {

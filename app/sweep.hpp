@@ -9,6 +9,11 @@
 // Task k runs `aspectlab experiment NAME ... --experiment-key KEY --shard I/N --db DB`; what a
 // task did is read back from the store (its shard's row), so a task run twice adds nothing and
 // a failed one can be run again alone.
+// Learning is a step of its own, run before the experiments (on Slurm, a first array job the
+// experiments' job depends on, afterok):
+//   "learn": [{"scene": "two-boxes", "seeds": [1, 2], "episodes": 240}]
+// writes one model version per seed into the store, named sweep-ID-SCENE-sSEED; an experiment
+// refers to it as "model": "learn:SCENE/SEED" (in its parameters or its grid).
 #pragma once
 #include <cstdint>
 #include <optional>
@@ -24,10 +29,11 @@ namespace aspectlab::app {
 
 struct SweepTask {
   int index = 0;  // the array task's number
+  bool learns = false;  // a learn step's seed (no shard: `aspectlab learn`), else an experiment's shard
   std::string experiment;
   nlohmann::json parameters;  // the grid point's, as the command line gives them
   std::string point;          // "planner=mi" (the grid's values), for people
-  std::string key;            // the experiment the shards join
+  std::string key;            // the experiment the shards join; a learn step's model name
   Shard shard;
   // The command line after the binary.
   std::vector<std::string> arguments(const std::string& db, const std::string& data_dir) const;

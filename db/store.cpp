@@ -337,6 +337,16 @@ std::optional<ModelRecord> Store::model(std::int64_t id) {
   return ModelRecord{q.int64(0), q.text(1), int(q.int64(2)), q.text(3), q.text(4), json::parse(q.text(5))};
 }
 
+std::optional<ModelRecord> Store::latest_model(const std::string& name) {
+  Reader reader(*this);
+  Statement q(*reader,
+              "SELECT id, name, version, source, created_at, body FROM models WHERE name = ? ORDER BY version DESC "
+              "LIMIT 1");
+  q.bind(1, name);
+  if (!q.step()) return std::nullopt;
+  return ModelRecord{q.int64(0), q.text(1), int(q.int64(2)), q.text(3), q.text(4), json::parse(q.text(5))};
+}
+
 std::optional<Store::PolicyRecord> Store::policy(std::int64_t model_id, const std::string& task,
                                                  const std::string& solver) {
   std::lock_guard lock(mutex_);

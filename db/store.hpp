@@ -164,6 +164,7 @@ class Store {
   std::int64_t put_model(const std::string& name, const std::string& source, const nlohmann::json& body);
   std::vector<ModelRecord> models();  // without bodies
   std::optional<ModelRecord> model(std::int64_t id);
+  std::optional<ModelRecord> latest_model(const std::string& name);  // its newest version, with its body
 
   // Policies: one per (model version, task, solver settings); a second put of the same key is ignored.
   struct PolicyRecord {

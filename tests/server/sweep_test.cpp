@@ -140,6 +140,38 @@ TEST_F(SweepOnSlurm, AnArrayTaskKilledMidRunAndResubmittedGivesTheSameResult) {
                                                  "--planner mi --seed 1 --trials 2000 --world model", kTrials);
 }
 
+// Learning as a sweep step: two seeds learn the two-box model as a first array job; the
+// experiments' job waits for it (afterok) and each grid point's trials use the model its seed
+// stored.
+TEST_F(SweepOnSlurm, LearnStepsRunFirstAndTheExperimentsUseTheModelsTheyStored) {
+  const json sweep = {{"name", "learned"},
+                      {"learn", {{{"scene", "two-boxes"}, {"seeds", {1, 2}}, {"episodes", 20}}}},
+                      {"experiments",
+                       {{{"experiment", "box-recognition"},
+                         {"shards", 2},
+                         {"parameters", {{"trials", 10}, {"seed", 1}}},
+                         {"grid", {{"model", {"learn:two-boxes/1", "learn:two-boxes/2"}}}}}}}};
+  const std::int64_t id = submit(sweep);
+  const json s = wait_finished(id, std::chrono::seconds(180));
+  ASSERT_TRUE(s["finished"].get<bool>()) << s.dump();
+  EXPECT_EQ(s["jobs"].size(), 2u);  // the learn steps' array job, then the experiments'
+  ASSERT_EQ(s["models"].size(), 2u);
+  Store store(where_);
+  for (int k = 0; k < 2; ++k) {
+    const json& m = s["models"][std::size_t(k)];
+    ASSERT_FALSE(m["model_id"].is_null()) << s.dump();
+    const auto model = store.model(m["model_id"]);
+    ASSERT_TRUE(model);
+    EXPECT_EQ(model->name, "sweep-" + std::to_string(id) + "-two-boxes-s" + std::to_string(k + 1));
+    EXPECT_EQ(model->body["provenance"]["seed"], k + 1) << model->body["provenance"].dump();
+    const json& e = s["experiments"][std::size_t(k)];
+    EXPECT_EQ(e["point"], "model=learn:two-boxes/" + std::to_string(k + 1));
+    const auto trials = store.experiment_trials(e["experiment_id"]);
+    ASSERT_EQ(trials.size(), 10u);
+    for (const TrialRecord& t : trials) EXPECT_EQ(t.model_id, model->id);
+  }
+}
+
 TEST_F(SweepOnSlurm, RefusesASweepFileThatNamesWhatIsNotThere) {
   const fs::path file = dir_ / "bad.json";
   std::ofstream(file) << R"({"name": "bad", "experiments": [{"experiment": "searchtrack"}]})";
@@ -152,6 +184,11 @@ TEST_F(SweepOnSlurm, RefusesASweepFileThatNamesWhatIsNotThere) {
   const CliRun g = run("sweep " + file.string() + " --db '" + where_ + "'");
   EXPECT_EQ(g.status, 2);
   EXPECT_NE(g.err.find("planner=nope"), std::string::npos) << g.err;
+  std::ofstream(file) << R"({"name": "bad", "experiments": [{"experiment": "box-recognition",
+                             "parameters": {"model": "learn:two-boxes/3"}}]})";
+  const CliRun m = run("sweep " + file.string() + " --db '" + where_ + "'");
+  EXPECT_EQ(m.status, 2);
+  EXPECT_NE(m.err.find("names no learn step"), std::string::npos) << m.err;
 }
 
 }  // namespace

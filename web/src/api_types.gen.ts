@@ -553,7 +553,7 @@ export interface components {
              */
             max_actions: number;
             /**
-             * @description the object model: a file, a name under data/models, or a stored model id (with a store); over REST a name or an id only
+             * @description the object model: a file, a name under data/models, a stored model id or stored:NAME (its newest version; with a store); over REST a name or an id only
              * @default two-boxes
              */
             model: string;
@@ -606,7 +606,7 @@ export interface components {
              */
             max_actions: number;
             /**
-             * @description the object model: a file, a name under data/models, or a stored model id (with a store); over REST a name or an id only
+             * @description the object model: a file, a name under data/models, a stored model id or stored:NAME (its newest version; with a store); over REST a name or an id only
              * @default two-boxes
              */
             model: string;
@@ -654,7 +654,7 @@ export interface components {
             /** @constant */
             kind: "experiment";
             /**
-             * @description the object model: a file, a name under data/models, or a stored model id (with a store); over REST a name or an id only; it needs a PLACE program
+             * @description the object model: a file, a name under data/models, a stored model id or stored:NAME (its newest version; with a store); over REST a name or an id only; it needs a PLACE program
              * @default mallet
              */
             model: string;
@@ -710,7 +710,7 @@ export interface components {
             /** @constant */
             kind: "experiment";
             /**
-             * @description the object model: a file, a name under data/models, or a stored model id (with a store); over REST a name or an id only; it needs a LIFT program
+             * @description the object model: a file, a name under data/models, a stored model id or stored:NAME (its newest version; with a store); over REST a name or an id only; it needs a LIFT program
              * @default mallet
              */
             model: string;
@@ -766,7 +766,7 @@ export interface components {
              */
             manual_actions: number;
             /**
-             * @description the object model: a file, a name under data/models, or a stored model id (with a store); over REST a name or an id only
+             * @description the object model: a file, a name under data/models, a stored model id or stored:NAME (its newest version; with a store); over REST a name or an id only
              * @default four-objects
              */
             model: string;
@@ -930,6 +930,12 @@ export interface components {
                 [key: string]: number;
             };
             finished: boolean;
+            /** @description what the sweep's learn steps stored, one model per scene and seed (stored:NAME in its experiments) */
+            models: {
+                name: string;
+                point: string;
+                model_id: number | null;
+            }[];
             experiments: {
                 key: string;
                 experiment: string;
