@@ -69,9 +69,7 @@ std::optional<std::pair<std::string, std::int64_t>> learn_reference(const json& 
     const long long n = std::stoll(seed, &used);
     if (used != seed.size() || n < 0) return std::nullopt;
     return std::pair{s.substr(6, slash - 6), std::int64_t(n)};
-  } catch (const std::exception&) {
-    return std::nullopt;
-  }
+  } catch (const std::exception&) { return std::nullopt; }
 }
 
 std::string point_text(const json& point) {
@@ -201,8 +199,7 @@ fs::path write_slurm_script(const SweepOptions& o, const SweepSpec& spec, std::i
 std::optional<std::string> submit(const fs::path& script, const std::string& array,
                                   const std::optional<std::string>& after = std::nullopt) {
   const std::string dependency = after ? " --dependency=afterok:" + *after : "";
-  const auto out =
-      output_of("sbatch --parsable --array=" + array + dependency + " " + shell_quoted(script.string()));
+  const auto out = output_of("sbatch --parsable --array=" + array + dependency + " " + shell_quoted(script.string()));
   if (!out) return std::nullopt;
   std::string job = out->substr(0, out->find_first_of(";\n"));
   return job.empty() ? std::nullopt : std::optional(job);
@@ -347,8 +344,8 @@ std::vector<SweepTask> sweep_tasks(const SweepSpec& spec, std::int64_t sweep_id)
         given["model"] = "stored:" + learned_model_name(sweep_id, ref->first, ref->second);
       const std::string key = "sweep-" + std::to_string(sweep_id) + "/" + std::to_string(i) + "/" + point_text(point);
       for (int k = 0; k < shards; ++k)
-        tasks.push_back({int(tasks.size()), false, e.at("experiment").get<std::string>(), given, point_text(point),
-                         key, Shard{k, shards}});
+        tasks.push_back({int(tasks.size()), false, e.at("experiment").get<std::string>(), given, point_text(point), key,
+                         Shard{k, shards}});
     }
   }
   return tasks;
@@ -513,16 +510,11 @@ json sweep_report(db::Store& store, const db::SweepRecord& r) {
     }
     experiments.push_back(row);
   }
-  return {{"sweep", r.id},
-          {"name", r.name},
-          {"engine", r.engine},
-          {"created_at", r.created_at},
-          {"jobs", r.jobs},
-          {"tasks", states},
-          {"counts", counts},
-          {"finished", counts["succeeded"] == int(tasks.size())},
-          {"models", models},
-          {"experiments", experiments}};
+  return {{"sweep", r.id},      {"name", r.name},
+          {"engine", r.engine}, {"created_at", r.created_at},
+          {"jobs", r.jobs},     {"tasks", states},
+          {"counts", counts},   {"finished", counts["succeeded"] == int(tasks.size())},
+          {"models", models},   {"experiments", experiments}};
 }
 
 int sweep_status(const SweepOptions& o, std::int64_t sweep_id) {
@@ -552,7 +544,9 @@ int sweep_status(const SweepOptions& o, std::int64_t sweep_id) {
                 s["state"].get<std::string>().c_str());
   for (const json& m : report["models"])
     std::printf("learn %s: model %s\n", m["point"].get<std::string>().c_str(),
-                m["model_id"].is_null() ? "not yet stored" : ("#" + m["model_id"].dump() + " (" + m["name"].get<std::string>() + ")").c_str());
+                m["model_id"].is_null()
+                    ? "not yet stored"
+                    : ("#" + m["model_id"].dump() + " (" + m["name"].get<std::string>() + ")").c_str());
   for (const json& e : experiments) {
     std::printf("%s %s: ", e["experiment"].get<std::string>().c_str(), e["point"].get<std::string>().c_str());
     if (e["experiment_id"].is_null()) {

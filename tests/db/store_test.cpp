@@ -17,9 +17,6 @@
 
 namespace aspectlab::db {
 
-// Test names say the backend (gtest finds this by the type's namespace).
-void PrintTo(Dialect d, std::ostream* os) { *os << (d == Dialect::Sqlite ? "SQLite" : "PostgreSQL"); }
-
 namespace {
 
 namespace fs = std::filesystem;
@@ -27,28 +24,8 @@ using nlohmann::json;
 
 // Each test runs on both backends: a fresh SQLite file, and a fresh database of the throwaway
 // PostgreSQL cluster (tests/support/postgres.hpp).
-class StoreTest : public ::testing::TestWithParam<Dialect> {
+class StoreTest : public aspectlab::testing::BackendTest {
  protected:
-  void SetUp() override {
-    const std::string test = ::testing::UnitTest::GetInstance()->current_test_info()->name();
-    dir_ = fs::temp_directory_path() / ("aspectlab-store-" + std::to_string(getpid()) + "-" +
-                                        test.substr(test.rfind('/') + 1) + (sqlite() ? "" : "-pg"));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-    if (sqlite()) {
-      where_ = (dir_ / "lab.db").string();
-      return;
-    }
-    const auto cluster = aspectlab::testing::postgres_for_tests();
-    if (!cluster) {
-      if (aspectlab::testing::postgres_required()) FAIL() << "ASPECTLAB_TEST_POSTGRES is not set";
-      GTEST_SKIP() << "no PostgreSQL for tests (ASPECTLAB_TEST_POSTGRES; ./lab test starts one)";
-    }
-    where_ = aspectlab::testing::fresh_postgres_database(*cluster, "store_" + test.substr(test.rfind('/') + 1));
-  }
-  bool sqlite() const { return GetParam() == Dialect::Sqlite; }
-  void TearDown() override { fs::remove_all(dir_); }
-
   NewTrial trial(const std::string& planner = "mi") {
     NewTrial t;
     t.scenario = "two-boxes";
@@ -58,16 +35,9 @@ class StoreTest : public ::testing::TestWithParam<Dialect> {
     t.git_version = "test";
     return t;
   }
-
-  fs::path dir_;
-  std::string where_;  // the file, or the database's URL
 };
 
-std::string backend_name(const ::testing::TestParamInfo<Dialect>& info) {
-  return info.param == Dialect::Sqlite ? "SQLite" : "PostgreSQL";
-}
-
-INSTANTIATE_TEST_SUITE_P(Backends, StoreTest, ::testing::Values(Dialect::Sqlite, Dialect::Postgres), backend_name);
+INSTANTIATE_TEST_SUITE_P(Backends, StoreTest, aspectlab::testing::kBackends, aspectlab::testing::backend_name);
 
 TEST_P(StoreTest, MigratesAnEmptyFileToTheLatestSchema) {
   Store s(where_);

@@ -19,36 +19,13 @@
 
 namespace aspectlab::db {
 
-// Test names say the backend (gtest finds this by the type's namespace).
-void PrintTo(Dialect d, std::ostream* os) { *os << (d == Dialect::Sqlite ? "SQLite" : "PostgreSQL"); }
-
 namespace {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-class Sharding : public ::testing::TestWithParam<Dialect> {
+class Sharding : public aspectlab::testing::BackendTest {
  protected:
-  void SetUp() override {
-    const std::string test = ::testing::UnitTest::GetInstance()->current_test_info()->name();
-    const std::string name = test.substr(0, test.find('/'));
-    dir_ = fs::temp_directory_path() / ("aspectlab-sharding-" + std::to_string(getpid()) + "-" + name +
-                                        (GetParam() == Dialect::Sqlite ? "" : "-pg"));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-    if (GetParam() == Dialect::Sqlite) {
-      where_ = (dir_ / "lab.db").string();
-      return;
-    }
-    const auto cluster = aspectlab::testing::postgres_for_tests();
-    if (!cluster) {
-      if (aspectlab::testing::postgres_required()) FAIL() << "ASPECTLAB_TEST_POSTGRES is not set";
-      GTEST_SKIP() << "no PostgreSQL for tests (ASPECTLAB_TEST_POSTGRES; ./lab test starts one)";
-    }
-    where_ = aspectlab::testing::fresh_postgres_database(*cluster, "sharding_" + name);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
   // `aspectlab ARGS --db WHERE` started in the background, its output thrown away.
   pid_t start(const std::vector<std::string>& args) const {
     std::vector<std::string> argv = {ASPECTLAB_BINARY};
@@ -89,16 +66,9 @@ class Sharding : public ::testing::TestWithParam<Dialect> {
     aspectlab::testing::expect_the_unsharded_batch(where_, merged,
                                                    "--planner mi --seed 1 --trials " + std::to_string(trials), trials);
   }
-
-  fs::path dir_;
-  std::string where_;
 };
 
-std::string backend_name(const ::testing::TestParamInfo<Dialect>& info) {
-  return info.param == Dialect::Sqlite ? "SQLite" : "PostgreSQL";
-}
-
-INSTANTIATE_TEST_SUITE_P(Backends, Sharding, ::testing::Values(Dialect::Sqlite, Dialect::Postgres), backend_name);
+INSTANTIATE_TEST_SUITE_P(Backends, Sharding, aspectlab::testing::kBackends, aspectlab::testing::backend_name);
 
 TEST_P(Sharding, FourShardsAtOnceAreTheUnshardedBatchTrialForTrial) {
   std::vector<pid_t> shards;
