@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # A throwaway one-node Slurm cluster for the tests (Debian's slurm-wlm and munge): its own munge
-# key and socket, a generated slurm.conf in DIR (this host as the one node, 127.0.0.1, free
+# key and socket, a generated slurm.conf in DIR (this host as the one node; slurmctld and slurmd
+# listening on 127.0.0.1 only, NoInAddrAny/NoCtldInAddrAny; free
 # ports, no accounting database, no cgroups), slurmctld and slurmd started, and stopped again.
 #   tools/throwaway_slurm.sh start DIR   # prints the SLURM_CONF to export
 #   tools/throwaway_slurm.sh stop DIR
@@ -50,7 +51,7 @@ SelectType=select/cons_tres
 SelectTypeParameters=CR_Core
 ReturnToService=2
 MpiDefault=none
-CommunicationParameters=NoInAddrAny
+CommunicationParameters=NoInAddrAny,NoCtldInAddrAny
 MinJobAge=3600
 NodeName=$host NodeAddr=127.0.0.1 CPUs=$cpus RealMemory=$mem State=UNKNOWN
 PartitionName=test Nodes=$host Default=YES MaxTime=INFINITE State=UP
