@@ -313,7 +313,7 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--skills", run_o.skills,
                       "what skills learned (REACHGRASP's schemas): read the latest version of this name from --db "
                       "before, store a new one after");
-  run_cmd->add_option("--db", run_o.db, "the SQLite store that keeps --skills");
+  run_cmd->add_option("--db", run_o.db, "the store that keeps --skills: an SQLite file or a postgresql:// URL");
   run_cmd->add_flag("--json", run_o.json, "print one JSON object");
 
   // `aspectlab learn` is the registered experiment "learn" under its own, shorter name.

@@ -41,13 +41,13 @@ json run(const json& p, const ExperimentContext& ctx) {
   config.max_actions = p["max_actions"];
   config.goal = Reading{goal.program, goal.gamma};
   config.stop = ctx.stop;
-  std::optional<std::int64_t> experiment_id;
-  if (ctx.store) experiment_id = ctx.store->begin_experiment("box-goal", p);
+  const std::optional<std::int64_t> experiment_id = begin_experiment(ctx, "box-goal", p);
   SequenceTally sequences;
-  int reached = 0;
+  int reached = 0, done = 0;
   long steps_when_reached = 0;
-  const int every = std::max(1, trials / 10);
-  RecordedTrials recorded(ctx.store, *model, [&](std::uint64_t s) {
+  const int mine = ctx.shard ? ctx.shard->trials_of(trials) : trials;  // this run's trials
+  const int every = std::max(1, mine / 10);
+  RecordedTrials recorded(ctx, *model, [&](std::uint64_t s) {
     return batch_trial(experiment_id, resolved.id, model->name, planner_name, p, s);
   });
   TrialHooks hooks = recorded.hooks();
@@ -60,12 +60,14 @@ json run(const json& p, const ExperimentContext& ctx) {
     }
     sequences.add(r);
     record(i, r);
-    if ((i + 1) % every == 0 || i + 1 == trials)
-      ctx.progress({{"trials_done", i + 1}, {"trials", trials}, {"success_rate", double(reached) / (i + 1)}});
+    if (++done % every == 0 || done == mine)
+      ctx.progress({{"trials_done", done}, {"trials", mine}, {"success_rate", double(reached) / done}});
   };
   run_trials(*world, *planner, *filter, trials, seed, config, hooks);
-  json out = {{"trials", trials},
-              {"success_rate", double(reached) / trials},
+  json out = {{"trials", done},
+              {"reached", reached},
+              {"steps_when_reached", steps_when_reached},
+              {"success_rate", done ? double(reached) / done : 0.0},
               {"mean_steps", reached ? double(steps_when_reached) / reached : 0.0},
               {"goal", model->programs[goal.program].name + "=" + std::string(1, to_char(goal.gamma))},
               {"object", object_name},
@@ -73,7 +75,28 @@ json run(const json& p, const ExperimentContext& ctx) {
               {"world", world_name},
               {"seed", seed},
               {"sequences", sequences.to_json(*model)}};
-  finish_experiment(ctx.store, experiment_id, out);
+  finish_experiment(ctx, experiment_id, out);
+  return out;
+}
+
+// Shards of one goal batch as the whole batch: successes and their steps added, rates again.
+json merge(const std::vector<json>& shards) {
+  json out = shards.front();
+  int trials = 0, reached = 0;
+  long steps = 0;
+  json sequences = json::array();
+  for (const json& s : shards) {
+    trials += s.at("trials").get<int>();
+    reached += s.at("reached").get<int>();
+    steps += s.at("steps_when_reached").get<long>();
+    for (const json& row : s.at("sequences")) sequences.push_back(row);
+  }
+  out["trials"] = trials;
+  out["reached"] = reached;
+  out["steps_when_reached"] = steps;
+  out["success_rate"] = trials ? double(reached) / trials : 0.0;
+  out["mean_steps"] = reached ? double(steps) / reached : 0.0;
+  out["sequences"] = SequenceTally::merge_json(sequences);
   return out;
 }
 
@@ -112,6 +135,7 @@ const ExperimentRegistration registration{{
           return format("box-goal: trial %d/%d  success %.3f", p["trials_done"].get<int>(), p["trials"].get<int>(),
                         p["success_rate"].get<double>());
         },
+    .merge = merge,
 }};
 
 }  // namespace

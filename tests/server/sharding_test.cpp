@@ -63,8 +63,8 @@ class Sharding : public aspectlab::testing::BackendTest {
     return e ? e->id : 0;
   }
   void expect_the_unsharded_batch(std::int64_t merged, int trials) const {
-    aspectlab::testing::expect_the_unsharded_batch(where_, merged,
-                                                   "--planner mi --seed 1 --trials " + std::to_string(trials), trials);
+    aspectlab::testing::expect_the_unsharded_batch(
+        where_, merged, "box-recognition --planner mi --seed 1 --trials " + std::to_string(trials), trials);
   }
 };
 
@@ -115,6 +115,18 @@ TEST_P(Sharding, AShardKilledMidRunAndRunAgainGivesTheSameBatch) {
   for (int i : {0, 1, 2, 3}) rest.push_back(start(shard(kTrials, "killed", i, 4)));
   for (pid_t p : rest) EXPECT_EQ(exit_status(p), 0);
   expect_the_unsharded_batch(id, kTrials);
+}
+
+// A goal batch (Sec. 5.2.1's box-goal, the POMDP planner) shards the same way.
+TEST_P(Sharding, ThreeShardsOfAGoalBatchAreTheUnshardedBatch) {
+  std::vector<pid_t> shards;
+  for (int i = 0; i < 3; ++i)
+    shards.push_back(start({"experiment", "box-goal", "--planner", "pomdp", "--trials", "30", "--seed", "2",
+                            "--experiment-key", "goal", "--shard", std::to_string(i) + "/3"}));
+  for (pid_t p : shards) EXPECT_EQ(exit_status(p), 0);
+  const std::int64_t id = experiment_of("goal");
+  ASSERT_NE(id, 0);
+  aspectlab::testing::expect_the_unsharded_batch(where_, id, "box-goal --planner pomdp --trials 30 --seed 2", 30);
 }
 
 TEST_P(Sharding, RefusesAShardThatDoesNotExistAndAnExperimentThatDoesNotShard) {

@@ -95,7 +95,8 @@ TEST_F(SweepOnSlurm, AFourShardSweepOfBothPlannersIsTheUnshardedRunsTrialForTria
   for (const json& e : s["experiments"]) {
     const std::string planner = e["point"].get<std::string>().substr(std::string("planner=").size());
     aspectlab::testing::expect_the_unsharded_batch(
-        where_, e["experiment_id"], "--planner " + planner + " --seed 1 --trials 200 --world model", 200);
+        where_, e["experiment_id"], "box-recognition --planner " + planner + " --seed 1 --trials 200 --world model",
+        200);
   }
 }
 
@@ -137,7 +138,8 @@ TEST_F(SweepOnSlurm, AnArrayTaskKilledMidRunAndResubmittedGivesTheSameResult) {
   ASSERT_TRUE(s["finished"].get<bool>()) << s.dump();
   EXPECT_EQ(s["jobs"].size(), 2u);  // the array job and the resubmission
   aspectlab::testing::expect_the_unsharded_batch(where_, s["experiments"][0]["experiment_id"],
-                                                 "--planner mi --seed 1 --trials 2000 --world model", kTrials);
+                                                 "box-recognition --planner mi --seed 1 --trials 2000 --world model",
+                                                 kTrials);
 }
 
 // Learning as a sweep step: two seeds learn the two-box model as a first array job; the

@@ -18,11 +18,11 @@ inline nlohmann::json experiment_results(const std::string& where, std::int64_t 
   return nlohmann::json::parse(r.out);
 }
 
-// `batch` is the box-recognition options both ran with, e.g. "--planner mi --seed 1 --trials 200".
+// `batch` is the experiment and the options both ran with, e.g. "box-recognition --planner mi --trials 200".
 inline void expect_the_unsharded_batch(const std::string& where, std::int64_t merged, const std::string& batch,
                                        int trials) {
   using nlohmann::json;
-  const CliRun whole = run("experiment box-recognition " + batch + " --db '" + where + "' --json");
+  const CliRun whole = run("experiment " + batch + " --db '" + where + "' --json");
   ASSERT_EQ(whole.status, 0) << whole.err;
   json expected = json::parse(whole.out);
   const json got = experiment_results(where, merged);
