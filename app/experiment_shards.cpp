@@ -1,19 +1,14 @@
 #include "app/experiment_shards.hpp"
 
-#include <cstdio>
-
 #include "app/experiment_registry.hpp"
+#include "core/util/fnv.hpp"
 
 namespace aspectlab::app {
 
 using nlohmann::json;
 
 std::string default_experiment_key(const std::string& name, const json& parameters) {
-  std::uint64_t h = 1469598103934665603ull;  // FNV-1a of the parameters as stored
-  for (const unsigned char c : parameters.dump()) h = (h ^ c) * 1099511628211ull;
-  char hex[17];
-  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(h));
-  return name + ":" + hex;
+  return name + ":" + fnv1a_hex(parameters.dump());  // of the parameters as stored
 }
 
 json shard_report(db::Store& store, const db::ExperimentRecord& experiment) {

@@ -436,7 +436,15 @@ std::map<int, std::string> queued_states(const json& jobs) {
   return out;
 }
 
-json task_states(db::Store& store, const db::SweepRecord& r, const std::vector<SweepTask>& tasks) {
+// Each stored model name's newest version (one listing, without the bodies).
+std::map<std::string, std::int64_t> latest_model_ids(db::Store& store) {
+  std::map<std::string, std::int64_t> ids;
+  for (const db::ModelRecord& m : store.models()) ids[m.name] = m.id;  // by name, then version
+  return ids;
+}
+
+json task_states(db::Store& store, const db::SweepRecord& r, const std::vector<SweepTask>& tasks,
+                 const std::map<std::string, std::int64_t>& models) {
   const std::map<int, std::string> queued = r.engine == "slurm" ? queued_states(r.jobs) : std::map<int, std::string>{};
   std::map<std::string, std::vector<db::ShardRecord>> shards_of;
   json out = json::array();
@@ -447,7 +455,7 @@ json task_states(db::Store& store, const db::SweepRecord& r, const std::vector<S
     }
     std::string state = "not run";
     if (t.learns) {
-      state = store.latest_model(t.key) ? "succeeded" : "not run";
+      state = models.contains(t.key) ? "succeeded" : "not run";
       if (state == "not run" && queued.contains(t.index))
         state = queued.at(t.index) == "PENDING" ? "pending" : queued.at(t.index) == "RUNNING" ? "running" : "starting";
       out.push_back({{"task", t.index},
@@ -482,9 +490,23 @@ json task_states(db::Store& store, const db::SweepRecord& r, const std::vector<S
 
 }  // namespace
 
+namespace {
+
+// The sweep, or nullopt after saying that there is none.
+std::optional<db::SweepRecord> find_sweep(db::Store& store, const SweepOptions& o, std::int64_t id, const char* verb) {
+  auto r = store.sweep(id);
+  if (!r)
+    std::fprintf(stderr, "aspectlab: sweep %s: no sweep %lld in %s\n", verb, static_cast<long long>(id),
+                 db::printable_location(o.db).c_str());
+  return r;
+}
+
+}  // namespace
+
 json sweep_report(db::Store& store, const db::SweepRecord& r) {
   const std::vector<SweepTask> tasks = sweep_tasks(stored_spec(r), r.id);
-  const json states = task_states(store, r, tasks);
+  const std::map<std::string, std::int64_t> model_ids = latest_model_ids(store);
+  const json states = task_states(store, r, tasks, model_ids);
   std::map<std::string, int> counts;
   for (const json& s : states) ++counts[s["state"].get<std::string>()];
   json experiments = json::array();
@@ -492,8 +514,9 @@ json sweep_report(db::Store& store, const db::SweepRecord& r) {
   json models = json::array();
   for (const SweepTask& t : tasks) {
     if (t.learns) {
-      const auto m = store.latest_model(t.key);
-      models.push_back({{"name", t.key}, {"point", t.point}, {"model_id", m ? json(m->id) : json(nullptr)}});
+      const auto m = model_ids.find(t.key);
+      models.push_back(
+          {{"name", t.key}, {"point", t.point}, {"model_id", m != model_ids.end() ? json(m->second) : json(nullptr)}});
       continue;
     }
     if (!seen.insert(t.key).second) continue;
@@ -519,12 +542,8 @@ json sweep_report(db::Store& store, const db::SweepRecord& r) {
 
 int sweep_status(const SweepOptions& o, std::int64_t sweep_id) {
   db::Store store(o.db);
-  const auto r = store.sweep(sweep_id);
-  if (!r) {
-    std::fprintf(stderr, "aspectlab: sweep status: no sweep %lld in %s\n", static_cast<long long>(sweep_id),
-                 db::printable_location(o.db).c_str());
-    return 1;
-  }
+  const auto r = find_sweep(store, o, sweep_id, "status");
+  if (!r) return 1;
   const json report = sweep_report(store, *r);
   if (o.json) {
     std::cout << report.dump() << '\n';
@@ -570,17 +589,13 @@ int sweep_status(const SweepOptions& o, std::int64_t sweep_id) {
 
 int sweep_resubmit(const SweepOptions& o, std::int64_t sweep_id, std::vector<int> wanted) {
   db::Store store(o.db);
-  const auto r = store.sweep(sweep_id);
-  if (!r) {
-    std::fprintf(stderr, "aspectlab: sweep resubmit: no sweep %lld in %s\n", static_cast<long long>(sweep_id),
-                 db::printable_location(o.db).c_str());
-    return 1;
-  }
+  const auto r = find_sweep(store, o, sweep_id, "resubmit");
+  if (!r) return 1;
   const SweepSpec spec = stored_spec(*r);
   const std::vector<SweepTask> tasks = sweep_tasks(spec, r->id);
   std::vector<SweepTask> again;
   if (wanted.empty()) {
-    const json states = task_states(store, *r, tasks);
+    const json states = task_states(store, *r, tasks, latest_model_ids(store));
     for (std::size_t k = 0; k < tasks.size(); ++k) {
       const std::string state = states[k]["state"];
       if (state == "failed" || state == "lost" || state == "not run") again.push_back(tasks[k]);

@@ -10,6 +10,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "core/util/fnv.hpp"
 #include "db/migrations.hpp"
 
 namespace aspectlab::db {
@@ -128,11 +129,7 @@ std::string fingerprint(const std::vector<std::optional<std::string>>& filters) 
   if (std::none_of(filters.begin(), filters.end(), [](const auto& v) { return v.has_value(); })) return {};
   std::string key;
   for (const std::optional<std::string>& v : filters) key += v ? "=" + *v + "\x1f" : "-\x1f";
-  std::uint64_t h = 1469598103934665603ull;  // FNV-1a
-  for (const unsigned char c : key) h = (h ^ c) * 1099511628211ull;
-  char hex[17];
-  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(h));
-  return hex;
+  return fnv1a_hex(key);
 }
 
 std::string filter_fingerprint(const TrialFilter& f) {

@@ -13,6 +13,7 @@
 
 #include <gtest/gtest.h>
 
+#include "core/util/fnv.hpp"
 #include "db/sql.hpp"
 
 namespace aspectlab::db {
@@ -38,9 +39,7 @@ inline std::string fresh_postgres_database(const std::string& maintenance_url, c
   std::string name = "t" + std::to_string(getpid()) + "_";
   for (char c : label) name += std::isalnum(static_cast<unsigned char>(c)) ? char(std::tolower(c)) : '_';
   if (name.size() > 63) {
-    std::uint64_t h = 1469598103934665603ull;  // FNV-1a keeps long names apart
-    for (unsigned char c : name) h = (h ^ c) * 1099511628211ull;
-    name = name.substr(0, 46) + "_" + std::to_string(h % 10'000'000'000'000'000ull);
+    name = name.substr(0, 46) + "_" + std::to_string(fnv1a(name) % 10'000'000'000'000'000ull);  // apart
   }
   {
     db::Connection admin(maintenance_url);
