@@ -67,9 +67,9 @@ struct Worker {
 };
 
 // With several threads (SolverOptions::threads) the trials stay one sequence, and the work at
-// each belief node is shared: member t of the team expands the actions a with a ≡ t (mod n),
-// evaluates the bounds at the successors (a, k) with a + k ≡ t (mod n), and builds its slice of
-// the backed-up vector's states. Between those jobs the bounds only change on the calling
+// each belief node is shared: the members take the actions to expand and the grains of the
+// backed-up vector's states as they come free, and member t evaluates the bounds at the
+// successors (a, k) with a + k ≡ t (mod n). Between those jobs the bounds only change on the calling
 // thread, so nothing is locked. A successor is always read by the same member, whose reader
 // remembers it from the trials before (the bounds' caches stay as warm as with one thread), and
 // which member reads what depends on the thread count only: the solve is the same on every run.
@@ -196,20 +196,19 @@ class Hsvi {
     std::vector<std::vector<double>> upper;    // [a][k]: V_up at next[a][k], as last computed
   };
 
-  // The successors of every action, and unless the node has them already its rewards (member t
-  // takes the actions a ≡ t mod n).
+  // The successors of every action, and unless the node has them already its rewards (an
+  // action at a time to whichever member is free: a few actions split evenly by count are
+  // uneven in work).
   void expand(const SparseVector& b, Node& n) {
     const std::size_t A = std::size_t(m_.num_actions);
     const bool rewards = n.reward.size() != A;
     n.next.resize(A);
     n.reward.resize(A);
     n.upper.resize(A);
-    team_.run([&](int t) {
+    team_.for_each(A, 1, [&](int t, std::size_t a) {
       Worker& w = *workers_[std::size_t(t)];
-      for (int a = t; a < m_.num_actions; a += members()) {
-        n.next[std::size_t(a)] = w.up.successors(b, a);
-        if (rewards) n.reward[std::size_t(a)] = w.up.reward(b, a);
-      }
+      n.next[a] = w.up.successors(b, int(a));
+      if (rewards) n.reward[a] = w.up.reward(b, int(a));
     });
   }
 
@@ -383,7 +382,7 @@ class Hsvi {
   // with blocks (a MOMDP's fully observed part), α is computed on the blocks b touches only and
   // holds the floor R_min / (1-γ) elsewhere: no entry of any vector is below it (the blind
   // vectors' are not, and a backup of vectors at or above it is not), so α stays a lower bound.
-  // The states (or blocks) are shared among the team in consecutive slices.
+  // The states (or blocks) go to the team in grains, to whichever member is free.
   AlphaVector backed_up_vector(const SparseVector& b, const Node& n, int a, const std::vector<std::size_t>& by_o) {
     const SparseMatrix& Z = m_.Z[std::size_t(a)];
     const SparseMatrix& T = m_.T[std::size_t(a)];
@@ -405,25 +404,19 @@ class Hsvi {
         std::fill(w->g_stamp.begin(), w->g_stamp.end(), 0u);
         w->stamp = 1;
       }
-    // A slice [begin, end) of `count` items for member t.
-    const auto slice = [&](int t, std::size_t count) {
-      const std::size_t n_members = std::size_t(members());
-      return std::pair{count * std::size_t(t) / n_members, count * std::size_t(t + 1) / n_members};
-    };
-    // `count` items of `states` entries in all; small vectors are not worth a hand-off.
-    const auto share = [&](std::size_t count, std::size_t states, const auto& job) {
-      if (states < kStatesWorthSharing)
-        job(0, std::pair<std::size_t, std::size_t>{0, count});
+    // `count` items of `per_item` entries each, handed out in grains of about kStatesPerGrain
+    // entries to whichever member is free; small vectors are not worth a hand-off.
+    const auto share = [&](std::size_t count, std::size_t per_item, const auto& job) {
+      if (count * per_item < kStatesWorthSharing)
+        for (std::size_t i = 0; i < count; ++i) job(0, i);
       else
-        team_.run([&](int t) { job(t, slice(t, count)); });
+        team_.for_each(count, std::max<std::size_t>(1, kStatesPerGrain / per_item), job);
     };
-    if (!blocked_) {
-      Eigen::VectorXd alpha(m_.num_states);
-      share(std::size_t(m_.num_states), std::size_t(m_.num_states), [&](int t, std::pair<std::size_t, std::size_t> r) {
-        Worker& w = *workers_[std::size_t(t)];
-        for (std::size_t s = r.first; s < r.second; ++s) alpha[Eigen::Index(s)] = entry(int(s), w);
-      });
-      return to_alpha(alpha);
+    if (!blocked_) {  // one block of every state, rounded down by the members as they go
+      std::vector<float> values(std::size_t(m_.num_states));
+      share(values.size(), 1,
+            [&](int t, std::size_t s) { values[s] = round_down(entry(int(s), *workers_[std::size_t(t)])); });
+      return AlphaVector(std::move(values));
     }
     const int size = m_.block_size;
     // b's blocks and those of its successors under every action: a vector also says something
@@ -439,11 +432,10 @@ class Hsvi {
     std::sort(blocks.begin(), blocks.end());
     blocks.erase(std::unique(blocks.begin(), blocks.end()), blocks.end());
     std::vector<float> values(blocks.size() * std::size_t(size));
-    share(blocks.size(), blocks.size() * std::size_t(size), [&](int t, std::pair<std::size_t, std::size_t> r) {
+    share(blocks.size(), std::size_t(size), [&](int t, std::size_t j) {
       Worker& w = *workers_[std::size_t(t)];
-      for (std::size_t j = r.first; j < r.second; ++j)
-        for (int i = 0; i < size; ++i)
-          values[j * std::size_t(size) + std::size_t(i)] = round_down(entry(blocks[j] * size + i, w));
+      for (int i = 0; i < size; ++i)
+        values[j * std::size_t(size) + std::size_t(i)] = round_down(entry(blocks[j] * size + i, w));
     });
     return AlphaVector(m_.num_states, size, floor_, blocks, std::move(values));
   }
@@ -476,6 +468,7 @@ class Hsvi {
   static constexpr double kCornerShare = 0.1;  // of the backups, at most, for corner sweeps
   // Below this many state updates a backed-up vector is built on the calling thread alone.
   static constexpr std::size_t kStatesWorthSharing = 512;
+  static constexpr std::size_t kStatesPerGrain = 256;
   int next_corner_ = 0;
   long corner_backups_ = 0;
 };

@@ -17,6 +17,12 @@ AlphaVector::AlphaVector(const Eigen::VectorXf& dense)
       offset_{0},
       values_(dense.data(), dense.data() + dense.size()) {}
 
+AlphaVector::AlphaVector(std::vector<float> dense)
+    : num_states_(int(dense.size())),
+      block_size_(std::max(1, int(dense.size()))),
+      offset_{0},
+      values_(std::move(dense)) {}
+
 AlphaVector::AlphaVector(int num_states, int block_size, float floor, const std::vector<int>& blocks,
                          std::vector<float> values)
     : num_states_(num_states),

@@ -27,6 +27,7 @@ class AlphaVector {
  public:
   AlphaVector() = default;
   explicit AlphaVector(const Eigen::VectorXf& dense);
+  explicit AlphaVector(std::vector<float> dense);  // one value per state
   // values: block_size entries per block of `blocks` (ascending), in that order.
   AlphaVector(int num_states, int block_size, float floor, const std::vector<int>& blocks, std::vector<float> values);
 

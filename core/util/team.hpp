@@ -4,8 +4,12 @@
 // milliseconds long), so between jobs a helper spins on the job counter for a while before it
 // sleeps on it (C++20 atomic wait): handing out a job then costs a cache line, not a wake-up.
 // An exception a member throws is rethrown by run() once every member has finished.
+// for_each(count, grain, job) hands the items of one job out a grain at a time to whichever
+// member is free, so a member that runs slower (its caches cold, its core shared) takes fewer.
 #pragma once
+#include <algorithm>
 #include <atomic>
+#include <cstddef>
 #include <cstdint>
 #include <exception>
 #include <mutex>
@@ -33,6 +37,23 @@ class Team {
     }
     using J = std::remove_reference_t<Job>;
     dispatch(const_cast<void*>(static_cast<const void*>(&job)), [](void* j, int k) { (*static_cast<J*>(j))(k); });
+  }
+
+  // Calls job(k, i) for every item i in [0, count), member k taking the next `grain` items
+  // whenever it is free. Which member takes an item varies from run to run: job(k, i) must give
+  // the same result whoever k is (k only picks the member's scratch).
+  template <class Job>
+  void for_each(std::size_t count, std::size_t grain, Job&& job) {
+    grain = std::max<std::size_t>(grain, 1);
+    if (size_ == 1 || count <= grain) {
+      for (std::size_t i = 0; i < count; ++i) job(0, i);
+      return;
+    }
+    std::atomic<std::size_t> next{0};
+    run([&](int k) {
+      for (std::size_t begin; (begin = next.fetch_add(grain, std::memory_order_relaxed)) < count;)
+        for (std::size_t i = begin, end = std::min(count, begin + grain); i < end; ++i) job(k, i);
+    });
   }
 
  private:

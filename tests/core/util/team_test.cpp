@@ -1,8 +1,10 @@
 // The fork-join team (core/util/team.hpp): every member runs every job once, the caller sees
 // what the members wrote, an exception comes back to the caller, and a team that fell asleep
-// between jobs wakes for the next. Also in solver_threads_tests, run under ThreadSanitizer.
+// between jobs wakes for the next; for_each hands every item out once, more of them to the
+// member that is free. Also in solver_threads_tests, run under ThreadSanitizer.
 #include "core/util/team.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <stdexcept>
 #include <thread>
@@ -61,6 +63,38 @@ TEST(Team, AHelperAsleepBetweenJobsWakesForTheNext) {
     });
     EXPECT_EQ(helper_ran, 1) << "round " << round;
   }
+}
+
+TEST(Team, ForEachRunsEveryItemOnceWhateverTheGrain) {
+  for (const int size : {1, 2, 3})
+    for (const std::size_t grain : {std::size_t{0}, std::size_t{1}, std::size_t{7}, std::size_t{1000}}) {
+      SCOPED_TRACE(testing::Message() << size << " members, grain " << grain);
+      Team team(size);
+      for (const std::size_t count : {std::size_t{0}, std::size_t{1}, std::size_t{13}, std::size_t{5000}}) {
+        std::vector<int> ran(count, 0), by(count, -1);
+        team.for_each(count, grain, [&](int k, std::size_t i) {
+          ++ran[i];  // each item is one member's alone
+          by[i] = k;
+        });
+        for (std::size_t i = 0; i < count; ++i) {
+          ASSERT_EQ(ran[i], 1) << "item " << i << " of " << count;
+          ASSERT_GE(by[i], 0);
+          ASSERT_LT(by[i], size);
+        }
+      }
+    }
+}
+
+TEST(Team, ForEachGivesMoreItemsToTheMemberThatIsFree) {
+  // Member 1 is slow on every item it takes: member 0 takes most of them.
+  Team team(2);
+  std::vector<int> by(64, -1);
+  team.for_each(by.size(), 1, [&](int k, std::size_t i) {
+    by[i] = k;
+    if (k == 1) std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  });
+  const auto taken_by_zero = std::count(by.begin(), by.end(), 0);
+  EXPECT_GT(taken_by_zero, 48) << "a static split would give each member 32";
 }
 
 TEST(Team, NoMembersIsAnError) { EXPECT_THROW(Team(0), std::invalid_argument); }
