@@ -57,6 +57,9 @@ class BeliefCache {
     }
     return *s;
   }
+  // The slot `key` would have, without counting an eviction or growing (for reads made while
+  // others read the same table); nullptr before the first write.
+  const Slot* find(std::uint64_t key) const { return slots_.empty() ? nullptr : &slots_[key & (slots_.size() - 1)]; }
   std::size_t bytes() const { return slots_.size() * sizeof(Slot); }
   void clear() {
     std::vector<Slot>().swap(slots_);

@@ -67,22 +67,30 @@ void LowerBound::init_blind(const Pomdp& m, const Termination& stop) {
   }
 }
 
-LowerBound::Best LowerBound::lookup(const SparseVector& b, Reader& r) const {
-  const std::uint64_t key = belief_hash(b);
-  auto& slot = r.cache.slot(key);
-  Best best{0, 0, -std::numeric_limits<double>::infinity()};
-  if (slot.key == key && slot.epoch == epoch_) best = slot.entry;
+LowerBound::Found LowerBound::peek(const SparseVector& b, const Reader& r) const {
+  Found f;
+  f.key_ = belief_hash(b);
+  f.best_ = {0, 0, -std::numeric_limits<double>::infinity()};
+  if (const auto* slot = r.cache.find(f.key_); slot && slot->key == f.key_ && slot->epoch == epoch_)
+    f.best_ = slot->entry;
   // As Policy::best: the first of equal maxima wins.
-  for (std::size_t i = best.vectors; i < policy_.alpha.size(); ++i) {
+  for (std::size_t i = f.best_.vectors; i < policy_.alpha.size(); ++i) {
     const double v = policy_.alpha[i].dot(b);
-    if (v > best.value) {
-      best.value = v;
-      best.index = std::uint32_t(i);
+    if (v > f.best_.value) {
+      f.best_.value = v;
+      f.best_.index = std::uint32_t(i);
     }
   }
-  best.vectors = std::uint32_t(policy_.alpha.size());
-  slot = {key, epoch_, best};
-  return best;
+  f.best_.vectors = std::uint32_t(policy_.alpha.size());
+  return f;
+}
+
+void LowerBound::remember(Reader& r, const Found& f) const { r.cache.slot(f.key_) = {f.key_, epoch_, f.best_}; }
+
+LowerBound::Best LowerBound::lookup(const SparseVector& b, Reader& r) const {
+  const Found f = peek(b, r);
+  remember(r, f);
+  return f.best_;
 }
 
 bool LowerBound::add(AlphaVector alpha, int action, const SparseVector& witness, std::vector<std::uint32_t> used) {
@@ -251,48 +259,62 @@ void UpperBound::init_fib(const Pomdp& m, const Termination& stop) {
 
 double UpperBound::value(const SparseVector& b, Reader& r) const {
   if (b.size() == 0) return 0.0;
+  const Found f = peek(b, r, r.dense);
+  remember(r, f);
+  return f.value_;
+}
+
+UpperBound::Found UpperBound::peek(const SparseVector& b, const Reader& r, Scratch& dense) const {
+  Found f;
+  if (b.size() == 0) return f;  // value 0, key 0: nothing to file
   // A belief met before is looked up, and only the points changed since are tried against it;
   // a corner of b's lowered since, or a compaction of the points, means a full evaluation.
   // Any value computed once stays an upper bound (the bound only tightens), so the smaller of
   // the stored and the fresh value is kept.
-  const std::uint64_t key = belief_hash(b);
-  auto& slot = r.cache.slot(key);
+  f.key_ = belief_hash(b);
+  const auto* slot = r.cache.find(f.key_);
+  const bool met = slot && slot->key == f.key_;
   const auto log_end = std::uint32_t(change_log_.size());
-  const Known& known = slot.entry;
   double v;
-  if (slot.key == key && slot.epoch == epoch_ && log_end - known.log_position <= points_.size() / 4 + 8 &&
-      std::none_of(b.index.begin(), b.index.end(),
-                   [&](int s) { return corner_changed_at_[std::size_t(s)] >= std::int64_t(known.log_position); })) {
+  if (met && slot->epoch == epoch_ && log_end - slot->entry.log_position <= points_.size() / 4 + 8 &&
+      std::none_of(b.index.begin(), b.index.end(), [&](int s) {
+        return corner_changed_at_[std::size_t(s)] >= std::int64_t(slot->entry.log_position);
+      })) {
     const double cb = b.dot(corner_);
-    load(b, r);
+    load(b, dense);
     const Signature b_signature = signature(b);
-    double best = known.value - cb;
-    for (std::uint32_t k = known.log_position; k < log_end; ++k) {
+    double best = slot->entry.value - cb;
+    for (std::uint32_t k = slot->entry.log_position; k < log_end; ++k) {
       const int id = change_log_[k];
-      if (id >= 0) best = std::min(best, contribution(points_[std::size_t(id)], b.size(), b_signature, r));
+      if (id >= 0) best = std::min(best, contribution(points_[std::size_t(id)], b.size(), b_signature, dense));
     }
-    unload(b, r);
+    unload(b, dense);
     v = cb + best;
   } else {
-    v = value_excluding(b, r, points_.size());
-    if (slot.key == key) v = std::min(v, known.value);
+    v = value_excluding(b, dense, points_.size());
+    if (met) v = std::min(v, slot->entry.value);
   }
-  slot = {key, epoch_, {v, log_end}};
-  return v;
+  f.value_ = v;
+  f.log_position_ = log_end;
+  return f;
+}
+
+void UpperBound::remember(Reader& r, const Found& f) const {
+  if (f.key_ != 0) r.cache.slot(f.key_) = {f.key_, epoch_, {f.value_, f.log_position_}};
 }
 
 double UpperBound::contribution(const Point& pt, std::size_t b_size, const Signature& b_signature,
-                                const Reader& r) const {
+                                const Scratch& dense) const {
   if (pt.excess >= 0 || pt.b.size() > b_size) return 0.0;
   for (std::size_t w = 0; w < b_signature.size(); ++w)
     if ((pt.signature[w] & ~b_signature[w]) != 0) return 0.0;
   double ratio = std::numeric_limits<double>::infinity();
   if (dense_points()) {
     // The signature is exact: the support lies inside b's, and outside it 1 × inf changes nothing.
-    ratio = min_product(r.dense.data(), pt.inverse.data(), r.dense.size());
+    ratio = min_product(dense.data(), pt.inverse.data(), dense.size());
   } else {
     for (std::size_t k = 0; k < pt.b.size(); ++k) {
-      const double v = r.dense[std::size_t(pt.b.index[k])];
+      const double v = dense[std::size_t(pt.b.index[k])];
       if (v == 0.0) return 0.0;  // a state b lacks: the point says nothing here
       ratio = std::min(ratio, v * pt.inverse[k]);
     }
@@ -300,17 +322,17 @@ double UpperBound::contribution(const Point& pt, std::size_t b_size, const Signa
   return ratio * pt.excess;
 }
 
-void UpperBound::load(const SparseVector& b, Reader& r) const {
+void UpperBound::load(const SparseVector& b, Scratch& dense) const {
   const double background = dense_points() ? 1.0 : 0.0;
-  if (r.dense.size() != std::size_t(corner_.size())) r.dense.assign(std::size_t(corner_.size()), background);
+  if (dense.size() != std::size_t(corner_.size())) dense.assign(std::size_t(corner_.size()), background);
   // A state b holds at 0 stays at the background: it is outside b's signature too.
   for (std::size_t i = 0; i < b.size(); ++i)
-    if (b.value[i] != 0.0) r.dense[std::size_t(b.index[i])] = b.value[i];
+    if (b.value[i] != 0.0) dense[std::size_t(b.index[i])] = b.value[i];
 }
 
-void UpperBound::unload(const SparseVector& b, Reader& r) const {
+void UpperBound::unload(const SparseVector& b, Scratch& dense) const {
   const double background = dense_points() ? 1.0 : 0.0;
-  for (std::size_t i = 0; i < b.size(); ++i) r.dense[std::size_t(b.index[i])] = background;
+  for (std::size_t i = 0; i < b.size(); ++i) dense[std::size_t(b.index[i])] = background;
 }
 
 const std::vector<int>& UpperBound::sorted_order() const {
@@ -324,12 +346,12 @@ const std::vector<int>& UpperBound::sorted_order() const {
   return order_;
 }
 
-double UpperBound::value_excluding(const SparseVector& b, Reader& r, std::size_t skip,
+double UpperBound::value_excluding(const SparseVector& b, Scratch& dense, std::size_t skip,
                                    const std::vector<char>* removed) const {
   const double cb = b.dot(corner_);
   if (points_.empty()) return cb;
   const std::vector<int>& order = sorted_order();
-  load(b, r);
+  load(b, dense);
   // Sawtooth: min over points whose support lies inside b's of ratio * excess, ratio the
   // smallest b(s) / b_i(s). The ratio is at most 1 (both sum to 1), so in order of excess the
   // first point that cannot beat the minimum ends the search. A point with more states than b,
@@ -341,9 +363,9 @@ double UpperBound::value_excluding(const SparseVector& b, Reader& r, std::size_t
     const Point& pt = points_[pi];
     if (pt.excess >= best) break;
     if (pi == skip || (removed && (*removed)[pi])) continue;
-    best = std::min(best, contribution(pt, b.size(), b_signature, r));
+    best = std::min(best, contribution(pt, b.size(), b_signature, dense));
   }
-  unload(b, r);
+  unload(b, dense);
   return cb + best;
 }
 
@@ -427,7 +449,7 @@ void UpperBound::prune() {
   // Any subset of points is still an upper bound; drop those the remaining ones imply.
   std::vector<char> removed(points_.size(), 0);
   for (std::size_t i = 0; i < points_.size(); ++i)
-    if (value_excluding(points_[i].b, own_, i, &removed) <= points_[i].v + 1e-12) removed[i] = 1;
+    if (value_excluding(points_[i].b, own_.dense, i, &removed) <= points_[i].v + 1e-12) removed[i] = 1;
   std::vector<Point> kept;
   for (std::size_t i = 0; i < points_.size(); ++i)
     if (!removed[i]) kept.push_back(std::move(points_[i]));

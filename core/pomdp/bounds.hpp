@@ -10,8 +10,10 @@
 //      V_up(b) = c·b + min_i ratio_i(b) (v_i - c·b_i),  ratio_i(b) = min_{s∈b_i} b(s)/b_i(s).
 // Both remember what they said at beliefs met before (a BeliefCache) and, asked again, try only
 // the vectors or points added since: the same answer, computed from what changed. What a read
-// remembers and its scratch live in a Reader: the bound's own, or one per thread when several
-// threads read it at once (the bound then changes only while none reads it; see hsvi.cpp).
+// remembers lives in a Reader. Several threads may read through one Reader at once with peek,
+// which leaves it as it is; the caller then files their answers with remember, in an order of
+// its choosing, so what the cache holds does not depend on which thread read what (the bound
+// itself changes only while none reads it; see hsvi.cpp).
 #pragma once
 #include <array>
 #include <cstdint>
@@ -36,6 +38,17 @@ class LowerBound {
   struct Reader {
     BeliefCache<Best> cache;
   };
+  // An answer of peek, to be filed with remember.
+  class Found {
+   public:
+    double value() const { return best_.value; }
+    std::size_t index() const { return best_.index; }
+
+   private:
+    friend class LowerBound;
+    std::uint64_t key_ = 0;
+    Best best_;
+  };
   // Iterates each blind policy to its fixed point, or until `stop` (cancel or deadline) trips.
   void init_blind(const Pomdp& m, const Termination& stop = {});
   // As Policy::value and Policy::best; a belief met before is tried only against newer vectors.
@@ -43,6 +56,10 @@ class LowerBound {
   std::size_t best(const SparseVector& b) const { return best(b, own_); }
   double value(const SparseVector& b, Reader& r) const { return policy_.alpha.empty() ? 0.0 : lookup(b, r).value; }
   std::size_t best(const SparseVector& b, Reader& r) const { return lookup(b, r).index; }
+  // As value and best, leaving r as it is (safe while other threads peek through r too; at least
+  // one vector must exist). remember(r, f) then files the answer in r, as the lookup would have.
+  Found peek(const SparseVector& b, const Reader& r) const;
+  void remember(Reader& r, const Found& f) const;
   // Bumped whenever vectors are dropped (their indices change): an index read before is stale.
   std::uint32_t epoch() const { return epoch_; }
   // Adds α (created at witness b by a backup that used the vectors `used` at b's successors)
@@ -103,10 +120,27 @@ class UpperBound {
     BeliefCache<Known> cache;
     std::vector<double> dense;
   };
+  // A thread's scratch for peek: b as a dense vector during one evaluation.
+  using Scratch = std::vector<double>;
+  // An answer of peek, to be filed with remember.
+  class Found {
+   public:
+    double value() const { return value_; }
+
+   private:
+    friend class UpperBound;
+    std::uint64_t key_ = 0;
+    double value_ = 0;
+    std::uint32_t log_position_ = 0;
+  };
   // FIB to its fixed point or until `stop` trips; with a deadline, the MDP bound gets a quarter of it.
   void init_fib(const Pomdp& m, const Termination& stop = {});
   double value(const SparseVector& b) const { return value(b, own_); }
   double value(const SparseVector& b, Reader& r) const;
+  // As value, leaving r as it is (safe while other threads peek through r too, each with its
+  // own scratch); remember(r, f) then files the answer in r.
+  Found peek(const SparseVector& b, const Reader& r, Scratch& scratch) const;
+  void remember(Reader& r, const Found& f) const;
   // Readers on other threads never sort: a writer calls this before they read again.
   void sort_for_readers() const { sorted_order(); }
   void add(const SparseVector& b, double v);  // keeps the smaller value at an existing point
@@ -122,7 +156,7 @@ class UpperBound {
   const Eigen::VectorXd& corners() const { return corner_; }
 
  private:
-  double value_excluding(const SparseVector& b, Reader& r, std::size_t skip,
+  double value_excluding(const SparseVector& b, Scratch& dense, std::size_t skip,
                          const std::vector<char>* removed = nullptr) const;
   const std::vector<int>& sorted_order() const;
   // Bit s mod 256 for each state of a support: exact up to 256 states, a quick "not inside b"
@@ -141,11 +175,11 @@ class UpperBound {
   bool dense_points() const { return corner_.size() <= kDenseStates; }
   Point make_point(const SparseVector& b, double v, double excess) const;
   static Signature signature(const SparseVector& b);
-  // b into r.dense (1 elsewhere with dense points, 0 otherwise) for one evaluation, and out again.
-  void load(const SparseVector& b, Reader& r) const;
-  void unload(const SparseVector& b, Reader& r) const;
-  // ratio(b) * excess for one point (0 when its support is not inside b's); b is in r.dense.
-  double contribution(const Point& pt, std::size_t b_size, const Signature& b_signature, const Reader& r) const;
+  // b into `dense` (1 elsewhere with dense points, 0 otherwise) for one evaluation, and out again.
+  void load(const SparseVector& b, Scratch& dense) const;
+  void unload(const SparseVector& b, Scratch& dense) const;
+  // ratio(b) * excess for one point (0 when its support is not inside b's); b is in `dense`.
+  double contribution(const Point& pt, std::size_t b_size, const Signature& b_signature, const Scratch& dense) const;
   void forget_changes();
   void reindex();
   void insert_in_order(int id);

@@ -54,25 +54,25 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-// What one member of the solver's team owns: its belief arithmetic, what it remembers of the
-// bounds it read, and the scratch of its share of a backup.
+// What one member of the solver's team owns: its belief arithmetic and the scratch of its reads
+// of the upper bound and of its share of a backup.
 struct Worker {
   explicit Worker(const Pomdp& m) : up(m), g(std::size_t(m.num_states)), g_stamp(std::size_t(m.num_states), 0) {}
   BeliefUpdater up;
-  LowerBound::Reader lo;
-  UpperBound::Reader hi;
+  UpperBound::Scratch hi;
   std::vector<double> g;  // g(s') of the backup under way
   std::vector<std::uint32_t> g_stamp;
   std::uint32_t stamp = 0;
 };
 
 // With several threads (SolverOptions::threads) the trials stay one sequence, and the work at
-// each belief node is shared: the members take the actions to expand and the grains of the
-// backed-up vector's states as they come free, and member t evaluates the bounds at the
-// successors (a, k) with a + k ≡ t (mod n). Between those jobs the bounds only change on the calling
-// thread, so nothing is locked. A successor is always read by the same member, whose reader
-// remembers it from the trials before (the bounds' caches stay as warm as with one thread), and
-// which member reads what depends on the thread count only: the solve is the same on every run.
+// each belief node is shared: the members take the actions to expand, the successors whose
+// bounds to read and the grains of the backed-up vector's states as they come free. Between
+// those jobs the bounds only change on the calling thread, so nothing is locked. The bounds are
+// read through one reader per bound (what they said at beliefs met before): during a job the
+// members only peek through it, and the calling thread files what they found afterwards, in the
+// order of the successors. So what the readers hold, and the solve, do not depend on which
+// member read what, nor on the number of threads.
 class Hsvi {
  public:
   Hsvi(const Pomdp& m, const SolverOptions& o) : m_(m), opt_(o), team_(std::max(1, o.threads)), t0_(Clock::now()) {
@@ -124,7 +124,7 @@ class Hsvi {
       const bool plain = opt_.alternate_trials && plain_backups_ < gap_backups_;
       trial_epsilon_ = plain ? opt_.precision : std::max(opt_.precision, opt_.gap_fraction * gap());
       const long trial_start = backups_;
-      explore(b0_, 0, 0);
+      explore(b0_, 0);
       (plain ? plain_backups_ : gap_backups_) += backups_ - trial_start;
       if (opt_.corner_sweeps && double(corner_backups_) <= kCornerShare * double(backups_)) {
         const long sweep_start = backups_;
@@ -151,8 +151,6 @@ class Hsvi {
   bool stop_requested() const { return opt_.stop.should_stop(backups_); }
   double gap() const { return p_.upper - p_.lower; }
   int members() const { return team_.size(); }
-  // The member that reads the bounds at successor k of action a.
-  int reader_of(int a, std::size_t k) const { return int((std::size_t(a) + k) % std::size_t(members())); }
   // The upper bound sorts its points on the first read after a change: with a team, sort now,
   // before several members read it at once.
   void bounds_changed() {
@@ -214,17 +212,28 @@ class Hsvi {
 
   // Recomputes the successors' upper values of the given actions (all when `only` is -1).
   void refresh_upper(Node& n, int only = -1) {
-    for (int a = 0; a < m_.num_actions; ++a)
-      if (only < 0 || a == only) n.upper[std::size_t(a)].resize(n.next[std::size_t(a)].size());
-    team_.run([&](int t) {
-      Worker& w = *workers_[std::size_t(t)];
-      for (int a = 0; a < m_.num_actions; ++a) {
-        if (only >= 0 && a != only) continue;
-        const auto& next = n.next[std::size_t(a)];
-        for (std::size_t k = 0; k < next.size(); ++k)
-          if (reader_of(a, k) == t) n.upper[std::size_t(a)][k] = hi_.value(next[k].belief, w.hi);
-      }
+    successors_.clear();
+    for (int a = 0; a < m_.num_actions; ++a) {
+      if (only >= 0 && a != only) continue;
+      n.upper[std::size_t(a)].resize(n.next[std::size_t(a)].size());
+      for (std::size_t k = 0; k < n.next[std::size_t(a)].size(); ++k) successors_.push_back({a, k});
+    }
+    upper_found_.resize(successors_.size());
+    team_.for_each(successors_.size(), 1, [&](int t, std::size_t i) {
+      const auto [a, k] = successors_[i];
+      upper_found_[i] = hi_.peek(n.next[std::size_t(a)][k].belief, hi_reader_, workers_[std::size_t(t)]->hi);
     });
+    for (std::size_t i = 0; i < successors_.size(); ++i) {
+      const auto [a, k] = successors_[i];
+      n.upper[std::size_t(a)][k] = upper_found_[i].value();
+      hi_.remember(hi_reader_, upper_found_[i]);
+    }
+  }
+  // The lower bound at each of `next`'s beliefs, read by the team (and filed in order).
+  void read_lower(const std::vector<Successor>& next) {
+    lower_found_.resize(next.size());
+    team_.for_each(next.size(), 1, [&](int, std::size_t k) { lower_found_[k] = lo_.peek(next[k].belief, lo_reader_); });
+    for (const auto& f : lower_found_) lo_.remember(lo_reader_, f);
   }
   double q_upper(const Node& n, int a) const {
     double v = 0;
@@ -233,13 +242,10 @@ class Hsvi {
     return n.reward[std::size_t(a)] + m_.discount * v;
   }
 
-  // `owner` is the member that read b's bounds when b was a successor (0 for b0): its reader
-  // remembers them.
-  void explore(const SparseVector& b, int depth, int owner) {
+  void explore(const SparseVector& b, int depth) {
     if (stop_requested() || depth >= opt_.max_depth) return;
     const double threshold = trial_epsilon_ * std::pow(m_.discount, -depth);
-    Worker& mine = *workers_[std::size_t(owner)];  // read on this thread: no job is running
-    if (hi_.value(b, mine.hi) - lo_.value(b, mine.lo) <= threshold) return;
+    if (hi_.value(b, hi_reader_) - lo_.value(b, lo_reader_) <= threshold) return;
     Node n;
     expand(b, n);
     refresh_upper(n);
@@ -257,16 +263,12 @@ class Hsvi {
     // to it).
     const double next_threshold = threshold / m_.discount;
     const auto& next = n.next[std::size_t(best_a)];
-    excess_.assign(next.size(), 0.0);
-    team_.run([&](int t) {
-      Worker& w = *workers_[std::size_t(t)];
-      for (std::size_t k = 0; k < next.size(); ++k)
-        if (reader_of(best_a, k) == t) excess_[k] = lo_.value(next[k].belief, w.lo);
-    });
+    read_lower(next);
+    excess_.resize(next.size());
     double best_excess = 0, total_excess = 0;
     std::optional<std::size_t> pick;
     for (std::size_t k = 0; k < next.size(); ++k) {
-      excess_[k] = next[k].probability * (n.upper[std::size_t(best_a)][k] - excess_[k] - next_threshold);
+      excess_[k] = next[k].probability * (n.upper[std::size_t(best_a)][k] - lower_found_[k].value() - next_threshold);
       if (excess_[k] > 0) total_excess += excess_[k];
       if (excess_[k] > best_excess) {
         best_excess = excess_[k];
@@ -287,14 +289,14 @@ class Hsvi {
       // upper values still fit).
       const SparseVector down = std::move(n.next[std::size_t(best_a)][*pick].belief);
       for (auto& v : n.next) std::vector<Successor>().swap(v);
-      explore(down, depth + 1, reader_of(best_a, *pick));
+      explore(down, depth + 1);
       // Past the deadline or the work budget the trial still backs up on its way out (that is
       // where it gains), but gives up if that would overrun the deadline by more than 5%.
       if (opt_.stop.cancelled() || opt_.stop.past_deadline(0.05 * opt_.stop.deadline_span_s().value_or(0) + 0.1))
         return;
       expand(b, n);  // the successors again; the rewards and upper values stay
     }
-    backup(b, n, best_a, owner);
+    backup(b, n, best_a);
   }
 
   // Between trials (within a tenth of the backups), back up the upper bound at a few corners (the
@@ -323,7 +325,7 @@ class Hsvi {
   // `explored` is the action whose successors the trial went through: only its successors'
   // upper values are recomputed; the others keep the values computed on the way down, which
   // are still upper bounds (bounds only tighten), so the backup stays sound.
-  void backup(const SparseVector& b, Node& n, int explored, int owner) {
+  void backup(const SparseVector& b, Node& n, int explored) {
     // Upper bound: V_up(b) = max_a R(b,a) + γ Σ_o P(o|b,a) V_up(b^{a,o}).
     refresh_upper(n, explored);
     double v_up = -std::numeric_limits<double>::infinity();
@@ -338,18 +340,20 @@ class Hsvi {
       choice_[a].resize(n.next[a].size());
       lower_[a].resize(n.next[a].size());
     }
-    team_.run([&](int t) {
-      Worker& w = *workers_[std::size_t(t)];
-      for (int a = 0; a < m_.num_actions; ++a) {
-        const auto& next = n.next[std::size_t(a)];
-        for (std::size_t k = 0; k < next.size(); ++k) {
-          if (reader_of(a, k) != t) continue;
-          const std::size_t i = lo_.best(next[k].belief, w.lo);
-          choice_[std::size_t(a)][k] = i;
-          lower_[std::size_t(a)][k] = lo_.alpha(i).dot(next[k].belief);
-        }
-      }
+    successors_.clear();
+    for (int a = 0; a < m_.num_actions; ++a)
+      for (std::size_t k = 0; k < n.next[std::size_t(a)].size(); ++k) successors_.push_back({a, k});
+    lower_found_.resize(successors_.size());
+    team_.for_each(successors_.size(), 1, [&](int, std::size_t i) {
+      const auto [a, k] = successors_[i];
+      lower_found_[i] = lo_.peek(n.next[std::size_t(a)][k].belief, lo_reader_);
     });
+    for (std::size_t i = 0; i < successors_.size(); ++i) {
+      const auto [a, k] = successors_[i];
+      choice_[std::size_t(a)][k] = lower_found_[i].index();
+      lower_[std::size_t(a)][k] = lower_found_[i].value();
+      lo_.remember(lo_reader_, lower_found_[i]);
+    }
     double best_q = -std::numeric_limits<double>::infinity();
     int best_a = 0;
     for (int a = 0; a < m_.num_actions; ++a) {
@@ -363,9 +367,8 @@ class Hsvi {
     }
     ++backups_;
     hi_.add(b, v_up);
-    Worker& mine = *workers_[std::size_t(owner)];
-    if (best_q > lo_.value(b, mine.lo) + 1e-10) {         // else nothing to gain here
-      const std::size_t fallback = lo_.best(b, mine.lo);  // for observations b cannot produce: any vector is sound
+    if (best_q > lo_.value(b, lo_reader_) + 1e-10) {         // else nothing to gain here
+      const std::size_t fallback = lo_.best(b, lo_reader_);  // for observations b cannot produce: any vector is sound
       std::vector<std::size_t> by_o(std::size_t(m_.num_observations), fallback);
       const auto& nexts = n.next[std::size_t(best_a)];
       for (std::size_t k = 0; k < nexts.size(); ++k)
@@ -458,8 +461,14 @@ class Hsvi {
   double last_report_ = -1e9;
   long plain_backups_ = 0, gap_backups_ = 0;
   double trial_epsilon_ = 0;
-  // Scratch of the node under way: the weighted excess of each successor, and the lower
-  // bound's choice and value at each successor (a, k).
+  // The bounds' readers (see the class comment).
+  LowerBound::Reader lo_reader_;
+  UpperBound::Reader hi_reader_;
+  // Scratch of the node under way: the successors (a, k) read in a job and what was found there,
+  // the weighted excess of each successor, and the lower bound's choice and value at each (a, k).
+  std::vector<std::pair<int, std::size_t>> successors_;
+  std::vector<UpperBound::Found> upper_found_;
+  std::vector<LowerBound::Found> lower_found_;
   std::vector<double> excess_;
   std::vector<std::vector<std::size_t>> choice_;
   std::vector<std::vector<double>> lower_;

@@ -1,7 +1,7 @@
 // The solver with a team of threads sharing each node's work (SolverOptions::threads): the same
 // validity checks as the single-threaded solve's, at every instant and at the end, and the same
-// solve on every run. Also built alone as solver_threads_tests, which `./lab test` runs under
-// ThreadSanitizer.
+// solve on every run and for every thread count. Also built alone as solver_threads_tests, which `./lab test` runs
+// under ThreadSanitizer.
 #include <cmath>
 #include <vector>
 
@@ -107,6 +107,26 @@ TEST(HsviThreads, TwoThreadsGiveTheSameSolveOnEveryRun) {
       EXPECT_EQ(first.policy.alpha, second.policy.alpha);
       EXPECT_EQ(first.policy.action, second.policy.action);
     }
+}
+
+// The members only peek through the bounds' readers and the calling thread files what they
+// found in a fixed order, so the thread count changes how fast a budget is spent, not what it buys.
+TEST(HsviThreads, OneTwoAndThreeThreadsGiveTheSameSolve) {
+  ASPECTLAB_NEEDS_POMDP_BENCHMARKS();
+  for (const char* name : {"RockSample_4_4.pomdp", "nova_tiger_grid.pomdp", "sarsop_Hallway2.pomdp"}) {
+    SCOPED_TRACE(name);
+    const Pomdp m = load_pomdp(testing::pomdp_benchmarks() / name);
+    const SolveResult one = solve_hsvi(m, threaded(1'000, 1e-6, 1));
+    for (const int threads : {2, 3}) {
+      SCOPED_TRACE(::testing::Message() << threads << " threads");
+      const SolveResult many = solve_hsvi(m, threaded(1'000, 1e-6, threads));
+      EXPECT_EQ(one.final.lower, many.final.lower);
+      EXPECT_EQ(one.final.upper, many.final.upper);
+      EXPECT_EQ(one.final.trials, many.final.trials);
+      EXPECT_EQ(one.policy.alpha, many.policy.alpha);
+      EXPECT_EQ(one.policy.action, many.policy.action);
+    }
+  }
 }
 
 // Memory pressure makes the solver prune and drop vectors between the threads' shares: still valid.
