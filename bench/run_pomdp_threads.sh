@@ -2,7 +2,8 @@
 # One thread against two, and HSVI2's observation choice against a sampled one, on the same run:
 # for each file every configuration solves in turn (the order alternating between repetitions),
 # with the machine otherwise idle, and the table says when each first reached SARSOP's 30 s lower
-# bound. Prints a markdown table.
+# bound. Prints a markdown table, then what two cores of this machine gave in each repetition
+# (bench/run_core_ceiling.sh, run just before that repetition's solves of the file).
 #   bench/run_pomdp_threads.sh [SECONDS=20] [REPETITIONS=2] [FILE...]
 # (FILE: a path, or a name among the shared benchmark files; default Tiger-grid, Hallway2 and
 # RockSample[7,8], the files issue 16 names.)
@@ -17,10 +18,14 @@ bench="$root/build/pomdp_bench"
 configs=("hsvi2-mixed 1" "hsvi2-mixed 2" "hsvi2-sampled 1" "hsvi2-sampled 2")
 echo "| problem | algorithm | threads | run | 10 s | ${seconds} s | alpha | peak MiB | SARSOP's 30 s lower reached |"
 echo "|---|---|---|---|---|---|---|---|---|"
+ceilings=""
 for f in "$@"; do
   [[ -e $f ]] || f="$(pomdp_files_dir)/$f"
   race=$(race_of "$(basename "$f")" | cut -d, -f1)  # the 30 s figure
   for ((r = 1; r <= reps; r++)); do
+    # about two seconds of one-thread work on each of the default files
+    case $(basename "$f") in nova_tiger_grid.pomdp) budget=6000 ;; *) budget=3000 ;; esac
+    ceilings+="$("$root/bench/run_core_ceiling.sh" "$f" "$budget" 1 | sed "s/| 1 |/| $r |/")"$'\n'
     order=("${configs[@]}")
     ((r % 2 == 0)) && order=("${configs[3]}" "${configs[2]}" "${configs[1]}" "${configs[0]}")
     for c in "${order[@]}"; do
@@ -34,3 +39,7 @@ for f in "$@"; do
     echo "  done $(basename "$f"), run $r" >&2
   done
 done
+echo
+echo "| problem | run | one-thread solve alone | two at once | floor under 2 / 1 threads |"
+echo "|---|---|---|---|---|"
+printf '%s' "$ceilings"
