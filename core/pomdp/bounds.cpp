@@ -93,8 +93,9 @@ LowerBound::Best LowerBound::lookup(const SparseVector& b, Reader& r) const {
   return f.best_;
 }
 
-bool LowerBound::add(AlphaVector alpha, int action, const SparseVector& witness, std::vector<std::uint32_t> used) {
-  if (!policy_.alpha.empty() && alpha.dot(witness) <= value(witness) + 1e-10) return false;
+bool LowerBound::add(AlphaVector alpha, int action, const SparseVector& witness, std::vector<std::uint32_t> used,
+                     Reader* reader) {
+  if (!policy_.alpha.empty() && alpha.dot(witness) <= value(witness, reader ? *reader : own_) + 1e-10) return false;
   policy_.alpha.push_back(std::move(alpha));
   policy_.action.push_back(action);
   witness_.push_back(witness);
@@ -139,10 +140,20 @@ void LowerBound::keep_closure(std::vector<char> keep) {
   ++epoch_;
 }
 
-void LowerBound::prune(const SparseVector& keep_at) {
+void LowerBound::prune(const SparseVector& keep_at, Reader* reader, Team* team) {
+  Reader& r = reader ? *reader : own_;
   std::vector<char> keep(policy_.size(), 0);
-  keep[best(keep_at)] = 1;
-  for (const SparseVector& w : witness_) keep[best(w)] = 1;
+  keep[best(keep_at, r)] = 1;
+  std::vector<Found> found(witness_.size());
+  const auto read = [&](int, std::size_t i) { found[i] = peek(witness_[i], r); };
+  if (team)
+    team->for_each(found.size(), 16, read);
+  else
+    for (std::size_t i = 0; i < found.size(); ++i) read(0, i);
+  for (const Found& f : found) {
+    keep[f.index()] = 1;
+    remember(r, f);
+  }
   keep_closure(std::move(keep));
 }
 

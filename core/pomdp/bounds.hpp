@@ -22,6 +22,7 @@
 #include "core/pomdp/belief_cache.hpp"
 #include "core/pomdp/policy.hpp"
 #include "core/pomdp/pomdp.hpp"
+#include "core/util/team.hpp"
 #include "core/util/termination.hpp"
 
 namespace aspectlab::pomdp {
@@ -63,11 +64,14 @@ class LowerBound {
   // Bumped whenever vectors are dropped (their indices change): an index read before is stale.
   std::uint32_t epoch() const { return epoch_; }
   // Adds α (created at witness b by a backup that used the vectors `used` at b's successors)
-  // unless it adds nothing there.
-  bool add(AlphaVector alpha, int action, const SparseVector& witness, std::vector<std::uint32_t> used = {});
+  // unless it adds nothing there (b's value read through `reader`, the bound's own by default).
+  bool add(AlphaVector alpha, int action, const SparseVector& witness, std::vector<std::uint32_t> used = {},
+           Reader* reader = nullptr);
   // Drops vectors that are the best at none of the witnesses (plus `keep_at`) and that no kept
   // vector was built from.
-  void prune(const SparseVector& keep_at);
+  // The witnesses are read through `reader` (the bound's own by default), shared among `team`
+  // when one is given.
+  void prune(const SparseVector& keep_at, Reader* reader = nullptr, Team* team = nullptr);
   // Drops the oldest vectors until at most n remain, keeping the best at keep_at and whatever a
   // kept vector was built from (so possibly more than n). Only the memory budget asks for this.
   void drop_oldest(std::size_t n, const SparseVector& keep_at);

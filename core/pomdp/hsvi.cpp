@@ -134,7 +134,7 @@ class Hsvi {
       ++p_.trials;
       record();
       if (lo_.size() > 2 * lo_pruned_) {
-        lo_.prune(b0_);
+        lo_.prune(b0_, &lo_reader_, &team_);
         lo_pruned_ = std::max<std::size_t>(lo_.size(), 16);
       }
       if (hi_.size() > 2 * hi_pruned_) {
@@ -151,6 +151,8 @@ class Hsvi {
   bool stop_requested() const { return opt_.stop.should_stop(backups_); }
   double gap() const { return p_.upper - p_.lower; }
   int members() const { return team_.size(); }
+  // Successors handed out at a time: about four hand-outs per member, one atomic increment each.
+  std::size_t grain(std::size_t count) const { return std::max<std::size_t>(1, count / (4 * std::size_t(members()))); }
   // The upper bound sorts its points on the first read after a change: with a team, sort now,
   // before several members read it at once.
   void bounds_changed() {
@@ -164,7 +166,7 @@ class Hsvi {
       if (double(hi_.bytes()) > opt_.memory_mb * mb / 3) hi_.freeze();
     }
     if (double(lo_.bytes()) > opt_.memory_mb * mb * 2 / 3) {
-      lo_.prune(b0_);
+      lo_.prune(b0_, &lo_reader_, &team_);
       const double per_vector = double(lo_.bytes()) / double(std::max<std::size_t>(1, lo_.size()));
       const auto allowed = std::size_t(0.8 * opt_.memory_mb * mb * 2 / 3 / per_vector);
       lo_.drop_oldest(std::max<std::size_t>(allowed, 1), b0_);
@@ -219,7 +221,7 @@ class Hsvi {
       for (std::size_t k = 0; k < n.next[std::size_t(a)].size(); ++k) successors_.push_back({a, k});
     }
     upper_found_.resize(successors_.size());
-    team_.for_each(successors_.size(), 1, [&](int t, std::size_t i) {
+    team_.for_each(successors_.size(), grain(successors_.size()), [&](int t, std::size_t i) {
       const auto [a, k] = successors_[i];
       upper_found_[i] = hi_.peek(n.next[std::size_t(a)][k].belief, hi_reader_, workers_[std::size_t(t)]->hi);
     });
@@ -232,7 +234,8 @@ class Hsvi {
   // The lower bound at each of `next`'s beliefs, read by the team (and filed in order).
   void read_lower(const std::vector<Successor>& next) {
     lower_found_.resize(next.size());
-    team_.for_each(next.size(), 1, [&](int, std::size_t k) { lower_found_[k] = lo_.peek(next[k].belief, lo_reader_); });
+    team_.for_each(next.size(), grain(next.size()),
+                   [&](int, std::size_t k) { lower_found_[k] = lo_.peek(next[k].belief, lo_reader_); });
     for (const auto& f : lower_found_) lo_.remember(lo_reader_, f);
   }
   double q_upper(const Node& n, int a) const {
@@ -344,7 +347,7 @@ class Hsvi {
     for (int a = 0; a < m_.num_actions; ++a)
       for (std::size_t k = 0; k < n.next[std::size_t(a)].size(); ++k) successors_.push_back({a, k});
     lower_found_.resize(successors_.size());
-    team_.for_each(successors_.size(), 1, [&](int, std::size_t i) {
+    team_.for_each(successors_.size(), grain(successors_.size()), [&](int, std::size_t i) {
       const auto [a, k] = successors_[i];
       lower_found_[i] = lo_.peek(n.next[std::size_t(a)][k].belief, lo_reader_);
     });
@@ -376,7 +379,7 @@ class Hsvi {
       std::vector<std::uint32_t> used;  // what a closed policy must keep with α
       if (opt_.closed_policy)
         for (const std::size_t i : choice_[std::size_t(best_a)]) used.push_back(std::uint32_t(i));
-      lo_.add(backed_up_vector(b, n, best_a, by_o), best_a, b, std::move(used));
+      lo_.add(backed_up_vector(b, n, best_a, by_o), best_a, b, std::move(used), &lo_reader_);
     }
     bounds_changed();
   }
