@@ -1,5 +1,7 @@
 #include "app/atg_goal.hpp"
 
+#include <algorithm>
+
 #include "app/experiments.hpp"
 #include "app/model_source.hpp"
 #include "app/worlds.hpp"
@@ -24,18 +26,23 @@ json run_atg_goal(const AtgGoalTask& task, const json& p, const ExperimentContex
   sim::SimWorld world(shared_scene(ctx.data_dir, p["scene"]), *model, sim_options);
   auto filter = make_filter(p["filter"], *model);
   const auto model_id = resolved.id;
-  std::optional<std::int64_t> experiment_id;
   json parameters = p;
   parameters["world"] = "sim";
-  if (store) experiment_id = store->begin_experiment(task.experiment, parameters);
+  const std::optional<std::int64_t> experiment_id = begin_experiment(ctx, task.experiment, parameters);
   const auto& presentations = task.presentations;
   json runs = json::array();
-  RecordedTrials recorded(store, *model, [&](std::uint64_t seed) {
+  std::size_t trial = 0;  // the run under way (a shard runs some of them)
+  RecordedTrials recorded(ctx, *model, [&](std::uint64_t seed) {
     json trial_parameters = parameters;
-    trial_parameters["presentation"] = presentations[runs.size()].first;
+    trial_parameters["presentation"] = presentations[trial].first;
     return batch_trial(experiment_id, model_id, model->name, "atg", trial_parameters, seed);
   });
   TrialHooks hooks = recorded.hooks();
+  const auto begin = hooks.begin;
+  hooks.begin = [&, begin](int i, std::uint64_t s) -> EventSink& {
+    trial = std::size_t(i);
+    return begin(i, s);
+  };
   hooks.present = [&](int i) { return presentations[std::size_t(i)].second; };
   const auto record = hooks.end;
   hooks.end = [&](int i, const EpisodeResult& r) {
@@ -44,7 +51,8 @@ json run_atg_goal(const AtgGoalTask& task, const json& p, const ExperimentContex
     // The goal program read '+' and the world agrees (its skill converged).
     const bool succeeded = r.goal_reached && world.last_skill().name == task.goal_program &&
                            world.last_skill().state == control::ControllerState::Converged;
-    runs.push_back({{"presentation", presentations[std::size_t(i)].first},
+    runs.push_back({{"trial", i},
+                    {"presentation", presentations[std::size_t(i)].first},
                     {"plan", plan},
                     {task.success, succeeded},
                     {"replans", planner.replans()},
@@ -55,8 +63,8 @@ json run_atg_goal(const AtgGoalTask& task, const json& p, const ExperimentContex
     EpisodeResult scored = r;
     scored.goal_true = succeeded;
     record(i, scored);
-    ctx.progress({{"runs_done", i + 1},
-                  {"runs", presentations.size()},
+    ctx.progress({{"runs_done", runs.size()},
+                  {"runs", ctx.shard ? ctx.shard->trials_of(int(presentations.size())) : int(presentations.size())},
                   {"last", runs.back()["presentation"]},
                   {"plan", plan},
                   {task.success, succeeded}});
@@ -67,7 +75,18 @@ json run_atg_goal(const AtgGoalTask& task, const json& p, const ExperimentContex
   config.stop = ctx.stop;
   run_trials(world, planner, *filter, int(presentations.size()), seed, config, hooks);
   json out = {{"experiment", task.experiment}, {"seed", seed}, {"runs", runs}};
-  finish_experiment(store, experiment_id, out);
+  finish_experiment(ctx, experiment_id, out);
+  return out;
+}
+
+json merge_atg_goal(const std::vector<json>& shards) {
+  json out = shards.front();
+  std::vector<json> runs;
+  for (const json& s : shards)
+    for (const json& r : s.at("runs")) runs.push_back(r);
+  std::stable_sort(runs.begin(), runs.end(),
+                   [](const json& a, const json& b) { return a.at("trial").get<int>() < b.at("trial").get<int>(); });
+  out["runs"] = runs;
   return out;
 }
 

@@ -21,8 +21,11 @@ struct AtgGoalTask {
   std::vector<std::pair<std::string, Presentation>> presentations;  // one run each, named
 };
 
-// Expects the parameters seed, model, scene and filter. Returns {"experiment", "seed", "runs": [...]}.
+// Expects the parameters seed, model, scene and filter. Returns {"experiment", "seed", "runs": [...]},
+// each run with its place ("trial"); with a shard in ctx, the shard's runs only.
 nlohmann::json run_atg_goal(const AtgGoalTask& task, const nlohmann::json& p, const ExperimentContext& ctx);
+// The shards' findings as the whole batch's: every run, in the order of their places.
+nlohmann::json merge_atg_goal(const std::vector<nlohmann::json>& shards);
 std::string print_atg_goal(const AtgGoalTask& task, const nlohmann::json& out);
 std::string atg_goal_progress_line(const AtgGoalTask& task, const nlohmann::json& progress);
 

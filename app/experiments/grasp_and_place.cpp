@@ -19,9 +19,8 @@ AtgGoalTask task(int trials) {
   return t;
 }
 
-nlohmann::json run(const nlohmann::json& p, const ExperimentContext& ctx) {
-  nlohmann::json out = run_atg_goal(task(p["trials"]), p, ctx);
-  // Per presentation: how many runs placed the mallet.
+// Per presentation: how many runs placed the mallet.
+void count_by_presentation(nlohmann::json& out) {
   nlohmann::json by = nlohmann::json::object();
   for (const auto& r : out["runs"]) {
     auto& row = by[r["presentation"].get<std::string>()];
@@ -30,6 +29,17 @@ nlohmann::json run(const nlohmann::json& p, const ExperimentContext& ctx) {
     row["placed"] = row["placed"].get<int>() + (r["placed"].get<bool>() ? 1 : 0);
   }
   out["by_presentation"] = by;
+}
+
+nlohmann::json run(const nlohmann::json& p, const ExperimentContext& ctx) {
+  nlohmann::json out = run_atg_goal(task(p["trials"]), p, ctx);
+  count_by_presentation(out);
+  return out;
+}
+
+nlohmann::json merge(const std::vector<nlohmann::json>& shards) {
+  nlohmann::json out = merge_atg_goal(shards);
+  count_by_presentation(out);
   return out;
 }
 
@@ -50,6 +60,7 @@ const ExperimentRegistration registration{{
     .run = run,
     .print = print,
     .progress_line = [](const nlohmann::json& run) { return atg_goal_progress_line(task(1), run); },
+    .merge = merge,
 }};
 
 }  // namespace

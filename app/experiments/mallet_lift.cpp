@@ -22,6 +22,7 @@ const ExperimentRegistration registration{{
     .run = [](const nlohmann::json& p, const ExperimentContext& ctx) { return run_atg_goal(kTask, p, ctx); },
     .print = [](const nlohmann::json& out) { return print_atg_goal(kTask, out); },
     .progress_line = [](const nlohmann::json& run) { return atg_goal_progress_line(kTask, run); },
+    .merge = merge_atg_goal,
 }};
 
 }  // namespace

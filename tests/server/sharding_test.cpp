@@ -129,6 +129,22 @@ TEST_P(Sharding, ThreeShardsOfAGoalBatchAreTheUnshardedBatch) {
   aspectlab::testing::expect_the_unsharded_batch(where_, id, "box-goal --planner pomdp --trials 30 --seed 2", 30);
 }
 
+// Chapter 3's goal batches in the sim world (Dexter planning on the mallet's ATG) shard too: the
+// runs of the merge, in the order of their places, are the unsharded batch's.
+TEST_P(Sharding, TwoShardsOfAGraspAndPlaceBatchAreTheUnshardedBatch) {
+  std::vector<pid_t> shards;
+  for (int i = 0; i < 2; ++i)
+    shards.push_back(start({"experiment", "grasp-and-place", "--trials", "6", "--seed", "3", "--experiment-key",
+                            "place", "--shard", std::to_string(i) + "/2"}));
+  for (pid_t p : shards) EXPECT_EQ(exit_status(p), 0);
+  const std::int64_t id = experiment_of("place");
+  ASSERT_NE(id, 0);
+  aspectlab::testing::expect_the_unsharded_batch(where_, id, "grasp-and-place --trials 6 --seed 3", 6);
+  const json runs = results(id)["findings"]["runs"];
+  ASSERT_EQ(runs.size(), 6u);
+  for (int k = 0; k < 6; ++k) EXPECT_EQ(runs[std::size_t(k)]["trial"], k);
+}
+
 TEST_P(Sharding, RefusesAShardThatDoesNotExistAndAnExperimentThatDoesNotShard) {
   const std::string db = " --db '" + where_ + "'";
   const CliRun bad = run("experiment box-recognition --trials 4 --shard 4/4" + db);
