@@ -212,30 +212,39 @@ class Hsvi {
     });
   }
 
+  // The successors (a, k) of the given actions (all when `only` is -1), in order, into successors_.
+  void list_successors(const Node& n, int only = -1) {
+    successors_.clear();
+    for (int a = 0; a < m_.num_actions; ++a)
+      if (only < 0 || a == only)
+        for (std::size_t k = 0; k < n.next[std::size_t(a)].size(); ++k) successors_.push_back({a, k});
+  }
+  static const SparseVector& belief_at(const Node& n, std::pair<int, std::size_t> ak) {
+    return n.next[std::size_t(ak.first)][ak.second].belief;
+  }
+
   // Recomputes the successors' upper values of the given actions (all when `only` is -1).
   void refresh_upper(Node& n, int only = -1) {
-    successors_.clear();
-    for (int a = 0; a < m_.num_actions; ++a) {
-      if (only >= 0 && a != only) continue;
-      n.upper[std::size_t(a)].resize(n.next[std::size_t(a)].size());
-      for (std::size_t k = 0; k < n.next[std::size_t(a)].size(); ++k) successors_.push_back({a, k});
-    }
+    list_successors(n, only);
     upper_found_.resize(successors_.size());
     team_.for_each(successors_.size(), grain(successors_.size()), [&](int t, std::size_t i) {
-      const auto [a, k] = successors_[i];
-      upper_found_[i] = hi_.peek(n.next[std::size_t(a)][k].belief, hi_reader_, workers_[std::size_t(t)]->hi);
+      upper_found_[i] = hi_.peek(belief_at(n, successors_[i]), hi_reader_, workers_[std::size_t(t)]->hi);
     });
+    for (int a = 0; a < m_.num_actions; ++a)
+      if (only < 0 || a == only) n.upper[std::size_t(a)].resize(n.next[std::size_t(a)].size());
     for (std::size_t i = 0; i < successors_.size(); ++i) {
       const auto [a, k] = successors_[i];
       n.upper[std::size_t(a)][k] = upper_found_[i].value();
       hi_.remember(hi_reader_, upper_found_[i]);
     }
   }
-  // The lower bound at each of `next`'s beliefs, read by the team (and filed in order).
-  void read_lower(const std::vector<Successor>& next) {
-    lower_found_.resize(next.size());
-    team_.for_each(next.size(), grain(next.size()),
-                   [&](int, std::size_t k) { lower_found_[k] = lo_.peek(next[k].belief, lo_reader_); });
+  // The lower bound at `count` beliefs (belief_of(i)), read by the team into lower_found_ and
+  // filed in order.
+  template <class BeliefOf>
+  void read_lower(std::size_t count, const BeliefOf& belief_of) {
+    lower_found_.resize(count);
+    team_.for_each(count, grain(count),
+                   [&](int, std::size_t i) { lower_found_[i] = lo_.peek(belief_of(i), lo_reader_); });
     for (const auto& f : lower_found_) lo_.remember(lo_reader_, f);
   }
   double q_upper(const Node& n, int a) const {
@@ -266,7 +275,7 @@ class Hsvi {
     // to it).
     const double next_threshold = threshold / m_.discount;
     const auto& next = n.next[std::size_t(best_a)];
-    read_lower(next);
+    read_lower(next.size(), [&](std::size_t k) -> const SparseVector& { return next[k].belief; });
     excess_.resize(next.size());
     double best_excess = 0, total_excess = 0;
     std::optional<std::size_t> pick;
@@ -343,19 +352,12 @@ class Hsvi {
       choice_[a].resize(n.next[a].size());
       lower_[a].resize(n.next[a].size());
     }
-    successors_.clear();
-    for (int a = 0; a < m_.num_actions; ++a)
-      for (std::size_t k = 0; k < n.next[std::size_t(a)].size(); ++k) successors_.push_back({a, k});
-    lower_found_.resize(successors_.size());
-    team_.for_each(successors_.size(), grain(successors_.size()), [&](int, std::size_t i) {
-      const auto [a, k] = successors_[i];
-      lower_found_[i] = lo_.peek(n.next[std::size_t(a)][k].belief, lo_reader_);
-    });
+    list_successors(n);
+    read_lower(successors_.size(), [&](std::size_t i) -> const SparseVector& { return belief_at(n, successors_[i]); });
     for (std::size_t i = 0; i < successors_.size(); ++i) {
       const auto [a, k] = successors_[i];
       choice_[std::size_t(a)][k] = lower_found_[i].index();
       lower_[std::size_t(a)][k] = lower_found_[i].value();
-      lo_.remember(lo_reader_, lower_found_[i]);
     }
     double best_q = -std::numeric_limits<double>::infinity();
     int best_a = 0;
