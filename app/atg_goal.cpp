@@ -14,9 +14,8 @@ namespace aspectlab::app {
 using nlohmann::json;
 
 json run_atg_goal(const AtgGoalTask& task, const json& p, const ExperimentContext& ctx) {
-  db::Store* store = ctx.store;
   const std::uint64_t seed = p["seed"];
-  const ResolvedModel resolved = resolve_model(p["model"], ctx.data_dir, store);
+  const ResolvedModel resolved = resolve_model(p["model"], ctx.data_dir, ctx.store);
   const auto& model = resolved.model;
   const auto goal = model->find_program(task.goal_program);
   if (!goal) throw std::invalid_argument("--model: '" + model->name + "' has no " + task.goal_program + " program");
