@@ -53,6 +53,7 @@ aspectlab_test(core_tests
   core/task/episode_test.cpp
   core/experiment/sequence_tally_test.cpp
   core/experiment/information_tally_test.cpp
+  core/pomdp/belief_update_test.cpp
   core/pomdp/pomdp_format_test.cpp
   core/pomdp/pomdpx_format_test.cpp
   core/pomdp/known_blocks_test.cpp

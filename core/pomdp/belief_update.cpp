@@ -38,12 +38,22 @@ SparseVector BeliefUpdater::predict(const SparseVector& b, int a) {
 }
 
 std::vector<Successor> BeliefUpdater::successors(const SparseVector& b, int a) {
+  std::vector<Successor> out;
+  std::vector<SparseVector> none;
+  successors(b, a, out, none);
+  return out;
+}
+
+void BeliefUpdater::successors(const SparseVector& b, int a, std::vector<Successor>& by_o,
+                               std::vector<SparseVector>& spare) {
+  for (Successor& s : by_o) spare.push_back(std::move(s.belief));
+  by_o.clear();
   predict_into(b, a, predicted_);
   const SparseVector& ba = predicted_;
   const SparseMatrix& Z = m_.Z[std::size_t(a)];
   // Two passes over b^a, in the same order: the first counts each observation's states and sums
-  // P(o|b,a), the second fills beliefs of exactly that size (one allocation each). s' is visited
-  // in increasing order, so each belief comes out sorted.
+  // P(o|b,a), the second fills beliefs of exactly that size (one allocation each, none for a
+  // spare one large enough). s' is visited in increasing order, so each belief comes out sorted.
   if (count_.size() != std::size_t(m_.num_observations)) {
     count_.assign(std::size_t(m_.num_observations), 0);
     mass_.assign(std::size_t(m_.num_observations), 0.0);
@@ -61,13 +71,20 @@ std::vector<Successor> BeliefUpdater::successors(const SparseVector& b, int a) {
     }
   }
   std::sort(seen_.begin(), seen_.end());
-  std::vector<Successor> by_o(seen_.size());
+  by_o.resize(seen_.size());
   for (std::size_t j = 0; j < seen_.size(); ++j) {
     const int o = seen_[j];
     by_o[j].observation = o;
     by_o[j].probability = mass_[std::size_t(o)];
-    by_o[j].belief.index.reserve(std::size_t(count_[std::size_t(o)]));
-    by_o[j].belief.value.reserve(std::size_t(count_[std::size_t(o)]));
+    SparseVector& belief = by_o[j].belief;
+    if (!spare.empty()) {
+      belief = std::move(spare.back());
+      spare.pop_back();
+    }
+    belief.index.clear();
+    belief.value.clear();
+    belief.index.reserve(std::size_t(count_[std::size_t(o)]));
+    belief.value.reserve(std::size_t(count_[std::size_t(o)]));
     slot_[std::size_t(o)] = int(j);
   }
   for (std::size_t i = 0; i < ba.size(); ++i) {
@@ -85,7 +102,6 @@ std::vector<Successor> BeliefUpdater::successors(const SparseVector& b, int a) {
     mass_[std::size_t(o)] = 0.0;
     slot_[std::size_t(o)] = -1;
   }
-  return by_o;
 }
 
 Successor BeliefUpdater::update(const SparseVector& b, int a, int o) {

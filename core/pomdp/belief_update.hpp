@@ -22,6 +22,9 @@ class BeliefUpdater {
   SparseVector predict(const SparseVector& b, int a);
   // Every observation with P(o|b,a) > 0, in increasing order of o.
   std::vector<Successor> successors(const SparseVector& b, int a);
+  // The same into `out` (its beliefs recycled first), the beliefs taken from `spare` while it
+  // has any: a caller that hands finished beliefs back to `spare` allocates almost nothing.
+  void successors(const SparseVector& b, int a, std::vector<Successor>& out, std::vector<SparseVector>& spare);
   // One successor (the filter step); probability 0 and an empty belief if o is impossible.
   Successor update(const SparseVector& b, int a, int o);
   double reward(const SparseVector& b, int a) const {

@@ -60,7 +60,8 @@ struct Worker {
   explicit Worker(const Pomdp& m) : up(m), g(std::size_t(m.num_states)), g_stamp(std::size_t(m.num_states), 0) {}
   BeliefUpdater up;
   UpperBound::Scratch hi;
-  std::vector<double> g;  // g(s') of the backup under way
+  std::vector<double> g;            // g(s') of the backup under way
+  std::vector<SparseVector> spare;  // beliefs done with, to fill again (no allocation)
   std::vector<std::uint32_t> g_stamp;
   std::uint32_t stamp = 0;
 };
@@ -152,7 +153,7 @@ class Hsvi {
   double gap() const { return p_.upper - p_.lower; }
   int members() const { return team_.size(); }
   // Successors handed out at a time: about four hand-outs per member, one atomic increment each.
-  std::size_t grain(std::size_t count) const { return std::max<std::size_t>(1, count / (4 * std::size_t(members()))); }
+  std::size_t grain(std::size_t) const { return 1; }
   // The upper bound sorts its points on the first read after a change: with a team, sort now,
   // before several members read it at once.
   void bounds_changed() {
@@ -207,7 +208,7 @@ class Hsvi {
     n.upper.resize(A);
     team_.for_each(A, 1, [&](int t, std::size_t a) {
       Worker& w = *workers_[std::size_t(t)];
-      n.next[a] = w.up.successors(b, int(a));
+      w.up.successors(b, int(a), n.next[a], w.spare);
       if (rewards) n.reward[a] = w.up.reward(b, int(a));
     });
   }
@@ -221,6 +222,21 @@ class Hsvi {
   }
   static const SparseVector& belief_at(const Node& n, std::pair<int, std::size_t> ak) {
     return n.next[std::size_t(ak.first)][ak.second].belief;
+  }
+
+  // Beliefs a node is done with go to the members' spares, to be filled again by their next
+  // expansions (a belief allocated by one thread and freed by another costs a lock); whatever is
+  // beyond a node's worth per member is freed.
+  void recycle(SparseVector&& belief) {
+    std::vector<SparseVector>& spare = workers_[next_spare_]->spare;
+    next_spare_ = (next_spare_ + 1) % workers_.size();
+    if (spare.size() < spare_cap_) spare.push_back(std::move(belief));
+  }
+  void recycle(Node& n) {
+    for (auto& next : n.next) {
+      for (Successor& x : next) recycle(std::move(x.belief));
+      next.clear();
+    }
   }
 
   // Recomputes the successors' upper values of the given actions (all when `only` is -1).
@@ -299,9 +315,10 @@ class Hsvi {
       // Deep trials would hold every level's successor beliefs: keep only the one descended to
       // while descending, and compute them again for the backup (the same order, so the cached
       // upper values still fit).
-      const SparseVector down = std::move(n.next[std::size_t(best_a)][*pick].belief);
-      for (auto& v : n.next) std::vector<Successor>().swap(v);
+      SparseVector down = std::move(n.next[std::size_t(best_a)][*pick].belief);
+      recycle(n);
       explore(down, depth + 1);
+      recycle(std::move(down));
       // Past the deadline or the work budget the trial still backs up on its way out (that is
       // where it gains), but gives up if that would overrun the deadline by more than 5%.
       if (opt_.stop.cancelled() || opt_.stop.past_deadline(0.05 * opt_.stop.deadline_span_s().value_or(0) + 0.1))
@@ -309,6 +326,7 @@ class Hsvi {
       expand(b, n);  // the successors again; the rewards and upper values stay
     }
     backup(b, n, best_a);
+    recycle(n);
   }
 
   // Between trials (within a tenth of the backups), back up the upper bound at a few corners (the
@@ -331,6 +349,7 @@ class Hsvi {
       hi_.add(e, v_up);
       bounds_changed();
       ++backups_;
+      recycle(node);
     }
   }
 
@@ -466,6 +485,9 @@ class Hsvi {
   double last_report_ = -1e9;
   long plain_backups_ = 0, gap_backups_ = 0;
   double trial_epsilon_ = 0;
+  std::size_t next_spare_ = 0;  // the member whose spares take the next recycled belief
+  const std::size_t spare_cap_ =
+      std::max<std::size_t>(16, std::size_t(m_.num_actions) * std::size_t(m_.num_observations));
   // The bounds' readers (see the class comment).
   LowerBound::Reader lo_reader_;
   UpperBound::Reader hi_reader_;

@@ -22,7 +22,7 @@ constexpr int kSpinsBeforeYield = 500;
 
 }  // namespace
 
-Team::Team(int size) : size_(size) {
+Team::Team(int size) : size_(size), ranges_(size > 0 ? std::make_unique<Range[]>(std::size_t(size)) : nullptr) {
   if (size < 1) throw std::invalid_argument("a team needs one member or more, not " + std::to_string(size));
   helpers_.reserve(std::size_t(size - 1));
   for (int k = 1; k < size; ++k) helpers_.emplace_back([this, k] { member(k); });
@@ -33,6 +33,19 @@ Team::~Team() {
   generation_.fetch_add(1, std::memory_order_seq_cst);
   generation_.notify_all();
   for (auto& h : helpers_) h.join();
+}
+
+bool Team::take(Range& r, std::size_t grain, bool front, std::size_t& begin, std::size_t& end) {
+  std::uint64_t ends = r.ends.load(std::memory_order_relaxed);
+  for (;;) {
+    const std::size_t lo = ends & 0xffffffffu, hi = ends >> 32;
+    if (lo >= hi) return false;
+    const std::size_t n = std::min(grain, hi - lo);
+    begin = front ? lo : hi - n;
+    end = begin + n;
+    if (r.ends.compare_exchange_weak(ends, front ? pack(end, hi) : pack(lo, begin), std::memory_order_relaxed))
+      return true;
+  }
 }
 
 void Team::run_share(int k) {

@@ -4,14 +4,17 @@
 // milliseconds long), so between jobs a helper spins on the job counter for a while before it
 // sleeps on it (C++20 atomic wait): handing out a job then costs a cache line, not a wake-up.
 // An exception a member throws is rethrown by run() once every member has finished.
-// for_each(count, grain, job) hands the items of one job out a grain at a time to whichever
-// member is free, so a member that runs slower (its caches cold, its core shared) takes fewer.
+// for_each(count, grain, job) gives each member a home range of the items, the same part of them
+// on every call (so its core's caches keep what that part reads from one call to the next), which
+// it takes a grain at a time from the front; a member done with its own takes grains from the back
+// of the others', so one that runs slower (its core shared) ends up with fewer.
 #pragma once
 #include <algorithm>
 #include <atomic>
 #include <cstddef>
 #include <cstdint>
 #include <exception>
+#include <memory>
 #include <mutex>
 #include <thread>
 #include <type_traits>
@@ -39,9 +42,9 @@ class Team {
     dispatch(const_cast<void*>(static_cast<const void*>(&job)), [](void* j, int k) { (*static_cast<J*>(j))(k); });
   }
 
-  // Calls job(k, i) for every item i in [0, count), member k taking the next `grain` items
-  // whenever it is free. Which member takes an item varies from run to run: job(k, i) must give
-  // the same result whoever k is (k only picks the member's scratch).
+  // Calls job(k, i) for every item i in [0, count), member k taking grains of `grain` items from
+  // its home range and then from the others'. Which member takes an item varies from run to run:
+  // job(k, i) must give the same result whoever k is (k only picks the member's scratch).
   template <class Job>
   void for_each(std::size_t count, std::size_t grain, Job&& job) {
     grain = std::max<std::size_t>(grain, 1);
@@ -49,10 +52,25 @@ class Team {
       for (std::size_t i = 0; i < count; ++i) job(0, i);
       return;
     }
-    std::atomic<std::size_t> next{0};
+    if (count > kMaxRangeItems) {  // beyond what a range's ends hold: one shared cursor
+      std::atomic<std::size_t> next{0};
+      run([&](int k) {
+        for (std::size_t begin; (begin = next.fetch_add(grain, std::memory_order_relaxed)) < count;)
+          for (std::size_t i = begin, end = std::min(count, begin + grain); i < end; ++i) job(k, i);
+      });
+      return;
+    }
+    for (int k = 0; k < size_; ++k)
+      ranges_[std::size_t(k)].ends.store(
+          pack(count * std::size_t(k) / std::size_t(size_), count * std::size_t(k + 1) / std::size_t(size_)),
+          std::memory_order_relaxed);
     run([&](int k) {
-      for (std::size_t begin; (begin = next.fetch_add(grain, std::memory_order_relaxed)) < count;)
-        for (std::size_t i = begin, end = std::min(count, begin + grain); i < end; ++i) job(k, i);
+      std::size_t begin, end;
+      while (take(ranges_[std::size_t(k)], grain, true, begin, end))
+        for (std::size_t i = begin; i < end; ++i) job(k, i);
+      for (int other = 1; other < size_; ++other)
+        while (take(ranges_[std::size_t((k + other) % size_)], grain, false, begin, end))
+          for (std::size_t i = begin; i < end; ++i) job(k, i);
     });
   }
 
@@ -62,7 +80,19 @@ class Team {
   void member(int k);  // a helper's loop
   void run_share(int k);
 
+  // A member's home range [front, back) of for_each's items, both ends in one word so that the
+  // owner (at the front) and a helper (at the back) take their grains with one compare-exchange.
+  struct alignas(64) Range {
+    std::atomic<std::uint64_t> ends{0};
+  };
+  static constexpr std::size_t kMaxRangeItems = 0xffffffffu;
+  static std::uint64_t pack(std::size_t front, std::size_t back) { return std::uint64_t(back) << 32 | front; }
+  // A grain from the front (the owner) or the back (a helper) of r into [begin, end); false when
+  // r is empty.
+  static bool take(Range& r, std::size_t grain, bool front, std::size_t& begin, std::size_t& end);
+
   const int size_;
+  std::unique_ptr<Range[]> ranges_;
   void* job_ = nullptr;
   Call call_ = nullptr;
   std::atomic<std::uint64_t> generation_{0};  // bumped once per job (and once to stop)
