@@ -152,8 +152,10 @@ class Hsvi {
   bool stop_requested() const { return opt_.stop.should_stop(backups_); }
   double gap() const { return p_.upper - p_.lower; }
   int members() const { return team_.size(); }
-  // Successors handed out at a time: about four hand-outs per member, one atomic increment each.
-  std::size_t grain(std::size_t) const { return 1; }
+  // Successors are handed out one at a time: their reads differ a lot in cost (a belief met
+  // before tries only what changed since), and a take from a member's home range is one
+  // compare-exchange on a line of its own.
+  static constexpr std::size_t kSuccessorsPerTake = 1;
   // The upper bound sorts its points on the first read after a change: with a team, sort now,
   // before several members read it at once.
   void bounds_changed() {
@@ -243,7 +245,7 @@ class Hsvi {
   void refresh_upper(Node& n, int only = -1) {
     list_successors(n, only);
     upper_found_.resize(successors_.size());
-    team_.for_each(successors_.size(), grain(successors_.size()), [&](int t, std::size_t i) {
+    team_.for_each(successors_.size(), kSuccessorsPerTake, [&](int t, std::size_t i) {
       upper_found_[i] = hi_.peek(belief_at(n, successors_[i]), hi_reader_, workers_[std::size_t(t)]->hi);
     });
     for (int a = 0; a < m_.num_actions; ++a)
@@ -259,7 +261,7 @@ class Hsvi {
   template <class BeliefOf>
   void read_lower(std::size_t count, const BeliefOf& belief_of) {
     lower_found_.resize(count);
-    team_.for_each(count, grain(count),
+    team_.for_each(count, kSuccessorsPerTake,
                    [&](int, std::size_t i) { lower_found_[i] = lo_.peek(belief_of(i), lo_reader_); });
     for (const auto& f : lower_found_) lo_.remember(lo_reader_, f);
   }
