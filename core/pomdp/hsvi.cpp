@@ -68,7 +68,8 @@ struct Worker {
 
 // With several threads (SolverOptions::threads) the trials stay one sequence, and the work at
 // each belief node is shared: the members take the actions to expand, the successors whose
-// bounds to read and the grains of the backed-up vector's states as they come free. Between
+// bounds to read and the grains of the backed-up vector's states (Team::for_each: each its home
+// range first, so what a member reads stays in its core's caches from node to node). Between
 // those jobs the bounds only change on the calling thread, so nothing is locked. The bounds are
 // read through one reader per bound (what they said at beliefs met before): during a job the
 // members only peek through it, and the calling thread files what they found afterwards, in the
@@ -85,8 +86,14 @@ class Hsvi {
     const auto phase = [&](double share) {
       return span ? o.stop.without_work().with_deadline(std::max(0.025, share * *span)) : o.stop.without_work();
     };
-    lo_.init_blind(m, phase(0.1));
-    hi_.init_fib(m, phase(0.1));
+    // The two bounds start from nothing of each other's: with a team, side by side.
+    const Termination lo_phase = phase(0.1), hi_phase = phase(0.1);
+    team_.for_each(2, 1, [&](int, std::size_t which) {
+      if (which == 0)
+        lo_.init_blind(m, lo_phase);
+      else
+        hi_.init_fib(m, hi_phase);
+    });
     lo_pruned_ = lo_.size();
     for (int k = 0; k < team_.size(); ++k) workers_.push_back(std::make_unique<Worker>(m));
     record();
