@@ -449,7 +449,7 @@ class Hsvi {
         team_.for_each(count, std::max<std::size_t>(1, kStatesPerGrain / per_item), job);
     };
     if (!blocked_) {  // one block of every state, rounded down by the members as they go
-      std::vector<float> values(std::size_t(m_.num_states));
+      AlphaVector::Values values(std::size_t(m_.num_states));
       share(values.size(), 1,
             [&](int t, std::size_t s) { values[s] = round_down(entry(int(s), *workers_[std::size_t(t)])); });
       return AlphaVector(std::move(values));
@@ -467,7 +467,7 @@ class Hsvi {
       for (const Successor& x : next) touch(x.belief);
     std::sort(blocks.begin(), blocks.end());
     blocks.erase(std::unique(blocks.begin(), blocks.end()), blocks.end());
-    std::vector<float> values(blocks.size() * std::size_t(size));
+    AlphaVector::Values values(blocks.size() * std::size_t(size));
     share(blocks.size(), std::size_t(size), [&](int t, std::size_t j) {
       Worker& w = *workers_[std::size_t(t)];
       for (int i = 0; i < size; ++i)

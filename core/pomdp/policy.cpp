@@ -17,14 +17,13 @@ AlphaVector::AlphaVector(const Eigen::VectorXf& dense)
       offset_{0},
       values_(dense.data(), dense.data() + dense.size()) {}
 
-AlphaVector::AlphaVector(std::vector<float> dense)
+AlphaVector::AlphaVector(Values dense)
     : num_states_(int(dense.size())),
       block_size_(std::max(1, int(dense.size()))),
       offset_{0},
       values_(std::move(dense)) {}
 
-AlphaVector::AlphaVector(int num_states, int block_size, float floor, const std::vector<int>& blocks,
-                         std::vector<float> values)
+AlphaVector::AlphaVector(int num_states, int block_size, float floor, const std::vector<int>& blocks, Values values)
     : num_states_(num_states),
       block_size_(block_size),
       floor_(floor),
@@ -168,7 +167,7 @@ Policy Policy::from_json(const json& j) {
     const std::size_t expected = blocks.size() * std::size_t(block_size);
     if (!v.contains("values") || !v["values"].is_array() || v["values"].size() != expected)
       fail(at + ".values", "expected " + std::to_string(expected) + " numbers");
-    std::vector<float> values(expected);
+    AlphaVector::Values values(expected);
     for (std::size_t k = 0; k < expected; ++k) {
       if (!v["values"][k].is_number()) fail(at + ".values[" + std::to_string(k) + "]", "expected a number");
       values[k] = round_down(v["values"][k].get<double>());
@@ -288,7 +287,7 @@ Policy Policy::from_appl_xml(const std::string& xml) {
       // Elsewhere than its block the vector must never be chosen: the lowest float.
       const int block = to_int(attribute(tag, "obsValue"), "obsValue");
       if (block < 0 || block >= observed_values) throw std::invalid_argument("policy XML: obsValue out of range");
-      std::vector<float> values(static_cast<std::size_t>(length));
+      AlphaVector::Values values(static_cast<std::size_t>(length));
       for (int s = 0; s < length; ++s) values[std::size_t(s)] = round_down(a[s]);
       p.alpha.emplace_back(p.num_states, length, std::numeric_limits<float>::lowest(), std::vector<int>{block},
                            std::move(values));

@@ -15,6 +15,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/pomdp/pomdp.hpp"
+#include "core/util/uninitialized_allocator.hpp"
 
 namespace aspectlab::pomdp {
 
@@ -25,11 +26,13 @@ namespace aspectlab::pomdp {
 // covers the one block of all states.
 class AlphaVector {
  public:
+  // The stored values; a backup sizes them unwritten and its threads fill them.
+  using Values = std::vector<float, UninitializedAllocator<float>>;
   AlphaVector() = default;
   explicit AlphaVector(const Eigen::VectorXf& dense);
-  explicit AlphaVector(std::vector<float> dense);  // one value per state
+  explicit AlphaVector(Values dense);  // one value per state
   // values: block_size entries per block of `blocks` (ascending), in that order.
-  AlphaVector(int num_states, int block_size, float floor, const std::vector<int>& blocks, std::vector<float> values);
+  AlphaVector(int num_states, int block_size, float floor, const std::vector<int>& blocks, Values values);
 
   float operator[](int s) const {
     const std::int32_t at = offset_[std::size_t(s / block_size_)];
@@ -41,7 +44,7 @@ class AlphaVector {
   int block_size() const { return block_size_; }
   float floor() const { return floor_; }
   std::vector<int> blocks() const;  // the covered ones, ascending
-  const std::vector<float>& values() const { return values_; }
+  const Values& values() const { return values_; }
   Eigen::VectorXf to_dense() const;
   std::size_t bytes() const { return values_.size() * sizeof(float) + offset_.size() * sizeof(std::int32_t); }
   bool operator==(const AlphaVector&) const = default;
@@ -50,7 +53,7 @@ class AlphaVector {
   int num_states_ = 0, block_size_ = 1;
   float floor_ = 0;
   std::vector<std::int32_t> offset_{-1};  // per block: where its values start, -1 if not covered
-  std::vector<float> values_;
+  Values values_;
 };
 
 // Rounds each entry towards -inf: the stored vector is pointwise <= the computed one.
