@@ -60,10 +60,10 @@ struct Worker {
   explicit Worker(const Pomdp& m) : up(m), g(std::size_t(m.num_states)), g_stamp(std::size_t(m.num_states), 0) {}
   BeliefUpdater up;
   UpperBound::Scratch hi;
-  std::vector<double> g;            // g(s') of the backup under way
-  std::vector<SparseVector> spare;  // beliefs done with, to fill again (no allocation)
+  std::vector<double> g;  // g(s') of the backup under way
   std::vector<std::uint32_t> g_stamp;
   std::uint32_t stamp = 0;
+  std::vector<SparseVector> spare;  // beliefs done with, to fill again (no allocation)
 };
 
 // With several threads (SolverOptions::threads) the trials stay one sequence, and the work at

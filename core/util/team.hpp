@@ -52,26 +52,22 @@ class Team {
       for (std::size_t i = 0; i < count; ++i) job(0, i);
       return;
     }
-    if (count > kMaxRangeItems) {  // beyond what a range's ends hold: one shared cursor
-      std::atomic<std::size_t> next{0};
+    // A range's ends are 32 bits each: a longer job goes in windows of that many items.
+    for (std::size_t first = 0; first < count; first += kMaxRangeItems) {
+      const std::size_t n = std::min(count - first, kMaxRangeItems);
+      for (int k = 0; k < size_; ++k)
+        ranges_[std::size_t(k)].ends.store(
+            pack(n * std::size_t(k) / std::size_t(size_), n * std::size_t(k + 1) / std::size_t(size_)),
+            std::memory_order_relaxed);
       run([&](int k) {
-        for (std::size_t begin; (begin = next.fetch_add(grain, std::memory_order_relaxed)) < count;)
-          for (std::size_t i = begin, end = std::min(count, begin + grain); i < end; ++i) job(k, i);
+        std::size_t begin, end;
+        while (take(ranges_[std::size_t(k)], grain, true, begin, end))
+          for (std::size_t i = begin; i < end; ++i) job(k, first + i);
+        for (int other = 1; other < size_; ++other)
+          while (take(ranges_[std::size_t((k + other) % size_)], grain, false, begin, end))
+            for (std::size_t i = begin; i < end; ++i) job(k, first + i);
       });
-      return;
     }
-    for (int k = 0; k < size_; ++k)
-      ranges_[std::size_t(k)].ends.store(
-          pack(count * std::size_t(k) / std::size_t(size_), count * std::size_t(k + 1) / std::size_t(size_)),
-          std::memory_order_relaxed);
-    run([&](int k) {
-      std::size_t begin, end;
-      while (take(ranges_[std::size_t(k)], grain, true, begin, end))
-        for (std::size_t i = begin; i < end; ++i) job(k, i);
-      for (int other = 1; other < size_; ++other)
-        while (take(ranges_[std::size_t((k + other) % size_)], grain, false, begin, end))
-          for (std::size_t i = begin; i < end; ++i) job(k, i);
-    });
   }
 
  private:

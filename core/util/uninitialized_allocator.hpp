@@ -6,7 +6,6 @@
 #include <memory>
 #include <new>
 #include <type_traits>
-#include <utility>
 
 namespace aspectlab {
 
@@ -25,10 +24,7 @@ struct UninitializedAllocator : std::allocator<T> {
   void construct(U* p) noexcept(std::is_nothrow_default_constructible_v<U>) {
     ::new (static_cast<void*>(p)) U;  // default-, not value-initialised
   }
-  template <class U, class... Args>
-  void construct(U* p, Args&&... args) {
-    ::new (static_cast<void*>(p)) U(std::forward<Args>(args)...);
-  }
+  // Anything constructed from arguments goes through std::allocator_traits' std::construct_at.
 };
 
 }  // namespace aspectlab
