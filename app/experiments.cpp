@@ -165,6 +165,61 @@ Parameter scene_parameter(std::string default_scene, std::string description) {
           .rest_pattern = "^[a-z0-9_-]+$"};
 }
 
+Parameter presented_parameter(std::string default_regions) {
+  return {.name = "presented",
+          .type = Parameter::Type::String,
+          .default_value = std::move(default_regions),
+          .description =
+              "where the object is presented: a placement region of the scene (e.g. far), a comma list "
+              "(trial i in the (i mod n)-th), or any; the belief starts from the model's prior for it",
+          .rest_pattern = "^[a-z0-9_-]+(,[a-z0-9_-]+)*$"};
+}
+
+TrialHooks presented_hooks(TrialHooks base, const std::vector<PresentationPart>& parts) {
+  base.present = [present = base.present, &parts](int i) {
+    Presentation p = present ? present(i) : Presentation{};
+    p.region = parts[std::size_t(i) % parts.size()].region;
+    return p;
+  };
+  return base;
+}
+
+std::function<TrialRig(int)> rig_of_trial(std::vector<PartRig>& rigs) {
+  return [&rigs](int i) {
+    PartRig& r = rigs[std::size_t(i) % rigs.size()];
+    return TrialRig{*r.world, *r.planner, *r.filter};
+  };
+}
+
+std::vector<PresentationPart> presentation_parts(const std::string& presented,
+                                                 const std::shared_ptr<const ObjectModel>& model) {
+  if (presented == "any") return {{std::nullopt, model}};
+  std::vector<std::string> regions;
+  for (std::size_t from = 0;;) {
+    const std::size_t comma = presented.find(',', from);
+    regions.push_back(presented.substr(from, comma - from));
+    if (regions.back().empty())
+      throw ParameterError::about_field("presented", "invalid_value", "has an empty region name: '" + presented + "'");
+    if (comma == std::string::npos) break;
+    from = comma + 1;
+  }
+  bool per_region = false;
+  for (const ObjectClass& o : model->objects) per_region = per_region || !o.prior_when_presented.empty();
+  std::vector<PresentationPart> parts;
+  for (const std::string& region : regions) {
+    std::shared_ptr<const ObjectModel> view = model;
+    if (per_region) {
+      try {
+        view = std::make_shared<const ObjectModel>(presented_in(*model, region));
+      } catch (const std::invalid_argument& e) {
+        throw ParameterError::about_field("presented", "invalid_value", std::string("names a region: ") + e.what());
+      }
+    }
+    parts.push_back({region, std::move(view)});
+  }
+  return parts;
+}
+
 PolicyProvider lab_policies(const ExperimentContext& ctx, std::optional<std::int64_t> model_id) {
   if (ctx.store && model_id) return stored_policies(*ctx.store, *model_id, {}, ctx.stop);
   return [stop = ctx.stop](const ObjectModel&, const ObjectPomdp& task) {

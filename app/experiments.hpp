@@ -73,6 +73,29 @@ Parameter world_parameter();
 Parameter scene_parameter(std::string default_scene,
                           std::string description = "the sim world's scene: a name under data/scenes or a file");
 
+// --presented: where each trial's object is presented: a placement region of the scene, a comma
+// list of them (trial i in the (i mod n)-th), or "any" (where the scene puts it).
+Parameter presented_parameter(std::string default_regions);
+// A batch in parts, one per presentation region of --presented (trial i in the (i mod n)-th):
+// the model as it stands for that region (presented_in; the model itself when it has one prior
+// for every presentation). Throws ParameterError on "presented" for a region no object of a
+// model with per-region priors was presented in.
+struct PresentationPart {
+  std::optional<std::string> region;
+  std::shared_ptr<const ObjectModel> model;
+};
+std::vector<PresentationPart> presentation_parts(const std::string& presented,
+                                                 const std::shared_ptr<const ObjectModel>& model);
+// `base` with each trial presented in its part's region.
+TrialHooks presented_hooks(TrialHooks base, const std::vector<PresentationPart>& parts);
+// What a part's trials run on, made from its model; trial i runs on part i mod n's.
+struct PartRig {
+  std::unique_ptr<World> world;
+  std::unique_ptr<Planner> planner;
+  std::unique_ptr<BeliefFilter> filter;
+};
+std::function<TrialRig(int index)> rig_of_trial(std::vector<PartRig>& rigs);
+
 // How an experiment's POMDP planners get their policies: cached in the store with it, solved
 // here without; either way with the lab's work budget and the context's cancel.
 PolicyProvider lab_policies(const ExperimentContext& ctx, std::optional<std::int64_t> model_id);

@@ -49,7 +49,7 @@ ObjectModel scene_repertoire(const sim::Scene& scene) {
     throw std::invalid_argument("scene " + scene.name +
                                 " names no programs (its \"programs\" field): the robot's repertoire comes from there");
   m.programs = scene.repertoire();
-  for (const auto& obj : scene.objects) m.objects.push_back({obj.name, {}, {}});
+  for (const auto& obj : scene.objects) m.objects.push_back({obj.name, {}, {}, {}});
   return m;
 }
 

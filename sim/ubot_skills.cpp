@@ -68,14 +68,22 @@ std::vector<Eigen::Vector3d> side_targets(const Rig& rig, double inset) {
   return {{b.min().x() - r - inset, c.y(), z}, {b.max().x() + r + inset, c.y(), z}};
 }
 
-// GRASP's approach and squeeze; the hands stay on the box. Returns the state it ended in.
-ControllerState grasp(Rig& rig, SkillResult& out) {
+// The squeeze's reference: the box's sides inside both arms' workspaces. The arm that cannot
+// reach, when one cannot.
+std::optional<std::size_t> arm_out_of_reach(const Rig& rig) {
   const std::vector<Eigen::Vector3d> squeeze = side_targets(rig, -0.03);
   for (std::size_t a = 0; a < squeeze.size(); ++a)
-    if (!in_workspace(rig, a, squeeze[a])) {
-      out.reason = "the box's sides are outside the " + rig.robot.spec().arms[a].name + " arm's workspace";
-      return ControllerState::NoReference;
-    }
+    if (!in_workspace(rig, a, squeeze[a])) return a;
+  return std::nullopt;
+}
+
+// GRASP's approach and squeeze; the hands stay on the box. Returns the state it ended in.
+ControllerState grasp(Rig& rig, SkillResult& out) {
+  if (const auto arm = arm_out_of_reach(rig)) {
+    out.reason = "the box's sides are outside the " + rig.robot.spec().arms[*arm].name + " arm's workspace";
+    return ControllerState::NoReference;
+  }
+  const std::vector<Eigen::Vector3d> squeeze = side_targets(rig, -0.03);
   if (go_ready(rig, out.trajectory) == MotionEnd::TimedOut ||
       move_hands(rig, side_targets(rig, 0.05), 3.0, out.trajectory) == MotionEnd::TimedOut) {
     out.reason = "could not reach the pre-grasp";
@@ -192,6 +200,18 @@ double angle_about(const Eigen::Matrix3d& R, const Eigen::Vector3d& axis) {
   return aa.angle() * (aa.axis().dot(axis) >= 0 ? 1.0 : -1.0);
 }
 
+// A quarter turn about `axis` through the box's far edge parallel to it (the far top edge for x,
+// the far left edge for z), not through its centre: the box ends one depth farther from the robot,
+// as a box tumbled or pivoted by hands in front of it does (and may leave their reach).
+Eigen::Vector3d far_edge_pivot(const Eigen::AlignedBox3d& b, const Eigen::Vector3d& axis) {
+  const Eigen::Matrix3d R = Eigen::AngleAxisd(std::numbers::pi / 2, axis).toRotationMatrix();
+  Eigen::Vector3d shift(0, b.sizes().y(), 0);  // away from the robot (+y), by the box's depth
+  shift -= shift.dot(axis) * axis;             // a turn moves nothing along its own axis
+  // (R - I)(c - q) = shift, with c - q across the axis: R - I + a·aᵀ is invertible.
+  const Eigen::Vector3d r = (R - Eigen::Matrix3d::Identity() + axis * axis.transpose()).inverse() * shift;
+  return b.center() - r;
+}
+
 SkillResult run_rotate(Rig& rig, const Eigen::Vector3d& axis) {
   SkillResult out;
   const ControllerState g = grasp(rig, out);
@@ -201,9 +221,10 @@ SkillResult run_rotate(Rig& rig, const Eigen::Vector3d& axis) {
     if (!out.trajectory.empty()) release_grasp(rig, out);
     return out;
   }
-  move_hands(rig, side_targets(rig, 0.05), 1.0, out.trajectory);  // clear of the box while it turns
+  release_grasp(rig, out);  // the arms go home: the box leaves their reach as it turns
   const Eigen::Isometry3d start = rig.world.pose(rig.object);
   const Eigen::Vector3d centre = object_bounds(rig).center();
+  const Eigen::Vector3d pivot = far_edge_pivot(object_bounds(rig), axis);
   Part tiny;
   tiny.size = {0.02, 0.02, 0.02};
   Eigen::Isometry3d at = Eigen::Isometry3d::Identity();
@@ -217,7 +238,10 @@ SkillResult run_rotate(Rig& rig, const Eigen::Vector3d& axis) {
       tick(rig);
     }
   };
-  move_for({0, 0, 0.15}, Eigen::Vector3d::Zero(), 0.3);  // lift clear of the table
+  // Lift clear of the table, high enough that the box's corners clear it as it swings about the
+  // pivot (a cube's diagonal dips 0.2 of a side below its centre's start).
+  move_for({0, 0, 0.15}, Eigen::Vector3d::Zero(), 0.7);
+  const Eigen::Vector3d lifted_pivot = pivot + (rig.world.pose(carrier).translation() - centre);
   // Turn under the angle potential φ = ½(θ - π/2)² (σ = θ, one motor: the carrier's rotation).
   const control::Controller turn(control::configuration(Eigen::VectorXd::Constant(1, std::numbers::pi / 2)), "theta",
                                  {0}, 0.08);
@@ -228,13 +252,15 @@ SkillResult run_rotate(Rig& rig, const Eigen::Vector3d& axis) {
     const control::Feedback theta{Eigen::VectorXd::Constant(1, angle_about(R, axis)), Eigen::MatrixXd::Identity(1, 1)};
     const auto t = turn.evaluate(theta);
     const double rate = std::clamp(t->du(0) / kControlPeriod, -3.0, 3.0);
-    rig.world.set_velocity(carrier, Eigen::Vector3d::Zero(), axis * rate);
+    // About the pivot: the carrier's centre moves as a point of the turning box, ω × (p - q).
+    const Eigen::Vector3d w = axis * rate;
+    rig.world.set_velocity(carrier, w.cross(rig.world.pose(carrier).translation() - lifted_pivot), w);
     tick(rig);
     const ControllerState p = state.update(t->phi, rig.world.time());
     out.trajectory += control::to_char(p);
     if ((p == ControllerState::Converged && t->phi < 1e-3) || rig.world.time() - turn_start > 3.0) break;
   }
-  for (double t = 0; t < 1.0 && object_bounds(rig).min().z() > 0.004; t += kControlPeriod) {
+  for (double t = 0; t < 2.0 && object_bounds(rig).min().z() > 0.004; t += kControlPeriod) {
     rig.world.set_velocity(carrier, {0, 0, -0.15}, Eigen::Vector3d::Zero());
     tick(rig);
   }
@@ -243,7 +269,7 @@ SkillResult run_rotate(Rig& rig, const Eigen::Vector3d& axis) {
   Eigen::Isometry3d parked = Eigen::Isometry3d::Identity();
   parked.translation() = Eigen::Vector3d(0, 0, -1.5);
   rig.world.set_pose(carrier, parked);
-  retreat(rig, out.trajectory);
+  go_home(rig, out.trajectory);  // the arms sagged while the carrier turned the box
   settle(rig);
   // Did the box turn a quarter about the axis? The world's pose says, not the carrier's command.
   const Eigen::Matrix3d expected = Eigen::AngleAxisd(std::numbers::pi / 2, axis) * start.linear();
@@ -251,6 +277,12 @@ SkillResult run_rotate(Rig& rig, const Eigen::Vector3d& axis) {
   out.state = error < 25 * std::numbers::pi / 180 ? ControllerState::Converged : ControllerState::Transient;
   out.reason = "box turned; " + std::to_string(int(std::lround(error * 180 / std::numbers::pi))) +
                " degrees from a quarter turn";
+  // The reading is taken where the run leaves the box (Eq. 3.1 after the run, as every reading
+  // is): pushed out of the arms' reach, the turn has no reference left.
+  if (const auto arm = arm_out_of_reach(rig)) {
+    out.state = ControllerState::NoReference;
+    out.reason += "; now outside the " + rig.robot.spec().arms[*arm].name + " arm's workspace";
+  }
   return out;
 }
 
@@ -264,6 +296,16 @@ std::vector<SkillKind> ubot_skill_kinds() {
                {},
                [](const ProgramSpec&, SkillContext& c) { return timed(c.rig, [&] { return run_pull(c.rig); }); },
                {},
+               {}});
+  k.push_back({"reachable-two-handed",
+               "the squeeze's reference: '+' when a tag of the box is in view and its sides lie in both arms' "
+               "workspaces, as squeeze-two-handed would find it before moving",
+               ProgramKind::Visual,
+               {},
+               {},  // nothing moves: the program is its reading
+               [](const ProgramSpec&, const Percept& seen, const Rig& rig) {
+                 return !seen.tags.empty() && !arm_out_of_reach(rig) ? Gamma::Plus : Gamma::Minus;
+               },
                {}});
   k.push_back({"squeeze-two-handed",
                "reach to both sides of the box and squeeze until both hands feel a load",

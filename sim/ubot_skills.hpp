@@ -6,14 +6,19 @@
 //                       load, and draw the hands toward the robot still pressing: friction at
 //                       the hands drags the box.
 //   squeeze-two-handed  reach to both sides of the box and squeeze until both hands feel a load.
+//   reachable-two-handed  (visual, read at every observation) the squeeze's reference: a tag of
+//                       the box in view and its sides inside both arms' workspaces.
 //   rotate-two-handed   grasp, then turn the box 90 degrees counterclockwise about a world axis
-//                       (the scene's "axis": ROTATE-X about x, ROTATE-Z about z). The turn is
+//                       (the scene's "axis": ROTATE-X about x, ROTATE-Z about z) running along
+//                       the box's far edge, so the box ends one depth farther from the robot, as
+//                       a box tumbled or pivoted by hands in front of it does, and reads '-' when
+//                       that takes the box out of reach (its reference is gone). The turn is
 //                       applied by a kinematic carrier gripping the box (lift, turn under an
 //                       angle potential, lower, release) in place of a whole-arm manipulation
 //                       plan; the box then settles under physics.
 // A reference outside an arm's workspace (the box out of reach) ends in '-' without moving; a
 // skill ends in '1' only when the world shows its effect (both contacts loaded, the box moved or
-// turned), '0' when it ran out of time.
+// turned) and its reference is still there, '0' when it ran out of time.
 #pragma once
 #include <functional>
 #include <string>
@@ -25,7 +30,7 @@
 
 namespace aspectlab::sim {
 
-// press-and-draw, squeeze-two-handed and rotate-two-handed.
+// press-and-draw, reachable-two-handed, squeeze-two-handed and rotate-two-handed.
 std::vector<SkillKind> ubot_skill_kinds();
 
 }  // namespace aspectlab::sim

@@ -25,18 +25,8 @@ json run(const json& p, const ExperimentContext& ctx) {
   if (!object)
     throw ParameterError("object", "invalid_value", "model '" + model->name + "' has no object '" + object_name + "'");
 
-  std::unique_ptr<Planner> planner;
-  if (planner_name == "pomdp") {
-    auto task = std::make_shared<const ObjectPomdp>(ObjectPomdp::goal(*model, goal));
-    auto policy = lab_policies(ctx, resolved.id)(*model, *task);
-    planner = std::make_unique<PomdpPlanner>(std::move(task), std::move(policy));
-  } else {
-    planner = make_planner(planner_name, *model);
-  }
-  auto filter = make_filter("bayes", *model);
   sim::SimOptions sim_options;
   sim_options.stop = ctx.stop;
-  const auto world = make_world(world_name, *model, ctx.data_dir, p["scene"], sim_options);
   EpisodeConfig config;
   config.max_actions = p["max_actions"];
   config.goal = Reading{goal.program, goal.gamma};
@@ -63,7 +53,26 @@ json run(const json& p, const ExperimentContext& ctx) {
     if (++done % every == 0 || done == mine)
       ctx.progress({{"trials_done", done}, {"trials", mine}, {"success_rate", double(reached) / done}});
   };
-  run_trials(*world, *planner, *filter, trials, seed, config, hooks);
+  // One part per presentation region: the model's prior for it, its own policy (solved from it);
+  // trial i runs on part i mod n.
+  const std::vector<PresentationPart> parts = presentation_parts(p["presented"], model);
+  std::vector<PartRig> rigs;
+  for (const PresentationPart& part : parts) {
+    const ObjectModel& view = *part.model;
+    PartRig r;
+    if (planner_name == "pomdp") {
+      auto task = std::make_shared<const ObjectPomdp>(ObjectPomdp::goal(view, goal));
+      auto policy = lab_policies(ctx, resolved.id)(view, *task);
+      r.planner = std::make_unique<PomdpPlanner>(std::move(task), std::move(policy));
+    } else {
+      r.planner = make_planner(planner_name, view);
+    }
+    if (!r.planner) throw std::invalid_argument("unknown planner '" + planner_name + "'");
+    r.filter = make_filter("bayes", view);
+    r.world = make_world(world_name, view, ctx.data_dir, p["scene"], sim_options);
+    rigs.push_back(std::move(r));
+  }
+  run_trials(rig_of_trial(rigs), trials, seed, config, presented_hooks(hooks, parts));
   json out = {{"trials", done},
               {"reached", reached},
               {"steps_when_reached", steps_when_reached},
@@ -74,6 +83,7 @@ json run(const json& p, const ExperimentContext& ctx) {
               {"planner", planner_name},
               {"world", world_name},
               {"seed", seed},
+              {"presented", p["presented"]},
               {"sequences", sequences.to_json(*model)}};
   finish_experiment(ctx, experiment_id, out);
   return out;
@@ -117,7 +127,8 @@ const ExperimentRegistration registration{{
                    integer_parameter("max_actions", 30, "action budget per trial", 1, 1000),
                    model_parameter("two-boxes"),
                    world_parameter(),
-                   scene_parameter("two-boxes")},
+                   scene_parameter("two-boxes"),
+                   presented_parameter("far,near")},
     .run = run,
     .print =
         [](const json& r) {

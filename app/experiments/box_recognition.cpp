@@ -38,13 +38,24 @@ json run(const json& p, const ExperimentContext& ctx) {
   config.stop = ctx.stop;
   sim::SimOptions sim_options;
   sim_options.stop = ctx.stop;
-  const auto world = make_world(world_name, *model, ctx.data_dir, p["scene"], sim_options);
-  const RecognitionSummary s = run_recognition_experiment(*model, *world, planner, filter, trials, seed, config,
-                                                          recorded.hooks(), lab_policies(ctx, resolved.id));
+  // One part per presentation region, each with the model's prior for it: its world, planner
+  // and filter made from that model; trial i runs on part i mod n.
+  const std::vector<PresentationPart> parts = presentation_parts(p["presented"], model);
+  std::vector<PartRig> rigs;
+  for (const PresentationPart& part : parts) {
+    PartRig r{make_world(world_name, *part.model, ctx.data_dir, p["scene"], sim_options),
+              make_planner(planner, *part.model, lab_policies(ctx, resolved.id)), make_filter(filter, *part.model)};
+    if (!r.planner) throw std::invalid_argument("unknown planner '" + planner + "'");
+    if (!r.filter) throw std::invalid_argument("unknown filter '" + filter + "'");
+    rigs.push_back(std::move(r));
+  }
+  const RecognitionSummary s = run_recognition_trials(*model, rig_of_trial(rigs), trials, seed, config,
+                                                      presented_hooks(recorded.hooks(), parts));
   json out = s.to_json(*model);
   out["planner"] = planner;
   out["seed"] = seed;
   out["world"] = world_name;
+  out["presented"] = p["presented"];
   finish_experiment(ctx, experiment_id, out);
   return out;
 }
@@ -67,7 +78,8 @@ const ExperimentRegistration registration{{
                    "confusion matrix",
     .parameters = {planner_parameter("mi"), filter_parameter(), trials_parameter(100, 1'000'000), seed_parameter(),
                    integer_parameter("max_actions", 20, "action budget per trial", 1, 1000), threshold_parameter(),
-                   model_parameter("two-boxes"), world_parameter(), scene_parameter("two-boxes")},
+                   model_parameter("two-boxes"), world_parameter(), scene_parameter("two-boxes"),
+                   presented_parameter("far")},
     .run = run,
     .print = print,
     .progress_line =

@@ -34,7 +34,8 @@ void write_records(const std::string& path, const std::vector<InteractionRecord>
     f << json{{"object", r.object},
               {"episode", r.episode},
               {"action", r.action ? json(*r.action) : json(nullptr)},
-              {"gamma", r.gamma}}
+              {"gamma", r.gamma},
+              {"presented", r.presented}}
              .dump()
       << '\n';
 }
@@ -60,10 +61,14 @@ json run(const json& p, const ExperimentContext& ctx) {
     std::vector<InteractionRecord> records;
     std::size_t programs = 0, object = 0;
     int episode = 0;
+    std::function<std::string()> presented_region;
     void on_step(const Step& s) override {
       InteractionRecord r;
       r.object = object;
       r.episode = episode;
+      // Where the object was presented: the region it stands in before the first action.
+      r.presented =
+          !records.empty() && records.back().episode == episode ? records.back().presented : presented_region();
       r.action = s.action;
       r.gamma.assign(programs, -1);
       for (const Reading& reading : s.observation.readings)
@@ -72,6 +77,7 @@ json run(const json& p, const ExperimentContext& ctx) {
     }
   } recorder;
   recorder.programs = skeleton.programs.size();
+  recorder.presented_region = [&] { return world.region(); };
   TrialHooks hooks;
   hooks.present = [&](int e) {
     recorder.episode = e;

@@ -118,6 +118,17 @@ RecognitionSummary run_recognition_experiment(const ObjectModel& model, World& w
 RecognitionSummary run_recognition_trials(const ObjectModel& model, World& world, Planner& planner,
                                           BeliefFilter& filter, int trials, std::uint64_t root_seed,
                                           const EpisodeConfig& config, const TrialHooks& hooks) {
+  return run_recognition_trials(
+      model,
+      [&](int) {
+        return TrialRig{world, planner, filter};
+      },
+      trials, root_seed, config, hooks);
+}
+
+RecognitionSummary run_recognition_trials(const ObjectModel& model, const std::function<TrialRig(int index)>& rig_of,
+                                          int trials, std::uint64_t root_seed, const EpisodeConfig& config,
+                                          const TrialHooks& hooks) {
   RecognitionSummary summary(model.num_objects());
   InformationTally information(model);
   std::unique_ptr<FanoutSink> both;
@@ -132,12 +143,17 @@ RecognitionSummary run_recognition_trials(const ObjectModel& model, World& world
     summary.add(r);
     if (hooks.end) hooks.end(i, r);
   };
-  run_trials(world, planner, filter, trials, root_seed, config, scored);
+  run_trials(rig_of, trials, root_seed, config, scored);
   summary.information = information.to_json();
   return summary;
 }
 
 void run_trials(World& world, Planner& planner, BeliefFilter& filter, int trials, std::uint64_t root_seed,
+                const EpisodeConfig& config, const TrialHooks& hooks) {
+  run_trials([&](int) { return TrialRig{world, planner, filter}; }, trials, root_seed, config, hooks);
+}
+
+void run_trials(const std::function<TrialRig(int index)>& rig_of, int trials, std::uint64_t root_seed,
                 const EpisodeConfig& config, const TrialHooks& hooks) {
   NullSink nobody;
   for (int i = 0; i < trials && !config.stop.should_stop(); ++i) {
@@ -145,7 +161,8 @@ void run_trials(World& world, Planner& planner, BeliefFilter& filter, int trials
     const std::uint64_t seed = trial_seed(root_seed, std::uint64_t(i));
     EventSink& sink = hooks.begin ? hooks.begin(i, seed) : nobody;
     const Presentation presentation = hooks.present ? hooks.present(i) : Presentation{};
-    const EpisodeResult r = run_episode(world, filter, planner, sink, presentation, seed, config);
+    const TrialRig rig = rig_of(i);
+    const EpisodeResult r = run_episode(rig.world, rig.filter, rig.planner, sink, presentation, seed, config);
     if (hooks.end) hooks.end(i, r);
   }
 }

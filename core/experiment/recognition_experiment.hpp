@@ -65,12 +65,23 @@ nlohmann::json merge_recognition_findings(const std::vector<nlohmann::json>& sha
 // cancelled. Recognition, goal and ATG batches alike; the hooks keep the score.
 void run_trials(World& world, Planner& planner, BeliefFilter& filter, int trials, std::uint64_t root_seed,
                 const EpisodeConfig& config, const TrialHooks& hooks);
+// What one trial runs on; a batch in parts (one per presentation, say) gives each part its own.
+struct TrialRig {
+  World& world;
+  Planner& planner;
+  BeliefFilter& filter;
+};
+void run_trials(const std::function<TrialRig(int index)>& rig_of, int trials, std::uint64_t root_seed,
+                const EpisodeConfig& config, const TrialHooks& hooks);
 
 // The trials themselves, with a planner and a filter the caller made, summarised (with what
 // each chosen action told, InformationTally).
 RecognitionSummary run_recognition_trials(const ObjectModel& model, World& world, Planner& planner,
                                           BeliefFilter& filter, int trials, std::uint64_t root_seed,
                                           const EpisodeConfig& config, const TrialHooks& hooks);
+RecognitionSummary run_recognition_trials(const ObjectModel& model, const std::function<TrialRig(int index)>& rig_of,
+                                          int trials, std::uint64_t root_seed, const EpisodeConfig& config,
+                                          const TrialHooks& hooks);
 
 RecognitionSummary run_recognition_experiment(const ObjectModel& model, World& world, const std::string& planner,
                                               const std::string& filter, int trials, std::uint64_t root_seed,

@@ -254,6 +254,49 @@ double emission(const std::vector<double>& theta, const std::vector<int>& g) {
   return l;
 }
 
+// The scaled forward and backward passes over one episode (its object known, actions given).
+struct ForwardBackward {
+  std::vector<std::vector<double>> alpha, beta, e;  // per step: α, β and the emission of each aspect
+  double log_likelihood = 0;
+};
+
+ForwardBackward forward_backward(const std::vector<const InteractionRecord*>& ep, const Hmm& h) {
+  const std::size_t X = h.theta.size(), n = ep.size(), ob = ep.front()->object;
+  ForwardBackward fb;
+  fb.alpha.assign(n, std::vector<double>(X));
+  fb.beta.assign(n, std::vector<double>(X, 1.0));
+  fb.e.assign(n, std::vector<double>(X));
+  auto &alpha = fb.alpha, &beta = fb.beta, &e = fb.e;
+  std::vector<double> scale(n);
+  for (std::size_t t = 0; t < n; ++t)
+    for (std::size_t x = 0; x < X; ++x) e[t][x] = emission(h.theta[x], ep[t]->gamma);
+  for (std::size_t t = 0; t < n; ++t) {
+    double s = 0;
+    for (std::size_t y = 0; y < X; ++y) {
+      double v = 0;
+      if (t == 0 || !ep[t]->action) {
+        v = h.pi[ob][y];
+      } else {
+        for (std::size_t x = 0; x < X; ++x) v += alpha[t - 1][x] * h.T[ob][*ep[t]->action][x][y];
+      }
+      s += alpha[t][y] = v * e[t][y];
+    }
+    scale[t] = s > 0 ? s : 1e-300;
+    for (double& v : alpha[t]) v /= scale[t];
+    fb.log_likelihood += std::log(scale[t]);
+  }
+  for (std::size_t t = n - 1; t-- > 0;) {
+    if (!ep[t + 1]->action) continue;
+    const auto& Ta = h.T[ob][*ep[t + 1]->action];
+    for (std::size_t x = 0; x < X; ++x) {
+      double v = 0;
+      for (std::size_t y = 0; y < X; ++y) v += Ta[x][y] * e[t + 1][y] * beta[t + 1][y];
+      beta[t][x] = v / scale[t + 1];
+    }
+  }
+  return fb;
+}
+
 // Baum-Welch over the episodes (object known, actions given), scaled forward-backward.
 Hmm baum_welch(const std::vector<std::vector<const InteractionRecord*>>& episodes, Hmm h,
                const AspectLearningOptions& o) {
@@ -270,35 +313,9 @@ Hmm baum_welch(const std::vector<std::vector<const InteractionRecord*>>& episode
     double ll = 0;
     for (const auto& ep : episodes) {
       const std::size_t n = ep.size(), ob = ep.front()->object;
-      std::vector<std::vector<double>> alpha(n, std::vector<double>(X)), beta(n, std::vector<double>(X, 1.0)),
-          e(n, std::vector<double>(X));
-      std::vector<double> scale(n);
-      for (std::size_t t = 0; t < n; ++t)
-        for (std::size_t x = 0; x < X; ++x) e[t][x] = emission(h.theta[x], ep[t]->gamma);
-      for (std::size_t t = 0; t < n; ++t) {
-        double s = 0;
-        for (std::size_t y = 0; y < X; ++y) {
-          double v = 0;
-          if (t == 0 || !ep[t]->action) {
-            v = h.pi[ob][y];
-          } else {
-            for (std::size_t x = 0; x < X; ++x) v += alpha[t - 1][x] * h.T[ob][*ep[t]->action][x][y];
-          }
-          s += alpha[t][y] = v * e[t][y];
-        }
-        scale[t] = s > 0 ? s : 1e-300;
-        for (double& v : alpha[t]) v /= scale[t];
-        ll += std::log(scale[t]);
-      }
-      for (std::size_t t = n - 1; t-- > 0;) {
-        if (!ep[t + 1]->action) continue;
-        const auto& Ta = h.T[ob][*ep[t + 1]->action];
-        for (std::size_t x = 0; x < X; ++x) {
-          double v = 0;
-          for (std::size_t y = 0; y < X; ++y) v += Ta[x][y] * e[t + 1][y] * beta[t + 1][y];
-          beta[t][x] = v / scale[t + 1];
-        }
-      }
+      const ForwardBackward fb = forward_backward(ep, h);
+      const auto &alpha = fb.alpha, &beta = fb.beta, &e = fb.e;
+      ll += fb.log_likelihood;
       for (std::size_t t = 0; t < n; ++t) {
         double z = 0;
         std::vector<double> g(X);
@@ -481,10 +498,30 @@ LearnedModel learn_object_model(std::string name, std::vector<Program> programs_
   m.programs = std::move(programs_);
   for (std::size_t i = 0; i < X; ++i)
     m.aspects.push_back({aspect_name(m.programs, chosen.theta[i], int(i)), chosen.theta[i]});
+  // P(x | o, presented in r): the smoothed posterior of each episode's first aspect, given all it
+  // saw, over the episodes presented in r (where the start looks alike, what followed tells).
+  std::vector<std::map<std::string, std::vector<double>>> presented_priors(O);
+  for (const auto& ep : episodes) {
+    const std::string& region = ep.front()->presented;
+    if (region.empty()) continue;
+    const ForwardBackward fb = forward_backward(ep, chosen);
+    std::vector<double>& q = presented_priors[ep.front()->object][region];
+    if (q.empty()) q.assign(X, o.dirichlet);
+    double z = 0;
+    for (std::size_t x = 0; x < X; ++x) z += fb.alpha[0][x] * fb.beta[0][x];
+    for (std::size_t x = 0; x < X; ++x) q[x] += fb.alpha[0][x] * fb.beta[0][x] / z;
+  }
+  for (auto& by_region : presented_priors)
+    for (auto& [region, q] : by_region) {
+      double z = 0;
+      for (const double v : q) z += v;
+      for (double& v : q) v /= z;
+    }
   for (std::size_t ob = 0; ob < O; ++ob) {
     ObjectClass c;
     c.name = objects[ob];
     c.prior = chosen.pi[ob];
+    c.prior_when_presented = std::move(presented_priors[ob]);
     c.transition.assign(A, std::vector<TransitionRow>(X));
     for (std::size_t a2 = 0; a2 < A; ++a2)
       for (std::size_t x = 0; x < X; ++x) {

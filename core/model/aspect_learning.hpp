@@ -7,8 +7,9 @@
 // BIC allows, and P(x | o) and P(x' | x, a, o) come out Dirichlet-smoothed (the pseudo-count of a
 // transition row on "nothing changes"). A second start is refined the same way: one aspect per
 // snapshot of the programs read at every observation (Sec. 3.1.1) seen often enough; the HMM's
-// BIC, counting the transitions it uses, keeps the better. The result is an ordinary
-// ObjectModel: every planner runs on it unchanged.
+// BIC, counting the transitions it uses, keeps the better. Where the records say where each
+// episode's object was presented, P(x | o) is also given per region, from the episodes' smoothed
+// first aspects. The result is an ordinary ObjectModel: every planner runs on it unchanged.
 #pragma once
 #include <cstdint>
 #include <functional>
@@ -27,6 +28,7 @@ struct InteractionRecord {
   int episode = 0;
   std::optional<std::size_t> action;  // none for the first observation of an episode
   std::vector<int> gamma;
+  std::string presented;  // the region the episode's object was presented in ("" when not known)
 };
 
 struct AspectLearningOptions {

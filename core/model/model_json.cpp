@@ -94,12 +94,20 @@ ObjectModel read_model(const JsonReader& r) {
     o.name = read_name(e, "name");
     if (m.find_object(o.name)) e.invalid("duplicate object '" + o.name + "'", "name");
 
-    const JsonReader prior = e.child("prior");
-    o.prior.assign(m.num_aspects(), 0.0);
-    double sum = 0;
-    for (const std::string& x : prior.keys())
-      sum += o.prior[resolve(prior, find_aspect, x, "aspect")] = read_probability(prior, x);
-    expect_sum_one(prior, sum);
+    const auto read_prior = [&](const JsonReader& prior) {
+      std::vector<double> q(m.num_aspects(), 0.0);
+      double sum = 0;
+      for (const std::string& x : prior.keys())
+        sum += q[resolve(prior, find_aspect, x, "aspect")] = read_probability(prior, x);
+      expect_sum_one(prior, sum);
+      return q;
+    };
+    o.prior = read_prior(e.child("prior"));
+    if (e.has("prior_when_presented")) {
+      const JsonReader by_region = e.child("prior_when_presented");
+      for (const std::string& region : by_region.keys())
+        o.prior_when_presented[region] = read_prior(by_region.child(region));
+    }
 
     // Identity rows by default: an action leaves an aspect unchanged unless the file says otherwise.
     o.transition.assign(m.num_actions(), std::vector<TransitionRow>(m.num_aspects()));
@@ -164,10 +172,13 @@ json model_to_json(const ObjectModel& m) {
     j["aspects"].push_back({{"name", a.name}, {"p_plus", pp}});
   }
   j["objects"] = json::array();
-  for (const ObjectClass& o : m.objects) {
+  const auto prior_json = [&](const std::vector<double>& q) {
     json prior = json::object();
     for (std::size_t x = 0; x < m.num_aspects(); ++x)
-      if (o.prior[x] > 0) prior[m.aspects[x].name] = o.prior[x];
+      if (q[x] > 0) prior[m.aspects[x].name] = q[x];
+    return prior;
+  };
+  for (const ObjectClass& o : m.objects) {
     json transitions = json::object();
     for (std::size_t a = 0; a < m.num_actions(); ++a) {
       json rows = json::object();
@@ -180,7 +191,8 @@ json model_to_json(const ObjectModel& m) {
       }
       if (!rows.empty()) transitions[m.programs[a].name] = rows;
     }
-    json obj = {{"name", o.name}, {"prior", prior}};
+    json obj = {{"name", o.name}, {"prior", prior_json(o.prior)}};
+    for (const auto& [region, q] : o.prior_when_presented) obj["prior_when_presented"][region] = prior_json(q);
     if (!transitions.empty()) obj["transitions"] = transitions;
     j["objects"].push_back(obj);
   }

@@ -4,7 +4,9 @@
 // The model is immutable once built; trial state (belief, world) lives elsewhere.
 #pragma once
 #include <cstddef>
+#include <map>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -28,6 +30,9 @@ struct ObjectClass {
   std::string name;
   std::vector<double> prior;                           // P(x | o), indexed by aspect
   std::vector<std::vector<TransitionRow>> transition;  // [action][aspect] -> P(x' | x, a, o)
+  // P(x | o, presented in r): a learned model's prior for each region the object was presented
+  // in (the scene's placement regions); empty when the model has one prior for every presentation.
+  std::map<std::string, std::vector<double>> prior_when_presented;
 };
 
 class ObjectModel {
@@ -40,6 +45,8 @@ class ObjectModel {
   std::vector<Program> programs;
   std::vector<Aspect> aspects;
   std::vector<ObjectClass> objects;
+  // The presentation region the priors are for ("" = every presentation): see presented_in.
+  std::string presented;
 
   std::size_t num_programs() const { return programs.size(); }
   std::size_t num_actions() const { return programs.size(); }
@@ -79,5 +86,22 @@ class ObjectModel {
     return std::nullopt;
   }
 };
+
+// The model for an object presented in `region`: each object's prior becomes its prior for that
+// region (an object never presented there keeps its one prior), and `presented` names it (so a
+// policy solved from it is not mistaken for another's). Throws std::invalid_argument when no
+// object was presented there.
+inline ObjectModel presented_in(ObjectModel m, const std::string& region) {
+  bool known = false;
+  for (ObjectClass& o : m.objects)
+    if (const auto it = o.prior_when_presented.find(region); it != o.prior_when_presented.end()) {
+      o.prior = it->second;
+      known = true;
+    }
+  if (!known)
+    throw std::invalid_argument("model '" + m.name + "' has no prior for objects presented in region '" + region + "'");
+  m.presented = region;
+  return m;
+}
 
 }  // namespace aspectlab

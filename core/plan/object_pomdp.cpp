@@ -107,7 +107,8 @@ ObjectPomdp ObjectPomdp::recognition(const ObjectModel& m, const RecognitionRewa
                             {"correct", r.correct},
                             {"wrong", r.wrong},
                             {"action_cost", r.action_cost},
-                            {"discount", r.discount}})
+                            {"discount", r.discount},
+                            {"presented", m.presented}})
                 .dump();
   return op;
 }
@@ -131,7 +132,8 @@ ObjectPomdp ObjectPomdp::goal(const ObjectModel& m, const GoalSpec& g) {
   op.key_ = nlohmann::json({{"kind", "goal"},
                             {"program", m.programs[g.program].name},
                             {"gamma", std::string(1, to_char(g.gamma))},
-                            {"discount", g.discount}})
+                            {"discount", g.discount},
+                            {"presented", m.presented}})
                 .dump();
   return op;
 }

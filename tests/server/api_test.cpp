@@ -105,7 +105,7 @@ TEST_F(Api, ARecognitionTaskRunsToAStoredTrialWithItsResult) {
   EXPECT_TRUE(steps["steps"][0]["action"].is_null());
   const json last = steps["steps"].back();
   EXPECT_GE(last["belief"]["objects"]["box2"].get<double>(), 0.99);
-  EXPECT_EQ(last["scores"].size(), 9u);  // MI of every candidate action
+  EXPECT_EQ(last["scores"].size(), 10u);  // MI of every candidate action
 
   // The same seed replays the same trial.
   const json again = wait_task(

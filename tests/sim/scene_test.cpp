@@ -122,12 +122,13 @@ TEST(Scene, ProgramsAreBoundToRegisteredSkills) {
             0u);
   auto j = scene_json();
   j["programs"].push_back(j["programs"][0]);
-  EXPECT_EQ(error_of(j.dump()), "test.json: programs[9].name: duplicate program name 'TRACK-tag1'");
+  EXPECT_EQ(error_of(j.dump()), "test.json: programs[10].name: duplicate program name 'TRACK-tag1'");
 }
 
 TEST(Scene, ObjectsArePresentedWhereTheSceneSays) {
-  // Sec. 4.4: the boxes start out of reach (every plan of Figs. 4.6 and 4.7 begins with PULL).
-  EXPECT_EQ(load_scene(kScene).placement.presented_in, (std::vector<std::string>{"far"}));
+  // Secs. 4.4 and 5.2: the boxes start out of reach (the plans of Figs. 4.6, 4.7 and 5.2 begin
+  // with PULL) or in reach (Fig. 5.3 begins with ROTATE-Z).
+  EXPECT_EQ(load_scene(kScene).placement.presented_in, (std::vector<std::string>{"far", "near"}));
   auto j = scene_json();
   j["placement"].erase("presented_in");
   EXPECT_EQ(parse_scene(j.dump(), "test.json").placement.presented_in, (std::vector<std::string>{"far", "near"}));

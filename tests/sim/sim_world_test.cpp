@@ -18,8 +18,12 @@ TEST(SimWorld, VisualProgramsReadWhatPerceptionFinds) {
   for (std::uint64_t seed = 1; seed <= 20; ++seed) {
     world.reset({}, seed);
     const Observation z = world.observe();
-    ASSERT_EQ(z.readings.size(), 5u);  // the five TRACK-tag programs
+    ASSERT_EQ(z.readings.size(), 6u);  // the five TRACK-tag programs and REACHABLE
     for (const Reading& r : z.readings) {
+      if (model.programs[r.program].name == "REACHABLE") {  // the squeeze's reference: in reach
+        EXPECT_EQ(r.gamma == Gamma::Plus, world.region() == "near") << "seed " << seed;
+        continue;
+      }
       const int tag = std::stoi(model.programs[r.program].name.substr(9));
       EXPECT_EQ(r.gamma == Gamma::Plus, world.last_percept().sees_tag(tag));
       agree += world.true_state(r.program) == r.gamma;
@@ -37,7 +41,7 @@ TEST(SimWorld, ExecuteAddsTheSkillsOwnState) {
   world.reset(Presentation{.object = model.find_object("box2"), .region = "far"}, 3);
   const std::size_t grasp = *model.find_program("GRASP");
   const Observation z = world.execute(grasp);
-  ASSERT_EQ(z.readings.size(), 6u);
+  ASSERT_EQ(z.readings.size(), 7u);  // the six read at every observation, and GRASP
   EXPECT_EQ(z.readings.back().program, grasp);
   EXPECT_EQ(z.readings.back().gamma, Gamma::Minus);  // far: out of reach
   EXPECT_EQ(world.true_object(), *model.find_object("box2"));

@@ -131,5 +131,40 @@ TEST(AspectLearning, SplitsAnAspectWhoseActionHasTwoOutcomes) {
   EXPECT_NEAR(after_two, after_one, 0.03);  // a far object stays far
 }
 
+// The same two objects, each episode labelled with where A stood ("near": in reach, "far"): the
+// two starts look alike, so only what the episode went on to show (GRASP holding or not) can
+// put each region's prior on the right aspects.
+TEST(AspectLearning, LearnsAPriorForEachRegionThePresentationsWereIn) {
+  const ObjectModel truth = reach_model();
+  ModelWorld world(truth);
+  std::vector<InteractionRecord> records;
+  for (int e = 0; e < 300; ++e) {
+    world.reset({std::size_t(e % 2), std::nullopt}, std::uint64_t(e + 1));
+    const std::string region = world.true_aspect() == "reach" ? "near" : "far";
+    const auto add = [&](const Observation& z, std::optional<std::size_t> action) {
+      InteractionRecord r{std::size_t(e % 2), e, action, std::vector<int>(2, -1), region};
+      for (const Reading& reading : z.readings) r.gamma[reading.program] = reading.gamma == Gamma::Plus;
+      records.push_back(r);
+    };
+    add(world.observe(), std::nullopt);
+    for (int k = 0; k < 3; ++k) add(world.execute(1), 1);
+  }
+  const LearnedModel learned = learn_object_model("reach-learned", truth.programs, {"A", "B"}, records, {});
+  const ObjectModel& m = learned.model;
+  ASSERT_EQ(m.objects[0].prior_when_presented.size(), 2u);
+  ASSERT_EQ(m.objects[1].prior_when_presented.size(), 1u);  // B was only ever far
+  // P(GRASP holds | presented in r) under the region's prior: the truth is 0.95 near, 0 far.
+  const auto grasp_holds = [&](const std::string& region) {
+    const std::vector<double>& prior = m.objects[0].prior_when_presented.at(region);
+    double p = 0;
+    for (std::size_t x = 0; x < m.num_aspects(); ++x)
+      for (const Successor& s : m.successors(0, 1, x)) p += prior[x] * s.p * m.aspects[s.aspect].p_plus[1];
+    return p;
+  };
+  EXPECT_GT(grasp_holds("near"), 0.85);
+  EXPECT_LT(grasp_holds("far"), 0.15);
+  EXPECT_EQ(presented_in(m, "near").objects[1].prior, m.objects[1].prior);  // B, never near, keeps its one prior
+}
+
 }  // namespace
 }  // namespace aspectlab

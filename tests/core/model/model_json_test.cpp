@@ -43,6 +43,23 @@ TEST(ModelJson, RoundTripsThroughJsonAndThroughAFile) {
             model_to_json(testing::tiny_model()));
 }
 
+TEST(ModelJson, APriorForEachPresentationRoundTripsAndIsTheBeliefsStart) {
+  json j = testing::tiny_model_json();
+  for (json& o : j["objects"]) o["prior_when_presented"] = {{"far", {{"x0", 1.0}}}, {"near", {{"x1", 1.0}}}};
+  const ObjectModel m = model_from_json(j, "memory");
+  EXPECT_EQ(model_to_json(model_from_json(model_to_json(m), "again")), model_to_json(m));
+  const ObjectModel far = presented_in(m, "far");
+  EXPECT_EQ(far.presented, "far");
+  EXPECT_EQ(far.objects[1].prior, (std::vector<double>{1.0, 0.0}));
+  EXPECT_EQ(presented_in(m, "near").objects[0].prior, (std::vector<double>{0.0, 1.0}));
+  try {
+    presented_in(m, "side");
+    FAIL() << "a region the model has no prior for";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("region 'side'"), std::string::npos) << e.what();
+  }
+}
+
 TEST(ModelJson, AnActionWithoutTransitionsLeavesTheAspectUnchanged) {
   const ObjectModel m = testing::tiny_model();
   const TransitionRow& row = m.successors(0, 0, 1);  // A, SEE, x1
@@ -108,6 +125,11 @@ INSTANTIATE_TEST_SUITE_P(
                  "objects[0].prior.x9", "unknown aspect 'x9'"},
         BadModel{"missing_prior", [](json& j) { j["objects"][0].erase("prior"); }, "objects[0].prior",
                  "missing required field"},
+        BadModel{"presented_prior_sum",
+                 [](json& j) {
+                   j["objects"][0]["prior_when_presented"]["far"] = {{"x0", 0.5}};
+                 },
+                 "objects[0].prior_when_presented.far", "probabilities sum to 0.5, expected 1"},
         BadModel{"transition_unknown_action", [](json& j) { j["objects"][0]["transitions"]["JUMP"] = json::object(); },
                  "objects[0].transitions.JUMP", "unknown action 'JUMP'"},
         BadModel{"transition_row_sum", [](json& j) { j["objects"][0]["transitions"]["PUSH"]["x0"]["x1"] = 0.5; },
