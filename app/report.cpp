@@ -71,7 +71,8 @@ std::string plan_text(const json& plan) {
 
 // Why the plans with two ROTATE-Z (Figs. 4.7, 5.3, 5.5) are rare here: a property of the scene,
 // said where those plans are counted.
-std::string second_rotate_z_note() {
+std::string second_rotate_z_note(bool in_full = true) {
+  if (!in_full) return "*Two ROTATE-Z*: why they are rare here is said under Figs. 4.6 and 4.7.\n\n";
   return "*Two ROTATE-Z*: the camera sees the box's front and top (Fig. 5.2's caption has the goal face seen on top, "
          "so the uBot's camera did too). With this scene's tags (1 on ±y, 2 on ±x, 3 on +z, the discriminating face "
          "on -z) the two faces in view place -z up to left or right; a ROTATE-Z brings the left face to the front, and "
@@ -269,7 +270,7 @@ const std::vector<Section>& sections() {
              plans(r.findings, "PULL ROTATE-Z PULL ROTATE-Z RECOGNIZE-box1"),
              plans(r.findings, "PULL ROTATE-X RECOGNIZE-box2"));
          s += plans_chart(o, "figs-5.5-5.6-plans.svg", "POMDP recognition plans", r.findings["sequences"]);
-         return s + second_rotate_z_note() + reproduce(r);
+         return s + second_rotate_z_note(false) + reproduce(r);
        }},
       {"figs-5.2-5.3", "Figs. 5.2 and 5.3: the goal POMDP (Eq. 5.3): show tag 4",
        "Policy runs PULL → ROTATE-X → PULL → ROTATE-X (Fig. 5.2) and ROTATE-Z → PULL → ROTATE-Z (Fig. 5.3) to the "
@@ -285,7 +286,7 @@ const std::vector<Section>& sections() {
              "| PULL ROTATE-X PULL ROTATE-X | Fig. 5.2 | %d |\n| ROTATE-Z PULL ROTATE-Z | Fig. 5.3 | %d |\n",
              plans(r.findings, "PULL ROTATE-X PULL ROTATE-X"), plans(r.findings, "ROTATE-Z PULL ROTATE-Z"));
          s += plans_chart(o, "figs-5.2-5.3-plans.svg", "Goal POMDP plans", r.findings["sequences"]);
-         return s + second_rotate_z_note() + reproduce(r);
+         return s + second_rotate_z_note(false) + reproduce(r);
        }},
       {"figs-3.8-3.11", "Figs. 3.8-3.11: grasp-and-place (Sec. 3.3.2)",
        "Ten trials per object in a variety of poses. In reach: a top grasp, then place on the goal (Figs. 3.8, "
