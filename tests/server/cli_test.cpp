@@ -455,8 +455,10 @@ TEST(Cli, LearnStoresAModelEveryPlannerCanUse) {
   EXPECT_GE(j["aspects"].get<int>(), 2);
   EXPECT_EQ(j["observations"], 16 * 5);
   EXPECT_NE(r.err.find("learn: episode 16/16"), std::string::npos);  // progress
-  // The same format as hand-written models: the planners run on it unchanged.
-  const CliRun e = run("experiment box-recognition --model " + out + " --planner mi --trials 5 --json");
+  // The same format as hand-written models: the planners run on it unchanged. Five actions a
+  // trial: on a model this thin every MI score ties and the planner looks three actions ahead
+  // over 2^6 visual outcomes each, about 1.6 s an action here.
+  const CliRun e = run("experiment box-recognition --model " + out + " --planner mi --trials 3 --max-actions 5 --json");
   ASSERT_EQ(e.status, 0) << e.err;
   const CliRun show = run("model show " + std::to_string(j["model_id"].get<int>()) + " --db " + db);
   ASSERT_EQ(show.status, 0) << show.err;
