@@ -571,6 +571,11 @@ export interface components {
              */
             planner: "mi" | "mi-state" | "mi-greedy" | "random" | "pomdp" | "pomdp-tuned";
             /**
+             * @description where the object is presented: a placement region of the scene (e.g. far), a comma list (trial i in the (i mod n)-th), or any; the belief starts from the model's prior for it
+             * @default far,near
+             */
+            presented: string;
+            /**
              * @description the sim world's scene: a name under data/scenes or a file
              * @default two-boxes
              */
@@ -618,6 +623,11 @@ export interface components {
              * @enum {string}
              */
             planner: "mi" | "mi-state" | "mi-greedy" | "random" | "pomdp" | "pomdp-tuned";
+            /**
+             * @description where the object is presented: a placement region of the scene (e.g. far), a comma list (trial i in the (i mod n)-th), or any; the belief starts from the model's prior for it
+             * @default far
+             */
+            presented: string;
             /**
              * @description the sim world's scene: a name under data/scenes or a file
              * @default two-boxes
