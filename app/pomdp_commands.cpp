@@ -78,6 +78,7 @@ int run_solve(const SolveOptions& o) {
   so.memory_mb = o.memory_mb;
   so.blocks = blocks;
   so.threads = o.threads;
+  so.merged_observation_mass = o.merged_observation_mass;
   so.stop = Termination::seconds(o.timeout_s);
   if (o.backups) so.stop = so.stop.with_work(*o.backups);
   so.closed_policy = o.closed_policy;
@@ -126,6 +127,7 @@ int run_solve(const SolveOptions& o) {
                        {"block_size", m.block_size},
                        {"known_block_size", found ? json(*found) : json(nullptr)},
                        {"threads", o.threads},
+                       {"merged_observation_mass", o.merged_observation_mass},
                        {"simulation", simulation}};
   if (o.json)
     std::cout << result.dump() << '\n';

@@ -15,11 +15,12 @@ struct SolveOptions {
   std::string algorithm = "hsvi2-mixed";  // hsvi2 | hsvi2-gap | hsvi2-mixed | hsvi2-sampled
   std::optional<std::string> policy_out;  // .json, or APPL XML for .policy/.xml
   bool json = false;
-  double memory_mb = 384;         // the bounds' memory budget (SolverOptions::memory_mb)
-  bool blocks = false;            // back vectors up over blocks (SolverOptions::blocks)
-  std::optional<int> block_size;  // the blocks' size; default: the model's (POMDPX fullyObs)
-  int simulate_runs = 0;          // then act by the policy this many times (seed 1) and report the mean
-  int threads = 1;                // threads sharing each node's work (SolverOptions::threads)
+  double memory_mb = 384;              // the bounds' memory budget (SolverOptions::memory_mb)
+  bool blocks = false;                 // back vectors up over blocks (SolverOptions::blocks)
+  std::optional<int> block_size;       // the blocks' size; default: the model's (POMDPX fullyObs)
+  int simulate_runs = 0;               // then act by the policy this many times (seed 1) and report the mean
+  int threads = 1;                     // threads sharing each node's work (SolverOptions::threads)
+  double merged_observation_mass = 0;  // SolverOptions::merged_observation_mass
 };
 int run_solve(const SolveOptions& o);
 

@@ -264,6 +264,13 @@ int main(int argc, char** argv) {
   solve_cmd->add_flag("--closed-policy", solve_o.closed_policy,
                       "keep every vector a kept one was built from, so acting by the policy earns its lower bound "
                       "before convergence too (slower)");
+  solve_cmd
+      ->add_option("--merge-observations", solve_o.merged_observation_mass,
+                   "at each belief, take the least likely observations of each action, together at most this share "
+                   "of their probability, as one (bounded by one vector below and by the corners above: both stay "
+                   "bounds; for models whose readings are all a little noisy)")
+      ->check(CLI::Range(0.0, 0.5))
+      ->capture_default_str();
   solve_cmd->add_option("--policy-out", solve_o.policy_out, "write the policy (.json, or APPL XML for .policy/.xml)");
   solve_cmd
       ->add_option("--simulate", solve_o.simulate_runs,

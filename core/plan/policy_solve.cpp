@@ -8,6 +8,7 @@ PolicySolve solve_task_policy(const ObjectPomdp& task, const PolicySolveSettings
   pomdp::set_algorithm(o, settings.algorithm);
   o.precision = settings.precision;
   o.closed_policy = settings.closed_policy;
+  o.merged_observation_mass = settings.merged_observation_mass;
   o.stop = stop.with_work(settings.backups);
   o.progress = std::move(progress);
   pomdp::SolveResult r = pomdp::solve_hsvi(task.pomdp(), o);

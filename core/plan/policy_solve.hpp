@@ -20,9 +20,18 @@ struct PolicySolveSettings {
   double precision = 1e-3;
   std::int64_t backups = 2'000;  // the work budget; past it the lab's lower bounds gain < 0.2%
   bool closed_policy = true;     // acting by the policy earns its lower bound (core/pomdp/hsvi.hpp)
+  // SolverOptions::merged_observation_mass. A learned object model's every program reads a little
+  // noisy, so each action has 2^k observations, nearly all of them nearly impossible: merging the
+  // least likely 0.1% solves the two-box tasks 3.5-5x sooner at the same accuracy and success
+  // (docs/architecture.md, "Solving the lab's POMDPs").
+  double merged_observation_mass = 1e-3;
   // What identifies a solve's result (a cached policy is reused only for the same settings).
   nlohmann::json key() const {
-    return {{"algorithm", algorithm}, {"precision", precision}, {"backups", backups}, {"closed", closed_policy}};
+    return {{"algorithm", algorithm},
+            {"precision", precision},
+            {"backups", backups},
+            {"closed", closed_policy},
+            {"merged_observation_mass", merged_observation_mass}};
   }
 };
 

@@ -45,7 +45,7 @@ std::vector<Successor> BeliefUpdater::successors(const SparseVector& b, int a) {
 }
 
 void BeliefUpdater::successors(const SparseVector& b, int a, std::vector<Successor>& by_o,
-                               std::vector<SparseVector>& spare) {
+                               std::vector<SparseVector>& spare, double merged_mass) {
   for (Successor& s : by_o) spare.push_back(std::move(s.belief));
   by_o.clear();
   predict_into(b, a, predicted_);
@@ -60,6 +60,7 @@ void BeliefUpdater::successors(const SparseVector& b, int a, std::vector<Success
     slot_.assign(std::size_t(m_.num_observations), -1);
   }
   seen_.clear();
+  double total = 0;
   for (std::size_t i = 0; i < ba.size(); ++i) {
     const int sp = ba.index[i];
     for (int k = Z.row_begin(sp); k < Z.row_end(sp); ++k) {
@@ -68,24 +69,55 @@ void BeliefUpdater::successors(const SparseVector& b, int a, std::vector<Success
       if (w <= 0) continue;
       if (count_[std::size_t(o)]++ == 0) seen_.push_back(o);
       mass_[std::size_t(o)] += w;
+      total += w;
     }
   }
+  // The least likely observations while they stay within merged_mass of the whole (ties by
+  // observation, so the split does not depend on the order they were met in).
+  std::size_t merged = 0;
+  if (merged_mass > 0 && seen_.size() > 2) {
+    by_mass_ = seen_;
+    std::sort(by_mass_.begin(), by_mass_.end(), [&](int x, int y) {
+      return mass_[std::size_t(x)] < mass_[std::size_t(y)] || (mass_[std::size_t(x)] == mass_[std::size_t(y)] && x < y);
+    });
+    double cut = 0;
+    while (merged < by_mass_.size() - 1 && cut + mass_[std::size_t(by_mass_[merged])] <= merged_mass * total)
+      cut += mass_[std::size_t(by_mass_[merged++])];
+    if (merged < 2) merged = 0;
+  }
   std::sort(seen_.begin(), seen_.end());
-  by_o.resize(seen_.size());
-  for (std::size_t j = 0; j < seen_.size(); ++j) {
-    const int o = seen_[j];
-    by_o[j].observation = o;
-    by_o[j].probability = mass_[std::size_t(o)];
-    SparseVector& belief = by_o[j].belief;
+  const std::size_t kept = seen_.size() - merged;
+  by_o.resize(kept + (merged > 0 ? 1 : 0));
+  auto start_belief = [&](Successor& s, std::size_t entries) {
     if (!spare.empty()) {
-      belief = std::move(spare.back());
+      s.belief = std::move(spare.back());
       spare.pop_back();
     }
-    belief.index.clear();
-    belief.value.clear();
-    belief.index.reserve(std::size_t(count_[std::size_t(o)]));
-    belief.value.reserve(std::size_t(count_[std::size_t(o)]));
-    slot_[std::size_t(o)] = int(j);
+    s.belief.index.clear();
+    s.belief.value.clear();
+    s.belief.index.reserve(entries);
+    s.belief.value.reserve(entries);
+  };
+  if (merged > 0) {
+    Successor& m = by_o.back();
+    m.observation = Successor::kMerged;
+    m.probability = 0;
+    std::size_t entries = 0;
+    for (std::size_t j = 0; j < merged; ++j) {
+      const int o = by_mass_[j];
+      m.probability += mass_[std::size_t(o)];
+      entries += std::size_t(count_[std::size_t(o)]);
+      slot_[std::size_t(o)] = int(kept);
+    }
+    start_belief(m, std::min(entries, ba.size()));
+  }
+  for (std::size_t j = 0, filled = 0; j < seen_.size(); ++j) {
+    const int o = seen_[j];
+    if (slot_[std::size_t(o)] >= 0) continue;  // merged
+    by_o[filled].observation = o;
+    by_o[filled].probability = mass_[std::size_t(o)];
+    start_belief(by_o[filled], std::size_t(count_[std::size_t(o)]));
+    slot_[std::size_t(o)] = int(filled++);
   }
   for (std::size_t i = 0; i < ba.size(); ++i) {
     const int sp = ba.index[i];
@@ -93,6 +125,10 @@ void BeliefUpdater::successors(const SparseVector& b, int a, std::vector<Success
       const double w = Z.value[std::size_t(k)] * ba.value[i];
       if (w <= 0) continue;
       Successor& s = by_o[std::size_t(slot_[std::size_t(Z.index[std::size_t(k)])])];
+      if (!s.belief.index.empty() && s.belief.index.back() == sp) {  // a merged one's state again
+        s.belief.value.back() += w / s.probability;
+        continue;
+      }
       s.belief.index.push_back(sp);
       s.belief.value.push_back(w / s.probability);
     }

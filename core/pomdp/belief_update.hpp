@@ -9,9 +9,12 @@
 namespace aspectlab::pomdp {
 
 struct Successor {
+  // The observations that successors() merged into one (see there) are listed as this one.
+  static constexpr int kMerged = -1;
   int observation = 0;
-  double probability = 0;  // P(o | b, a)
-  SparseVector belief;     // b^{a,o}, normalised
+  double probability = 0;  // P(o | b, a); for kMerged, the sum over the merged observations
+  SparseVector belief;     // b^{a,o}, normalised; for kMerged, Σ_o P(o|b,a) b^{a,o} normalised
+  bool merged() const { return observation == kMerged; }
 };
 
 class BeliefUpdater {
@@ -24,7 +27,11 @@ class BeliefUpdater {
   std::vector<Successor> successors(const SparseVector& b, int a);
   // The same into `out` (its beliefs recycled first), the beliefs taken from `spare` while it
   // has any: a caller that hands finished beliefs back to `spare` allocates almost nothing.
-  void successors(const SparseVector& b, int a, std::vector<Successor>& out, std::vector<SparseVector>& spare);
+  // With `merged_mass` > 0, the least likely observations, together at most that share of
+  // P(·|b,a), come last as one Successor::kMerged (when there are two or more of them): their
+  // mixture, which a solver can bound without a belief per observation (see hsvi.hpp).
+  void successors(const SparseVector& b, int a, std::vector<Successor>& out, std::vector<SparseVector>& spare,
+                  double merged_mass = 0.0);
   // One successor (the filter step); probability 0 and an empty belief if o is impossible.
   Successor update(const SparseVector& b, int a, int o);
   double reward(const SparseVector& b, int a) const {
@@ -42,7 +49,7 @@ class BeliefUpdater {
   std::vector<int> touched_;
   // successors()' scratch: b^a, and per observation its states, P(o|b,a) and place in the answer
   SparseVector predicted_;
-  std::vector<int> count_, slot_, seen_;
+  std::vector<int> count_, slot_, seen_, by_mass_;
   std::vector<double> mass_;
 };
 

@@ -217,7 +217,7 @@ class Hsvi {
     n.upper.resize(A);
     team_.for_each(A, 1, [&](int t, std::size_t a) {
       Worker& w = *workers_[std::size_t(t)];
-      w.up.successors(b, int(a), n.next[a], w.spare);
+      w.up.successors(b, int(a), n.next[a], w.spare, opt_.merged_observation_mass);
       if (rewards) n.reward[a] = w.up.reward(b, int(a));
     });
   }
@@ -229,8 +229,11 @@ class Hsvi {
       if (only < 0 || a == only)
         for (std::size_t k = 0; k < n.next[std::size_t(a)].size(); ++k) successors_.push_back({a, k});
   }
+  static const Successor& successor_at(const Node& n, std::pair<int, std::size_t> ak) {
+    return n.next[std::size_t(ak.first)][ak.second];
+  }
   static const SparseVector& belief_at(const Node& n, std::pair<int, std::size_t> ak) {
-    return n.next[std::size_t(ak.first)][ak.second].belief;
+    return successor_at(n, ak).belief;
   }
 
   // Beliefs a node is done with go to the members' spares, to be filled again by their next
@@ -253,12 +256,18 @@ class Hsvi {
     list_successors(n, only);
     upper_found_.resize(successors_.size());
     team_.for_each(successors_.size(), kSuccessorsPerTake, [&](int t, std::size_t i) {
-      upper_found_[i] = hi_.peek(belief_at(n, successors_[i]), hi_reader_, workers_[std::size_t(t)]->hi);
+      if (!successor_at(n, successors_[i]).merged())
+        upper_found_[i] = hi_.peek(belief_at(n, successors_[i]), hi_reader_, workers_[std::size_t(t)]->hi);
     });
     for (int a = 0; a < m_.num_actions; ++a)
       if (only < 0 || a == only) n.upper[std::size_t(a)].resize(n.next[std::size_t(a)].size());
     for (std::size_t i = 0; i < successors_.size(); ++i) {
       const auto [a, k] = successors_[i];
+      const Successor& x = successor_at(n, successors_[i]);
+      if (x.merged()) {  // a bound on V* at each merged belief, linear, so on their mixture: the corners'
+        n.upper[std::size_t(a)][k] = x.belief.dot(hi_.corners());
+        continue;
+      }
       n.upper[std::size_t(a)][k] = upper_found_[i].value();
       hi_.remember(hi_reader_, upper_found_[i]);
     }
@@ -305,7 +314,10 @@ class Hsvi {
     double best_excess = 0, total_excess = 0;
     std::optional<std::size_t> pick;
     for (std::size_t k = 0; k < next.size(); ++k) {
-      excess_[k] = next[k].probability * (n.upper[std::size_t(best_a)][k] - lower_found_[k].value() - next_threshold);
+      // The merged observations' mixture is no belief the system can be in: never descended to.
+      excess_[k] = next[k].merged() ? 0.0
+                                    : next[k].probability *
+                                          (n.upper[std::size_t(best_a)][k] - lower_found_[k].value() - next_threshold);
       if (excess_[k] > 0) total_excess += excess_[k];
       if (excess_[k] > best_excess) {
         best_excess = excess_[k];
@@ -400,12 +412,15 @@ class Hsvi {
     }
     ++backups_;
     hi_.add(b, v_up);
-    if (best_q > lo_.value(b, lo_reader_) + 1e-10) {         // else nothing to gain here
-      const std::size_t fallback = lo_.best(b, lo_reader_);  // for observations b cannot produce: any vector is sound
-      std::vector<std::size_t> by_o(std::size_t(m_.num_observations), fallback);
+    if (best_q > lo_.value(b, lo_reader_) + 1e-10) {  // else nothing to gain here
+      // For observations b cannot produce any vector is sound: b's own, or the merged ones' when
+      // there are merged ones (they are the observations not listed, and those are all theirs).
       const auto& nexts = n.next[std::size_t(best_a)];
+      const bool merged = !nexts.empty() && nexts.back().merged();
+      const std::size_t fallback = merged ? choice_[std::size_t(best_a)].back() : lo_.best(b, lo_reader_);
+      std::vector<std::size_t> by_o(std::size_t(m_.num_observations), fallback);
       for (std::size_t k = 0; k < nexts.size(); ++k)
-        by_o[std::size_t(nexts[k].observation)] = choice_[std::size_t(best_a)][k];
+        if (!nexts[k].merged()) by_o[std::size_t(nexts[k].observation)] = choice_[std::size_t(best_a)][k];
       std::vector<std::uint32_t> used;  // what a closed policy must keep with α
       if (opt_.closed_policy)
         for (const std::size_t i : choice_[std::size_t(best_a)]) used.push_back(std::uint32_t(i));

@@ -66,6 +66,15 @@ struct SolverOptions {
   // Descend to an observation drawn in proportion to its weighted excess uncertainty instead of
   // the one where it is largest (seeded: the same solve every run). Not in Smith & Simmons.
   bool sample_observations = false;
+  // At every belief node, the least likely observations of each action, together at most this
+  // share of P(·|b,a), are taken as one (BeliefUpdater::successors' merged successor): the
+  // lower bound backs them up with one vector, best at their mixture, and the upper bound uses
+  // the corners' interpolation there, which bounds V* at each of them (V* is convex) and so at
+  // their weighted sum. Both stay bounds on V*; what is given up is at most this share of the
+  // gap per step, and trials do not descend into the mixture. For models whose every reading
+  // is a little noisy (2^k observations, most of them nearly impossible, as the lab's learned
+  // object models have) this is most of the work; 0, the default, merges none.
+  double merged_observation_mass = 0.0;
 };
 
 // The named variants: "hsvi2" (every trial aims at the final precision, as Smith & Simmons),

@@ -36,8 +36,8 @@ class CpuLoad {
 // Work budgets, not wall-clock, decide what a seed gives: the same --json bytes on an idle
 // machine and on one whose cores another job keeps busy, policy solves included.
 TEST(Cli, APomdpExperimentGivesTheSameJsonOnALoadedMachine) {
-  // One presentation region: each box-goal region is a policy solve of its own (about 14 s here).
-  for (const std::string args : {"experiment box-goal --planner pomdp --trials 20 --seed 3 --presented far --json",
+  // box-goal presents far and near: two policy solves, one per region.
+  for (const std::string args : {"experiment box-goal --planner pomdp --trials 20 --seed 3 --json",
                                  "experiment box-recognition --planner pomdp --trials 20 --seed 3 --json"}) {
     SCOPED_TRACE(args);
     const CliRun quiet = run(args);

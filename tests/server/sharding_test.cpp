@@ -122,12 +122,12 @@ TEST_P(Sharding, ThreeShardsOfAGoalBatchAreTheUnshardedBatch) {
   std::vector<pid_t> shards;
   for (int i = 0; i < 3; ++i)
     shards.push_back(start({"experiment", "box-goal", "--planner", "pomdp", "--trials", "30", "--seed", "2",
-                            "--presented", "far", "--experiment-key", "goal", "--shard", std::to_string(i) + "/3"}));
+                            "--experiment-key", "goal", "--shard", std::to_string(i) + "/3"}));
   for (pid_t p : shards) EXPECT_EQ(exit_status(p), 0);
   const std::int64_t id = experiment_of("goal");
   ASSERT_NE(id, 0);
-  aspectlab::testing::expect_the_unsharded_batch(where_, id,
-                                                 "box-goal --planner pomdp --trials 30 --seed 2 --presented far", 30);
+  // Its default presents far and near: trial i in the (i mod 2)-th region, shards or not.
+  aspectlab::testing::expect_the_unsharded_batch(where_, id, "box-goal --planner pomdp --trials 30 --seed 2", 30);
 }
 
 // Chapter 3's goal batches in the sim world (Dexter planning on the mallet's ATG) shard too: the

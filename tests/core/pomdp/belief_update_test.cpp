@@ -39,5 +39,54 @@ TEST(BeliefUpdater, SuccessorsFilledFromSpareBeliefsAreTheFreshOnes) {
     }
 }
 
+// With a share to merge, the least likely observations, at most that share together, come last
+// as one successor whose belief is their mixture; every other successor is the exact one.
+TEST(BeliefUpdater, MergedSuccessorIsTheMixtureOfTheLeastLikelyObservations) {
+  const Pomdp m = random_pomdp(11, 6, 3, 12, 0.95);
+  BeliefUpdater up(m);
+  std::vector<Successor> out;
+  std::vector<SparseVector> spare;
+  int merged_somewhere = 0;
+  SparseVector b = SparseVector::from_dense(m.initial);
+  for (const double share : {0.05, 0.2, 0.45})
+    for (int a = 0; a < m.num_actions; ++a) {
+      SCOPED_TRACE(::testing::Message() << "share " << share << ", action " << a);
+      const std::vector<Successor> exact = up.successors(b, a);
+      up.successors(b, a, out, spare, share);
+      ASSERT_FALSE(out.empty());
+      const bool merged = out.back().merged();
+      merged_somewhere += merged;
+      const std::size_t kept = out.size() - (merged ? 1 : 0);
+      double least_kept = 1, mass_merged = 0;
+      Eigen::VectorXd mixture = Eigen::VectorXd::Zero(m.num_states);
+      std::size_t k = 0;
+      for (const Successor& x : exact) {
+        if (k < kept && out[k].observation == x.observation) {
+          EXPECT_EQ(out[k].probability, x.probability);
+          EXPECT_EQ(out[k].belief, x.belief);
+          least_kept = std::min(least_kept, x.probability);
+          ++k;
+          continue;
+        }
+        ASSERT_TRUE(merged) << "observation " << x.observation << " is neither kept nor merged";
+        EXPECT_LE(x.probability, least_kept + 1e-15) << "a merged observation is likelier than a kept one";
+        mass_merged += x.probability;
+        for (std::size_t i = 0; i < x.belief.size(); ++i)
+          mixture[x.belief.index[i]] += x.probability * x.belief.value[i];
+      }
+      EXPECT_EQ(k, kept);
+      if (!merged) continue;
+      EXPECT_LE(mass_merged, share + 1e-12);
+      EXPECT_NEAR(out.back().probability, mass_merged, 1e-12);
+      EXPECT_GE(exact.size() - kept, 2u) << "one observation alone is not worth merging";
+      const SparseVector& mix = out.back().belief;
+      EXPECT_TRUE(std::is_sorted(mix.index.begin(), mix.index.end()));
+      EXPECT_EQ(std::adjacent_find(mix.index.begin(), mix.index.end()), mix.index.end());
+      for (std::size_t i = 0; i < mix.size(); ++i)
+        EXPECT_NEAR(mix.value[i], mixture[mix.index[i]] / mass_merged, 1e-12);
+    }
+  EXPECT_GT(merged_somewhere, 3);
+}
+
 }  // namespace
 }  // namespace aspectlab::pomdp

@@ -272,6 +272,74 @@ TEST(Hsvi, BlockVectorsBracketExactValuesOfSmallRandomPomdps) {
     }
 }
 
+// Merging the least likely observations (SolverOptions::merged_observation_mass, here far more
+// than the lab merges) keeps both bounds on V*: they still bracket the exact value, and acting by
+// the closed policy earns its lower bound.
+TEST(Hsvi, MergedObservationsStillBracketExactValuesOfSmallRandomPomdps) {
+  for (std::uint64_t seed = 1; seed <= 6; ++seed) {
+    SCOPED_TRACE(seed);
+    const Pomdp m = random_pomdp(seed, 4, 2, 6, 0.5);
+    const auto [vh, lo, hi] = exact_bracket(m, 6);  // (2 actions x 6 observations)^6 leaves
+    SolverOptions o = quick(20'000, 1e-5);
+    o.merged_observation_mass = 0.3;
+    o.closed_policy = true;
+    const SolveResult r = solve_hsvi(m, o);
+    EXPECT_LE(r.final.lower, hi + 1e-9);
+    EXPECT_GE(r.final.upper, lo - 1e-9);
+    EXPECT_LE(r.final.upper - r.final.lower, 0.3 * (m.R.maxCoeff() - m.R.minCoeff()) / (1 - m.discount))
+        << "what merging gives up is at most its share of the gap";
+    const Evaluation e = evaluate_policy(m, r.policy, 4000, 3);
+    EXPECT_GE(e.mean_reward + e.ci95, r.final.lower) << "mean " << e.mean_reward << " ± " << e.ci95;
+  }
+}
+
+// Tiger (open the door without the tiger: +1, with it: -10; listening costs 0.1) whose listening
+// mostly hears a hint (0.6 against 0.35) and rarely (0.05) hears for certain: the rare hearings
+// are merged, and their mixture knows nothing where each of them knows all. Only an upper value
+// that bounds each merged belief (the corners'), not one of their mixture, stays above V*.
+Pomdp tiger_with_rare_certain_hearings() {
+  auto rows = [](const std::vector<std::vector<std::pair<int, double>>>& by_row, int cols) {
+    SparseMatrix m;
+    m.rows = int(by_row.size());
+    m.cols = cols;
+    for (const auto& row : by_row) {
+      for (const auto& [c, v] : row) {
+        m.index.push_back(c);
+        m.value.push_back(v);
+      }
+      m.start.push_back(int(m.index.size()));
+    }
+    return m;
+  };
+  Pomdp m;
+  m.num_states = 2;        // tiger left, tiger right
+  m.num_actions = 3;       // listen, open left, open right
+  m.num_observations = 4;  // hint left, hint right, certainly left, certainly right
+  m.discount = 0.9;
+  const SparseMatrix stay = rows({{{0, 1.0}}, {{1, 1.0}}}, 2),
+                     reset = rows({{{0, 0.5}, {1, 0.5}}, {{0, 0.5}, {1, 0.5}}}, 2);
+  m.T = {stay, reset, reset};
+  const SparseMatrix nothing = rows({{{0, 1.0}}, {{0, 1.0}}}, 4);
+  m.Z = {rows({{{0, 0.6}, {1, 0.35}, {2, 0.05}}, {{0, 0.35}, {1, 0.6}, {3, 0.05}}}, 4), nothing, nothing};
+  m.R.resize(2, 3);
+  m.R << -0.1, -10, 1, -0.1, 1, -10;
+  m.initial = Eigen::Vector2d(0.5, 0.5);
+  return m;
+}
+
+TEST(Hsvi, MergedObservationsAreBoundedEachNotByTheirMixture) {
+  const Pomdp m = tiger_with_rare_certain_hearings();
+  const SolveResult exact = solve_hsvi(m, quick(200'000, 1e-5));
+  ASSERT_EQ(exact.status, SolveStatus::Converged);
+  SolverOptions o = quick(20'000, 1e-7);
+  o.merged_observation_mass = 0.12;  // the two certain hearings, 0.05 in all, where a hint is 0.475
+  o.closed_policy = true;
+  const SolveResult merged = solve_hsvi(m, o);
+  EXPECT_GE(merged.final.upper, exact.final.lower - 1e-9);
+  EXPECT_LE(merged.final.lower, exact.final.upper + 1e-9);
+  EXPECT_GT(merged.final.upper - merged.final.lower, 1e-4) << "the merged hearings' gap stays open";
+}
+
 TEST(Hsvi, RefusesADiscountOfOne) {
   Pomdp m = random_pomdp(1, 2, 2, 2, 1.0);
   try {
