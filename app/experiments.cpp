@@ -191,6 +191,13 @@ std::function<TrialRig(int)> rig_of_trial(std::vector<PartRig>& rigs) {
   };
 }
 
+std::vector<PartRig> part_rigs(const std::vector<PresentationPart>& parts,
+                               const std::function<PartRig(const ObjectModel&)>& make) {
+  std::vector<PartRig> rigs;
+  for (const PresentationPart& part : parts) rigs.push_back(make(*part.model));
+  return rigs;
+}
+
 std::vector<PresentationPart> presentation_parts(const std::string& presented,
                                                  const std::shared_ptr<const ObjectModel>& model) {
   if (presented == "any") return {{std::nullopt, model}};

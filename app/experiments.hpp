@@ -95,6 +95,9 @@ struct PartRig {
   std::unique_ptr<BeliefFilter> filter;
 };
 std::function<TrialRig(int index)> rig_of_trial(std::vector<PartRig>& rigs);
+// A rig for each part, `make` given the part's model.
+std::vector<PartRig> part_rigs(const std::vector<PresentationPart>& parts,
+                               const std::function<PartRig(const ObjectModel&)>& make);
 
 // How an experiment's POMDP planners get their policies: cached in the store with it, solved
 // here without; either way with the lab's work budget and the context's cancel.

@@ -56,9 +56,7 @@ json run(const json& p, const ExperimentContext& ctx) {
   // One part per presentation region: the model's prior for it, its own policy (solved from it);
   // trial i runs on part i mod n.
   const std::vector<PresentationPart> parts = presentation_parts(p["presented"], model);
-  std::vector<PartRig> rigs;
-  for (const PresentationPart& part : parts) {
-    const ObjectModel& view = *part.model;
+  std::vector<PartRig> rigs = part_rigs(parts, [&](const ObjectModel& view) {
     PartRig r;
     if (planner_name == "pomdp") {
       auto task = std::make_shared<const ObjectPomdp>(ObjectPomdp::goal(view, goal));
@@ -70,8 +68,8 @@ json run(const json& p, const ExperimentContext& ctx) {
     if (!r.planner) throw std::invalid_argument("unknown planner '" + planner_name + "'");
     r.filter = make_filter("bayes", view);
     r.world = make_world(world_name, view, ctx.data_dir, p["scene"], sim_options);
-    rigs.push_back(std::move(r));
-  }
+    return r;
+  });
   run_trials(rig_of_trial(rigs), trials, seed, config, presented_hooks(hooks, parts));
   json out = {{"trials", done},
               {"reached", reached},

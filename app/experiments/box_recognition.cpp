@@ -41,14 +41,13 @@ json run(const json& p, const ExperimentContext& ctx) {
   // One part per presentation region, each with the model's prior for it: its world, planner
   // and filter made from that model; trial i runs on part i mod n.
   const std::vector<PresentationPart> parts = presentation_parts(p["presented"], model);
-  std::vector<PartRig> rigs;
-  for (const PresentationPart& part : parts) {
-    PartRig r{make_world(world_name, *part.model, ctx.data_dir, p["scene"], sim_options),
-              make_planner(planner, *part.model, lab_policies(ctx, resolved.id)), make_filter(filter, *part.model)};
+  std::vector<PartRig> rigs = part_rigs(parts, [&](const ObjectModel& view) {
+    PartRig r{make_world(world_name, view, ctx.data_dir, p["scene"], sim_options),
+              make_planner(planner, view, lab_policies(ctx, resolved.id)), make_filter(filter, view)};
     if (!r.planner) throw std::invalid_argument("unknown planner '" + planner + "'");
     if (!r.filter) throw std::invalid_argument("unknown filter '" + filter + "'");
-    rigs.push_back(std::move(r));
-  }
+    return r;
+  });
   const RecognitionSummary s = run_recognition_trials(*model, rig_of_trial(rigs), trials, seed, config,
                                                       presented_hooks(recorded.hooks(), parts));
   json out = s.to_json(*model);

@@ -118,12 +118,15 @@ TEST(Cli, ListsExperimentsAndHelpsOnEverySubcommand) {
 TEST(Cli, BadUsageAndBadInputExitWithStatusTwoAndOneLine) {
   for (const char* args :
        {"", "fly", "experiment box-recognition --trials zero", "experiment box-recognition --planner oracle",
-        "serve --port 70000", "experiment box-recognition --model /nonexistent.json"}) {
+        "serve --port 70000", "experiment box-recognition --model /nonexistent.json",
+        "experiment box-recognition --presented behind", "experiment box-goal --presented far,,near"}) {
     const CliRun r = run(args);
     EXPECT_EQ(r.status, 2) << args << ": " << r.err;
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << args << ": " << r.err;
     EXPECT_EQ(r.err.rfind("aspectlab: ", 0), 0u) << r.err;
   }
+  // A region the model's objects were never presented in is named, with the field.
+  EXPECT_NE(run("experiment box-recognition --presented behind").err.find("field 'presented'"), std::string::npos);
 }
 
 TEST(Cli, AnInvalidModelFileIsRefusedNamingTheFieldAndFile) {

@@ -13,6 +13,19 @@
 namespace aspectlab {
 namespace {
 
+// One episode of `object` in `world` (reset before): its first observation, then `actions` runs
+// of `action`, each recorded as the learner takes them, labelled with the region presented in.
+void record_episode(ModelWorld& world, std::size_t num_programs, std::size_t object, int episode, std::size_t action,
+                    int actions, std::vector<InteractionRecord>& records, const std::string& presented = "") {
+  const auto add = [&](const Observation& z, std::optional<std::size_t> taken) {
+    InteractionRecord r{object, episode, taken, std::vector<int>(num_programs, -1), presented};
+    for (const Reading& reading : z.readings) r.gamma[reading.program] = reading.gamma == Gamma::Plus;
+    records.push_back(std::move(r));
+  };
+  add(world.observe(), std::nullopt);
+  for (int k = 0; k < actions; ++k) add(world.execute(action), action);
+}
+
 ObjectModel four_aspects() {
   ObjectModel m;
   m.name = "cycle";
@@ -38,15 +51,9 @@ TEST(AspectLearning, RecoversTheAspectsOfAModelItSampledFrom) {
   const ObjectModel truth = four_aspects();
   ModelWorld world(truth);
   std::vector<InteractionRecord> records;
-  const auto add = [&](const Observation& z, int episode, std::optional<std::size_t> action) {
-    InteractionRecord r{0, episode, action, std::vector<int>(truth.num_programs(), -1)};
-    for (const Reading& reading : z.readings) r.gamma[reading.program] = reading.gamma == Gamma::Plus;
-    records.push_back(r);
-  };
   for (int e = 0; e < 200; ++e) {  // 1200 records, ~300 an aspect: a standard error near 0.013
     world.reset({}, std::uint64_t(e + 1));
-    add(world.observe(), e, std::nullopt);
-    for (int k = 0; k < 5; ++k) add(world.execute(6), e, 6);
+    record_episode(world, truth.num_programs(), 0, e, 6, 5, records);
   }
   AspectLearningOptions o;
   o.max_aspects = 8;
@@ -105,13 +112,7 @@ TEST(AspectLearning, SplitsAnAspectWhoseActionHasTwoOutcomes) {
   std::vector<InteractionRecord> records;
   for (int e = 0; e < 300; ++e) {
     world.reset({std::size_t(e % 2), std::nullopt}, std::uint64_t(e + 1));
-    const auto add = [&](const Observation& z, std::optional<std::size_t> action) {
-      InteractionRecord r{std::size_t(e % 2), e, action, std::vector<int>(2, -1)};
-      for (const Reading& reading : z.readings) r.gamma[reading.program] = reading.gamma == Gamma::Plus;
-      records.push_back(r);
-    };
-    add(world.observe(), std::nullopt);
-    for (int k = 0; k < 3; ++k) add(world.execute(1), 1);
+    record_episode(world, 2, std::size_t(e % 2), e, 1, 3, records);
   }
   const LearnedModel learned = learn_object_model("reach-learned", truth.programs, {"A", "B"}, records, {});
   EXPECT_GE(learned.aspects, 3);
@@ -141,13 +142,7 @@ TEST(AspectLearning, LearnsAPriorForEachRegionThePresentationsWereIn) {
   for (int e = 0; e < 300; ++e) {
     world.reset({std::size_t(e % 2), std::nullopt}, std::uint64_t(e + 1));
     const std::string region = world.true_aspect() == "reach" ? "near" : "far";
-    const auto add = [&](const Observation& z, std::optional<std::size_t> action) {
-      InteractionRecord r{std::size_t(e % 2), e, action, std::vector<int>(2, -1), region};
-      for (const Reading& reading : z.readings) r.gamma[reading.program] = reading.gamma == Gamma::Plus;
-      records.push_back(r);
-    };
-    add(world.observe(), std::nullopt);
-    for (int k = 0; k < 3; ++k) add(world.execute(1), 1);
+    record_episode(world, 2, std::size_t(e % 2), e, 1, 3, records, region);
   }
   const LearnedModel learned = learn_object_model("reach-learned", truth.programs, {"A", "B"}, records, {});
   const ObjectModel& m = learned.model;
