@@ -71,14 +71,16 @@ std::string plan_text(const json& plan) {
 
 // Why the plans with two ROTATE-Z (Figs. 4.7, 5.3, 5.5) are rare here: a property of the scene,
 // said where those plans are counted.
-std::string second_rotate_z_note(bool in_full = true) {
-  if (!in_full) return "*Two ROTATE-Z*: why they are rare here is said under Figs. 4.6 and 4.7.\n\n";
-  return "*Two ROTATE-Z*: the camera sees the box's front and top (Fig. 5.2's caption has the goal face seen on top, "
-         "so the uBot's camera did too). With this scene's tags (1 on ±y, 2 on ±x, 3 on +z, the discriminating face "
-         "on -z) the two faces in view place -z up to left or right; a ROTATE-Z brings the left face to the front, and "
-         "when -z was not there it is now at the back, where ROTATE-X shows it on top one turn sooner than a second "
-         "ROTATE-Z (back, left, front). A plan with two ROTATE-Z is then never the shorter one, and where one occurs "
-         "here it follows the learned model's noise.\n\n";
+std::string tag_layout_note(bool in_full = true) {
+  if (!in_full) return "*The boxes' tags*: why two ROTATE-Z are rare here is said under Figs. 4.6 and 4.7.\n\n";
+  return "*The boxes' tags*: Fig. 4.3 is an image the text does not carry; it says two features repeat and one "
+         "face discriminates. The camera sees the box's front and top (Fig. 5.2's caption has the goal face seen on "
+         "top). This scene's tags (1 on ±y, 2 on ±x, 3 on +z, the discriminating face on -z) put the unique tag "
+         "opposite the discriminating face: a face two ROTATE-Z from the front is then one ROTATE-X from the top, so "
+         "a plan with two ROTATE-Z is never the shorter one, and where one occurs here it follows the learned "
+         "model's noise. Of the 15 layouts the text allows, the three of that kind are the only ones where Figs. "
+         "4.7, 5.5 and 5.3 cannot occur; every other makes each of the dissertation's plans the only shortest one "
+         "from some start (`tools/two_box_layouts.py`).\n\n";
 }
 
 std::string reproduce(const Run& r) {
@@ -255,7 +257,7 @@ const std::vector<Section>& sections() {
              "| PULL ROTATE-X | Fig. 4.6 | %d |\n| PULL ROTATE-Z PULL ROTATE-Z | Fig. 4.7 | %d |\n",
              plans(model.findings, "PULL ROTATE-X"), plans(model.findings, "PULL ROTATE-Z PULL ROTATE-Z"));
          s += plans_chart(o, "figs-4.6-4.7-plans.svg", "MI plans, model world", model.findings["sequences"]);
-         return s + second_rotate_z_note() + reproduce(model) + reproduce(sim);
+         return s + tag_layout_note() + reproduce(model) + reproduce(sim);
        }},
       {"figs-5.5-5.6", "Figs. 5.5 and 5.6: the recognition POMDP (Eq. 5.5, plain HSVI2)",
        "Policy runs PULL-ROTATE-Z-PULL-ROTATE-Z-RECOGNIZE₁ (Fig. 5.5) and PULL-ROTATE-X-RECOGNIZE₂ (Fig. 5.6).",
@@ -270,7 +272,7 @@ const std::vector<Section>& sections() {
              plans(r.findings, "PULL ROTATE-Z PULL ROTATE-Z RECOGNIZE-box1"),
              plans(r.findings, "PULL ROTATE-X RECOGNIZE-box2"));
          s += plans_chart(o, "figs-5.5-5.6-plans.svg", "POMDP recognition plans", r.findings["sequences"]);
-         return s + second_rotate_z_note(false) + reproduce(r);
+         return s + tag_layout_note(false) + reproduce(r);
        }},
       {"figs-5.2-5.3", "Figs. 5.2 and 5.3: the goal POMDP (Eq. 5.3): show tag 4",
        "Policy runs PULL → ROTATE-X → PULL → ROTATE-X (Fig. 5.2) and ROTATE-Z → PULL → ROTATE-Z (Fig. 5.3) to the "
@@ -286,7 +288,7 @@ const std::vector<Section>& sections() {
              "| PULL ROTATE-X PULL ROTATE-X | Fig. 5.2 | %d |\n| ROTATE-Z PULL ROTATE-Z | Fig. 5.3 | %d |\n",
              plans(r.findings, "PULL ROTATE-X PULL ROTATE-X"), plans(r.findings, "ROTATE-Z PULL ROTATE-Z"));
          s += plans_chart(o, "figs-5.2-5.3-plans.svg", "Goal POMDP plans", r.findings["sequences"]);
-         return s + second_rotate_z_note(false) + reproduce(r);
+         return s + tag_layout_note(false) + reproduce(r);
        }},
       {"figs-3.8-3.11", "Figs. 3.8-3.11: grasp-and-place (Sec. 3.3.2)",
        "Ten trials per object in a variety of poses. In reach: a top grasp, then place on the goal (Figs. 3.8, "

@@ -506,7 +506,11 @@ LearnedModel learn_object_model(std::string name, std::vector<Program> programs_
     if (region.empty()) continue;
     const ForwardBackward fb = forward_backward(ep, chosen);
     std::vector<double>& q = presented_priors[ep.front()->object][region];
-    if (q.empty()) q.assign(X, o.dirichlet);
+    // A pseudo-count of o.dirichlet in all, not per aspect: at 0.5 an aspect, the two boxes' 14
+    // aspects were 7 pseudo-episodes against some 60 of a region's, so in the model world 2% of one
+    // box's trials began in aspects only the other shows (its discriminating tag in view), and the
+    // POMDP recognised the other at once: its 4 errors in 200 trials.
+    if (q.empty()) q.assign(X, o.dirichlet / double(X));
     double z = 0;
     for (std::size_t x = 0; x < X; ++x) z += fb.alpha[0][x] * fb.beta[0][x];
     for (std::size_t x = 0; x < X; ++x) q[x] += fb.alpha[0][x] * fb.beta[0][x] / z;

@@ -159,6 +159,13 @@ TEST(AspectLearning, LearnsAPriorForEachRegionThePresentationsWereIn) {
   EXPECT_GT(grasp_holds("near"), 0.85);
   EXPECT_LT(grasp_holds("far"), 0.15);
   EXPECT_EQ(presented_in(m, "near").objects[1].prior, m.objects[1].prior);  // B, never near, keeps its one prior
+  // No episode began held (LOOK '-'): the smoothing's pseudo-count is 0.5 in all, spread over the
+  // aspects, so against B's 150 episodes a held aspect keeps 0.5 / 3 / 150.5 of its far prior
+  // (0.5 an aspect gave 0.0033, and with 20 aspects a tenth of the prior went to aspects never seen).
+  double held = 0;
+  for (std::size_t x = 0; x < m.num_aspects(); ++x)
+    if (m.aspects[x].p_plus[0] < 0.5) held += m.objects[1].prior_when_presented.at("far")[x];
+  EXPECT_LT(held, 0.002);
 }
 
 }  // namespace
