@@ -220,7 +220,8 @@ test("dashboard runs a recognition task live and shows the stored trial", async 
     await page.screenshot({ path: path.join(outDir, "pomdp-solve.png"), fullPage: true });
 
     // The experiments run from the dashboard too, and their findings are drawn.
-    // mallet-lift with the hand-made baseline (the learned default does not lift yet: see the README).
+    // mallet-lift with the hand-made baseline, which stores that model for the ATG panel below (the
+    // learned default's plans are the report's and the CLI tests').
     await page.selectOption("#exp-name", "mallet-lift");
     await page.fill("#exp-seed", "1");
     await page.fill("#exp-model", "mallet-handmade");
