@@ -22,7 +22,7 @@ struct PolicySolveSettings {
   bool closed_policy = true;     // acting by the policy earns its lower bound (core/pomdp/hsvi.hpp)
   // SolverOptions::merged_observation_mass. A learned object model's every program reads a little
   // noisy, so each action has 2^k observations, nearly all of them nearly impossible: merging the
-  // least likely 0.1% solves the two-box tasks 3.5-5x sooner at the same accuracy and success
+  // least likely 0.1% solves the two-box tasks 3.5-4x sooner at the same accuracy and success
   // (docs/architecture.md, "Solving the lab's POMDPs").
   double merged_observation_mass = 1e-3;
   // What identifies a solve's result (a cached policy is reused only for the same settings).

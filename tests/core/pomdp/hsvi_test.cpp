@@ -298,33 +298,34 @@ TEST(Hsvi, MergedObservationsStillBracketExactValuesOfSmallRandomPomdps) {
 // are merged, and their mixture knows nothing where each of them knows all. Only an upper value
 // that bounds each merged belief (the corners'), not one of their mixture, stays above V*.
 Pomdp tiger_with_rare_certain_hearings() {
-  auto rows = [](const std::vector<std::vector<std::pair<int, double>>>& by_row, int cols) {
-    SparseMatrix m;
-    m.rows = int(by_row.size());
-    m.cols = cols;
-    for (const auto& row : by_row) {
-      for (const auto& [c, v] : row) {
-        m.index.push_back(c);
-        m.value.push_back(v);
-      }
-      m.start.push_back(int(m.index.size()));
-    }
-    return m;
-  };
-  Pomdp m;
-  m.num_states = 2;        // tiger left, tiger right
-  m.num_actions = 3;       // listen, open left, open right
-  m.num_observations = 4;  // hint left, hint right, certainly left, certainly right
-  m.discount = 0.9;
-  const SparseMatrix stay = rows({{{0, 1.0}}, {{1, 1.0}}}, 2),
-                     reset = rows({{{0, 0.5}, {1, 0.5}}, {{0, 0.5}, {1, 0.5}}}, 2);
-  m.T = {stay, reset, reset};
-  const SparseMatrix nothing = rows({{{0, 1.0}}, {{0, 1.0}}}, 4);
-  m.Z = {rows({{{0, 0.6}, {1, 0.35}, {2, 0.05}}, {{0, 0.35}, {1, 0.6}, {3, 0.05}}}, 4), nothing, nothing};
-  m.R.resize(2, 3);
-  m.R << -0.1, -10, 1, -0.1, 1, -10;
-  m.initial = Eigen::Vector2d(0.5, 0.5);
-  return m;
+  return parse_pomdp(R"(discount: 0.9
+values: reward
+states: tiger-left tiger-right
+actions: listen open-left open-right
+observations: hint-left hint-right certainly-left certainly-right
+start: 0.5 0.5
+T:listen
+identity
+T:open-left
+uniform
+T:open-right
+uniform
+O:listen
+0.6 0.35 0.05 0
+0.35 0.6 0 0.05
+O:open-left
+1 0 0 0
+1 0 0 0
+O:open-right
+1 0 0 0
+1 0 0 0
+R:listen : * : * : * -0.1
+R:open-left : tiger-left : * : * -10
+R:open-left : tiger-right : * : * 1
+R:open-right : tiger-left : * : * 1
+R:open-right : tiger-right : * : * -10
+)",
+                     "tiger-rare-certain.pomdp");
 }
 
 TEST(Hsvi, MergedObservationsAreBoundedEachNotByTheirMixture) {
