@@ -10,6 +10,7 @@
 #include "app/worlds.hpp"
 #include "core/experiment/recognition_experiment.hpp"
 #include "core/plan/mi_planner.hpp"
+#include "core/plan/planner_registry.hpp"
 #include "sim/sim_world.hpp"
 
 namespace aspectlab::app {
@@ -54,7 +55,7 @@ json run(const json& p, const ExperimentContext& ctx) {
 
   for (const Condition& c : conditions) {
     if (ctx.stop.should_stop()) break;  // cancelled: no trial of the next condition starts
-    MiPlanner planner(model, InformationTarget::Object, c.allowed, 3, 2);  // as the registry's "mi"
+    MiPlanner planner(model, InformationTarget::Object, c.allowed, lab_mi_lookahead());  // as the registry's "mi"
     EpisodeConfig config;
     config.max_actions = c.budget;
     config.recognition_threshold = p["threshold"].get<double>();

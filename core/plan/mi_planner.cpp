@@ -2,19 +2,21 @@
 
 #include <algorithm>
 #include <limits>
+#include <numeric>
 #include <stdexcept>
 
 #include "core/belief/bayes_filter.hpp"
 
 namespace aspectlab {
 
-MiPlanner::MiPlanner(const ObjectModel& model, InformationTarget target, std::vector<bool> allowed, int max_lookahead,
-                     int horizon)
-    : model_(model),
-      target_(target),
-      allowed_(std::move(allowed)),
-      max_lookahead_(std::max(1, max_lookahead)),
-      horizon_(std::clamp(horizon, 1, max_lookahead_)) {
+MiPlanner::MiPlanner(const ObjectModel& model, InformationTarget target, std::vector<bool> allowed,
+                     MiLookahead lookahead)
+    : model_(model), target_(target), allowed_(std::move(allowed)), lookahead_(lookahead) {
+  lookahead_.max_depth = std::max(1, lookahead_.max_depth);
+  lookahead_.horizon = std::clamp(lookahead_.horizon, 1, lookahead_.max_depth);
+  if (!(lookahead_.discount > 0 && lookahead_.discount <= 1) ||
+      !(lookahead_.dropped_share >= 0 && lookahead_.dropped_share < 1))
+    throw std::invalid_argument("MiPlanner: the discount must lie in (0, 1] and the dropped share in [0, 1)");
   if (allowed_.empty()) allowed_.assign(model.num_actions(), true);
   if (allowed_.size() != model.num_actions() || std::find(allowed_.begin(), allowed_.end(), true) == allowed_.end())
     throw std::invalid_argument("MiPlanner: the action mask must name at least one of the model's actions");
@@ -38,7 +40,7 @@ MiPlanner::MiPlanner(const ObjectModel& model, InformationTarget target, std::ve
 }
 
 std::string MiPlanner::name() const {
-  if (max_lookahead_ == 1) return "mi-greedy";
+  if (lookahead_.max_depth == 1) return "mi-greedy";
   return target_ == InformationTarget::State ? "mi-state" : "mi";
 }
 
@@ -58,12 +60,20 @@ double MiPlanner::value(const Belief& b, std::size_t a, int depth) const {
   double v = mutual_information(tables_[a], predicted, target_);
   if (depth <= 1) return v;
   const Eigen::MatrixXd& lik = tables_[a].likelihood();  // outcomes × aspects
-  std::vector<double> done(model_.num_actions());        // V_{d-1} by the first of each alike group
-  for (Eigen::Index z = 0; z < lik.rows(); ++z) {
-    // b^{a,z}(o, x) ∝ b̄(o, x) Pr(z | x, a) (Eq. 4.2), and Pr(z | a) its normaliser (Eq. 4.7).
+  // Pr(z | a) for every outcome (Eq. 4.7); the likeliest are followed until all but
+  // `dropped_share` of the mass is, and the rest left out of the sum.
+  const Eigen::VectorXd pz_all = lik * predicted.p().colwise().sum().transpose();
+  std::vector<Eigen::Index> order(static_cast<std::size_t>(lik.rows()));
+  std::iota(order.begin(), order.end(), Eigen::Index{0});
+  std::sort(order.begin(), order.end(), [&](Eigen::Index l, Eigen::Index r) { return pz_all[l] > pz_all[r]; });
+  std::vector<double> done(model_.num_actions());  // V_{d-1} by the first of each alike group
+  double followed = 0;
+  for (Eigen::Index z : order) {
+    const double pz = pz_all[z];
+    if (pz < kUnlikely || followed >= 1 - lookahead_.dropped_share) break;
+    followed += pz;
+    // b^{a,z}(o, x) ∝ b̄(o, x) Pr(z | x, a) (Eq. 4.2), and Pr(z | a) its normaliser.
     Eigen::MatrixXd post = predicted.p().array().rowwise() * lik.row(z).array();
-    const double pz = post.sum();
-    if (pz < kUnlikely) continue;
     post /= pz;
     const Belief next(std::move(post));
     double best = 0;
@@ -74,7 +84,7 @@ double MiPlanner::value(const Belief& b, std::size_t a, int depth) const {
       if (va < 0) va = value(next, alike_[a2], depth - 1);
       best = std::max(best, va);
     }
-    v += pz * best;
+    v += lookahead_.discount * pz * best;
   }
   return v;
 }
@@ -87,8 +97,8 @@ std::vector<double> MiPlanner::lookahead_scores(const Belief& b, int depth) cons
 
 Decision MiPlanner::select(const Belief& b, Rng& rng) {
   Decision d;
-  last_depth_ = horizon_;
-  d.scores = horizon_ == 1 ? scores(b) : lookahead_scores(b, horizon_);
+  last_depth_ = lookahead_.horizon;
+  d.scores = last_depth_ == 1 ? scores(b) : lookahead_scores(b, last_depth_);
   // Stalled: every allowed score zero, or all of them equal. Then look one action further.
   const auto stalled = [&](const std::vector<double>& s) {
     double lo = std::numeric_limits<double>::infinity(), hi = -lo;
@@ -99,7 +109,7 @@ Decision MiPlanner::select(const Belief& b, Rng& rng) {
       }
     return hi <= kTie || hi - lo <= kTie;
   };
-  while (last_depth_ < max_lookahead_ && stalled(d.scores)) d.scores = lookahead_scores(b, ++last_depth_);
+  while (last_depth_ < lookahead_.max_depth && stalled(d.scores)) d.scores = lookahead_scores(b, ++last_depth_);
   double best = -std::numeric_limits<double>::infinity();
   for (std::size_t a = 0; a < d.scores.size(); ++a)
     if (allowed_[a]) best = std::max(best, d.scores[a]);

@@ -4,26 +4,39 @@
 // (e.g. to visual programs, Sec. 3.3.1) while every action's score is still reported.
 //
 // Beyond the dissertation: the planner may look `horizon` actions ahead, and further (up to
-// `max_lookahead`) when that tells nothing (every allowed score zero) or cannot choose (all
-// equal): the value of a is what it tells plus what the best next action then tells, in
-// expectation over a's outcomes,
-//   V_1(b,a) = I(x'; z | a),   V_d(b,a) = V_1(b,a) + Σ_z Pr(z | a) max_a' V_{d-1}(b^{a,z}, a'),
+// `max_depth`) when that tells nothing (every allowed score zero) or cannot choose (all
+// equal). The value of a is what it tells plus what the best next action then tells,
+// discounted by γ per action, in expectation over a's outcomes,
+//   V_1(b,a) = I(x'; z | a),   V_d(b,a) = V_1(b,a) + γ Σ_z Pr(z | a) max_a' V_{d-1}(b^{a,z}, a'),
 // and the reported scores are those V_d. A horizon of 2 sees what an action makes possible
 // (PULL tells nothing itself but brings the box where ROTATE-X can tell, Fig. 4.6), which one
-// step cannot. Outcomes less likely than 1e-6 are left out of the sum (they change V by at most
-// that mass times the bits a step can give). With horizon and max_lookahead 1 it is the
-// dissertation's one-step planner ("mi-greedy").
+// step cannot; γ < 1 prefers the sequence that tells as much sooner, so the planner takes the
+// shorter of two plans (undiscounted, "nothing now, then LOOK" ties with "LOOK now"). The sum
+// leaves out the least likely outcomes, together at most `dropped_share` of Pr(z | a), and any
+// less likely than 1e-6: a learned model reads every program a
+// little noisily, so an action has 2^k outcomes of which a few carry nearly all the mass, and
+// V_d drops by at most that share times the bits the rest of the lookahead can tell. With
+// horizon and max_depth 1 it is the dissertation's one-step planner ("mi-greedy").
 #pragma once
 #include "core/plan/information.hpp"
 #include "core/plan/planner.hpp"
 
 namespace aspectlab {
 
+// How far the planner looks ahead, and when it looks further (see above).
+struct MiLookahead {
+  int horizon = 1;           // actions always looked ahead
+  int max_depth = 3;         // at most this many when stalled
+  double discount = 1.0;     // γ
+  double dropped_share = 0;  // the least likely outcomes, together at most this share, not followed
+  static MiLookahead one_step() { return {1, 1, 1.0, 0}; }  // the dissertation's planner
+};
+
 class MiPlanner final : public Planner {
  public:
   // `allowed[a]` false: never chosen; empty: every action may be.
   explicit MiPlanner(const ObjectModel& model, InformationTarget target = InformationTarget::State,
-                     std::vector<bool> allowed = {}, int max_lookahead = 3, int horizon = 1);
+                     std::vector<bool> allowed = {}, MiLookahead lookahead = {});
   std::string name() const override;
   Decision select(const Belief& b, Rng& rng) override;
 
@@ -40,8 +53,7 @@ class MiPlanner final : public Planner {
   std::vector<bool> allowed_;
   std::vector<OutcomeTable> tables_;  // one per action; depends on the model only
   std::vector<std::size_t> alike_;    // [a]: the first action whose value is always a's
-  int max_lookahead_;
-  int horizon_;
+  MiLookahead lookahead_;
   int last_depth_ = 1;
   double value(const Belief& b, std::size_t a, int depth) const;
 };

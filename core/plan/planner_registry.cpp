@@ -34,6 +34,8 @@ const std::vector<NamedEntry>& filter_names() {
 
 std::shared_ptr<const pomdp::Policy> solve_policy(const ObjectPomdp& task) { return solve_task_policy(task).policy; }
 
+MiLookahead lab_mi_lookahead() { return {.horizon = 2, .max_depth = 3, .discount = 0.9, .dropped_share = 0.01}; }
+
 bool is_planner(const std::string& name) {
   for (const NamedEntry& e : planner_names())
     if (e.name == name) return true;
@@ -47,9 +49,12 @@ std::unique_ptr<Planner> make_planner(const std::string& name, const ObjectModel
     auto policy = policies ? policies(m, *task) : solve_policy(*task);
     return std::make_unique<PomdpPlanner>(std::move(task), std::move(policy));
   }
-  if (name == "mi") return std::make_unique<MiPlanner>(m, InformationTarget::Object, std::vector<bool>{}, 3, 2);
-  if (name == "mi-state") return std::make_unique<MiPlanner>(m, InformationTarget::State, std::vector<bool>{}, 3, 2);
-  if (name == "mi-greedy") return std::make_unique<MiPlanner>(m, InformationTarget::State, std::vector<bool>{}, 1, 1);
+  if (name == "mi")
+    return std::make_unique<MiPlanner>(m, InformationTarget::Object, std::vector<bool>{}, lab_mi_lookahead());
+  if (name == "mi-state")
+    return std::make_unique<MiPlanner>(m, InformationTarget::State, std::vector<bool>{}, lab_mi_lookahead());
+  if (name == "mi-greedy")
+    return std::make_unique<MiPlanner>(m, InformationTarget::State, std::vector<bool>{}, MiLookahead::one_step());
   if (name == "random") return std::make_unique<RandomPlanner>(m.num_actions());
   return nullptr;
 }

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "core/belief/belief_filter.hpp"
+#include "core/plan/mi_planner.hpp"
 #include "core/plan/planner.hpp"
 
 namespace aspectlab {
@@ -29,6 +30,9 @@ class Policy;
 // policies in the store.
 using PolicyProvider = std::function<std::shared_ptr<const pomdp::Policy>(const ObjectModel&, const ObjectPomdp&)>;
 std::shared_ptr<const pomdp::Policy> solve_policy(const ObjectPomdp& task);
+
+// The lookahead of the lab's "mi" and "mi-state" planners (core/plan/mi_planner.hpp).
+MiLookahead lab_mi_lookahead();
 
 // Return nullptr for an unknown name; the caller says where the name came from.
 std::unique_ptr<Planner> make_planner(const std::string& name, const ObjectModel& m,

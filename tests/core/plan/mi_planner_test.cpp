@@ -92,7 +92,7 @@ TEST(MiPlanner, LooksFurtherWhenOneStepTellsNothing) {
   const Belief b = Belief::prior(m);
   const std::size_t look = *m.find_program("LOOK"), open = *m.find_program("OPEN"), wait = *m.find_program("WAIT");
   Rng rng(1);
-  MiPlanner greedy(m, InformationTarget::State, {}, 1);
+  MiPlanner greedy(m, InformationTarget::State, {}, MiLookahead::one_step());
   const Decision g = greedy.select(b, rng);
   EXPECT_EQ(greedy.name(), "mi-greedy");
   for (double s : g.scores) EXPECT_NEAR(s, 0.0, 1e-12);  // one step: nothing to choose by
@@ -116,6 +116,54 @@ TEST(MiPlanner, LooksFurtherWhenOneStepTellsNothing) {
   f.predict(open);
   EXPECT_EQ(planner.select(f.belief(), rng).action, look);
   EXPECT_EQ(planner.last_depth(), 1);
+}
+
+// Once the lid is open, LOOK tells the full bit now, while WAIT and OPEN tell nothing now and
+// leave LOOK's bit for the next action. Two actions ahead, undiscounted, the three tie at 1 bit
+// and the planner may wait; with γ = 0.9 by hand: LOOK 1 + 0.9·0 = 1, WAIT and OPEN 0 + 0.9·1.
+TEST(MiPlanner, ADiscountTakesTheInformationSooner) {
+  const ObjectModel m = box_with_lid();
+  const std::size_t look = *m.find_program("LOOK"), open = *m.find_program("OPEN"), wait = *m.find_program("WAIT");
+  BayesFilter f(m);
+  f.predict(open);
+  const MiPlanner undiscounted(m, InformationTarget::Object, {}, {2, 3, 1.0});
+  const std::vector<double> flat = undiscounted.lookahead_scores(f.belief(), 2);
+  EXPECT_NEAR(flat[look], 1.0, 1e-12);
+  EXPECT_NEAR(flat[wait], 1.0, 1e-12);
+  EXPECT_NEAR(flat[open], 1.0, 1e-12);
+  MiPlanner discounted(m, InformationTarget::Object, {}, {2, 3, 0.9});
+  const std::vector<double> sooner = discounted.lookahead_scores(f.belief(), 2);
+  EXPECT_NEAR(sooner[look], 1.0, 1e-12);
+  EXPECT_NEAR(sooner[wait], 0.9, 1e-12);
+  EXPECT_NEAR(sooner[open], 0.9, 1e-12);
+  Rng rng(5);
+  for (int i = 0; i < 10; ++i) EXPECT_EQ(discounted.select(f.belief(), rng).action, look);
+  EXPECT_THROW(MiPlanner(m, InformationTarget::Object, {}, {2, 3, 0.0}), std::invalid_argument);
+  EXPECT_THROW(MiPlanner(m, InformationTarget::Object, {}, {2, 3, 0.9, 1.0}), std::invalid_argument);  // drops all
+}
+
+// Leaving out the least likely outcomes, together at most a share ε, can only lower V_2, and by
+// at most ε times the most a further action can tell (1 bit between two objects).
+TEST(MiPlanner, LeavingOutUnlikelyOutcomesLowersTheValueByAtMostTheirShare) {
+  const ObjectModel m = testing::tiny_model();
+  Rng rng(11);
+  int lowered = 0;
+  for (double share : {0.05, 0.3}) {
+    const MiPlanner exact(m, InformationTarget::Object, {}, {2, 2, 1.0});
+    const MiPlanner pruned(m, InformationTarget::Object, {}, {2, 2, 1.0, share});
+    for (int trial = 0; trial < 50; ++trial) {
+      Eigen::MatrixXd p = Eigen::MatrixXd::NullaryExpr(
+          m.num_objects(), m.num_aspects(), [&] { return std::uniform_real_distribution<double>(0.01, 1.0)(rng); });
+      const Belief b(p / p.sum());
+      const std::vector<double> v = exact.lookahead_scores(b, 2), w = pruned.lookahead_scores(b, 2);
+      for (std::size_t a = 0; a < v.size(); ++a) {
+        EXPECT_LE(w[a], v[a] + 1e-12);
+        EXPECT_GE(w[a], v[a] - share * 1.0 - 1e-12);
+        lowered += w[a] < v[a] - 1e-9;
+      }
+    }
+  }
+  EXPECT_GT(lowered, 0);  // some outcome was left out
 }
 
 TEST(RandomPlanner, DrawsEveryActionAndReportsNoScores) {
@@ -159,7 +207,7 @@ TEST(MiPlanner, AHorizonOfTwoSeesWhatAnActionMakesPossible) {
   const std::size_t pull = *m.find_program("PULL"), peek = *m.find_program("PEEK");
   const Belief b = Belief::prior(m);
   Rng rng(1);
-  MiPlanner one_step(m, InformationTarget::Object, {}, 1, 1);
+  MiPlanner one_step(m, InformationTarget::Object, {}, MiLookahead::one_step());
   const Decision g = one_step.select(b, rng);
   EXPECT_EQ(g.action, peek);  // the little it tells at once beats nothing
   EXPECT_NEAR(g.scores[pull], 0.0, 1e-12);
@@ -167,7 +215,7 @@ TEST(MiPlanner, AHorizonOfTwoSeesWhatAnActionMakesPossible) {
   const double h55 = -(0.55 * std::log2(0.55) + 0.45 * std::log2(0.45));
   EXPECT_NEAR(g.scores[peek], 1.0 - h55, 1e-12);
 
-  MiPlanner two_ahead(m, InformationTarget::Object, {}, 3, 2);
+  MiPlanner two_ahead(m, InformationTarget::Object, {}, {2, 3});
   EXPECT_EQ(two_ahead.name(), "mi");
   const Decision d = two_ahead.select(b, rng);
   EXPECT_EQ(d.action, pull);
