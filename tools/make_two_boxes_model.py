@@ -5,10 +5,11 @@
 The model is written from the box geometry rather than typed number by number, so every
 probability can be traced to one of the assumptions below.
 
-Boxes: six faces with tags. Box-frame faces +-x carry tag 2, +-y tag 1 (the two repeated
-features, red and blue in Fig. 4.3), +z tag 3, and the discriminating face -z carries tag 4 on
-box1 and tag 5 on box2 (green in Fig. 4.3). So the boxes agree on five faces and no single view
-of a repeated tag tells the pose.
+Boxes: six faces with tags. Box-frame faces +x and +z carry tag 2, -x and +y tag 1 (the two
+repeated features, red and blue in Fig. 4.3), -y tag 3, and the discriminating face -z carries
+tag 4 on box1 and tag 5 on box2 (green in Fig. 4.3). So the boxes agree on five faces, no
+single view of a repeated tag tells the pose, and a view of one tag on both faces is possible
+(aspect "near:tag2"). Why this layout: tools/two_box_layouts.py.
 
 Viewpoint: the robot looks along +y and down at the table (data/scenes/two-boxes.json). A box
 within reach ("near") and one out of reach ("far") both show their front (-y) and top (+z) faces:
@@ -36,8 +37,8 @@ import os
 from collections import defaultdict
 from fractions import Fraction
 
-TAGS = {"box1": {(1, 0, 0): 2, (-1, 0, 0): 2, (0, 1, 0): 1, (0, -1, 0): 1, (0, 0, 1): 3, (0, 0, -1): 4},
-        "box2": {(1, 0, 0): 2, (-1, 0, 0): 2, (0, 1, 0): 1, (0, -1, 0): 1, (0, 0, 1): 3, (0, 0, -1): 5}}
+TAGS = {"box1": {(1, 0, 0): 2, (-1, 0, 0): 1, (0, 1, 0): 1, (0, -1, 0): 3, (0, 0, 1): 2, (0, 0, -1): 4},
+        "box2": {(1, 0, 0): 2, (-1, 0, 0): 1, (0, 1, 0): 1, (0, -1, 0): 3, (0, 0, 1): 2, (0, 0, -1): 5}}
 TOP, FRONT = (0, 0, 1), (0, -1, 0)
 TAG_IDS = [1, 2, 3, 4, 5]
 VISUAL = [f"TRACK-tag{k}" for k in TAG_IDS]
@@ -74,8 +75,9 @@ def tag_facing(obj, R, world_dir):
 
 
 def aspect_of(obj, R, reach):
-    a, b = sorted({tag_facing(obj, R, FRONT), tag_facing(obj, R, TOP)})
-    return f"{reach}:tag{a}+tag{b}"
+    # Named as the sim names what it sees: the region, then each tag in view once, in order.
+    seen = sorted({tag_facing(obj, R, FRONT), tag_facing(obj, R, TOP)})
+    return f"{reach}:" + "+".join(f"tag{t}" for t in seen)
 
 
 def visible(aspect):
