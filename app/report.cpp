@@ -72,15 +72,16 @@ std::string plan_text(const json& plan) {
 // Why the plans with two ROTATE-Z (Figs. 4.7, 5.3, 5.5) are rare here: a property of the scene,
 // said where those plans are counted.
 std::string tag_layout_note(bool in_full = true) {
-  if (!in_full) return "*The boxes' tags*: why two ROTATE-Z are rare here is said under Figs. 4.6 and 4.7.\n\n";
+  if (!in_full)
+    return "*The boxes' tags*: how their layout decides which plans are shortest is said under Figs. 4.6 and 4.7.\n\n";
   return "*The boxes' tags*: Fig. 4.3 is an image the text does not carry; it says two features repeat and one "
          "face discriminates. The camera sees the box's front and top (Fig. 5.2's caption has the goal face seen on "
-         "top). This scene's tags (1 on ±y, 2 on ±x, 3 on +z, the discriminating face on -z) put the unique tag "
-         "opposite the discriminating face: a face two ROTATE-Z from the front is then one ROTATE-X from the top, so "
-         "a plan with two ROTATE-Z is never the shorter one, and where one occurs here it follows the learned "
-         "model's noise. Of the 15 layouts the text allows, the three of that kind are the only ones where Figs. "
-         "4.7, 5.5 and 5.3 cannot occur; every other makes each of the dissertation's plans the only shortest one "
-         "from some start (`tools/two_box_layouts.py`).\n\n";
+         "top). This scene's tags (3 on the front, 2 on +x and the top, 1 on -x and the back, the discriminating "
+         "face underneath) make each of the dissertation's plans the only shortest one from some start. Of the 15 "
+         "layouts the text allows, the three that put the unique tag opposite the discriminating face make Figs. "
+         "4.7, 5.5 and 5.3 impossible. In every layout Fig. 5.3's plan is the only shortest one from 1 of a near "
+         "box's 24 orientations, and Figs. 4.7/5.5's from 2 of a far box's, so they are rare "
+         "(`tools/two_box_layouts.py`).\n\n";
 }
 
 std::string reproduce(const Run& r) {

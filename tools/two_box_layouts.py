@@ -16,7 +16,15 @@ starting states the plan is optimal, and in how many it is the only optimal plan
 
     tools/two_box_layouts.py            # every layout, one line each
     tools/two_box_layouts.py -z=D +z=U +x=R -x=R +y=B -y=B   # one layout's plans in full
+    tools/two_box_layouts.py --mi       # the lab's mi planner in this world, undiscounted and γ = 0.9
+
+With --mi it runs, in the same idealised world, the lab's recognition planner (core/plan/
+mi_planner.hpp: information about the object two actions ahead, three when two tell nothing,
+ties at random) from 400 random starts, far or near, and prints its mean actions until the
+object is known, with the second action's information undiscounted and discounted by 0.9.
 """
+import math
+import random
 import functools
 import itertools
 import sys
@@ -153,7 +161,51 @@ def layouts():
     return out
 
 
+def object_entropy(belief):
+    counts = Counter(s[1] for s in belief)
+    return -sum(c / len(belief) * math.log2(c / len(belief)) for c in counts.values())
+
+
+def mi_value(task, belief, a, depth, gamma):
+    """V_d(b, a) of core/plan/mi_planner.hpp over a uniform set of states: a's information about
+    the object, plus γ times the best next value, in expectation over what a shows."""
+    parts = task.split(belief, a)
+    v = object_entropy(frozenset(task.step(s, a) for s in belief))
+    for part in parts:
+        v -= len(part) / len(belief) * object_entropy(part)
+        if depth > 1 and object_entropy(part) > 0:
+            v += gamma * len(part) / len(belief) * max(mi_value(task, part, b, depth - 1, gamma) for b in ACTIONS)
+    return v
+
+
+def mi_mean_actions(layout, gamma, trials=400, seed=1):
+    task, rng, total = Task(layout, False), random.Random(seed), 0
+    for _ in range(trials):
+        near = rng.randint(0, 1)
+        states = [(p, o, near) for p in range(len(POSES)) for o in (1, 2)]
+        s = rng.choice(states)
+        belief = frozenset(x for x in states if task.seen(x) == task.seen(s))
+        actions = 0
+        while object_entropy(belief) > 0 and actions < 20:
+            scores = {a: mi_value(task, belief, a, 2, gamma) for a in ACTIONS}
+            if max(scores.values()) < 1e-9 or max(scores.values()) - min(scores.values()) < 1e-9:
+                scores = {a: mi_value(task, belief, a, 3, gamma) for a in ACTIONS}
+            best = max(scores.values())
+            a = rng.choice([a for a in ACTIONS if scores[a] >= best - 1e-9])
+            s = task.step(s, a)
+            belief = frozenset(task.step(x, a) for x in belief if task.seen(task.step(x, a)) == task.seen(s))
+            actions += 1
+        total += actions
+    return total / trials
+
+
 def main(argv):
+    if argv == ["--mi"]:
+        print("layout (faces: tag) | mi, undiscounted | mi, γ = 0.9   (mean actions until the object is known)")
+        for layout in layouts():
+            print(" ".join("%s=%s" % (f, layout[f]) for f in FACES) + " | %.2f | %.2f" %
+                  (mi_mean_actions(layout, 1.0), mi_mean_actions(layout, 0.9)), flush=True)
+        return
     if argv:
         layout = dict(a.split("=") for a in argv)
         for goal in (False, True):

@@ -12,8 +12,8 @@ namespace aspectlab {
 const std::vector<NamedEntry>& planner_names() {
   static const std::vector<NamedEntry> names = {
       {"mi",
-       "mutual information about the object (Eqs. 4.6-4.10) of the best two actions, the first executed; up to 3 "
-       "ahead when two tell nothing or cannot choose"},
+       "mutual information about the object (Eqs. 4.6-4.10) of the best two actions, the second's discounted by 0.9, "
+       "the first executed; up to 3 ahead when two tell nothing or cannot choose"},
       {"mi-state", "as mi, with the information about the whole hidden state (object and aspect)"},
       {"mi-greedy", "the dissertation's one-step greedy mutual information over the state (Eq. 4.10), ties at random"},
       {"random", "an action drawn uniformly at random (baseline)"},

@@ -479,7 +479,8 @@ namespace {
 TEST(Cli, ALearnedTwoBoxModelRecognisesTheBoxesInTheSimWorld) {
   const auto file =
       std::filesystem::temp_directory_path() / ("aspectlab-learned-" + std::to_string(getpid()) + ".json");
-  const CliRun l = run("learn --scene two-boxes --episodes 120 --seed 1 --json --out " + file.string());
+  // 240 episodes: the scene's 22 aspects need them (at 120 this model took box1 for box2 in 9 of 22).
+  const CliRun l = run("learn --scene two-boxes --episodes 240 --seed 1 --json --out " + file.string());
   ASSERT_EQ(l.status, 0) << l.err;
   EXPECT_GT(json::parse(l.out)["aspects"].get<int>(), 7);  // more than the visual patterns: near and far split
   const CliRun r = run("experiment box-recognition --world sim --model " + file.string() +
