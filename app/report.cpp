@@ -273,7 +273,12 @@ const std::vector<Section>& sections() {
              plans(r.findings, "PULL ROTATE-Z PULL ROTATE-Z RECOGNIZE-box1"),
              plans(r.findings, "PULL ROTATE-X RECOGNIZE-box2"));
          s += plans_chart(o, "figs-5.5-5.6-plans.svg", "POMDP recognition plans", r.findings["sequences"]);
-         return s + tag_layout_note(false) + reproduce(r);
+         const Run tuned =
+             run_experiment("box-recognition", {{"planner", "pomdp-tuned"}, {"trials", n(o, 200, 40)}}, o);
+         s += "To compare, the lab's earlier reward (+10 / -100 for a right / wrong RECOGNIZE, -0.5 per action, "
+              "`--planner pomdp-tuned`): " +
+              scoring(tuned.findings) + ".\n\n";
+         return s + tag_layout_note(false) + reproduce(r) + reproduce(tuned);
        }},
       {"figs-5.2-5.3", "Figs. 5.2 and 5.3: the goal POMDP (Eq. 5.3): show tag 4",
        "Policy runs PULL → ROTATE-X → PULL → ROTATE-X (Fig. 5.2) and ROTATE-Z → PULL → ROTATE-Z (Fig. 5.3) to the "

@@ -112,11 +112,11 @@ test("comparison, learning, model inspector, layout and reconnection", { timeout
     for (const sum of await page.locator("#model-transitions tbody tr").evaluateAll((trs) =>
       trs.map((tr) => [...tr.querySelectorAll("td")].reduce((a, td) => a + Number(td.dataset.p), 0))))
       assert.ok(Math.abs(sum - 1) < 0.01, `each row of P(x' | x, a) sums to 1 (${sum})`);
-    // Against the shipped two-boxes model (learned from 240 episodes): what changed.
+    // Against the shipped two-boxes model (learned from 720 episodes): what changed.
     const shipped = (await rest("/api/v1/scenarios")).scenarios.find((s) => s.name === "two-boxes").model_id;
     await page.selectOption("#inspect-against", String(shipped));
     await page.waitForSelector("#model-diff[data-same=false]");
-    assert.match(await page.textContent("#model-diff"), /episodes\s*240\s*40/);
+    assert.match(await page.textContent("#model-diff"), /episodes\s*720\s*40/);
     assert.ok(await noHorizontalScroll(page), "the inspector fits 1366 px");
     await page.screenshot({ path: path.join(outDir, "models.png"), fullPage: true });
 
