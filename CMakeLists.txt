@@ -40,14 +40,14 @@ pkg_check_modules(LIBPQ REQUIRED IMPORTED_TARGET libpq)  # the PostgreSQL backen
 find_package(GTest REQUIRED)
 find_package(benchmark REQUIRED)
 
-# The git version is logged with every trial.
-execute_process(COMMAND git describe --always --dirty --abbrev=12
-                WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
-                OUTPUT_VARIABLE ASPECTLAB_GIT_VERSION OUTPUT_STRIP_TRAILING_WHITESPACE
-                ERROR_QUIET)
-if(NOT ASPECTLAB_GIT_VERSION)
-  set(ASPECTLAB_GIT_VERSION "unknown")
-endif()
+# The git version is logged with every trial: generated/git_version.hpp, written again at
+# every build by cmake/git_version.cmake when the checkout's version changed.
+set(ASPECTLAB_GIT_VERSION_HEADER ${CMAKE_BINARY_DIR}/generated/git_version.hpp)
+set(git_version_command ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR} -DOUTPUT=${ASPECTLAB_GIT_VERSION_HEADER}
+    -P ${CMAKE_SOURCE_DIR}/cmake/git_version.cmake)
+execute_process(COMMAND ${git_version_command})
+add_custom_target(aspectlab_git_version COMMAND ${git_version_command} BYPRODUCTS ${ASPECTLAB_GIT_VERSION_HEADER}
+                  COMMENT "the checkout's git version")
 
 add_subdirectory(core)
 add_subdirectory(sim)

@@ -6,12 +6,10 @@
 
 #include "app/worlds.hpp"
 #include "core/model/model_json.hpp"
+#include "git_version.hpp"  // generated at every build: ASPECTLAB_BUILT_GIT_VERSION
 
 #ifndef ASPECTLAB_SOURCE_DIR
 #define ASPECTLAB_SOURCE_DIR "."
-#endif
-#ifndef ASPECTLAB_GIT_VERSION
-#define ASPECTLAB_GIT_VERSION "unknown"
 #endif
 
 namespace aspectlab::app {
@@ -54,7 +52,7 @@ std::filesystem::path default_data_dir() {
 
 std::string git_version() {
   if (const char* v = std::getenv("ASPECTLAB_GIT_VERSION"); v && *v) return v;
-  return ASPECTLAB_GIT_VERSION;
+  return ASPECTLAB_BUILT_GIT_VERSION;
 }
 
 std::string host_name() {

@@ -15,8 +15,7 @@ add_library(aspectlab_server
   ${CMAKE_CURRENT_BINARY_DIR}/openapi_document.cpp)
 add_library(aspectlab::server ALIAS aspectlab_server)
 target_include_directories(aspectlab_server PUBLIC ${PROJECT_SOURCE_DIR})
-target_compile_definitions(aspectlab_server PRIVATE
-  ASPECTLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}" ASPECTLAB_GIT_VERSION="${ASPECTLAB_GIT_VERSION}")
+target_compile_definitions(aspectlab_server PRIVATE ASPECTLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(aspectlab_server
   PUBLIC "$<LINK_LIBRARY:WHOLE_ARCHIVE,aspectlab::app>" aspectlab::core aspectlab::db aspectlab::sim nlohmann_json::nlohmann_json
   PRIVATE Boost::headers Threads::Threads spdlog::spdlog CLI11::CLI11 ZLIB::ZLIB)
