@@ -8,6 +8,8 @@
 #include "app/catalog.hpp"
 #include "app/experiment_registry.hpp"
 #include "app/experiments.hpp"
+#include "app/model_source.hpp"
+#include "core/plan/policy_solve.hpp"
 
 namespace aspectlab::app {
 namespace {
@@ -82,6 +84,30 @@ std::string tag_layout_note(bool in_full = true) {
          "4.7, 5.5 and 5.3 impossible. In every layout Fig. 5.3's plan is the only shortest one from 1 of a near "
          "box's 24 orientations, and Figs. 4.7/5.5's from 2 of a far box's, so they are rare "
          "(`tools/two_box_layouts.py`).\n\n";
+}
+
+// The recognition POMDP (Eq. 5.5) of the default two-box model solved by plain HSVI2, as the lab
+// and the dissertation solve it, and by the engine's default hsvi2-mixed, at the lab's budget.
+std::string solver_comparison(const ReportOptions& o) {
+  const auto model = resolve_model("two-boxes", o.data_dir, nullptr).model;
+  const ObjectPomdp task = ObjectPomdp::recognition(*model);
+  std::string s =
+      "The same POMDP solved by plain HSVI2 (the lab's policies) and by the engine's default hsvi2-mixed, each "
+      "with the lab's budget (2,000 backups, `PolicySolveSettings`): the bounds on the value at the start.\n\n"
+      "| solver | lower | upper | gap | seconds here |\n|---|---:|---:|---:|---:|\n";
+  for (const char* algorithm : {"hsvi2", "hsvi2-mixed"}) {
+    PolicySolveSettings settings;
+    settings.algorithm = algorithm;
+    const auto t0 = std::chrono::steady_clock::now();
+    const PolicySolve solved = solve_task_policy(task, settings, o.stop);
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    s += format("| %s | %.4f | %.4f | %.4f | %.1f |\n", algorithm, solved.final.lower, solved.final.upper,
+                solved.final.upper - solved.final.lower, seconds);
+  }
+  return s +
+         "\n```sh\n./lab export-pomdp --model two-boxes > recognition.pomdp\n"
+         "./lab solve recognition.pomdp --algorithm hsvi2 --backups 2000 --closed-policy --merge-observations 0.001"
+         "   # and --algorithm hsvi2-mixed\n```\n\n";
 }
 
 std::string reproduce(const Run& r) {
@@ -278,6 +304,7 @@ const std::vector<Section>& sections() {
          s += "To compare, the lab's earlier reward (+10 / -100 for a right / wrong RECOGNIZE, -0.5 per action, "
               "`--planner pomdp-tuned`): " +
               scoring(tuned.findings) + ".\n\n";
+         s += solver_comparison(o);
          return s + tag_layout_note(false) + reproduce(r) + reproduce(tuned);
        }},
       {"figs-5.2-5.3", "Figs. 5.2 and 5.3: the goal POMDP (Eq. 5.3): show tag 4",
