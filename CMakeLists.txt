@@ -42,7 +42,8 @@ find_package(benchmark REQUIRED)
 
 # The git version is logged with every trial: generated/git_version.hpp, written again at
 # every build by cmake/git_version.cmake when the checkout's version changed.
-set(ASPECTLAB_GIT_VERSION_HEADER ${CMAKE_BINARY_DIR}/generated/git_version.hpp)
+set(ASPECTLAB_GENERATED_DIR ${CMAKE_BINARY_DIR}/generated)  # headers written by the build
+set(ASPECTLAB_GIT_VERSION_HEADER ${ASPECTLAB_GENERATED_DIR}/git_version.hpp)
 set(git_version_command ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR} -DOUTPUT=${ASPECTLAB_GIT_VERSION_HEADER}
     -P ${CMAKE_SOURCE_DIR}/cmake/git_version.cmake)
 execute_process(COMMAND ${git_version_command})

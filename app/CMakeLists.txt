@@ -11,7 +11,7 @@ add_library(aspectlab_app STATIC
 add_library(aspectlab::app ALIAS aspectlab_app)
 target_include_directories(aspectlab_app PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(aspectlab_app PRIVATE ASPECTLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-target_include_directories(aspectlab_app PRIVATE ${CMAKE_BINARY_DIR}/generated)  # git_version.hpp
+target_include_directories(aspectlab_app PRIVATE ${ASPECTLAB_GENERATED_DIR})  # git_version.hpp
 add_dependencies(aspectlab_app aspectlab_git_version)
 target_link_libraries(aspectlab_app
   PUBLIC aspectlab::core aspectlab::db aspectlab::sim nlohmann_json::nlohmann_json

@@ -31,6 +31,10 @@ std::string command_line(const ExperimentSpec& spec, const json& given) {
   return s;
 }
 
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
 Run run_experiment(const std::string& name, const json& given, const ReportOptions& o) {
   const ExperimentSpec* spec = ExperimentRegistry::instance().find(name);
   if (!spec) throw std::logic_error("report: no experiment '" + name + "'");
@@ -44,7 +48,7 @@ Run run_experiment(const std::string& name, const json& given, const ReportOptio
   };
   const auto t0 = std::chrono::steady_clock::now();
   Run r{spec->run(params, ctx), command_line(*spec, given), 0};
-  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  r.seconds = seconds_since(t0);
   return r;
 }
 
@@ -71,8 +75,8 @@ std::string plan_text(const json& plan) {
   return s.empty() ? "(none)" : s;
 }
 
-// Why the plans with two ROTATE-Z (Figs. 4.7, 5.3, 5.5) are rare here: a property of the scene,
-// said where those plans are counted.
+// What the boxes' tag layout decides about the plans of Figs. 4.6-5.6 (which can be shortest, and
+// how rarely), said where those plans are counted.
 std::string tag_layout_note(bool in_full = true) {
   if (!in_full)
     return "*The boxes' tags*: how their layout decides which plans are shortest is said under Figs. 4.6 and 4.7.\n\n";
@@ -100,7 +104,7 @@ std::string solver_comparison(const ReportOptions& o) {
     settings.algorithm = algorithm;
     const auto t0 = std::chrono::steady_clock::now();
     const PolicySolve solved = solve_task_policy(task, settings, o.stop);
-    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const double seconds = seconds_since(t0);
     s += format("| %s | %.4f | %.4f | %.4f | %.1f |\n", algorithm, solved.final.lower, solved.final.upper,
                 solved.final.upper - solved.final.lower, seconds);
   }
@@ -401,7 +405,7 @@ json write_report(const ReportOptions& o) {
     page += "\n<a id=\"" + sec.id + "\"></a>\n## " + sec.title + "\n\n*Dissertation*: " + sec.dissertation +
             "\n\n*Here*:\n\n" + body;
   }
-  const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double total = seconds_since(t0);
   results["seconds"] = total;
   page += format("\n---\nThe whole report took %.0f s on %s.\n", total, host_name().c_str());
   std::ofstream(o.out / "index.md") << page;

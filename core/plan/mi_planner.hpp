@@ -13,10 +13,10 @@
 // step cannot; γ < 1 prefers the sequence that tells as much sooner, so the planner takes the
 // shorter of two plans (undiscounted, "nothing now, then LOOK" ties with "LOOK now"). The sum
 // leaves out the least likely outcomes, together at most `dropped_share` of Pr(z | a), and any
-// less likely than 1e-6: a learned model reads every program a
-// little noisily, so an action has 2^k outcomes of which a few carry nearly all the mass, and
-// V_d drops by at most that share times the bits the rest of the lookahead can tell. With
-// horizon and max_depth 1 it is the dissertation's one-step planner ("mi-greedy").
+// less likely than 1e-6: a learned model reads every program a little noisily, so an action has
+// 2^k outcomes of which a few carry nearly all the mass, and V_d drops by at most that share
+// times the bits the rest of the lookahead can tell. With horizon and max_depth 1 it is the
+// dissertation's one-step planner ("mi-greedy").
 #pragma once
 #include "core/plan/information.hpp"
 #include "core/plan/planner.hpp"
