@@ -60,6 +60,11 @@ class BeliefCache {
   // The slot `key` would have, without counting an eviction or growing (for reads made while
   // others read the same table); nullptr before the first write.
   const Slot* find(std::uint64_t key) const { return slots_.empty() ? nullptr : &slots_[key & (slots_.size() - 1)]; }
+  // Asks the memory for key's slot ahead of a write to it: filing a batch of answers in order
+  // then waits for one slot's line at a time no longer.
+  void prefetch(std::uint64_t key) const {
+    if (!slots_.empty()) __builtin_prefetch(&slots_[key & (slots_.size() - 1)], 1);
+  }
   std::size_t bytes() const { return slots_.size() * sizeof(Slot); }
   void clear() {
     std::vector<Slot>().swap(slots_);

@@ -12,6 +12,9 @@
 namespace aspectlab::pomdp {
 namespace {
 
+// How many answers ahead a batch's filing asks for the slot it will write (BeliefCache::prefetch).
+constexpr std::size_t kFilingLookahead = 8;
+
 // A value iteration has settled when its last sweep changed no value by more than this.
 bool settled(double change, double largest_value) { return change < 1e-9 * (1.0 + largest_value); }
 
@@ -67,9 +70,9 @@ void LowerBound::init_blind(const Pomdp& m, const Termination& stop) {
   }
 }
 
-LowerBound::Found LowerBound::peek(const SparseVector& b, const Reader& r) const {
+LowerBound::Found LowerBound::peek(const SparseVector& b, std::uint64_t key, const Reader& r) const {
   Found f;
-  f.key_ = belief_hash(b);
+  f.key_ = key;
   f.best_ = {0, 0, -std::numeric_limits<double>::infinity()};
   if (const auto* slot = r.cache.find(f.key_); slot && slot->key == f.key_ && slot->epoch == epoch_)
     f.best_ = slot->entry;
@@ -86,6 +89,20 @@ LowerBound::Found LowerBound::peek(const SparseVector& b, const Reader& r) const
 }
 
 void LowerBound::remember(Reader& r, const Found& f) const { r.cache.slot(f.key_) = {f.key_, epoch_, f.best_}; }
+
+void LowerBound::remember(Reader& r, std::span<const Found> found) const {
+  for (std::size_t i = 0; i < found.size(); ++i) {
+    if (i + kFilingLookahead < found.size()) r.cache.prefetch(found[i + kFilingLookahead].key_);
+    remember(r, found[i]);
+  }
+}
+
+double LowerBound::value(const SparseVector& b, std::uint64_t key, Reader& r) const {
+  if (policy_.alpha.empty()) return 0.0;
+  const Found f = peek(b, key, r);
+  remember(r, f);
+  return f.best_.value;
+}
 
 LowerBound::Best LowerBound::lookup(const SparseVector& b, Reader& r) const {
   const Found f = peek(b, r);
@@ -150,10 +167,8 @@ void LowerBound::prune(const SparseVector& keep_at, Reader* reader, Team* team) 
     team->for_each(found.size(), 16, read);
   else
     for (std::size_t i = 0; i < found.size(); ++i) read(0, i);
-  for (const Found& f : found) {
-    keep[f.index()] = 1;
-    remember(r, f);
-  }
+  for (const Found& f : found) keep[f.index()] = 1;
+  remember(r, found);
   keep_closure(std::move(keep));
 }
 
@@ -263,26 +278,31 @@ void UpperBound::init_fib(const Pomdp& m, const Termination& stop) {
   points_.clear();
   own_.dense.clear();
   by_state_.assign(std::size_t(S), {});
+  by_hash_.clear();
   order_dirty_ = true;
   forget_changes();
   own_.cache.clear();
 }
 
 double UpperBound::value(const SparseVector& b, Reader& r) const {
+  return b.size() == 0 ? 0.0 : value(b, belief_hash(b), r);
+}
+
+double UpperBound::value(const SparseVector& b, std::uint64_t key, Reader& r) const {
   if (b.size() == 0) return 0.0;
-  const Found f = peek(b, r, r.dense);
+  const Found f = peek(b, key, r, r.dense);
   remember(r, f);
   return f.value_;
 }
 
-UpperBound::Found UpperBound::peek(const SparseVector& b, const Reader& r, Scratch& dense) const {
+UpperBound::Found UpperBound::peek(const SparseVector& b, std::uint64_t key, const Reader& r, Scratch& dense) const {
   Found f;
   if (b.size() == 0) return f;  // value 0, key 0: nothing to file
   // A belief met before is looked up, and only the points changed since are tried against it;
   // a corner of b's lowered since, or a compaction of the points, means a full evaluation.
   // Any value computed once stays an upper bound (the bound only tightens), so the smaller of
   // the stored and the fresh value is kept.
-  f.key_ = belief_hash(b);
+  f.key_ = key;
   const auto* slot = r.cache.find(f.key_);
   const bool met = slot && slot->key == f.key_;
   const auto log_end = std::uint32_t(change_log_.size());
@@ -312,6 +332,14 @@ UpperBound::Found UpperBound::peek(const SparseVector& b, const Reader& r, Scrat
 
 void UpperBound::remember(Reader& r, const Found& f) const {
   if (f.key_ != 0) r.cache.slot(f.key_) = {f.key_, epoch_, {f.value_, f.log_position_}};
+}
+
+void UpperBound::remember(Reader& r, std::span<const Found> found) const {
+  for (std::size_t i = 0; i < found.size(); ++i) {
+    if (i + kFilingLookahead < found.size() && found[i + kFilingLookahead].key_ != 0)
+      r.cache.prefetch(found[i + kFilingLookahead].key_);
+    remember(r, found[i]);
+  }
 }
 
 double UpperBound::contribution(const Point& pt, std::size_t b_size, const Signature& b_signature,
@@ -401,8 +429,11 @@ UpperBound::Point UpperBound::make_point(const SparseVector& b, double v, double
 
 void UpperBound::reindex() {
   for (auto& v : by_state_) v.clear();
-  for (std::size_t p = 0; p < points_.size(); ++p)
+  by_hash_.clear();
+  for (std::size_t p = 0; p < points_.size(); ++p) {
     for (int s : points_[p].b.index) by_state_[std::size_t(s)].push_back(int(p));
+    by_hash_.emplace(belief_hash(points_[p].b), int(p));
+  }
   order_dirty_ = true;
 }
 
@@ -423,8 +454,10 @@ void UpperBound::add(const SparseVector& b, double v) {
     order_dirty_ = true;
     return;
   }
-  for (int id : by_state_[std::size_t(b.index[0])]) {  // an equal belief shares its first state
-    Point& p = points_[std::size_t(id)];
+  const std::uint64_t key = belief_hash(b);
+  if (const auto at = by_hash_.find(key); at != by_hash_.end()) {
+    Point& p = points_[std::size_t(at->second)];
+    const int id = at->second;
     if (p.b == b) {
       if (v < p.v) {
         p.v = v;
@@ -443,6 +476,7 @@ void UpperBound::add(const SparseVector& b, double v) {
   entries_ += b.size();
   const int id = int(points_.size()) - 1;
   for (int s : b.index) by_state_[std::size_t(s)].push_back(id);
+  by_hash_.emplace(key, id);
   change_log_.push_back(id);
   if (!order_dirty_) insert_in_order(id);
 }

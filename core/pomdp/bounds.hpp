@@ -17,6 +17,8 @@
 #pragma once
 #include <array>
 #include <cstdint>
+#include <span>
+#include <unordered_map>
 #include <vector>
 
 #include "core/pomdp/belief_cache.hpp"
@@ -59,8 +61,13 @@ class LowerBound {
   std::size_t best(const SparseVector& b, Reader& r) const { return lookup(b, r).index; }
   // As value and best, leaving r as it is (safe while other threads peek through r too; at least
   // one vector must exist). remember(r, f) then files the answer in r, as the lookup would have.
-  Found peek(const SparseVector& b, const Reader& r) const;
+  Found peek(const SparseVector& b, const Reader& r) const { return peek(b, belief_hash(b), r); }
   void remember(Reader& r, const Found& f) const;
+  void remember(Reader& r, std::span<const Found> found) const;  // each in turn
+  // peek and value with b's belief_hash given: a caller that asks both bounds, or asks again,
+  // hashes each belief once.
+  Found peek(const SparseVector& b, std::uint64_t key, const Reader& r) const;
+  double value(const SparseVector& b, std::uint64_t key, Reader& r) const;
   // Bumped whenever vectors are dropped (their indices change): an index read before is stale.
   std::uint32_t epoch() const { return epoch_; }
   // Adds α (created at witness b by a backup that used the vectors `used` at b's successors)
@@ -143,8 +150,14 @@ class UpperBound {
   double value(const SparseVector& b, Reader& r) const;
   // As value, leaving r as it is (safe while other threads peek through r too, each with its
   // own scratch); remember(r, f) then files the answer in r.
-  Found peek(const SparseVector& b, const Reader& r, Scratch& scratch) const;
+  Found peek(const SparseVector& b, const Reader& r, Scratch& scratch) const {
+    return peek(b, belief_hash(b), r, scratch);
+  }
   void remember(Reader& r, const Found& f) const;
+  void remember(Reader& r, std::span<const Found> found) const;  // each in turn; a default Found files nothing
+  // peek and value with b's belief_hash given (as LowerBound's).
+  Found peek(const SparseVector& b, std::uint64_t key, const Reader& r, Scratch& scratch) const;
+  double value(const SparseVector& b, std::uint64_t key, Reader& r) const;
   // Readers on other threads never sort: a writer calls this before they read again.
   void sort_for_readers() const { sorted_order(); }
   void add(const SparseVector& b, double v);  // keeps the smaller value at an existing point
@@ -153,7 +166,8 @@ class UpperBound {
   // beliefs (index, value, inverse), the index by state and the cache
   std::size_t bytes() const {
     const std::size_t inverse = dense_points() ? points_.size() * std::size_t(corner_.size()) : entries_;
-    return entries_ * (2 * sizeof(int) + sizeof(double)) + inverse * sizeof(double) + own_.cache.bytes();
+    return entries_ * (2 * sizeof(int) + sizeof(double)) + inverse * sizeof(double) + own_.cache.bytes() +
+           by_hash_.size() * 4 * sizeof(void*);
   }
   void freeze() { frozen_ = true; }  // no more points: the bound stays valid, it just stops tightening
   bool frozen() const { return frozen_; }
@@ -190,8 +204,10 @@ class UpperBound {
 
   Eigen::VectorXd corner_;
   std::vector<Point> points_;
-  // Points by state, to find an equal point when one is added and the points on a corner.
+  // Points by state (the points on a corner), and by belief_hash (an equal point when one is
+  // added; should two beliefs ever share a hash, the later is added as a point of its own).
   std::vector<std::vector<int>> by_state_;
+  std::unordered_map<std::uint64_t, int> by_hash_;
   // The points by excess, most negative first: an evaluation stops at the first that cannot
   // lower the bound. Sorted again on the first evaluation after a change.
   mutable std::vector<int> order_;

@@ -9,6 +9,7 @@
 #include <random>
 #include <stdexcept>
 
+#include "core/pomdp/belief_cache.hpp"
 #include "core/pomdp/belief_update.hpp"
 #include "core/util/team.hpp"
 
@@ -79,6 +80,7 @@ class Hsvi {
  public:
   Hsvi(const Pomdp& m, const SolverOptions& o) : m_(m), opt_(o), team_(std::max(1, o.threads)), t0_(Clock::now()) {
     b0_ = SparseVector::from_dense(m.initial);
+    b0_key_ = belief_hash(b0_);
     lo_.keep_what_vectors_were_built_from(o.closed_policy);
     // With a deadline, initialisation gets a fifth of it, half for each bound; either way it
     // stops at once on cancel.
@@ -132,7 +134,7 @@ class Hsvi {
       const bool plain = opt_.alternate_trials && plain_backups_ < gap_backups_;
       trial_epsilon_ = plain ? opt_.precision : std::max(opt_.precision, opt_.gap_fraction * gap());
       const long trial_start = backups_;
-      explore(b0_, 0);
+      explore(b0_, b0_key_, 0);
       (plain ? plain_backups_ : gap_backups_) += backups_ - trial_start;
       if (opt_.corner_sweeps && double(corner_backups_) <= kCornerShare * double(backups_)) {
         const long sweep_start = backups_;
@@ -201,9 +203,10 @@ class Hsvi {
   }
 
   struct Node {
-    std::vector<std::vector<Successor>> next;  // [a]
-    std::vector<double> reward;                // R(b,a)
-    std::vector<std::vector<double>> upper;    // [a][k]: V_up at next[a][k], as last computed
+    std::vector<std::vector<Successor>> next;     // [a]
+    std::vector<double> reward;                   // R(b,a)
+    std::vector<std::vector<double>> upper;       // [a][k]: V_up at next[a][k], as last computed
+    std::vector<std::vector<std::uint64_t>> key;  // [a][k]: belief_hash of next[a][k]
   };
 
   // The successors of every action, and unless the node has them already its rewards (an
@@ -215,9 +218,12 @@ class Hsvi {
     n.next.resize(A);
     n.reward.resize(A);
     n.upper.resize(A);
+    n.key.resize(A);
     team_.for_each(A, 1, [&](int t, std::size_t a) {
       Worker& w = *workers_[std::size_t(t)];
       w.up.successors(b, int(a), n.next[a], w.spare, opt_.merged_observation_mass);
+      n.key[a].resize(n.next[a].size());
+      for (std::size_t k = 0; k < n.next[a].size(); ++k) n.key[a][k] = belief_hash(n.next[a][k].belief);
       if (rewards) n.reward[a] = w.up.reward(b, int(a));
     });
   }
@@ -231,9 +237,6 @@ class Hsvi {
   }
   static const Successor& successor_at(const Node& n, std::pair<int, std::size_t> ak) {
     return n.next[std::size_t(ak.first)][ak.second];
-  }
-  static const SparseVector& belief_at(const Node& n, std::pair<int, std::size_t> ak) {
-    return successor_at(n, ak).belief;
   }
 
   // Beliefs a node is done with go to the members' spares, to be filled again by their next
@@ -251,17 +254,35 @@ class Hsvi {
     }
   }
 
-  // Recomputes the successors' upper values of the given actions (all when `only` is -1).
-  void refresh_upper(Node& n, int only = -1) {
-    list_successors(n, only);
-    upper_found_.resize(successors_.size());
-    team_.for_each(successors_.size(), kSuccessorsPerTake, [&](int t, std::size_t i) {
-      if (!successor_at(n, successors_[i]).merged())
-        upper_found_[i] = hi_.peek(belief_at(n, successors_[i]), hi_reader_, workers_[std::size_t(t)]->hi);
+  // The bounds at the node's successors, read by the team in one job and filed in the order of
+  // successors_: the upper bound at the successors of action `upper_of` (of all when -1) into
+  // n.upper, and with `lower` the lower bound at every successor into lower_found_, then at
+  // `lower_also_at` when given (the node's own belief, which the backup asks about). Reading the
+  // lower bound at every action's successors on the way down costs next to nothing more: the
+  // backup on the way up reads them all again, and then tries only the vectors added since.
+  void read_successors(Node& n, int upper_of, bool lower, const SparseVector* lower_also_at = nullptr,
+                       std::uint64_t lower_also_key = 0) {
+    list_successors(n);
+    const std::size_t count = successors_.size();
+    const auto wants_upper = [&](std::size_t i) { return upper_of < 0 || successors_[i].first == upper_of; };
+    upper_found_.assign(count, {});  // what is not read files nothing
+    lower_found_.resize(lower ? count + (lower_also_at ? 1 : 0) : 0);
+    team_.for_each(std::max(count, lower_found_.size()), kSuccessorsPerTake, [&](int t, std::size_t i) {
+      if (i == count) {
+        lower_found_[i] = lo_.peek(*lower_also_at, lower_also_key, lo_reader_);
+        return;
+      }
+      const auto [a, k] = successors_[i];
+      const Successor& x = successor_at(n, successors_[i]);
+      const std::uint64_t key = n.key[std::size_t(a)][k];
+      if (!x.merged() && wants_upper(i))
+        upper_found_[i] = hi_.peek(x.belief, key, hi_reader_, workers_[std::size_t(t)]->hi);
+      if (lower) lower_found_[i] = lo_.peek(x.belief, key, lo_reader_);
     });
     for (int a = 0; a < m_.num_actions; ++a)
-      if (only < 0 || a == only) n.upper[std::size_t(a)].resize(n.next[std::size_t(a)].size());
+      if (upper_of < 0 || a == upper_of) n.upper[std::size_t(a)].resize(n.next[std::size_t(a)].size());
     for (std::size_t i = 0; i < successors_.size(); ++i) {
+      if (!wants_upper(i)) continue;
       const auto [a, k] = successors_[i];
       const Successor& x = successor_at(n, successors_[i]);
       if (x.merged()) {  // a bound on V* at each merged belief, linear, so on their mixture: the corners'
@@ -269,17 +290,15 @@ class Hsvi {
         continue;
       }
       n.upper[std::size_t(a)][k] = upper_found_[i].value();
-      hi_.remember(hi_reader_, upper_found_[i]);
     }
+    hi_.remember(hi_reader_, upper_found_);
+    lo_.remember(lo_reader_, lower_found_);
   }
-  // The lower bound at `count` beliefs (belief_of(i)), read by the team into lower_found_ and
-  // filed in order.
-  template <class BeliefOf>
-  void read_lower(std::size_t count, const BeliefOf& belief_of) {
-    lower_found_.resize(count);
-    team_.for_each(count, kSuccessorsPerTake,
-                   [&](int, std::size_t i) { lower_found_[i] = lo_.peek(belief_of(i), lo_reader_); });
-    for (const auto& f : lower_found_) lo_.remember(lo_reader_, f);
+  // Where action a's successors start in successors_ (as list_successors(n) lists them).
+  static std::size_t first_successor_of(const Node& n, int a) {
+    std::size_t first = 0;
+    for (int b = 0; b < a; ++b) first += n.next[std::size_t(b)].size();
+    return first;
   }
   double q_upper(const Node& n, int a) const {
     double v = 0;
@@ -288,13 +307,14 @@ class Hsvi {
     return n.reward[std::size_t(a)] + m_.discount * v;
   }
 
-  void explore(const SparseVector& b, int depth) {
+  // b_key: b's belief_hash.
+  void explore(const SparseVector& b, std::uint64_t b_key, int depth) {
     if (stop_requested() || depth >= opt_.max_depth) return;
     const double threshold = trial_epsilon_ * std::pow(m_.discount, -depth);
-    if (hi_.value(b, hi_reader_) - lo_.value(b, lo_reader_) <= threshold) return;
+    if (hi_.value(b, b_key, hi_reader_) - lo_.value(b, b_key, lo_reader_) <= threshold) return;
     Node n;
     expand(b, n);
-    refresh_upper(n);
+    read_successors(n, -1, true);
     // IE-MAX: the action whose upper bound is highest.
     int best_a = 0;
     double best_q = -std::numeric_limits<double>::infinity();
@@ -309,7 +329,7 @@ class Hsvi {
     // to it).
     const double next_threshold = threshold / m_.discount;
     const auto& next = n.next[std::size_t(best_a)];
-    read_lower(next.size(), [&](std::size_t k) -> const SparseVector& { return next[k].belief; });
+    const LowerBound::Found* lower_found = lower_found_.data() + first_successor_of(n, best_a);
     excess_.resize(next.size());
     double best_excess = 0, total_excess = 0;
     std::optional<std::size_t> pick;
@@ -317,7 +337,7 @@ class Hsvi {
       // The merged observations' mixture is no belief the system can be in: never descended to.
       excess_[k] = next[k].merged() ? 0.0
                                     : next[k].probability *
-                                          (n.upper[std::size_t(best_a)][k] - lower_found_[k].value() - next_threshold);
+                                          (n.upper[std::size_t(best_a)][k] - lower_found[k].value() - next_threshold);
       if (excess_[k] > 0) total_excess += excess_[k];
       if (excess_[k] > best_excess) {
         best_excess = excess_[k];
@@ -337,8 +357,9 @@ class Hsvi {
       // while descending, and compute them again for the backup (the same order, so the cached
       // upper values still fit).
       SparseVector down = std::move(n.next[std::size_t(best_a)][*pick].belief);
+      const std::uint64_t down_key = n.key[std::size_t(best_a)][*pick];
       recycle(n);
-      explore(down, depth + 1);
+      explore(down, down_key, depth + 1);
       recycle(std::move(down));
       // Past the deadline or the work budget the trial still backs up on its way out (that is
       // where it gains), but gives up if that would overrun the deadline by more than 5%.
@@ -346,7 +367,7 @@ class Hsvi {
         return;
       expand(b, n);  // the successors again; the rewards and upper values stay
     }
-    backup(b, n, best_a);
+    backup(b, b_key, n, best_a);
     recycle(n);
   }
 
@@ -364,7 +385,7 @@ class Hsvi {
       e.value = {1.0};
       Node node;
       expand(e, node);
-      refresh_upper(node);
+      read_successors(node, -1, false);
       double v_up = -std::numeric_limits<double>::infinity();
       for (int a = 0; a < m_.num_actions; ++a) v_up = std::max(v_up, q_upper(node, a));
       hi_.add(e, v_up);
@@ -377,9 +398,10 @@ class Hsvi {
   // `explored` is the action whose successors the trial went through: only its successors'
   // upper values are recomputed; the others keep the values computed on the way down, which
   // are still upper bounds (bounds only tighten), so the backup stays sound.
-  void backup(const SparseVector& b, Node& n, int explored) {
+  void backup(const SparseVector& b, std::uint64_t b_key, Node& n, int explored) {
     // Upper bound: V_up(b) = max_a R(b,a) + γ Σ_o P(o|b,a) V_up(b^{a,o}).
-    refresh_upper(n, explored);
+    read_successors(n, explored, true, &b, b_key);
+    const LowerBound::Found at_b = lower_found_.back();  // the lower bound at b itself, filed
     double v_up = -std::numeric_limits<double>::infinity();
     for (int a = 0; a < m_.num_actions; ++a) v_up = std::max(v_up, q_upper(n, a));
 
@@ -392,8 +414,6 @@ class Hsvi {
       choice_[a].resize(n.next[a].size());
       lower_[a].resize(n.next[a].size());
     }
-    list_successors(n);
-    read_lower(successors_.size(), [&](std::size_t i) -> const SparseVector& { return belief_at(n, successors_[i]); });
     for (std::size_t i = 0; i < successors_.size(); ++i) {
       const auto [a, k] = successors_[i];
       choice_[std::size_t(a)][k] = lower_found_[i].index();
@@ -412,12 +432,12 @@ class Hsvi {
     }
     ++backups_;
     hi_.add(b, v_up);
-    if (best_q > lo_.value(b, lo_reader_) + 1e-10) {  // else nothing to gain here
+    if (best_q > at_b.value() + 1e-10) {  // else nothing to gain here
       // For observations b cannot produce any vector is sound: b's own, or the merged ones' when
       // there are merged ones (they are the observations not listed, and those are all theirs).
       const auto& nexts = n.next[std::size_t(best_a)];
       const bool merged = !nexts.empty() && nexts.back().merged();
-      const std::size_t fallback = merged ? choice_[std::size_t(best_a)].back() : lo_.best(b, lo_reader_);
+      const std::size_t fallback = merged ? choice_[std::size_t(best_a)].back() : at_b.index();
       std::vector<std::size_t> by_o(std::size_t(m_.num_observations), fallback);
       for (std::size_t k = 0; k < nexts.size(); ++k)
         if (!nexts[k].merged()) by_o[std::size_t(nexts[k].observation)] = choice_[std::size_t(best_a)][k];
@@ -501,6 +521,7 @@ class Hsvi {
   LowerBound lo_;
   UpperBound hi_;
   SparseVector b0_;
+  std::uint64_t b0_key_ = 0;
   Clock::time_point t0_;
   SolverProgress p_{0, -std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(), 0, 0, 0, 0};
   std::atomic<long> backups_{0};  // read by the work budget's checks
