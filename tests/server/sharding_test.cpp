@@ -6,7 +6,9 @@
 
 #include <chrono>
 #include <csignal>
+#include <deque>
 #include <filesystem>
+#include <fstream>
 #include <thread>
 
 #include <gtest/gtest.h>
@@ -26,7 +28,8 @@ using nlohmann::json;
 
 class Sharding : public aspectlab::testing::BackendTest {
  protected:
-  // `aspectlab ARGS --db WHERE` started in the background, its output thrown away.
+  // `aspectlab ARGS --db WHERE` started in the background, its stdout thrown away and its stderr
+  // kept in dir_ (stderr_of), so that a shard that fails says why.
   pid_t start(const std::vector<std::string>& args) const {
     std::vector<std::string> argv = {ASPECTLAB_BINARY};
     argv.insert(argv.end(), args.begin(), args.end());
@@ -47,6 +50,30 @@ class Sharding : public aspectlab::testing::BackendTest {
     int status = 0;
     waitpid(pid, &status, 0);
     return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  }
+  // The last lines a shard wrote to stderr.
+  std::string stderr_of(pid_t pid) const {
+    std::ifstream in(dir_ / ("stderr-" + std::to_string(pid)));
+    std::deque<std::string> tail;
+    for (std::string line; std::getline(in, line);) {
+      tail.push_back(line);
+      if (tail.size() > 30) tail.pop_front();
+    }
+    std::string text;
+    for (const auto& line : tail) text += line + "\n";
+    return text;
+  }
+  std::string stderr_of(const std::vector<pid_t>& pids) const {
+    std::string text;
+    for (const pid_t p : pids) text += "shard " + std::to_string(p) + " wrote:\n" + stderr_of(p);
+    return text;
+  }
+  // Waits for each shard and expects it to have exited 0; a failure shows its stderr.
+  void expect_succeeded(const std::vector<pid_t>& pids) const {
+    for (const pid_t p : pids) {
+      const int status = exit_status(p);
+      EXPECT_EQ(status, 0) << "shard " << p << " wrote:\n" << stderr_of(p);
+    }
   }
   std::vector<std::string> shard(int trials, const std::string& key, int index, int count) const {
     return {"experiment",       "box-recognition",
@@ -73,7 +100,8 @@ INSTANTIATE_TEST_SUITE_P(Backends, Sharding, aspectlab::testing::kBackends, aspe
 TEST_P(Sharding, FourShardsAtOnceAreTheUnshardedBatchTrialForTrial) {
   std::vector<pid_t> shards;
   for (int i = 0; i < 4; ++i) shards.push_back(start(shard(200, "four", i, 4)));
-  for (pid_t p : shards) EXPECT_EQ(exit_status(p), 0);
+  expect_succeeded(shards);
+  SCOPED_TRACE(stderr_of(shards));  // what the shards said, should their merge differ
   const std::int64_t id = experiment_of("four");
   ASSERT_NE(id, 0);
   expect_the_unsharded_batch(id, 200);
@@ -113,7 +141,7 @@ TEST_P(Sharding, AShardKilledMidRunAndRunAgainGivesTheSameBatch) {
 
   std::vector<pid_t> rest;
   for (int i : {0, 1, 2, 3}) rest.push_back(start(shard(kTrials, "killed", i, 4)));
-  for (pid_t p : rest) EXPECT_EQ(exit_status(p), 0);
+  expect_succeeded(rest);
   expect_the_unsharded_batch(id, kTrials);
 }
 
@@ -123,7 +151,7 @@ TEST_P(Sharding, ThreeShardsOfAGoalBatchAreTheUnshardedBatch) {
   for (int i = 0; i < 3; ++i)
     shards.push_back(start({"experiment", "box-goal", "--planner", "pomdp", "--trials", "30", "--seed", "2",
                             "--experiment-key", "goal", "--shard", std::to_string(i) + "/3"}));
-  for (pid_t p : shards) EXPECT_EQ(exit_status(p), 0);
+  expect_succeeded(shards);
   const std::int64_t id = experiment_of("goal");
   ASSERT_NE(id, 0);
   // Its default presents far and near: trial i in the (i mod 2)-th region, shards or not.
@@ -137,7 +165,7 @@ TEST_P(Sharding, TwoShardsOfAGraspAndPlaceBatchAreTheUnshardedBatch) {
   for (int i = 0; i < 2; ++i)
     shards.push_back(start({"experiment", "grasp-and-place", "--trials", "6", "--seed", "3", "--experiment-key",
                             "place", "--shard", std::to_string(i) + "/2"}));
-  for (pid_t p : shards) EXPECT_EQ(exit_status(p), 0);
+  expect_succeeded(shards);
   const std::int64_t id = experiment_of("place");
   ASSERT_NE(id, 0);
   aspectlab::testing::expect_the_unsharded_batch(where_, id, "grasp-and-place --trials 6 --seed 3", 6);
