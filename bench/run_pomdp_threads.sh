@@ -3,7 +3,9 @@
 # for each file every configuration solves in turn (the order alternating between repetitions),
 # with the machine otherwise idle, and the table says when each first reached SARSOP's 30 s lower
 # bound. Prints a markdown table, then what two cores of this machine gave in each repetition
-# (bench/run_core_ceiling.sh, run just before that repetition's solves of the file).
+# (bench/run_core_ceiling.sh, run just before that repetition's solves of the file). Each row also
+# says how long a cache line took between the two cores just before that solve (core_latency, a
+# round trip in ns): the team's hand-offs cost that, and on a VM it moves with the host.
 #   bench/run_pomdp_threads.sh [SECONDS=20] [REPETITIONS=2] [FILE...]
 # (FILE: a path, or a name among the shared benchmark files; default Tiger-grid, Hallway2 and
 # RockSample[7,8], the files issue 16 names.)
@@ -15,9 +17,11 @@ shift 2 || shift $#
 source "$root/bench/pomdp_common.sh"  # pomdp_files_dir, $sarsop and race_of
 bench="$root/build/pomdp_bench"
 [[ -x $bench ]] || { echo "build pomdp_bench first: cmake --build build --target pomdp_bench" >&2; exit 2; }
+latency="$root/build/core_latency"
+[[ -x $latency ]] || { echo "build core_latency first: cmake --build build --target core_latency" >&2; exit 2; }
 configs=("hsvi2-mixed 1" "hsvi2-mixed 2" "hsvi2-sampled 1" "hsvi2-sampled 2")
-echo "| problem | algorithm | threads | run | 10 s | ${seconds} s | alpha | peak MiB | SARSOP's 30 s lower reached |"
-echo "|---|---|---|---|---|---|---|---|---|"
+echo "| problem | algorithm | threads | run | 10 s | ${seconds} s | alpha | peak MiB | SARSOP's 30 s lower reached | core round trip |"
+echo "|---|---|---|---|---|---|---|---|---|---|"
 ceilings=""
 for f in "$@"; do
   [[ -e $f ]] || f="$(pomdp_files_dir)/$f"
@@ -30,11 +34,12 @@ for f in "$@"; do
     ((r % 2 == 0)) && order=("${configs[3]}" "${configs[2]}" "${configs[1]}" "${configs[0]}")
     for c in "${order[@]}"; do
       read -r algorithm threads <<< "$c"
+      trip=$("$latency" 3)
       row=$("$bench" "$f" --seconds "$seconds" --checkpoints "10,$seconds" --algorithm "$algorithm" \
               --threads "$threads" ${race:+--race "$race"} 2>/dev/null)
       # pomdp_bench's row: | problem | S | A | O | load s | to gap | checkpoints... | alpha | MiB | race |
-      awk -F'|' -v a="$algorithm" -v t="$threads" -v r="$r" \
-        '{ printf "|%s| %s | %s | %s |", $2, a, t, r; for (i = 8; i < NF; i++) printf "%s|", $i; print "" }' <<< "$row"
+      awk -F'|' -v a="$algorithm" -v t="$threads" -v r="$r" -v trip="$trip" \
+        '{ printf "|%s| %s | %s | %s |", $2, a, t, r; for (i = 8; i < NF; i++) printf "%s|", $i; printf " %s ns |\n", trip }' <<< "$row"
     done
     echo "  done $(basename "$f"), run $r" >&2
   done
