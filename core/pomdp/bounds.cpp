@@ -110,9 +110,10 @@ LowerBound::Best LowerBound::lookup(const SparseVector& b, Reader& r) const {
   return f.best_;
 }
 
-bool LowerBound::add(AlphaVector alpha, int action, const SparseVector& witness, std::vector<std::uint32_t> used,
-                     Reader* reader) {
-  if (!policy_.alpha.empty() && alpha.dot(witness) <= value(witness, reader ? *reader : own_) + 1e-10) return false;
+bool LowerBound::add(AlphaVector alpha, int action, const SparseVector& witness, std::uint64_t witness_key,
+                     std::vector<std::uint32_t> used, Reader* reader) {
+  if (!policy_.alpha.empty() && alpha.dot(witness) <= value(witness, witness_key, reader ? *reader : own_) + 1e-10)
+    return false;
   policy_.alpha.push_back(std::move(alpha));
   policy_.action.push_back(action);
   witness_.push_back(witness);
@@ -437,7 +438,7 @@ void UpperBound::reindex() {
   order_dirty_ = true;
 }
 
-void UpperBound::add(const SparseVector& b, double v) {
+void UpperBound::add(const SparseVector& b, std::uint64_t key, double v) {
   const double excess = v - b.dot(corner_);
   if (excess >= 0 || b.size() == 0) return;  // the corners already say as much
   if (b.size() == 1) {
@@ -454,7 +455,6 @@ void UpperBound::add(const SparseVector& b, double v) {
     order_dirty_ = true;
     return;
   }
-  const std::uint64_t key = belief_hash(b);
   if (const auto at = by_hash_.find(key); at != by_hash_.end()) {
     Point& p = points_[std::size_t(at->second)];
     const int id = at->second;

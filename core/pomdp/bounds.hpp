@@ -73,7 +73,12 @@ class LowerBound {
   // Adds α (created at witness b by a backup that used the vectors `used` at b's successors)
   // unless it adds nothing there (b's value read through `reader`, the bound's own by default).
   bool add(AlphaVector alpha, int action, const SparseVector& witness, std::vector<std::uint32_t> used = {},
-           Reader* reader = nullptr);
+           Reader* reader = nullptr) {
+    return add(std::move(alpha), action, witness, belief_hash(witness), std::move(used), reader);
+  }
+  // The same with the witness's belief_hash given.
+  bool add(AlphaVector alpha, int action, const SparseVector& witness, std::uint64_t witness_key,
+           std::vector<std::uint32_t> used, Reader* reader);
   // Drops vectors that are the best at none of the witnesses (plus `keep_at`) and that no kept
   // vector was built from.
   // The witnesses are read through `reader` (the bound's own by default), shared among `team`
@@ -160,8 +165,11 @@ class UpperBound {
   double value(const SparseVector& b, std::uint64_t key, Reader& r) const;
   // Readers on other threads never sort: a writer calls this before they read again.
   void sort_for_readers() const { sorted_order(); }
-  void add(const SparseVector& b, double v);  // keeps the smaller value at an existing point
-  void prune();                               // drops points the others already imply
+  void add(const SparseVector& b, double v) {
+    add(b, belief_hash(b), v);
+  }                                                              // keeps the smaller value at an existing point
+  void add(const SparseVector& b, std::uint64_t key, double v);  // b's belief_hash given
+  void prune();                                                  // drops points the others already imply
   std::size_t size() const { return points_.size(); }
   // beliefs (index, value, inverse), the index by state and the cache
   std::size_t bytes() const {

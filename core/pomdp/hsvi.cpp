@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <deque>
 #include <limits>
 #include <memory>
 #include <optional>
@@ -209,6 +210,15 @@ class Hsvi {
     std::vector<std::vector<std::uint64_t>> key;  // [a][k]: belief_hash of next[a][k]
   };
 
+  // The node of a trial's level `depth`, emptied of what an earlier trial left there but not of
+  // its vectors' room: a trial allocates nothing for its nodes once the levels exist.
+  Node& node_at(int depth) {
+    while (nodes_.size() <= std::size_t(depth)) nodes_.emplace_back();
+    Node& n = nodes_[std::size_t(depth)];
+    n.reward.clear();  // so that expand computes the rewards of this node's belief
+    return n;
+  }
+
   // The successors of every action, and unless the node has them already its rewards (an
   // action at a time to whichever member is free: a few actions split evenly by count are
   // uneven in work).
@@ -312,7 +322,7 @@ class Hsvi {
     if (stop_requested() || depth >= opt_.max_depth) return;
     const double threshold = trial_epsilon_ * std::pow(m_.discount, -depth);
     if (hi_.value(b, b_key, hi_reader_) - lo_.value(b, b_key, lo_reader_) <= threshold) return;
-    Node n;
+    Node& n = node_at(depth);
     expand(b, n);
     read_successors(n, -1, true);
     // IE-MAX: the action whose upper bound is highest.
@@ -431,7 +441,7 @@ class Hsvi {
       }
     }
     ++backups_;
-    hi_.add(b, v_up);
+    hi_.add(b, b_key, v_up);
     if (best_q > at_b.value() + 1e-10) {  // else nothing to gain here
       // For observations b cannot produce any vector is sound: b's own, or the merged ones' when
       // there are merged ones (they are the observations not listed, and those are all theirs).
@@ -444,7 +454,7 @@ class Hsvi {
       std::vector<std::uint32_t> used;  // what a closed policy must keep with α
       if (opt_.closed_policy)
         for (const std::size_t i : choice_[std::size_t(best_a)]) used.push_back(std::uint32_t(i));
-      lo_.add(backed_up_vector(b, n, best_a, by_o), best_a, b, std::move(used), &lo_reader_);
+      lo_.add(backed_up_vector(b, n, best_a, by_o), best_a, b, b_key, std::move(used), &lo_reader_);
     }
     bounds_changed();
   }
@@ -521,6 +531,7 @@ class Hsvi {
   LowerBound lo_;
   UpperBound hi_;
   SparseVector b0_;
+  std::deque<Node> nodes_;  // [depth] (node_at); a deque, so a deeper level added keeps the others in place
   std::uint64_t b0_key_ = 0;
   Clock::time_point t0_;
   SolverProgress p_{0, -std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(), 0, 0, 0, 0};
