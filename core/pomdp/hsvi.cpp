@@ -238,12 +238,11 @@ class Hsvi {
     });
   }
 
-  // The successors (a, k) of the given actions (all when `only` is -1), in order, into successors_.
-  void list_successors(const Node& n, int only = -1) {
+  // The successors (a, k) of every action, in order, into successors_.
+  void list_successors(const Node& n) {
     successors_.clear();
     for (int a = 0; a < m_.num_actions; ++a)
-      if (only < 0 || a == only)
-        for (std::size_t k = 0; k < n.next[std::size_t(a)].size(); ++k) successors_.push_back({a, k});
+      for (std::size_t k = 0; k < n.next[std::size_t(a)].size(); ++k) successors_.push_back({a, k});
   }
   static const Successor& successor_at(const Node& n, std::pair<int, std::size_t> ak) {
     return n.next[std::size_t(ak.first)][ak.second];
@@ -307,7 +306,7 @@ class Hsvi {
   // Where action a's successors start in successors_ (as list_successors(n) lists them).
   static std::size_t first_successor_of(const Node& n, int a) {
     std::size_t first = 0;
-    for (int b = 0; b < a; ++b) first += n.next[std::size_t(b)].size();
+    for (int earlier = 0; earlier < a; ++earlier) first += n.next[std::size_t(earlier)].size();
     return first;
   }
   double q_upper(const Node& n, int a) const {
