@@ -98,14 +98,11 @@ void LowerBound::remember(Reader& r, std::span<const Found> found) const {
 }
 
 double LowerBound::value(const SparseVector& b, std::uint64_t key, Reader& r) const {
-  if (policy_.alpha.empty()) return 0.0;
-  const Found f = peek(b, key, r);
-  remember(r, f);
-  return f.best_.value;
+  return policy_.alpha.empty() ? 0.0 : lookup(b, key, r).value;
 }
 
-LowerBound::Best LowerBound::lookup(const SparseVector& b, Reader& r) const {
-  const Found f = peek(b, r);
+LowerBound::Best LowerBound::lookup(const SparseVector& b, std::uint64_t key, Reader& r) const {
+  const Found f = peek(b, key, r);
   remember(r, f);
   return f.best_;
 }

@@ -57,8 +57,8 @@ class LowerBound {
   // As Policy::value and Policy::best; a belief met before is tried only against newer vectors.
   double value(const SparseVector& b) const { return value(b, own_); }
   std::size_t best(const SparseVector& b) const { return best(b, own_); }
-  double value(const SparseVector& b, Reader& r) const { return policy_.alpha.empty() ? 0.0 : lookup(b, r).value; }
-  std::size_t best(const SparseVector& b, Reader& r) const { return lookup(b, r).index; }
+  double value(const SparseVector& b, Reader& r) const { return value(b, belief_hash(b), r); }
+  std::size_t best(const SparseVector& b, Reader& r) const { return lookup(b, belief_hash(b), r).index; }
   // As value and best, leaving r as it is (safe while other threads peek through r too; at least
   // one vector must exist). remember(r, f) then files the answer in r, as the lookup would have.
   Found peek(const SparseVector& b, const Reader& r) const { return peek(b, belief_hash(b), r); }
@@ -99,7 +99,7 @@ class LowerBound {
   }
 
  private:
-  Best lookup(const SparseVector& b, Reader& r) const;
+  Best lookup(const SparseVector& b, std::uint64_t key, Reader& r) const;
 
   // Marks (when closed_) every vector a marked one was built from.
   void mark_built_from(std::vector<char>& keep) const;
