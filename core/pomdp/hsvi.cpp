@@ -1,6 +1,7 @@
 #include "core/pomdp/hsvi.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <deque>
@@ -162,10 +163,6 @@ class Hsvi {
   bool stop_requested() const { return opt_.stop.should_stop(backups_); }
   double gap() const { return p_.upper - p_.lower; }
   int members() const { return team_.size(); }
-  // Successors are handed out one at a time: their reads differ a lot in cost (a belief met
-  // before tries only what changed since), and a take from a member's home range is one
-  // compare-exchange on a line of its own.
-  static constexpr std::size_t kSuccessorsPerTake = 1;
   // The upper bound sorts its points on the first read after a change: with a team, sort now,
   // before several members read it at once.
   void bounds_changed() {
@@ -219,35 +216,6 @@ class Hsvi {
     return n;
   }
 
-  // The successors of every action, and unless the node has them already its rewards (an
-  // action at a time to whichever member is free: a few actions split evenly by count are
-  // uneven in work).
-  void expand(const SparseVector& b, Node& n) {
-    const std::size_t A = std::size_t(m_.num_actions);
-    const bool rewards = n.reward.size() != A;
-    n.next.resize(A);
-    n.reward.resize(A);
-    n.upper.resize(A);
-    n.key.resize(A);
-    team_.for_each(A, 1, [&](int t, std::size_t a) {
-      Worker& w = *workers_[std::size_t(t)];
-      w.up.successors(b, int(a), n.next[a], w.spare, opt_.merged_observation_mass);
-      n.key[a].resize(n.next[a].size());
-      for (std::size_t k = 0; k < n.next[a].size(); ++k) n.key[a][k] = belief_hash(n.next[a][k].belief);
-      if (rewards) n.reward[a] = w.up.reward(b, int(a));
-    });
-  }
-
-  // The successors (a, k) of every action, in order, into successors_.
-  void list_successors(const Node& n) {
-    successors_.clear();
-    for (int a = 0; a < m_.num_actions; ++a)
-      for (std::size_t k = 0; k < n.next[std::size_t(a)].size(); ++k) successors_.push_back({a, k});
-  }
-  static const Successor& successor_at(const Node& n, std::pair<int, std::size_t> ak) {
-    return n.next[std::size_t(ak.first)][ak.second];
-  }
-
   // Beliefs a node is done with go to the members' spares, to be filled again by their next
   // expansions (a belief allocated by one thread and freed by another costs a lock); whatever is
   // beyond a node's worth per member is freed.
@@ -263,51 +231,107 @@ class Hsvi {
     }
   }
 
-  // The bounds at the node's successors, read by the team in one job and filed in the order of
-  // successors_: the upper bound at the successors of action `upper_of` (of all when -1) into
-  // n.upper, and with `lower` the lower bound at every successor into lower_found_, then at
-  // `lower_also_at` when given (the node's own belief, which the backup asks about). Reading the
-  // lower bound at every action's successors on the way down costs next to nothing more: the
-  // backup on the way up reads them all again, and then tries only the vectors added since.
-  void read_successors(Node& n, int upper_of, bool lower, const SparseVector* lower_also_at = nullptr,
-                       std::uint64_t lower_also_key = 0) {
-    list_successors(n);
-    const std::size_t count = successors_.size();
-    const auto wants_upper = [&](std::size_t i) { return upper_of < 0 || successors_[i].first == upper_of; };
-    upper_found_.assign(count, {});  // what is not read files nothing
-    lower_found_.resize(lower ? count + (lower_also_at ? 1 : 0) : 0);
-    team_.for_each(std::max(count, lower_found_.size()), kSuccessorsPerTake, [&](int t, std::size_t i) {
-      if (i == count) {
-        lower_found_[i] = lo_.peek(*lower_also_at, lower_also_key, lo_reader_);
-        return;
-      }
-      const auto [a, k] = successors_[i];
-      const Successor& x = successor_at(n, successors_[i]);
-      const std::uint64_t key = n.key[std::size_t(a)][k];
-      if (!x.merged() && wants_upper(i))
-        upper_found_[i] = hi_.peek(x.belief, key, hi_reader_, workers_[std::size_t(t)]->hi);
-      if (lower) lower_found_[i] = lo_.peek(x.belief, key, lo_reader_);
-    });
-    for (int a = 0; a < m_.num_actions; ++a)
-      if (upper_of < 0 || a == upper_of) n.upper[std::size_t(a)].resize(n.next[std::size_t(a)].size());
-    for (std::size_t i = 0; i < successors_.size(); ++i) {
-      if (!wants_upper(i)) continue;
-      const auto [a, k] = successors_[i];
-      const Successor& x = successor_at(n, successors_[i]);
-      if (x.merged()) {  // a bound on V* at each merged belief, linear, so on their mixture: the corners'
-        n.upper[std::size_t(a)][k] = x.belief.dot(hi_.corners());
-        continue;
-      }
-      n.upper[std::size_t(a)][k] = upper_found_[i].value();
+  // What the bounds are asked at a node's successors: the upper bound at the successors of
+  // action `upper_of` (of every action when -1) into Node::upper, with `lower` the lower bound
+  // at every successor, and at `lower_also_at` when given (the node's own belief, which the
+  // backup asks about). Reading the lower bound at every action's successors on the way down
+  // costs next to nothing more: the backup on the way up reads them all again, and then tries
+  // only the vectors added since.
+  struct Reads {
+    int upper_of = -1;
+    bool lower = true;
+    const SparseVector* lower_also_at = nullptr;
+    std::uint64_t lower_also_key = 0;
+  };
+
+  // Where one action stands in expand_and_read's job: its successors computed (by member
+  // expanded_by), and the next of them to read.
+  struct alignas(64) ActionReads {
+    std::atomic<bool> expanded{false};
+    std::atomic<std::uint32_t> next{0};
+    int expanded_by = 0;
+  };
+
+  // The successors of every action (unless `successors_kept`: the node has them from its last
+  // expansion) and its rewards (unless it has them), then `reads` at them, in one team job: the
+  // members take the actions to expand (one at a time: a few actions split evenly by count are
+  // uneven in work), and a member out of actions reads at the successors of those it expanded
+  // (in its cache still), then at any the other members have expanded, one successor at a time.
+  // The answers are filed afterwards in the order of the actions and their successors.
+  void expand_and_read(const SparseVector& b, Node& n, bool successors_kept, const Reads& reads) {
+    const std::size_t A = std::size_t(m_.num_actions);
+    const bool rewards = n.reward.size() != A;
+    n.next.resize(A);
+    n.reward.resize(A);
+    n.upper.resize(A);
+    n.key.resize(A);
+    upper_found_.resize(A);
+    lower_found_.resize(A);
+    for (std::size_t a = 0; a < A; ++a) {
+      action_reads_[a].expanded.store(false, std::memory_order_relaxed);
+      action_reads_[a].next.store(0, std::memory_order_relaxed);
     }
-    hi_.remember(hi_reader_, upper_found_);
-    lo_.remember(lo_reader_, lower_found_);
-  }
-  // Where action a's successors start in successors_ (as list_successors(n) lists them).
-  static std::size_t first_successor_of(const Node& n, int a) {
-    std::size_t first = 0;
-    for (int earlier = 0; earlier < a; ++earlier) first += n.next[std::size_t(earlier)].size();
-    return first;
+    own_belief_taken_.store(reads.lower_also_at == nullptr, std::memory_order_relaxed);
+    const auto wants_upper = [&](std::size_t a) { return reads.upper_of < 0 || a == std::size_t(reads.upper_of); };
+    const auto expand = [&](int t, std::size_t a) {
+      Worker& w = *workers_[std::size_t(t)];
+      if (!successors_kept) {
+        w.up.successors(b, int(a), n.next[a], w.spare, opt_.merged_observation_mass);
+        n.key[a].resize(n.next[a].size());
+        for (std::size_t k = 0; k < n.next[a].size(); ++k) n.key[a][k] = belief_hash(n.next[a][k].belief);
+      }
+      if (rewards) n.reward[a] = w.up.reward(b, int(a));
+      const std::size_t count = n.next[a].size();
+      if (wants_upper(a)) {
+        n.upper[a].resize(count);
+        upper_found_[a].assign(count, {});  // what is not read files nothing
+      }
+      if (reads.lower) lower_found_[a].resize(count);
+      action_reads_[a].expanded_by = t;
+      action_reads_[a].expanded.store(true, std::memory_order_release);
+    };
+    const auto read = [&](Worker& w, std::size_t a, std::size_t k) {
+      const Successor& x = n.next[a][k];
+      const std::uint64_t key = n.key[a][k];
+      if (wants_upper(a)) {
+        if (x.merged()) {  // a bound on V* at each merged belief, linear, so on their mixture: the corners'
+          n.upper[a][k] = x.belief.dot(hi_.corners());
+        } else {
+          upper_found_[a][k] = hi_.peek(x.belief, key, hi_reader_, w.hi);
+          n.upper[a][k] = upper_found_[a][k].value();
+        }
+      }
+      if (reads.lower) lower_found_[a][k] = lo_.peek(x.belief, key, lo_reader_);
+    };
+    // The successors of expanded action a not yet taken, one at a time.
+    const auto read_action = [&](Worker& w, std::size_t a) {
+      ActionReads& r = action_reads_[a];
+      const std::size_t count = n.next[a].size();
+      if (r.next.load(std::memory_order_relaxed) >= count) return;
+      for (std::size_t k; (k = r.next.fetch_add(1, std::memory_order_relaxed)) < count;) read(w, a, k);
+    };
+    team_.for_each(A, 1, expand, [&](int t) {
+      Worker& w = *workers_[std::size_t(t)];
+      if (!own_belief_taken_.exchange(true, std::memory_order_relaxed))
+        at_b_ = lo_.peek(*reads.lower_also_at, reads.lower_also_key, lo_reader_);
+      for (std::size_t a = 0; a < A; ++a)
+        if (action_reads_[a].expanded.load(std::memory_order_acquire) && action_reads_[a].expanded_by == t)
+          read_action(w, a);
+      for (bool all_expanded = false; !all_expanded;) {
+        all_expanded = true;
+        for (std::size_t a = 0; a < A; ++a) {
+          if (action_reads_[a].expanded.load(std::memory_order_acquire))
+            read_action(w, a);
+          else
+            all_expanded = false;  // another member is at it
+        }
+      }
+    });
+    for (std::size_t a = 0; a < A; ++a)
+      if (wants_upper(a)) hi_.remember(hi_reader_, upper_found_[a]);
+    if (reads.lower)
+      for (std::size_t a = 0; a < A; ++a) lo_.remember(lo_reader_, lower_found_[a]);
+    if (reads.lower_also_at) lo_.remember(lo_reader_, at_b_);
   }
   double q_upper(const Node& n, int a) const {
     double v = 0;
@@ -322,8 +346,7 @@ class Hsvi {
     const double threshold = trial_epsilon_ * std::pow(m_.discount, -depth);
     if (hi_.value(b, b_key, hi_reader_) - lo_.value(b, b_key, lo_reader_) <= threshold) return;
     Node& n = node_at(depth);
-    expand(b, n);
-    read_successors(n, -1, true);
+    expand_and_read(b, n, false, {});
     // IE-MAX: the action whose upper bound is highest.
     int best_a = 0;
     double best_q = -std::numeric_limits<double>::infinity();
@@ -338,7 +361,7 @@ class Hsvi {
     // to it).
     const double next_threshold = threshold / m_.discount;
     const auto& next = n.next[std::size_t(best_a)];
-    const LowerBound::Found* lower_found = lower_found_.data() + first_successor_of(n, best_a);
+    const std::vector<LowerBound::Found>& lower_found = lower_found_[std::size_t(best_a)];
     excess_.resize(next.size());
     double best_excess = 0, total_excess = 0;
     std::optional<std::size_t> pick;
@@ -361,7 +384,8 @@ class Hsvi {
           break;
         }
     }
-    if (pick) {
+    const bool descended = pick.has_value();
+    if (descended) {
       // Deep trials would hold every level's successor beliefs: keep only the one descended to
       // while descending, and compute them again for the backup (the same order, so the cached
       // upper values still fit).
@@ -374,9 +398,8 @@ class Hsvi {
       // where it gains), but gives up if that would overrun the deadline by more than 5%.
       if (opt_.stop.cancelled() || opt_.stop.past_deadline(0.05 * opt_.stop.deadline_span_s().value_or(0) + 0.1))
         return;
-      expand(b, n);  // the successors again; the rewards and upper values stay
     }
-    backup(b, b_key, n, best_a);
+    backup(b, b_key, n, best_a, !descended);
     recycle(n);
   }
 
@@ -393,8 +416,7 @@ class Hsvi {
       e.index = {s};
       e.value = {1.0};
       Node node;
-      expand(e, node);
-      read_successors(node, -1, false);
+      expand_and_read(e, node, false, {.lower = false});
       double v_up = -std::numeric_limits<double>::infinity();
       for (int a = 0; a < m_.num_actions; ++a) v_up = std::max(v_up, q_upper(node, a));
       hi_.add(e, v_up);
@@ -406,34 +428,25 @@ class Hsvi {
 
   // `explored` is the action whose successors the trial went through: only its successors'
   // upper values are recomputed; the others keep the values computed on the way down, which
-  // are still upper bounds (bounds only tighten), so the backup stays sound.
-  void backup(const SparseVector& b, std::uint64_t b_key, Node& n, int explored) {
+  // are still upper bounds (bounds only tighten), so the backup stays sound. A trial that went
+  // down from b computes b's successors again (the same order, so the upper values still fit);
+  // one that did not still has them (`successors_kept`).
+  void backup(const SparseVector& b, std::uint64_t b_key, Node& n, int explored, bool successors_kept) {
     // Upper bound: V_up(b) = max_a R(b,a) + γ Σ_o P(o|b,a) V_up(b^{a,o}).
-    read_successors(n, explored, true, &b, b_key);
-    const LowerBound::Found at_b = lower_found_.back();  // the lower bound at b itself, filed
+    expand_and_read(b, n, successors_kept, {.upper_of = explored, .lower_also_at = &b, .lower_also_key = b_key});
+    const LowerBound::Found at_b = at_b_;  // the lower bound at b itself, filed
     double v_up = -std::numeric_limits<double>::infinity();
     for (int a = 0; a < m_.num_actions; ++a) v_up = std::max(v_up, q_upper(n, a));
 
     // Lower bound: choose the action by its backed-up lower value (sparse dot products),
     // then build that one alpha vector densely.
-    const std::size_t A = std::size_t(m_.num_actions);
-    choice_.resize(A);
-    lower_.resize(A);
-    for (std::size_t a = 0; a < A; ++a) {
-      choice_[a].resize(n.next[a].size());
-      lower_[a].resize(n.next[a].size());
-    }
-    for (std::size_t i = 0; i < successors_.size(); ++i) {
-      const auto [a, k] = successors_[i];
-      choice_[std::size_t(a)][k] = lower_found_[i].index();
-      lower_[std::size_t(a)][k] = lower_found_[i].value();
-    }
     double best_q = -std::numeric_limits<double>::infinity();
     int best_a = 0;
     for (int a = 0; a < m_.num_actions; ++a) {
       double q = n.reward[std::size_t(a)];
       const auto& next = n.next[std::size_t(a)];
-      for (std::size_t k = 0; k < next.size(); ++k) q += m_.discount * next[k].probability * lower_[std::size_t(a)][k];
+      const std::vector<LowerBound::Found>& lower = lower_found_[std::size_t(a)];
+      for (std::size_t k = 0; k < next.size(); ++k) q += m_.discount * next[k].probability * lower[k].value();
       if (q > best_q) {
         best_q = q;
         best_a = a;
@@ -445,14 +458,15 @@ class Hsvi {
       // For observations b cannot produce any vector is sound: b's own, or the merged ones' when
       // there are merged ones (they are the observations not listed, and those are all theirs).
       const auto& nexts = n.next[std::size_t(best_a)];
+      const std::vector<LowerBound::Found>& choice = lower_found_[std::size_t(best_a)];
       const bool merged = !nexts.empty() && nexts.back().merged();
-      const std::size_t fallback = merged ? choice_[std::size_t(best_a)].back() : at_b.index();
+      const std::size_t fallback = merged ? choice.back().index() : at_b.index();
       std::vector<std::size_t> by_o(std::size_t(m_.num_observations), fallback);
       for (std::size_t k = 0; k < nexts.size(); ++k)
-        if (!nexts[k].merged()) by_o[std::size_t(nexts[k].observation)] = choice_[std::size_t(best_a)][k];
+        if (!nexts[k].merged()) by_o[std::size_t(nexts[k].observation)] = choice[k].index();
       std::vector<std::uint32_t> used;  // what a closed policy must keep with α
       if (opt_.closed_policy)
-        for (const std::size_t i : choice_[std::size_t(best_a)]) used.push_back(std::uint32_t(i));
+        for (const LowerBound::Found& f : choice) used.push_back(std::uint32_t(f.index()));
       lo_.add(backed_up_vector(b, n, best_a, by_o), best_a, b, b_key, std::move(used), &lo_reader_);
     }
     bounds_changed();
@@ -546,14 +560,15 @@ class Hsvi {
   // The bounds' readers (see the class comment).
   LowerBound::Reader lo_reader_;
   UpperBound::Reader hi_reader_;
-  // Scratch of the node under way: the successors (a, k) read in a job and what was found there,
-  // the weighted excess of each successor, and the lower bound's choice and value at each (a, k).
-  std::vector<std::pair<int, std::size_t>> successors_;
-  std::vector<UpperBound::Found> upper_found_;
-  std::vector<LowerBound::Found> lower_found_;
+  // Scratch of the node under way: what expand_and_read found at each successor [a][k] and at
+  // the node's own belief (at_b_, taken by the first member out of actions), where each
+  // action's reads stand, and the weighted excess of each successor.
+  std::vector<std::vector<UpperBound::Found>> upper_found_;
+  std::vector<std::vector<LowerBound::Found>> lower_found_;
+  LowerBound::Found at_b_;
+  std::atomic<bool> own_belief_taken_{false};
+  std::unique_ptr<ActionReads[]> action_reads_ = std::make_unique<ActionReads[]>(std::size_t(m_.num_actions));
   std::vector<double> excess_;
-  std::vector<std::vector<std::size_t>> choice_;
-  std::vector<std::vector<double>> lower_;
   std::mt19937_64 rng_{0x5eed};  // SolverOptions::sample_observations
   static constexpr int kCornersPerTrial = 16;
   static constexpr double kCornerShare = 0.1;  // of the backups, at most, for corner sweeps

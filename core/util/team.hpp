@@ -47,14 +47,24 @@ class Team {
   // job(k, i) must give the same result whoever k is (k only picks the member's scratch).
   template <class Job>
   void for_each(std::size_t count, std::size_t grain, Job&& job) {
+    for_each(count, grain, job, [](int) {});
+  }
+  // The same, and then(k) on every member once it finds no item left to take, in the same job:
+  // work that depends on the items (a member waiting for one the other still holds) follows
+  // them without a hand-off of its own. With one member, or no more items than a grain, the
+  // caller does all: the items, then then(0).
+  template <class Job, class Then>
+  void for_each(std::size_t count, std::size_t grain, Job&& job, Then&& then) {
     grain = std::max<std::size_t>(grain, 1);
     if (size_ == 1 || count <= grain) {
       for (std::size_t i = 0; i < count; ++i) job(0, i);
+      then(0);
       return;
     }
     // A range's ends are 32 bits each: a longer job goes in windows of that many items.
     for (std::size_t first = 0; first < count; first += kMaxRangeItems) {
       const std::size_t n = std::min(count - first, kMaxRangeItems);
+      const bool last = first + n == count;
       for (int k = 0; k < size_; ++k)
         ranges_[std::size_t(k)].ends.store(
             pack(n * std::size_t(k) / std::size_t(size_), n * std::size_t(k + 1) / std::size_t(size_)),
@@ -66,6 +76,7 @@ class Team {
         for (int other = 1; other < size_; ++other)
           while (take(ranges_[std::size_t((k + other) % size_)], grain, false, begin, end))
             for (std::size_t i = begin; i < end; ++i) job(k, first + i);
+        if (last) then(k);
       });
     }
   }

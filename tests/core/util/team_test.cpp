@@ -1,10 +1,12 @@
 // The fork-join team (core/util/team.hpp): every member runs every job once, the caller sees
 // what the members wrote, an exception comes back to the caller, and a team that fell asleep
 // between jobs wakes for the next; for_each hands every item out once, more of them to the
-// member that is free. Also in solver_threads_tests, run under ThreadSanitizer.
+// member that is free, and what follows the items runs once on each member after its own. Also in solver_threads_tests,
+// run under ThreadSanitizer.
 #include "core/util/team.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <stdexcept>
 #include <thread>
@@ -95,6 +97,41 @@ TEST(Team, ForEachGivesMoreItemsToTheMemberThatIsFree) {
   });
   const auto taken_by_zero = std::count(by.begin(), by.end(), 0);
   EXPECT_GT(taken_by_zero, 48) << "a static split would give each member 32";
+}
+
+TEST(Team, ForEachThenRunsOnceOnEachMemberAfterItsItems) {
+  for (const int size : {1, 2, 3})
+    for (const std::size_t count : {std::size_t{0}, std::size_t{1}, std::size_t{40}}) {
+      SCOPED_TRACE(testing::Message() << size << " members, " << count << " items");
+      Team team(size);
+      std::vector<int> by(count, -1), thens(std::size_t(size), 0);
+      std::vector<std::size_t> taken(std::size_t(size), 0), taken_before_then(std::size_t(size), 0);
+      std::atomic<std::size_t> items_done{0};
+      std::vector<std::size_t> seen_by_then(std::size_t(size), 0);
+      team.for_each(
+          count, 1,
+          [&](int k, std::size_t i) {
+            by[i] = k;
+            ++taken[std::size_t(k)];
+            items_done.fetch_add(1);
+          },
+          [&](int k) {
+            ++thens[std::size_t(k)];
+            taken_before_then[std::size_t(k)] = taken[std::size_t(k)];
+            seen_by_then[std::size_t(k)] = items_done.load();
+          });
+      // With more than one item to share, every member continues; otherwise the caller alone.
+      const int continuing = count > 1 ? size : 1;
+      for (int k = 0; k < size; ++k) EXPECT_EQ(thens[std::size_t(k)], k < continuing ? 1 : 0) << "member " << k;
+      std::size_t total = 0;
+      for (int k = 0; k < size; ++k) {
+        EXPECT_EQ(taken_before_then[std::size_t(k)], taken[std::size_t(k)]) << "member " << k << " took an item after";
+        total += taken[std::size_t(k)];
+      }
+      EXPECT_EQ(total, count);
+      // A member continues once no item is left to take; the last ones taken may still be under way.
+      for (int k = 0; k < continuing; ++k) EXPECT_GE(seen_by_then[std::size_t(k)] + std::size_t(size), count);
+    }
 }
 
 TEST(Team, NoMembersIsAnError) { EXPECT_THROW(Team(0), std::invalid_argument); }
