@@ -97,6 +97,10 @@ void LowerBound::remember(Reader& r, std::span<const Found> found) const {
   }
 }
 
+void LowerBound::prefetch(const Reader& r, std::span<const Found> found) const {
+  for (const Found& f : found) r.cache.prefetch(f.key_);
+}
+
 double LowerBound::value(const SparseVector& b, std::uint64_t key, Reader& r) const {
   return policy_.alpha.empty() ? 0.0 : lookup(b, key, r).value;
 }
@@ -338,6 +342,11 @@ void UpperBound::remember(Reader& r, std::span<const Found> found) const {
       r.cache.prefetch(found[i + kFilingLookahead].key_);
     remember(r, found[i]);
   }
+}
+
+void UpperBound::prefetch(const Reader& r, std::span<const Found> found) const {
+  for (const Found& f : found)
+    if (f.key_ != 0) r.cache.prefetch(f.key_);
 }
 
 double UpperBound::contribution(const Point& pt, std::size_t b_size, const Signature& b_signature,

@@ -64,6 +64,9 @@ class LowerBound {
   Found peek(const SparseVector& b, const Reader& r) const { return peek(b, belief_hash(b), r); }
   void remember(Reader& r, const Found& f) const;
   void remember(Reader& r, std::span<const Found> found) const;  // each in turn
+  // Asks the memory for the slots remember(r, found) will write: a caller about to file several
+  // batches asks for all of them first, so that their misses overlap.
+  void prefetch(const Reader& r, std::span<const Found> found) const;
   // peek and value with b's belief_hash given: a caller that asks both bounds, or asks again,
   // hashes each belief once.
   Found peek(const SparseVector& b, std::uint64_t key, const Reader& r) const;
@@ -159,7 +162,8 @@ class UpperBound {
     return peek(b, belief_hash(b), r, scratch);
   }
   void remember(Reader& r, const Found& f) const;
-  void remember(Reader& r, std::span<const Found> found) const;  // each in turn; a default Found files nothing
+  void remember(Reader& r, std::span<const Found> found) const;        // each in turn; a default Found files nothing
+  void prefetch(const Reader& r, std::span<const Found> found) const;  // as LowerBound's
   // peek and value with b's belief_hash given (as LowerBound's).
   Found peek(const SparseVector& b, std::uint64_t key, const Reader& r, Scratch& scratch) const;
   double value(const SparseVector& b, std::uint64_t key, Reader& r) const;

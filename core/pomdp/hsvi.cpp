@@ -205,6 +205,7 @@ class Hsvi {
     std::vector<double> reward;                   // R(b,a)
     std::vector<std::vector<double>> upper;       // [a][k]: V_up at next[a][k], as last computed
     std::vector<std::vector<std::uint64_t>> key;  // [a][k]: belief_hash of next[a][k]
+    std::vector<int> expanded_by;                 // [a]: the member that computed next[a]
   };
 
   // The node of a trial's level `depth`, emptied of what an earlier trial left there but not of
@@ -216,18 +217,18 @@ class Hsvi {
     return n;
   }
 
-  // Beliefs a node is done with go to the members' spares, to be filled again by their next
-  // expansions (a belief allocated by one thread and freed by another costs a lock); whatever is
-  // beyond a node's worth per member is freed.
-  void recycle(SparseVector&& belief) {
-    std::vector<SparseVector>& spare = workers_[next_spare_]->spare;
-    next_spare_ = (next_spare_ + 1) % workers_.size();
+  // Beliefs a node is done with go to the spares of the member that computed them, to be filled
+  // again by its next expansions: their memory is in its core's cache, and a belief allocated
+  // by one thread and freed by another costs a lock. Whatever is beyond a node's worth per
+  // member is freed.
+  void recycle(SparseVector&& belief, int member) {
+    std::vector<SparseVector>& spare = workers_[std::size_t(member)]->spare;
     if (spare.size() < spare_cap_) spare.push_back(std::move(belief));
   }
   void recycle(Node& n) {
-    for (auto& next : n.next) {
-      for (Successor& x : next) recycle(std::move(x.belief));
-      next.clear();
+    for (std::size_t a = 0; a < n.next.size(); ++a) {
+      for (Successor& x : n.next[a]) recycle(std::move(x.belief), n.expanded_by[a]);
+      n.next[a].clear();
     }
   }
 
@@ -265,6 +266,7 @@ class Hsvi {
     n.reward.resize(A);
     n.upper.resize(A);
     n.key.resize(A);
+    n.expanded_by.resize(A);
     upper_found_.resize(A);
     lower_found_.resize(A);
     for (std::size_t a = 0; a < A; ++a) {
@@ -287,6 +289,7 @@ class Hsvi {
         upper_found_[a].assign(count, {});  // what is not read files nothing
       }
       if (reads.lower) lower_found_[a].resize(count);
+      n.expanded_by[a] = t;
       action_reads_[a].expanded_by = t;
       action_reads_[a].expanded.store(true, std::memory_order_release);
     };
@@ -327,6 +330,10 @@ class Hsvi {
         }
       }
     });
+    for (std::size_t a = 0; a < A; ++a) {  // first ask the memory for every slot to be written
+      if (wants_upper(a)) hi_.prefetch(hi_reader_, upper_found_[a]);
+      if (reads.lower) lo_.prefetch(lo_reader_, lower_found_[a]);
+    }
     for (std::size_t a = 0; a < A; ++a)
       if (wants_upper(a)) hi_.remember(hi_reader_, upper_found_[a]);
     if (reads.lower)
@@ -393,7 +400,7 @@ class Hsvi {
       const std::uint64_t down_key = n.key[std::size_t(best_a)][*pick];
       recycle(n);
       explore(down, down_key, depth + 1);
-      recycle(std::move(down));
+      recycle(std::move(down), n.expanded_by[std::size_t(best_a)]);
       // Past the deadline or the work budget the trial still backs up on its way out (that is
       // where it gains), but gives up if that would overrun the deadline by more than 5%.
       if (opt_.stop.cancelled() || opt_.stop.past_deadline(0.05 * opt_.stop.deadline_span_s().value_or(0) + 0.1))
@@ -554,7 +561,6 @@ class Hsvi {
   double last_report_ = -1e9;
   long plain_backups_ = 0, gap_backups_ = 0;
   double trial_epsilon_ = 0;
-  std::size_t next_spare_ = 0;  // the member whose spares take the next recycled belief
   const std::size_t spare_cap_ =
       std::max<std::size_t>(16, std::size_t(m_.num_actions) * std::size_t(m_.num_observations));
   // The bounds' readers (see the class comment).
