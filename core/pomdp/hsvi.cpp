@@ -66,7 +66,8 @@ struct Worker {
   std::vector<double> g;  // g(s') of the backup under way
   std::vector<std::uint32_t> g_stamp;
   std::uint32_t stamp = 0;
-  std::vector<SparseVector> spare;  // beliefs done with, to fill again (no allocation)
+  std::vector<SparseVector> spare;    // beliefs done with, to fill again (no allocation)
+  std::vector<std::size_t> expanded;  // the actions it expanded in the job under way
 };
 
 // With several threads (SolverOptions::threads) the trials stay one sequence, and the work at
@@ -245,12 +246,11 @@ class Hsvi {
     std::uint64_t lower_also_key = 0;
   };
 
-  // Where one action stands in expand_and_read's job: its successors computed (by member
-  // expanded_by), and the next of them to read.
+  // Where one action stands in expand_and_read's job: its successors computed, and the next of
+  // them to read.
   struct alignas(64) ActionReads {
     std::atomic<bool> expanded{false};
     std::atomic<std::uint32_t> next{0};
-    int expanded_by = 0;
   };
 
   // The successors of every action (unless `successors_kept`: the node has them from its last
@@ -273,6 +273,8 @@ class Hsvi {
       action_reads_[a].expanded.store(false, std::memory_order_relaxed);
       action_reads_[a].next.store(0, std::memory_order_relaxed);
     }
+    actions_expanded_.store(0, std::memory_order_relaxed);
+    for (auto& w : workers_) w->expanded.clear();
     own_belief_taken_.store(reads.lower_also_at == nullptr, std::memory_order_relaxed);
     const auto wants_upper = [&](std::size_t a) { return reads.upper_of < 0 || a == std::size_t(reads.upper_of); };
     const auto expand = [&](int t, std::size_t a) {
@@ -290,8 +292,9 @@ class Hsvi {
       }
       if (reads.lower) lower_found_[a].resize(count);
       n.expanded_by[a] = t;
-      action_reads_[a].expanded_by = t;
+      w.expanded.push_back(a);
       action_reads_[a].expanded.store(true, std::memory_order_release);
+      actions_expanded_.fetch_add(1, std::memory_order_release);
     };
     const auto read = [&](Worker& w, std::size_t a, std::size_t k) {
       const Successor& x = n.next[a][k];
@@ -317,17 +320,15 @@ class Hsvi {
       Worker& w = *workers_[std::size_t(t)];
       if (!own_belief_taken_.exchange(true, std::memory_order_relaxed))
         at_b_ = lo_.peek(*reads.lower_also_at, reads.lower_also_key, lo_reader_);
-      for (std::size_t a = 0; a < A; ++a)
-        if (action_reads_[a].expanded.load(std::memory_order_acquire) && action_reads_[a].expanded_by == t)
-          read_action(w, a);
-      for (bool all_expanded = false; !all_expanded;) {
-        all_expanded = true;
-        for (std::size_t a = 0; a < A; ++a) {
-          if (action_reads_[a].expanded.load(std::memory_order_acquire))
-            read_action(w, a);
-          else
-            all_expanded = false;  // another member is at it
-        }
+      for (const std::size_t a : w.expanded) read_action(w, a);
+      // Then what is left of the others' actions. A member waiting for an expansion to finish
+      // watches the one count, not the actions' lines, which their owners are still writing.
+      for (;;) {
+        const std::size_t seen = actions_expanded_.load(std::memory_order_acquire);
+        for (std::size_t a = 0; a < A; ++a)
+          if (action_reads_[a].expanded.load(std::memory_order_acquire)) read_action(w, a);
+        if (seen == A) break;
+        while (actions_expanded_.load(std::memory_order_relaxed) == seen) Team::relax();
       }
     });
     for (std::size_t a = 0; a < A; ++a) {  // first ask the memory for every slot to be written
@@ -573,6 +574,7 @@ class Hsvi {
   std::vector<std::vector<LowerBound::Found>> lower_found_;
   LowerBound::Found at_b_;
   std::atomic<bool> own_belief_taken_{false};
+  alignas(64) std::atomic<std::size_t> actions_expanded_{0};
   std::unique_ptr<ActionReads[]> action_reads_ = std::make_unique<ActionReads[]>(std::size_t(m_.num_actions));
   std::vector<double> excess_;
   std::mt19937_64 rng_{0x5eed};  // SolverOptions::sample_observations

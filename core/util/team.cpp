@@ -22,6 +22,8 @@ constexpr int kSpinsBeforeYield = 500;
 
 }  // namespace
 
+void Team::relax() { ASPECTLAB_CPU_RELAX(); }
+
 Team::Team(int size) : size_(size), ranges_(size > 0 ? std::make_unique<Range[]>(std::size_t(size)) : nullptr) {
   if (size < 1) throw std::invalid_argument("a team needs one member or more, not " + std::to_string(size));
   helpers_.reserve(std::size_t(size - 1));

@@ -31,6 +31,9 @@ class Team {
 
   int size() const { return size_; }
 
+  // What a member waiting on another's write does between two looks (a spin hint to the core).
+  static void relax();
+
   // Runs job(k) on every member k; job must be callable as void(int).
   template <class Job>
   void run(Job&& job) {
