@@ -496,11 +496,22 @@ void UpperBound::insert_in_order(int id) {
   order_.insert(at, id);
 }
 
-void UpperBound::prune() {
-  // Any subset of points is still an upper bound; drop those the remaining ones imply.
+void UpperBound::prune(Team* team) {
+  // Any subset of points is still an upper bound; drop those the remaining ones imply, in order.
+  // Fewer points interpolate no lower (a minimum over fewer), so a point all the others do not
+  // imply is not implied by those that remain either: with a team, those are found first, side
+  // by side, and only the others are tried in order. The same points go either way.
+  std::vector<char> candidate(points_.size(), 1);
+  if (team && team->size() > 1) {
+    sort_for_readers();
+    std::vector<Scratch> dense(std::size_t(team->size()));
+    team->for_each(points_.size(), 16, [&](int k, std::size_t i) {
+      candidate[i] = value_excluding(points_[i].b, dense[std::size_t(k)], i) <= points_[i].v + 1e-12;
+    });
+  }
   std::vector<char> removed(points_.size(), 0);
   for (std::size_t i = 0; i < points_.size(); ++i)
-    if (value_excluding(points_[i].b, own_.dense, i, &removed) <= points_[i].v + 1e-12) removed[i] = 1;
+    if (candidate[i] && value_excluding(points_[i].b, own_.dense, i, &removed) <= points_[i].v + 1e-12) removed[i] = 1;
   std::vector<Point> kept;
   for (std::size_t i = 0; i < points_.size(); ++i)
     if (!removed[i]) kept.push_back(std::move(points_[i]));

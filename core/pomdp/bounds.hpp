@@ -173,7 +173,9 @@ class UpperBound {
     add(b, belief_hash(b), v);
   }                                                              // keeps the smaller value at an existing point
   void add(const SparseVector& b, std::uint64_t key, double v);  // b's belief_hash given
-  void prune();                                                  // drops points the others already imply
+  // Drops points the others already imply, in order; with a team of more than one, the members
+  // first find which points all the others imply, the only ones that can go.
+  void prune(Team* team = nullptr);
   std::size_t size() const { return points_.size(); }
   // beliefs (index, value, inverse), the index by state and the cache
   std::size_t bytes() const {

@@ -151,7 +151,7 @@ class Hsvi {
         lo_pruned_ = std::max<std::size_t>(lo_.size(), 16);
       }
       if (hi_.size() > 2 * hi_pruned_) {
-        hi_.prune();
+        hi_.prune(&team_);
         hi_pruned_ = std::max<std::size_t>(hi_.size(), 16);
       }
       keep_within_memory();
@@ -173,7 +173,7 @@ class Hsvi {
   void keep_within_memory() {
     const double mb = 1024.0 * 1024.0;
     if (!hi_.frozen() && double(hi_.bytes()) > opt_.memory_mb * mb / 3) {
-      hi_.prune();
+      hi_.prune(&team_);
       if (double(hi_.bytes()) > opt_.memory_mb * mb / 3) hi_.freeze();
     }
     if (double(lo_.bytes()) > opt_.memory_mb * mb * 2 / 3) {

@@ -12,6 +12,7 @@
 #include "core/pomdp/bounds.hpp"
 #include "core/pomdp/evaluate.hpp"
 #include "core/pomdp/pomdp_format.hpp"
+#include "core/util/team.hpp"
 
 namespace aspectlab::pomdp {
 namespace {
@@ -135,6 +136,33 @@ TEST(UpperBound, AValueMetBeforeIsTheFullSawtoothAfterLaterChanges) {
     for (int k = 0; k < 3; ++k) met.value(queries[rng() % queries.size()]);
   }
   for (const SparseVector& q : queries) EXPECT_NEAR(met.value(q), fresh.value(q), 1e-12);
+}
+
+// A prune shared by a team (the members first sort out the points the others cannot imply)
+// keeps the same points as one on the calling thread alone: the bound says the same everywhere.
+TEST(UpperBound, APruneWithATeamKeepsThePointsOfOneWithout) {
+  const Pomdp m = random_pomdp(9, 12, 2, 2, 0.9);
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  UpperBound alone, shared;
+  alone.init_fib(m);
+  shared.init_fib(m);
+  std::vector<SparseVector> queries;
+  for (int step = 0; step < 400; ++step) {
+    const SparseVector b = random_sparse_belief(rng, m.num_states);
+    // Some points well below the corners, some barely: the later ones imply many earlier ones.
+    const double v = b.dot(alone.corners()) - (step % 3 == 0 ? 0.05 : 0.6) * unit(rng);
+    alone.add(b, v);
+    shared.add(b, v);
+    if (step % 10 == 0) queries.push_back(b);
+  }
+  const std::size_t before = alone.size();
+  Team team(2);
+  alone.prune();
+  shared.prune(&team);
+  ASSERT_LT(alone.size(), before) << "the case should drop some points";
+  EXPECT_EQ(shared.size(), alone.size());
+  for (const SparseVector& q : queries) EXPECT_EQ(shared.value(q), alone.value(q));
 }
 
 // The MDP bound's and FIB's fixed points, by the textbook iteration (Jacobi, from R_max / (1-γ)),
