@@ -71,9 +71,10 @@ struct Worker {
 };
 
 // With several threads (SolverOptions::threads) the trials stay one sequence, and the work at
-// each belief node is shared: the members take the actions to expand, the successors whose
-// bounds to read and the grains of the backed-up vector's states (Team::for_each: each its home
-// range first, so what a member reads stays in its core's caches from node to node). Between
+// each belief node is shared: the members take the actions to expand and, in the same job, the
+// successors whose bounds to read (expand_and_read), then the grains of the backed-up vector's
+// states (Team::for_each: each its home range first, so what a member reads stays in its
+// core's caches from node to node). Between
 // those jobs the bounds only change on the calling thread, so nothing is locked. The bounds are
 // read through one reader per bound (what they said at beliefs met before): during a job the
 // members only peek through it, and the calling thread files what they found afterwards, in the

@@ -70,7 +70,7 @@ void Team::dispatch(void* job, Call call) {
   run_share(0);
   for (int spins = 0; remaining_.load(std::memory_order_acquire) != 0; ++spins) {
     if (spins < kSpinsBeforeYield) {
-      ASPECTLAB_CPU_RELAX();
+      relax();
     } else {
       std::this_thread::yield();
       spins = 0;
@@ -94,7 +94,7 @@ void Team::member(int k) {
         if (spins % kSpinsBeforeYield == 0)
           std::this_thread::yield();
         else
-          ASPECTLAB_CPU_RELAX();
+          relax();
         continue;
       }
       sleepers_.fetch_add(1, std::memory_order_seq_cst);

@@ -1,8 +1,8 @@
 // The fork-join team (core/util/team.hpp): every member runs every job once, the caller sees
 // what the members wrote, an exception comes back to the caller, and a team that fell asleep
 // between jobs wakes for the next; for_each hands every item out once, more of them to the
-// member that is free, and what follows the items runs once on each member after its own. Also in solver_threads_tests,
-// run under ThreadSanitizer.
+// member that is free, and what follows the items runs once on each member after its own.
+// Also in solver_threads_tests, run under ThreadSanitizer.
 #include "core/util/team.hpp"
 
 #include <algorithm>
@@ -104,14 +104,13 @@ TEST(Team, ForEachThenRunsOnceOnEachMemberAfterItsItems) {
     for (const std::size_t count : {std::size_t{0}, std::size_t{1}, std::size_t{40}}) {
       SCOPED_TRACE(testing::Message() << size << " members, " << count << " items");
       Team team(size);
-      std::vector<int> by(count, -1), thens(std::size_t(size), 0);
+      std::vector<int> thens(std::size_t(size), 0);
       std::vector<std::size_t> taken(std::size_t(size), 0), taken_before_then(std::size_t(size), 0);
       std::atomic<std::size_t> items_done{0};
       std::vector<std::size_t> seen_by_then(std::size_t(size), 0);
       team.for_each(
           count, 1,
-          [&](int k, std::size_t i) {
-            by[i] = k;
+          [&](int k, std::size_t) {
             ++taken[std::size_t(k)];
             items_done.fetch_add(1);
           },
