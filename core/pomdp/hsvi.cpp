@@ -394,22 +394,41 @@ class Hsvi {
         }
     }
     const bool descended = pick.has_value();
+    bool successors_kept = true;
     if (descended) {
-      // Deep trials would hold every level's successor beliefs: keep only the one descended to
-      // while descending, and compute them again for the backup (the same order, so the cached
-      // upper values still fit).
-      SparseVector down = std::move(n.next[std::size_t(best_a)][*pick].belief);
       const std::uint64_t down_key = n.key[std::size_t(best_a)][*pick];
-      recycle(n);
-      explore(down, down_key, depth + 1);
-      recycle(std::move(down), n.expanded_by[std::size_t(best_a)]);
+      // The node keeps its successors for the backup while the trial's levels together hold
+      // fewer than kept_entries_cap_ belief entries. Past that, only the one descended to is
+      // kept, and the backup computes the others again (the same beliefs, in the same order, so
+      // the solve is the same either way).
+      const std::size_t entries = successor_entries(n);
+      if (kept_entries_ + entries <= kept_entries_cap_) {
+        kept_entries_ += entries;
+        explore(n.next[std::size_t(best_a)][*pick].belief, down_key, depth + 1);
+        kept_entries_ -= entries;
+      } else {
+        SparseVector down = std::move(n.next[std::size_t(best_a)][*pick].belief);
+        recycle(n);
+        successors_kept = false;
+        explore(down, down_key, depth + 1);
+        recycle(std::move(down), n.expanded_by[std::size_t(best_a)]);
+      }
       // Past the deadline or the work budget the trial still backs up on its way out (that is
       // where it gains), but gives up if that would overrun the deadline by more than 5%.
-      if (opt_.stop.cancelled() || opt_.stop.past_deadline(0.05 * opt_.stop.deadline_span_s().value_or(0) + 0.1))
+      if (opt_.stop.cancelled() || opt_.stop.past_deadline(0.05 * opt_.stop.deadline_span_s().value_or(0) + 0.1)) {
+        recycle(n);
         return;
+      }
     }
-    backup(b, b_key, n, best_a, !descended);
+    backup(b, b_key, n, best_a, successors_kept);
     recycle(n);
+  }
+
+  std::size_t successor_entries(const Node& n) const {
+    std::size_t entries = 0;
+    for (const auto& next : n.next)
+      for (const Successor& x : next) entries += x.belief.size();
+    return entries;
   }
 
   // Between trials (within a tenth of the backups), back up the upper bound at a few corners (the
@@ -437,9 +456,9 @@ class Hsvi {
 
   // `explored` is the action whose successors the trial went through: only its successors'
   // upper values are recomputed; the others keep the values computed on the way down, which
-  // are still upper bounds (bounds only tighten), so the backup stays sound. A trial that went
-  // down from b computes b's successors again (the same order, so the upper values still fit);
-  // one that did not still has them (`successors_kept`).
+  // are still upper bounds (bounds only tighten), so the backup stays sound. The node still has
+  // b's successors from the way down (`successors_kept`) unless the trial's levels outgrew their
+  // memory; then they are computed again, in the same order, so the upper values still fit.
   void backup(const SparseVector& b, std::uint64_t b_key, Node& n, int explored, bool successors_kept) {
     // Upper bound: V_up(b) = max_a R(b,a) + γ Σ_o P(o|b,a) V_up(b^{a,o}).
     expand_and_read(b, n, successors_kept, {.upper_of = explored, .lower_also_at = &b, .lower_also_key = b_key});
@@ -565,6 +584,11 @@ class Hsvi {
   double trial_epsilon_ = 0;
   const std::size_t spare_cap_ =
       std::max<std::size_t>(16, std::size_t(m_.num_actions) * std::size_t(m_.num_observations));
+  // Belief entries (an index and a value, 12 bytes) the levels of a trial keep for their
+  // backups (SolverOptions::kept_successors_mb).
+  const std::size_t kept_entries_cap_ =
+      std::size_t((opt_.kept_successors_mb < 0 ? opt_.memory_mb / 10 : opt_.kept_successors_mb) * 1024 * 1024 / 12);
+  std::size_t kept_entries_ = 0;
   // The bounds' readers (see the class comment).
   LowerBound::Reader lo_reader_;
   UpperBound::Reader hi_reader_;

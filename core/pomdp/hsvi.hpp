@@ -50,6 +50,10 @@ struct SolverOptions {
   // The bounds' memory budget: past a third of it the upper bound stops adding points; past
   // two thirds the lower bound drops its oldest vectors. Either way both stay valid bounds.
   double memory_mb = 384;
+  // Memory a trial's levels keep their successor beliefs in, for the backups on the way back
+  // (negative: a tenth of memory_mb). Past it a level keeps only the belief it descended to,
+  // and its backup computes the others again: the same beliefs, so the same solve, more work.
+  double kept_successors_mb = -1;
   // Back alpha vectors up over the model's blocks (Pomdp::block_size: a MOMDP's fully observed
   // part) that a belief and its successors touch, instead of over every state: |Y| values per
   // covered x, as SARSOP's mixed observability keeps them. Off by default: on RockSample[11,11]

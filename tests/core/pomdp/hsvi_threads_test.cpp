@@ -129,6 +129,28 @@ TEST(HsviThreads, OneTwoAndThreeThreadsGiveTheSameSolve) {
   }
 }
 
+// A trial's levels keep their successors for the backups while they fit in kept_successors_mb;
+// past it the backups compute them again. Either way the beliefs, and so the solve, are the same.
+TEST(HsviThreads, BackupsThatComputeTheSuccessorsAgainGiveTheSameSolve) {
+  ASPECTLAB_NEEDS_POMDP_BENCHMARKS();
+  for (const char* name : {"RockSample_4_4.pomdp", "nova_tiger_grid.pomdp"}) {
+    const Pomdp m = load_pomdp(testing::pomdp_benchmarks() / name);
+    for (const int threads : {1, 2}) {
+      SCOPED_TRACE(::testing::Message() << name << ", " << threads << " threads");
+      const SolveResult kept = solve_hsvi(m, threaded(1'000, 1e-6, threads));
+      for (const double mb : {0.0, 0.01}) {  // none kept; the first levels only
+        SolverOptions o = threaded(1'000, 1e-6, threads);
+        o.kept_successors_mb = mb;
+        const SolveResult again = solve_hsvi(m, o);
+        EXPECT_EQ(kept.final.lower, again.final.lower);
+        EXPECT_EQ(kept.final.upper, again.final.upper);
+        EXPECT_EQ(kept.final.trials, again.final.trials);
+        EXPECT_EQ(kept.policy.alpha, again.policy.alpha);
+      }
+    }
+  }
+}
+
 // Memory pressure makes the solver prune and drop vectors between the threads' shares: still valid.
 TEST(HsviThreads, PruningUnderAMemoryBudgetKeepsTheBoundsValid) {
   ASPECTLAB_NEEDS_POMDP_BENCHMARKS();
