@@ -58,16 +58,20 @@ namespace {
 using Clock = std::chrono::steady_clock;
 
 // What one member of the solver's team owns: its belief arithmetic and the scratch of its reads
-// of the upper bound and of its share of a backup.
-struct Worker {
+// of the upper bound and of its share of a backup. Only its member writes it during a job (so it
+// starts on a cache line of its own), and what belongs to one job is marked with that job's
+// number rather than reset by the calling thread.
+struct alignas(64) Worker {
   explicit Worker(const Pomdp& m) : up(m), g(std::size_t(m.num_states)), g_stamp(std::size_t(m.num_states), 0) {}
   BeliefUpdater up;
   UpperBound::Scratch hi;
-  std::vector<double> g;  // g(s') of the backup under way
-  std::vector<std::uint32_t> g_stamp;
-  std::uint32_t stamp = 0;
-  std::vector<SparseVector> spare;    // beliefs done with, to fill again (no allocation)
-  std::vector<std::size_t> expanded;  // the actions it expanded in the job under way
+  std::vector<double> g;               // g(s') of the vector under way
+  std::vector<std::uint32_t> g_stamp;  // g[s'] is of the vector whose stamp this is
+  std::vector<SparseVector> spare;     // beliefs done with, to fill again (no allocation)
+  std::vector<std::size_t> expanded;   // the actions it expanded in job `expanded_job`
+  std::uint64_t expanded_job = 0;
+  // expanded_job << 24 | expanded.size(), for the other members to watch
+  alignas(64) std::atomic<std::uint64_t> expansions{0};
 };
 
 // With several threads (SolverOptions::threads) the trials stay one sequence, and the work at
@@ -202,12 +206,18 @@ class Hsvi {
     opt_.progress(p_);
   }
 
+  // What a node holds for one action, on cache lines of its own: the member expanding the action
+  // writes them while the others expand theirs.
+  struct alignas(64) NodeAction {
+    std::vector<Successor> next;
+    std::vector<double> upper;       // [k]: V_up at next[k], as last computed
+    std::vector<std::uint64_t> key;  // [k]: belief_hash of next[k]
+    double reward = 0;               // R(b,a)
+    int expanded_by = 0;             // the member that computed next
+  };
   struct Node {
-    std::vector<std::vector<Successor>> next;     // [a]
-    std::vector<double> reward;                   // R(b,a)
-    std::vector<std::vector<double>> upper;       // [a][k]: V_up at next[a][k], as last computed
-    std::vector<std::vector<std::uint64_t>> key;  // [a][k]: belief_hash of next[a][k]
-    std::vector<int> expanded_by;                 // [a]: the member that computed next[a]
+    std::vector<NodeAction> action;  // [a]
+    bool rewards_known = false;
   };
 
   // The node of a trial's level `depth`, emptied of what an earlier trial left there but not of
@@ -215,7 +225,7 @@ class Hsvi {
   Node& node_at(int depth) {
     while (nodes_.size() <= std::size_t(depth)) nodes_.emplace_back();
     Node& n = nodes_[std::size_t(depth)];
-    n.reward.clear();  // so that expand computes the rewards of this node's belief
+    n.rewards_known = false;  // so that expand computes the rewards of this node's belief
     return n;
   }
 
@@ -228,9 +238,9 @@ class Hsvi {
     if (spare.size() < spare_cap_) spare.push_back(std::move(belief));
   }
   void recycle(Node& n) {
-    for (std::size_t a = 0; a < n.next.size(); ++a) {
-      for (Successor& x : n.next[a]) recycle(std::move(x.belief), n.expanded_by[a]);
-      n.next[a].clear();
+    for (NodeAction& na : n.action) {
+      for (Successor& x : na.next) recycle(std::move(x.belief), na.expanded_by);
+      na.next.clear();
     }
   }
 
@@ -247,11 +257,13 @@ class Hsvi {
     std::uint64_t lower_also_key = 0;
   };
 
-  // Where one action stands in expand_and_read's job: its successors computed, and the next of
-  // them to read.
+  // Where one action stands in expand_and_read's job (its successors computed in job
+  // `expanded`, the next of them to read) and what the reads found there, on lines of its own.
   struct alignas(64) ActionReads {
-    std::atomic<bool> expanded{false};
+    std::atomic<std::uint64_t> expanded{0};
     std::atomic<std::uint32_t> next{0};
+    std::vector<UpperBound::Found> upper_found;  // [k]
+    std::vector<LowerBound::Found> lower_found;  // [k]
   };
 
   // The successors of every action (unless `successors_kept`: the node has them from its last
@@ -262,91 +274,102 @@ class Hsvi {
   // The answers are filed afterwards in the order of the actions and their successors.
   void expand_and_read(const SparseVector& b, Node& n, bool successors_kept, const Reads& reads) {
     const std::size_t A = std::size_t(m_.num_actions);
-    const bool rewards = n.reward.size() != A;
-    n.next.resize(A);
-    n.reward.resize(A);
-    n.upper.resize(A);
-    n.key.resize(A);
-    n.expanded_by.resize(A);
-    upper_found_.resize(A);
-    lower_found_.resize(A);
-    for (std::size_t a = 0; a < A; ++a) {
-      action_reads_[a].expanded.store(false, std::memory_order_relaxed);
-      action_reads_[a].next.store(0, std::memory_order_relaxed);
-    }
-    actions_expanded_.store(0, std::memory_order_relaxed);
-    for (auto& w : workers_) w->expanded.clear();
-    own_belief_taken_.store(reads.lower_also_at == nullptr, std::memory_order_relaxed);
+    const bool rewards = !n.rewards_known;
+    n.rewards_known = true;
+    n.action.resize(A);
+    // Nothing of the last job is reset here: what the members read is marked with this job's
+    // number, so the lines they write stay in their own cores' caches.
+    const std::uint64_t job = ++jobs_;
     const auto wants_upper = [&](std::size_t a) { return reads.upper_of < 0 || a == std::size_t(reads.upper_of); };
     const auto expand = [&](int t, std::size_t a) {
       Worker& w = *workers_[std::size_t(t)];
+      NodeAction& na = n.action[a];
+      ActionReads& r = action_reads_[a];
       if (!successors_kept) {
-        w.up.successors(b, int(a), n.next[a], w.spare, opt_.merged_observation_mass);
-        n.key[a].resize(n.next[a].size());
-        for (std::size_t k = 0; k < n.next[a].size(); ++k) n.key[a][k] = belief_hash(n.next[a][k].belief);
+        w.up.successors(b, int(a), na.next, w.spare, opt_.merged_observation_mass);
+        na.key.resize(na.next.size());
+        for (std::size_t k = 0; k < na.next.size(); ++k) na.key[k] = belief_hash(na.next[k].belief);
       }
-      if (rewards) n.reward[a] = w.up.reward(b, int(a));
-      const std::size_t count = n.next[a].size();
+      if (rewards) na.reward = w.up.reward(b, int(a));
+      const std::size_t count = na.next.size();
       if (wants_upper(a)) {
-        n.upper[a].resize(count);
-        upper_found_[a].assign(count, {});  // what is not read files nothing
+        na.upper.resize(count);
+        r.upper_found.assign(count, {});  // what is not read files nothing
       }
-      if (reads.lower) lower_found_[a].resize(count);
-      n.expanded_by[a] = t;
+      if (reads.lower) r.lower_found.resize(count);
+      na.expanded_by = t;
+      if (w.expanded_job != job) {
+        w.expanded.clear();
+        w.expanded_job = job;
+      }
       w.expanded.push_back(a);
-      action_reads_[a].expanded.store(true, std::memory_order_release);
-      actions_expanded_.fetch_add(1, std::memory_order_release);
+      r.next.store(0, std::memory_order_relaxed);
+      r.expanded.store(job, std::memory_order_release);
+      w.expansions.store(job << kExpansionBits | w.expanded.size(), std::memory_order_release);
     };
     const auto read = [&](Worker& w, std::size_t a, std::size_t k) {
-      const Successor& x = n.next[a][k];
-      const std::uint64_t key = n.key[a][k];
+      const NodeAction& na = n.action[a];
+      ActionReads& r = action_reads_[a];
+      const Successor& x = na.next[k];
+      const std::uint64_t key = na.key[k];
       if (wants_upper(a)) {
         if (x.merged()) {  // a bound on V* at each merged belief, linear, so on their mixture: the corners'
-          n.upper[a][k] = x.belief.dot(hi_.corners());
+          n.action[a].upper[k] = x.belief.dot(hi_.corners());
         } else {
-          upper_found_[a][k] = hi_.peek(x.belief, key, hi_reader_, w.hi);
-          n.upper[a][k] = upper_found_[a][k].value();
+          r.upper_found[k] = hi_.peek(x.belief, key, hi_reader_, w.hi);
+          n.action[a].upper[k] = r.upper_found[k].value();
         }
       }
-      if (reads.lower) lower_found_[a][k] = lo_.peek(x.belief, key, lo_reader_);
+      if (reads.lower) r.lower_found[k] = lo_.peek(x.belief, key, lo_reader_);
     };
     // The successors of expanded action a not yet taken, one at a time.
     const auto read_action = [&](Worker& w, std::size_t a) {
       ActionReads& r = action_reads_[a];
-      const std::size_t count = n.next[a].size();
+      const std::size_t count = n.action[a].next.size();
       if (r.next.load(std::memory_order_relaxed) >= count) return;
       for (std::size_t k; (k = r.next.fetch_add(1, std::memory_order_relaxed)) < count;) read(w, a, k);
     };
+    // How many actions the members have expanded in this job so far.
+    const auto expanded_so_far = [&] {
+      std::size_t total = 0;
+      for (const auto& w : workers_) {
+        const std::uint64_t e = w->expansions.load(std::memory_order_acquire);
+        if (e >> kExpansionBits == job) total += e & ((std::uint64_t{1} << kExpansionBits) - 1);
+      }
+      return total;
+    };
     team_.for_each(A, 1, expand, [&](int t) {
       Worker& w = *workers_[std::size_t(t)];
-      if (!own_belief_taken_.exchange(true, std::memory_order_relaxed))
+      if (reads.lower_also_at && own_belief_job_.exchange(job, std::memory_order_relaxed) != job)
         at_b_ = lo_.peek(*reads.lower_also_at, reads.lower_also_key, lo_reader_);
-      for (const std::size_t a : w.expanded) read_action(w, a);
+      if (w.expanded_job == job)
+        for (const std::size_t a : w.expanded) read_action(w, a);
       // Then what is left of the others' actions. A member waiting for an expansion to finish
-      // watches the one count, not the actions' lines, which their owners are still writing.
+      // watches the members' counts, not the actions' lines, which their owners are still writing.
       for (;;) {
-        const std::size_t seen = actions_expanded_.load(std::memory_order_acquire);
+        const std::size_t seen = expanded_so_far();
         for (std::size_t a = 0; a < A; ++a)
-          if (action_reads_[a].expanded.load(std::memory_order_acquire)) read_action(w, a);
+          if (action_reads_[a].expanded.load(std::memory_order_acquire) == job) read_action(w, a);
         if (seen == A) break;
-        while (actions_expanded_.load(std::memory_order_relaxed) == seen) Team::relax();
+        while (expanded_so_far() == seen) Team::relax();
       }
     });
     for (std::size_t a = 0; a < A; ++a) {  // first ask the memory for every slot to be written
-      if (wants_upper(a)) hi_.prefetch(hi_reader_, upper_found_[a]);
-      if (reads.lower) lo_.prefetch(lo_reader_, lower_found_[a]);
+      if (wants_upper(a)) hi_.prefetch(hi_reader_, action_reads_[a].upper_found);
+      if (reads.lower) lo_.prefetch(lo_reader_, action_reads_[a].lower_found);
     }
     for (std::size_t a = 0; a < A; ++a)
-      if (wants_upper(a)) hi_.remember(hi_reader_, upper_found_[a]);
+      if (wants_upper(a)) hi_.remember(hi_reader_, action_reads_[a].upper_found);
     if (reads.lower)
-      for (std::size_t a = 0; a < A; ++a) lo_.remember(lo_reader_, lower_found_[a]);
+      for (std::size_t a = 0; a < A; ++a) lo_.remember(lo_reader_, action_reads_[a].lower_found);
     if (reads.lower_also_at) lo_.remember(lo_reader_, at_b_);
   }
+  const std::vector<LowerBound::Found>& lower_found(int a) const { return action_reads_[std::size_t(a)].lower_found; }
   double q_upper(const Node& n, int a) const {
     double v = 0;
-    const auto& next = n.next[std::size_t(a)];
-    for (std::size_t k = 0; k < next.size(); ++k) v += next[k].probability * n.upper[std::size_t(a)][k];
-    return n.reward[std::size_t(a)] + m_.discount * v;
+    const NodeAction& na = n.action[std::size_t(a)];
+    for (std::size_t k = 0; k < na.next.size(); ++k) v += na.next[k].probability * na.upper[k];
+    return na.reward + m_.discount * v;
   }
 
   // b_key: b's belief_hash.
@@ -369,8 +392,8 @@ class Hsvi {
     // The observation with the largest weighted excess uncertainty (or one drawn in proportion
     // to it).
     const double next_threshold = threshold / m_.discount;
-    const auto& next = n.next[std::size_t(best_a)];
-    const std::vector<LowerBound::Found>& lower_found = lower_found_[std::size_t(best_a)];
+    const auto& next = n.action[std::size_t(best_a)].next;
+    const std::vector<LowerBound::Found>& lower = lower_found(best_a);
     excess_.resize(next.size());
     double best_excess = 0, total_excess = 0;
     std::optional<std::size_t> pick;
@@ -378,7 +401,7 @@ class Hsvi {
       // The merged observations' mixture is no belief the system can be in: never descended to.
       excess_[k] = next[k].merged() ? 0.0
                                     : next[k].probability *
-                                          (n.upper[std::size_t(best_a)][k] - lower_found[k].value() - next_threshold);
+                                          (n.action[std::size_t(best_a)].upper[k] - lower[k].value() - next_threshold);
       if (excess_[k] > 0) total_excess += excess_[k];
       if (excess_[k] > best_excess) {
         best_excess = excess_[k];
@@ -396,7 +419,8 @@ class Hsvi {
     const bool descended = pick.has_value();
     bool successors_kept = true;
     if (descended) {
-      const std::uint64_t down_key = n.key[std::size_t(best_a)][*pick];
+      NodeAction& chosen = n.action[std::size_t(best_a)];
+      const std::uint64_t down_key = chosen.key[*pick];
       // The node keeps its successors for the backup while the trial's levels together hold
       // fewer than kept_entries_cap_ belief entries. Past that, only the one descended to is
       // kept, and the backup computes the others again (the same beliefs, in the same order, so
@@ -404,14 +428,14 @@ class Hsvi {
       const std::size_t entries = successor_entries(n);
       if (kept_entries_ + entries <= kept_entries_cap_) {
         kept_entries_ += entries;
-        explore(n.next[std::size_t(best_a)][*pick].belief, down_key, depth + 1);
+        explore(chosen.next[*pick].belief, down_key, depth + 1);
         kept_entries_ -= entries;
       } else {
-        SparseVector down = std::move(n.next[std::size_t(best_a)][*pick].belief);
+        SparseVector down = std::move(chosen.next[*pick].belief);
         recycle(n);
         successors_kept = false;
         explore(down, down_key, depth + 1);
-        recycle(std::move(down), n.expanded_by[std::size_t(best_a)]);
+        recycle(std::move(down), chosen.expanded_by);
       }
       // Past the deadline or the work budget the trial still backs up on its way out (that is
       // where it gains), but gives up if that would overrun the deadline by more than 5%.
@@ -426,8 +450,8 @@ class Hsvi {
 
   std::size_t successor_entries(const Node& n) const {
     std::size_t entries = 0;
-    for (const auto& next : n.next)
-      for (const Successor& x : next) entries += x.belief.size();
+    for (const NodeAction& na : n.action)
+      for (const Successor& x : na.next) entries += x.belief.size();
     return entries;
   }
 
@@ -471,9 +495,9 @@ class Hsvi {
     double best_q = -std::numeric_limits<double>::infinity();
     int best_a = 0;
     for (int a = 0; a < m_.num_actions; ++a) {
-      double q = n.reward[std::size_t(a)];
-      const auto& next = n.next[std::size_t(a)];
-      const std::vector<LowerBound::Found>& lower = lower_found_[std::size_t(a)];
+      double q = n.action[std::size_t(a)].reward;
+      const auto& next = n.action[std::size_t(a)].next;
+      const std::vector<LowerBound::Found>& lower = lower_found(a);
       for (std::size_t k = 0; k < next.size(); ++k) q += m_.discount * next[k].probability * lower[k].value();
       if (q > best_q) {
         best_q = q;
@@ -485,8 +509,8 @@ class Hsvi {
     if (best_q > at_b.value() + 1e-10) {  // else nothing to gain here
       // For observations b cannot produce any vector is sound: b's own, or the merged ones' when
       // there are merged ones (they are the observations not listed, and those are all theirs).
-      const auto& nexts = n.next[std::size_t(best_a)];
-      const std::vector<LowerBound::Found>& choice = lower_found_[std::size_t(best_a)];
+      const auto& nexts = n.action[std::size_t(best_a)].next;
+      const std::vector<LowerBound::Found>& choice = lower_found(best_a);
       const bool merged = !nexts.empty() && nexts.back().merged();
       const std::size_t fallback = merged ? choice.back().index() : at_b.index();
       std::vector<std::size_t> by_o(std::size_t(m_.num_observations), fallback);
@@ -508,24 +532,25 @@ class Hsvi {
   AlphaVector backed_up_vector(const SparseVector& b, const Node& n, int a, const std::vector<std::size_t>& by_o) {
     const SparseMatrix& Z = m_.Z[std::size_t(a)];
     const SparseMatrix& T = m_.T[std::size_t(a)];
+    // The vector's stamp, fresh in every member's g_stamp (cleared when the count wraps round).
+    if (++vector_stamp_ == 0) {
+      for (auto& w : workers_) std::fill(w->g_stamp.begin(), w->g_stamp.end(), 0u);
+      vector_stamp_ = 1;
+    }
+    const std::uint32_t stamp = vector_stamp_;
     auto entry = [&](int s, Worker& w) {
       auto g = [&](int sp) {
-        if (w.g_stamp[std::size_t(sp)] == w.stamp) return w.g[std::size_t(sp)];
+        if (w.g_stamp[std::size_t(sp)] == stamp) return w.g[std::size_t(sp)];
         double v = 0;
         for (int k = Z.row_begin(sp); k < Z.row_end(sp); ++k)
           v += Z.value[std::size_t(k)] * double(lo_.alpha(by_o[std::size_t(Z.index[std::size_t(k)])])[sp]);
-        w.g_stamp[std::size_t(sp)] = w.stamp;
+        w.g_stamp[std::size_t(sp)] = stamp;
         return w.g[std::size_t(sp)] = v;
       };
       double v = 0;
       for (int k = T.row_begin(s); k < T.row_end(s); ++k) v += T.value[std::size_t(k)] * g(T.index[std::size_t(k)]);
       return m_.R(s, a) + m_.discount * v;
     };
-    for (auto& w : workers_)
-      if (++w->stamp == 0) {  // wrapped round: no entry may look fresh
-        std::fill(w->g_stamp.begin(), w->g_stamp.end(), 0u);
-        w->stamp = 1;
-      }
     // `count` items of `per_item` entries each, handed out in grains of about kStatesPerGrain
     // entries to whichever member is free; small vectors are not worth a hand-off.
     const auto share = [&](std::size_t count, std::size_t per_item, const auto& job) {
@@ -549,8 +574,8 @@ class Hsvi {
         if (blocks.empty() || blocks.back() != s / size) blocks.push_back(s / size);
     };
     touch(b);
-    for (const auto& next : n.next)
-      for (const Successor& x : next) touch(x.belief);
+    for (const NodeAction& na : n.action)
+      for (const Successor& x : na.next) touch(x.belief);
     std::sort(blocks.begin(), blocks.end());
     blocks.erase(std::unique(blocks.begin(), blocks.end()), blocks.end());
     AlphaVector::Values values(blocks.size() * std::size_t(size));
@@ -595,12 +620,12 @@ class Hsvi {
   // Scratch of the node under way: what expand_and_read found at each successor [a][k] and at
   // the node's own belief (at_b_, taken by the first member out of actions), where each
   // action's reads stand, and the weighted excess of each successor.
-  std::vector<std::vector<UpperBound::Found>> upper_found_;
-  std::vector<std::vector<LowerBound::Found>> lower_found_;
-  LowerBound::Found at_b_;
-  std::atomic<bool> own_belief_taken_{false};
-  alignas(64) std::atomic<std::size_t> actions_expanded_{0};
   std::unique_ptr<ActionReads[]> action_reads_ = std::make_unique<ActionReads[]>(std::size_t(m_.num_actions));
+  LowerBound::Found at_b_;
+  alignas(64) std::atomic<std::uint64_t> own_belief_job_{0};  // the last job whose at_b_ a member took
+  std::uint64_t jobs_ = 0;                   // expand_and_read's jobs so far, numbering what belongs to each
+  std::uint32_t vector_stamp_ = 0;           // backed_up_vector's, for Worker::g_stamp
+  static constexpr int kExpansionBits = 24;  // Worker::expansions: the count's bits (actions < 2^24)
   std::vector<double> excess_;
   std::mt19937_64 rng_{0x5eed};  // SolverOptions::sample_observations
   static constexpr int kCornersPerTrial = 16;
@@ -620,6 +645,8 @@ SolveResult solve_hsvi(const Pomdp& m, const SolverOptions& options) {
                                 ": the infinite-horizon solver needs a discount below 1 (this file is meant for a "
                                 "finite-horizon or undiscounted solver)");
   if (m.num_states == 0 || m.num_actions == 0) throw std::invalid_argument("the model has no states or no actions");
+  if (m.num_actions >= 1 << 24)
+    throw std::invalid_argument(std::to_string(m.num_actions) + " actions: the solver takes fewer than 2^24");
   return Hsvi(m, options).run();
 }
 
