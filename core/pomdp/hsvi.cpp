@@ -231,11 +231,11 @@ class Hsvi {
 
   // Beliefs a node is done with go to the spares of the member that computed them, to be filled
   // again by its next expansions: their memory is in its core's cache, and a belief allocated
-  // by one thread and freed by another costs a lock. Whatever is beyond a node's worth per
-  // member is freed.
+  // by one thread and freed by another costs a lock. A member keeps what the deepest trial's
+  // levels have held at once, plus a node's worth; whatever is beyond is freed.
   void recycle(SparseVector&& belief, int member) {
     std::vector<SparseVector>& spare = workers_[std::size_t(member)]->spare;
-    if (spare.size() < spare_cap_) spare.push_back(std::move(belief));
+    if (spare.size() < spare_cap_ + kept_beliefs_peak_) spare.push_back(std::move(belief));
   }
   void recycle(Node& n) {
     for (NodeAction& na : n.action) {
@@ -297,7 +297,7 @@ class Hsvi {
         r.upper_found.assign(count, {});  // what is not read files nothing
       }
       if (reads.lower) r.lower_found.resize(count);
-      na.expanded_by = t;
+      if (!successors_kept) na.expanded_by = t;
       if (w.expanded_job != job) {
         w.expanded.clear();
         w.expanded_job = job;
@@ -425,11 +425,14 @@ class Hsvi {
       // fewer than kept_entries_cap_ belief entries. Past that, only the one descended to is
       // kept, and the backup computes the others again (the same beliefs, in the same order, so
       // the solve is the same either way).
-      const std::size_t entries = successor_entries(n);
+      const auto [beliefs, entries] = successors_held(n);
       if (kept_entries_ + entries <= kept_entries_cap_) {
         kept_entries_ += entries;
+        kept_beliefs_ += beliefs;
+        kept_beliefs_peak_ = std::max(kept_beliefs_peak_, kept_beliefs_);
         explore(chosen.next[*pick].belief, down_key, depth + 1);
         kept_entries_ -= entries;
+        kept_beliefs_ -= beliefs;
       } else {
         SparseVector down = std::move(chosen.next[*pick].belief);
         recycle(n);
@@ -448,11 +451,14 @@ class Hsvi {
     recycle(n);
   }
 
-  std::size_t successor_entries(const Node& n) const {
-    std::size_t entries = 0;
-    for (const NodeAction& na : n.action)
+  // How many successor beliefs n holds, and their entries.
+  std::pair<std::size_t, std::size_t> successors_held(const Node& n) const {
+    std::size_t beliefs = 0, entries = 0;
+    for (const NodeAction& na : n.action) {
+      beliefs += na.next.size();
       for (const Successor& x : na.next) entries += x.belief.size();
-    return entries;
+    }
+    return {beliefs, entries};
   }
 
   // Between trials (within a tenth of the backups), back up the upper bound at a few corners (the
@@ -613,7 +619,7 @@ class Hsvi {
   // backups (SolverOptions::kept_successors_mb).
   const std::size_t kept_entries_cap_ =
       std::size_t((opt_.kept_successors_mb < 0 ? opt_.memory_mb / 10 : opt_.kept_successors_mb) * 1024 * 1024 / 12);
-  std::size_t kept_entries_ = 0;
+  std::size_t kept_entries_ = 0, kept_beliefs_ = 0, kept_beliefs_peak_ = 0;
   // The bounds' readers (see the class comment).
   LowerBound::Reader lo_reader_;
   UpperBound::Reader hi_reader_;
