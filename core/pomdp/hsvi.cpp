@@ -272,7 +272,9 @@ class Hsvi {
   // uneven in work), and a member out of actions reads at the successors of those it expanded
   // (in its cache still), then at any the other members have expanded, one successor at a time.
   // The answers are filed afterwards in the order of the actions and their successors.
-  void expand_and_read(const SparseVector& b, Node& n, bool successors_kept, const Reads& reads) {
+  // `file`: file the answers before returning; else the caller files them (file_upper,
+  // file_lower) before it next reads that bound.
+  void expand_and_read(const SparseVector& b, Node& n, bool successors_kept, const Reads& reads, bool file = true) {
     const std::size_t A = std::size_t(m_.num_actions);
     const bool rewards = !n.rewards_known;
     n.rewards_known = true;
@@ -354,14 +356,27 @@ class Hsvi {
         while (expanded_so_far() == seen) Team::relax();
       }
     });
-    for (std::size_t a = 0; a < A; ++a) {  // first ask the memory for every slot to be written
-      if (wants_upper(a)) hi_.prefetch(hi_reader_, action_reads_[a].upper_found);
-      if (reads.lower) lo_.prefetch(lo_reader_, action_reads_[a].lower_found);
+    if (file) {
+      file_upper(reads);
+      file_lower(reads);
     }
+  }
+  // What expand_and_read's job found, into the bounds' readers in the order of the actions and
+  // their successors; each first asks the memory for every slot it will write.
+  void file_upper(const Reads& reads) {
+    const std::size_t A = std::size_t(m_.num_actions);
+    const auto wants_upper = [&](std::size_t a) { return reads.upper_of < 0 || a == std::size_t(reads.upper_of); };
+    for (std::size_t a = 0; a < A; ++a)
+      if (wants_upper(a)) hi_.prefetch(hi_reader_, action_reads_[a].upper_found);
     for (std::size_t a = 0; a < A; ++a)
       if (wants_upper(a)) hi_.remember(hi_reader_, action_reads_[a].upper_found);
-    if (reads.lower)
+  }
+  void file_lower(const Reads& reads) {
+    const std::size_t A = std::size_t(m_.num_actions);
+    if (reads.lower) {
+      for (std::size_t a = 0; a < A; ++a) lo_.prefetch(lo_reader_, action_reads_[a].lower_found);
       for (std::size_t a = 0; a < A; ++a) lo_.remember(lo_reader_, action_reads_[a].lower_found);
+    }
     if (reads.lower_also_at) lo_.remember(lo_reader_, at_b_);
   }
   const std::vector<LowerBound::Found>& lower_found(int a) const { return action_reads_[std::size_t(a)].lower_found; }
@@ -491,8 +506,9 @@ class Hsvi {
   // memory; then they are computed again, in the same order, so the upper values still fit.
   void backup(const SparseVector& b, std::uint64_t b_key, Node& n, int explored, bool successors_kept) {
     // Upper bound: V_up(b) = max_a R(b,a) + γ Σ_o P(o|b,a) V_up(b^{a,o}).
-    expand_and_read(b, n, successors_kept, {.upper_of = explored, .lower_also_at = &b, .lower_also_key = b_key});
-    const LowerBound::Found at_b = at_b_;  // the lower bound at b itself, filed
+    const Reads reads{.upper_of = explored, .lower_also_at = &b, .lower_also_key = b_key};
+    expand_and_read(b, n, successors_kept, reads, /*file=*/false);
+    const LowerBound::Found at_b = at_b_;  // the lower bound at b itself
     double v_up = -std::numeric_limits<double>::infinity();
     for (int a = 0; a < m_.num_actions; ++a) v_up = std::max(v_up, q_upper(n, a));
 
@@ -511,8 +527,22 @@ class Hsvi {
       }
     }
     ++backups_;
-    hi_.add(b, b_key, v_up);
-    if (best_q > at_b.value() + 1e-10) {  // else nothing to gain here
+    // Filing the answers and adding b's upper value touch nothing the vector's build reads: the
+    // first members out of its grains do them (the upper bound's answers filed before it
+    // changes), before the lower bound is next read.
+    std::atomic<int> next_tail{0};
+    const auto alongside = [&](int) {
+      for (int i; (i = next_tail.fetch_add(1, std::memory_order_relaxed)) < 2;)
+        if (i == 0) {
+          file_upper(reads);
+          hi_.add(b, b_key, v_up);
+        } else {
+          file_lower(reads);
+        }
+    };
+    if (!(best_q > at_b.value() + 1e-10)) {  // nothing to gain here
+      alongside(0);
+    } else {
       // For observations b cannot produce any vector is sound: b's own, or the merged ones' when
       // there are merged ones (they are the observations not listed, and those are all theirs).
       const auto& nexts = n.action[std::size_t(best_a)].next;
@@ -525,7 +555,7 @@ class Hsvi {
       std::vector<std::uint32_t> used;  // what a closed policy must keep with α
       if (opt_.closed_policy)
         for (const LowerBound::Found& f : choice) used.push_back(std::uint32_t(f.index()));
-      lo_.add(backed_up_vector(b, n, best_a, by_o), best_a, b, b_key, std::move(used), &lo_reader_);
+      lo_.add(backed_up_vector(b, n, best_a, by_o, alongside), best_a, b, b_key, std::move(used), &lo_reader_);
     }
     bounds_changed();
   }
@@ -534,8 +564,11 @@ class Hsvi {
   // with blocks (a MOMDP's fully observed part), α is computed on the blocks b touches only and
   // holds the floor R_min / (1-γ) elsewhere: no entry of any vector is below it (the blind
   // vectors' are not, and a backup of vectors at or above it is not), so α stays a lower bound.
-  // The states (or blocks) go to the team in grains, to whichever member is free.
-  AlphaVector backed_up_vector(const SparseVector& b, const Node& n, int a, const std::vector<std::size_t>& by_o) {
+  // The states (or blocks) go to the team in grains, to whichever member is free; each member
+  // then calls alongside(member) (with no team job, the caller once).
+  template <class Alongside>
+  AlphaVector backed_up_vector(const SparseVector& b, const Node& n, int a, const std::vector<std::size_t>& by_o,
+                               const Alongside& alongside) {
     const SparseMatrix& Z = m_.Z[std::size_t(a)];
     const SparseMatrix& T = m_.T[std::size_t(a)];
     // The vector's stamp, fresh in every member's g_stamp (cleared when the count wraps round).
@@ -560,10 +593,12 @@ class Hsvi {
     // `count` items of `per_item` entries each, handed out in grains of about kStatesPerGrain
     // entries to whichever member is free; small vectors are not worth a hand-off.
     const auto share = [&](std::size_t count, std::size_t per_item, const auto& job) {
-      if (count * per_item < kStatesWorthSharing)
+      if (count * per_item < kStatesWorthSharing) {
         for (std::size_t i = 0; i < count; ++i) job(0, i);
-      else
-        team_.for_each(count, std::max<std::size_t>(1, kStatesPerGrain / per_item), job);
+        alongside(0);
+      } else {
+        team_.for_each(count, std::max<std::size_t>(1, kStatesPerGrain / per_item), job, alongside);
+      }
     };
     if (!blocked_) {  // one block of every state, rounded down by the members as they go
       AlphaVector::Values values(std::size_t(m_.num_states));
