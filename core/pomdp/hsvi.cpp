@@ -77,13 +77,14 @@ struct alignas(64) Worker {
 // With several threads (SolverOptions::threads) the trials stay one sequence, and the work at
 // each belief node is shared: the members take the actions to expand and, in the same job, the
 // successors whose bounds to read (expand_and_read), then the grains of the backed-up vector's
-// states (Team::for_each: each its home range first, so what a member reads stays in its
-// core's caches from node to node). Between
-// those jobs the bounds only change on the calling thread, so nothing is locked. The bounds are
-// read through one reader per bound (what they said at beliefs met before): during a job the
-// members only peek through it, and the calling thread files what they found afterwards, in the
-// order of the successors. So what the readers hold, and the solve, do not depend on which
-// member read what, nor on the number of threads.
+// states (Team::for_each: each its home range first, so what a member reads stays in its core's
+// caches from node to node). No bound changes while a job reads it, so nothing is locked: the
+// bounds change on the calling thread between jobs, except the backup's upper-bound point and
+// filing, which go to the vector's job (it reads neither). The bounds are read through one
+// reader per bound (what they said at beliefs met before): during a job the members only peek
+// through it, and what they found is filed afterwards, in the order of the successors. So what
+// the readers hold, and the solve, do not depend on which member read what, nor on the number of
+// threads.
 class Hsvi {
  public:
   Hsvi(const Pomdp& m, const SolverOptions& o) : m_(m), opt_(o), team_(std::max(1, o.threads)), t0_(Clock::now()) {
