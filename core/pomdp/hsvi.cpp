@@ -256,6 +256,7 @@ class Hsvi {
     bool lower = true;
     const SparseVector* lower_also_at = nullptr;
     std::uint64_t lower_also_key = 0;
+    bool upper_at(std::size_t a) const { return upper_of < 0 || a == std::size_t(upper_of); }
   };
 
   // Where one action stands in expand_and_read's job (its successors computed in job
@@ -283,7 +284,6 @@ class Hsvi {
     // Nothing of the last job is reset here: what the members read is marked with this job's
     // number, so the lines they write stay in their own cores' caches.
     const std::uint64_t job = ++jobs_;
-    const auto wants_upper = [&](std::size_t a) { return reads.upper_of < 0 || a == std::size_t(reads.upper_of); };
     const auto expand = [&](int t, std::size_t a) {
       Worker& w = *workers_[std::size_t(t)];
       NodeAction& na = n.action[a];
@@ -295,7 +295,7 @@ class Hsvi {
       }
       if (rewards) na.reward = w.up.reward(b, int(a));
       const std::size_t count = na.next.size();
-      if (wants_upper(a)) {
+      if (reads.upper_at(a)) {
         na.upper.resize(count);
         r.upper_found.assign(count, {});  // what is not read files nothing
       }
@@ -315,7 +315,7 @@ class Hsvi {
       ActionReads& r = action_reads_[a];
       const Successor& x = na.next[k];
       const std::uint64_t key = na.key[k];
-      if (wants_upper(a)) {
+      if (reads.upper_at(a)) {
         if (x.merged()) {  // a bound on V* at each merged belief, linear, so on their mixture: the corners'
           n.action[a].upper[k] = x.belief.dot(hi_.corners());
         } else {
@@ -366,11 +366,10 @@ class Hsvi {
   // their successors; each first asks the memory for every slot it will write.
   void file_upper(const Reads& reads) {
     const std::size_t A = std::size_t(m_.num_actions);
-    const auto wants_upper = [&](std::size_t a) { return reads.upper_of < 0 || a == std::size_t(reads.upper_of); };
     for (std::size_t a = 0; a < A; ++a)
-      if (wants_upper(a)) hi_.prefetch(hi_reader_, action_reads_[a].upper_found);
+      if (reads.upper_at(a)) hi_.prefetch(hi_reader_, action_reads_[a].upper_found);
     for (std::size_t a = 0; a < A; ++a)
-      if (wants_upper(a)) hi_.remember(hi_reader_, action_reads_[a].upper_found);
+      if (reads.upper_at(a)) hi_.remember(hi_reader_, action_reads_[a].upper_found);
   }
   void file_lower(const Reads& reads) {
     const std::size_t A = std::size_t(m_.num_actions);
