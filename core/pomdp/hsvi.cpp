@@ -57,6 +57,9 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
+// Worker::expansions: the bits of its count (the solver takes fewer than 2^24 actions).
+constexpr int kExpansionBits = 24;
+
 // What one member of the solver's team owns: its belief arithmetic and the scratch of its reads
 // of the upper bound and of its share of a backup. Only its member writes it during a job (so it
 // starts on a cache line of its own), and what belongs to one job is marked with that job's
@@ -68,10 +71,11 @@ struct alignas(64) Worker {
   std::vector<double> g;               // g(s') of the vector under way
   std::vector<std::uint32_t> g_stamp;  // g[s'] is of the vector whose stamp this is
   std::vector<SparseVector> spare;     // beliefs done with, to fill again (no allocation)
-  std::vector<std::size_t> expanded;   // the actions it expanded in job `expanded_job`
-  std::uint64_t expanded_job = 0;
-  // expanded_job << 24 | expanded.size(), for the other members to watch
+  std::vector<std::size_t> expanded;   // the actions it expanded in the job expansions names
+  // job << kExpansionBits | expanded.size(): the job `expanded` is of, and its count for the
+  // others to watch (only this member writes it)
   alignas(64) std::atomic<std::uint64_t> expansions{0};
+  std::uint64_t expanded_job() const { return expansions.load(std::memory_order_relaxed) >> kExpansionBits; }
 };
 
 // With several threads (SolverOptions::threads) the trials stay one sequence, and the work at
@@ -301,26 +305,23 @@ class Hsvi {
       }
       if (reads.lower) r.lower_found.resize(count);
       if (!successors_kept) na.expanded_by = t;
-      if (w.expanded_job != job) {
-        w.expanded.clear();
-        w.expanded_job = job;
-      }
+      if (w.expanded_job() != job) w.expanded.clear();
       w.expanded.push_back(a);
       r.next.store(0, std::memory_order_relaxed);
       r.expanded.store(job, std::memory_order_release);
       w.expansions.store(job << kExpansionBits | w.expanded.size(), std::memory_order_release);
     };
     const auto read = [&](Worker& w, std::size_t a, std::size_t k) {
-      const NodeAction& na = n.action[a];
+      NodeAction& na = n.action[a];
       ActionReads& r = action_reads_[a];
       const Successor& x = na.next[k];
       const std::uint64_t key = na.key[k];
       if (reads.upper_at(a)) {
         if (x.merged()) {  // a bound on V* at each merged belief, linear, so on their mixture: the corners'
-          n.action[a].upper[k] = x.belief.dot(hi_.corners());
+          na.upper[k] = x.belief.dot(hi_.corners());
         } else {
           r.upper_found[k] = hi_.peek(x.belief, key, hi_reader_, w.hi);
-          n.action[a].upper[k] = r.upper_found[k].value();
+          na.upper[k] = r.upper_found[k].value();
         }
       }
       if (reads.lower) r.lower_found[k] = lo_.peek(x.belief, key, lo_reader_);
@@ -345,7 +346,7 @@ class Hsvi {
       Worker& w = *workers_[std::size_t(t)];
       if (reads.lower_also_at && own_belief_job_.exchange(job, std::memory_order_relaxed) != job)
         at_b_ = lo_.peek(*reads.lower_also_at, reads.lower_also_key, lo_reader_);
-      if (w.expanded_job == job)
+      if (w.expanded_job() == job)
         for (const std::size_t a : w.expanded) read_action(w, a);
       // Then what is left of the others' actions. A member waiting for an expansion to finish
       // watches the members' counts, not the actions' lines, which their owners are still writing.
@@ -664,9 +665,8 @@ class Hsvi {
   std::unique_ptr<ActionReads[]> action_reads_ = std::make_unique<ActionReads[]>(std::size_t(m_.num_actions));
   LowerBound::Found at_b_;
   alignas(64) std::atomic<std::uint64_t> own_belief_job_{0};  // the last job whose at_b_ a member took
-  std::uint64_t jobs_ = 0;                   // expand_and_read's jobs so far, numbering what belongs to each
-  std::uint32_t vector_stamp_ = 0;           // backed_up_vector's, for Worker::g_stamp
-  static constexpr int kExpansionBits = 24;  // Worker::expansions: the count's bits (actions < 2^24)
+  std::uint64_t jobs_ = 0;          // expand_and_read's jobs so far, numbering what belongs to each
+  std::uint32_t vector_stamp_ = 0;  // backed_up_vector's, for Worker::g_stamp
   std::vector<double> excess_;
   std::mt19937_64 rng_{0x5eed};  // SolverOptions::sample_observations
   static constexpr int kCornersPerTrial = 16;
@@ -686,7 +686,7 @@ SolveResult solve_hsvi(const Pomdp& m, const SolverOptions& options) {
                                 ": the infinite-horizon solver needs a discount below 1 (this file is meant for a "
                                 "finite-horizon or undiscounted solver)");
   if (m.num_states == 0 || m.num_actions == 0) throw std::invalid_argument("the model has no states or no actions");
-  if (m.num_actions >= 1 << 24)
+  if (m.num_actions >= 1 << kExpansionBits)
     throw std::invalid_argument(std::to_string(m.num_actions) + " actions: the solver takes fewer than 2^24");
   return Hsvi(m, options).run();
 }
