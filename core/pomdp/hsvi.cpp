@@ -260,6 +260,9 @@ class Hsvi {
     bool lower = true;
     const SparseVector* lower_also_at = nullptr;
     std::uint64_t lower_also_key = 0;
+    // Room for the dense vector a backup may build, sized by a member out of actions unless it
+    // is already: the allocation then overlaps the others' reads instead of waiting for them.
+    AlphaVector::Values* vector_room = nullptr;
     bool upper_at(std::size_t a) const { return upper_of < 0 || a == std::size_t(upper_of); }
   };
 
@@ -344,8 +347,12 @@ class Hsvi {
     };
     team_.for_each(A, 1, expand, [&](int t) {
       Worker& w = *workers_[std::size_t(t)];
-      if (reads.lower_also_at && own_belief_job_.exchange(job, std::memory_order_relaxed) != job)
-        at_b_ = lo_.peek(*reads.lower_also_at, reads.lower_also_key, lo_reader_);
+      if ((reads.lower_also_at || reads.vector_room) &&
+          own_belief_job_.exchange(job, std::memory_order_relaxed) != job) {
+        if (reads.lower_also_at) at_b_ = lo_.peek(*reads.lower_also_at, reads.lower_also_key, lo_reader_);
+        if (reads.vector_room && reads.vector_room->size() != std::size_t(m_.num_states))
+          *reads.vector_room = AlphaVector::Values(std::size_t(m_.num_states));
+      }
       if (w.expanded_job() == job)
         for (const std::size_t a : w.expanded) read_action(w, a);
       // Then what is left of the others' actions. A member waiting for an expansion to finish
@@ -507,7 +514,10 @@ class Hsvi {
   // memory; then they are computed again, in the same order, so the upper values still fit.
   void backup(const SparseVector& b, std::uint64_t b_key, Node& n, int explored, bool successors_kept) {
     // Upper bound: V_up(b) = max_a R(b,a) + γ Σ_o P(o|b,a) V_up(b^{a,o}).
-    const Reads reads{.upper_of = explored, .lower_also_at = &b, .lower_also_key = b_key};
+    const Reads reads{.upper_of = explored,
+                      .lower_also_at = &b,
+                      .lower_also_key = b_key,
+                      .vector_room = blocked_ ? nullptr : &vector_room_};
     expand_and_read(b, n, successors_kept, reads, /*file=*/false);
     const LowerBound::Found at_b = at_b_;  // the lower bound at b itself
     double v_up = -std::numeric_limits<double>::infinity();
@@ -550,7 +560,8 @@ class Hsvi {
       const std::vector<LowerBound::Found>& choice = lower_found(best_a);
       const bool merged = !nexts.empty() && nexts.back().merged();
       const std::size_t fallback = merged ? choice.back().index() : at_b.index();
-      std::vector<std::size_t> by_o(std::size_t(m_.num_observations), fallback);
+      std::vector<std::size_t>& by_o = by_o_;
+      by_o.assign(std::size_t(m_.num_observations), fallback);
       for (std::size_t k = 0; k < nexts.size(); ++k)
         if (!nexts[k].merged()) by_o[std::size_t(nexts[k].observation)] = choice[k].index();
       std::vector<std::uint32_t> used;  // what a closed policy must keep with α
@@ -602,7 +613,8 @@ class Hsvi {
       }
     };
     if (!blocked_) {  // one block of every state, rounded down by the members as they go
-      AlphaVector::Values values(std::size_t(m_.num_states));
+      AlphaVector::Values values = std::move(vector_room_);  // sized in the backup's reads
+      if (values.size() != std::size_t(m_.num_states)) values = AlphaVector::Values(std::size_t(m_.num_states));
       share(values.size(), 1,
             [&](int t, std::size_t s) { values[s] = round_down(entry(int(s), *workers_[std::size_t(t)])); });
       return AlphaVector(std::move(values));
@@ -668,7 +680,9 @@ class Hsvi {
   std::uint64_t jobs_ = 0;          // expand_and_read's jobs so far, numbering what belongs to each
   std::uint32_t vector_stamp_ = 0;  // backed_up_vector's, for Worker::g_stamp
   std::vector<double> excess_;
-  std::mt19937_64 rng_{0x5eed};  // SolverOptions::sample_observations
+  std::vector<std::size_t> by_o_;    // backup's: the vector each observation's successor took
+  AlphaVector::Values vector_room_;  // Reads::vector_room
+  std::mt19937_64 rng_{0x5eed};      // SolverOptions::sample_observations
   static constexpr int kCornersPerTrial = 16;
   static constexpr double kCornerShare = 0.1;  // of the backups, at most, for corner sweeps
   // Below this many state updates a backed-up vector is built on the calling thread alone.
