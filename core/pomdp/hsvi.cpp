@@ -234,13 +234,17 @@ class Hsvi {
     return n;
   }
 
-  // Beliefs a node is done with go to the spares of the member that computed them, to be filled
-  // again by its next expansions: their memory is in its core's cache, and a belief allocated
-  // by one thread and freed by another costs a lock. A member keeps what the deepest trial's
-  // levels have held at once, plus a node's worth; whatever is beyond is freed.
+  // A node keeps its beliefs until its level is next expanded: the member that expands an
+  // action there takes that action's old beliefs into its spares (BeliefUpdater::successors) and
+  // fills them again, all on its own thread, so neither the beliefs nor its spares are written
+  // by another core between its uses. A member keeps what the deepest trial's levels have held
+  // at once, plus a node's worth (spare_cap); whatever is beyond is freed.
+  std::size_t spare_cap() const { return spare_cap_ + kept_beliefs_peak_; }
+  // Only where a level's beliefs must go before it is next expanded (a deep trial's levels past
+  // kept_successors_mb): to the spares of the member that computed them.
   void recycle(SparseVector&& belief, int member) {
     std::vector<SparseVector>& spare = workers_[std::size_t(member)]->spare;
-    if (spare.size() < spare_cap_ + kept_beliefs_peak_) spare.push_back(std::move(belief));
+    if (spare.size() < spare_cap()) spare.push_back(std::move(belief));
   }
   void recycle(Node& n) {
     for (NodeAction& na : n.action) {
@@ -297,6 +301,7 @@ class Hsvi {
       ActionReads& r = action_reads_[a];
       if (!successors_kept) {
         w.up.successors(b, int(a), na.next, w.spare, opt_.merged_observation_mass);
+        if (w.spare.size() > spare_cap()) w.spare.resize(spare_cap());
         na.key.resize(na.next.size());
         for (std::size_t k = 0; k < na.next.size(); ++k) na.key[k] = belief_hash(na.next[k].belief);
       }
@@ -465,13 +470,10 @@ class Hsvi {
       }
       // Past the deadline or the work budget the trial still backs up on its way out (that is
       // where it gains), but gives up if that would overrun the deadline by more than 5%.
-      if (opt_.stop.cancelled() || opt_.stop.past_deadline(0.05 * opt_.stop.deadline_span_s().value_or(0) + 0.1)) {
-        recycle(n);
+      if (opt_.stop.cancelled() || opt_.stop.past_deadline(0.05 * opt_.stop.deadline_span_s().value_or(0) + 0.1))
         return;
-      }
     }
     backup(b, b_key, n, best_a, successors_kept);
-    recycle(n);
   }
 
   // How many successor beliefs n holds, and their entries.
@@ -496,14 +498,14 @@ class Hsvi {
       SparseVector e;
       e.index = {s};
       e.value = {1.0};
-      Node node;
+      Node& node = corner_node_;
+      node.rewards_known = false;
       expand_and_read(e, node, false, {.lower = false});
       double v_up = -std::numeric_limits<double>::infinity();
       for (int a = 0; a < m_.num_actions; ++a) v_up = std::max(v_up, q_upper(node, a));
       hi_.add(e, v_up);
       bounds_changed();
       ++backups_;
-      recycle(node);
     }
   }
 
@@ -651,6 +653,7 @@ class Hsvi {
   LowerBound lo_;
   UpperBound hi_;
   SparseVector b0_;
+  Node corner_node_;        // sweep_corners'
   std::deque<Node> nodes_;  // [depth] (node_at); a deque, so a deeper level added keeps the others in place
   std::uint64_t b0_key_ = 0;
   Clock::time_point t0_;
