@@ -65,6 +65,11 @@ class BeliefCache {
   void prefetch(std::uint64_t key) const {
     if (!slots_.empty()) __builtin_prefetch(&slots_[key & (slots_.size() - 1)], 1);
   }
+  // The same ahead of a look-up (find) on another thread than the one that wrote the slot: its
+  // line then comes over while that thread does other work.
+  void prefetch_to_read(std::uint64_t key) const {
+    if (!slots_.empty()) __builtin_prefetch(&slots_[key & (slots_.size() - 1)], 0);
+  }
   std::size_t bytes() const { return slots_.size() * sizeof(Slot); }
   void clear() {
     std::vector<Slot>().swap(slots_);

@@ -305,8 +305,14 @@ class Hsvi {
         na.key.resize(na.next.size());
         for (std::size_t k = 0; k < na.next.size(); ++k) na.key[k] = belief_hash(na.next[k].belief);
       }
-      if (rewards) na.reward = w.up.reward(b, int(a));
       const std::size_t count = na.next.size();
+      // The readers' slots its reads will look up, asked for now: the calling thread filed them,
+      // so with a team their lines are on another core, and they come over during the rest.
+      for (std::size_t k = 0; k < count; ++k) {
+        if (reads.upper_at(a)) hi_reader_.cache.prefetch_to_read(na.key[k]);
+        if (reads.lower) lo_reader_.cache.prefetch_to_read(na.key[k]);
+      }
+      if (rewards) na.reward = w.up.reward(b, int(a));
       if (reads.upper_at(a)) {
         na.upper.resize(count);
         r.upper_found.assign(count, {});  // what is not read files nothing
