@@ -422,8 +422,8 @@ UpperBound::Signature UpperBound::signature(const SparseVector& b) {
   return bits;
 }
 
-UpperBound::Point UpperBound::make_point(const SparseVector& b, double v, double excess) const {
-  Point p{b, v, excess, {}, signature(b)};
+UpperBound::Point UpperBound::make_point(const SparseVector& b, std::uint64_t key, double v, double excess) const {
+  Point p{b, key, v, excess, {}, signature(b)};
   if (dense_points()) {
     p.inverse.assign(std::size_t(corner_.size()), std::numeric_limits<double>::infinity());
     for (std::size_t k = 0; k < b.size(); ++k) p.inverse[std::size_t(b.index[k])] = 1.0 / b.value[k];
@@ -439,7 +439,7 @@ void UpperBound::reindex() {
   by_hash_.clear();
   for (std::size_t p = 0; p < points_.size(); ++p) {
     for (int s : points_[p].b.index) by_state_[std::size_t(s)].push_back(int(p));
-    by_hash_.emplace(belief_hash(points_[p].b), int(p));
+    by_hash_.emplace(points_[p].key, int(p));
   }
   order_dirty_ = true;
 }
@@ -478,7 +478,7 @@ void UpperBound::add(const SparseVector& b, std::uint64_t key, double v) {
     }
   }
   if (frozen_) return;
-  points_.push_back(make_point(b, v, excess));
+  points_.push_back(make_point(b, key, v, excess));
   entries_ += b.size();
   const int id = int(points_.size()) - 1;
   for (int s : b.index) by_state_[std::size_t(s)].push_back(id);

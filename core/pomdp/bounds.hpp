@@ -196,6 +196,7 @@ class UpperBound {
   using Signature = std::array<std::uint64_t, 4>;
   struct Point {
     SparseVector b;
+    std::uint64_t key;  // belief_hash(b)
     double v;
     double excess;  // v - c·b (<= 0)
     // 1 / b(s): over the support, or, up to kDenseStates states, for every state (+inf outside
@@ -205,7 +206,7 @@ class UpperBound {
   };
   static constexpr int kDenseStates = 256;
   bool dense_points() const { return corner_.size() <= kDenseStates; }
-  Point make_point(const SparseVector& b, double v, double excess) const;
+  Point make_point(const SparseVector& b, std::uint64_t key, double v, double excess) const;
   static Signature signature(const SparseVector& b);
   // b into `dense` (1 elsewhere with dense points, 0 otherwise) for one evaluation, and out again.
   void load(const SparseVector& b, Scratch& dense) const;
