@@ -148,6 +148,7 @@ class Hsvi {
       trial_epsilon_ = plain ? opt_.precision : std::max(opt_.precision, opt_.gap_fraction * gap());
       const long trial_start = backups_;
       explore(b0_, b0_key_, 0);
+      keep_levels_within_memory();
       (plain ? plain_backups_ : gap_backups_) += backups_ - trial_start;
       if (opt_.corner_sweeps && double(corner_backups_) <= kCornerShare * double(backups_)) {
         const long sweep_start = backups_;
@@ -229,6 +230,7 @@ class Hsvi {
   // its vectors' room: a trial allocates nothing for its nodes once the levels exist.
   Node& node_at(int depth) {
     while (nodes_.size() <= std::size_t(depth)) nodes_.emplace_back();
+    levels_in_trial_ = std::max(levels_in_trial_, std::size_t(depth) + 1);
     Node& n = nodes_[std::size_t(depth)];
     n.rewards_known = false;  // so that expand computes the rewards of this node's belief
     return n;
@@ -240,11 +242,24 @@ class Hsvi {
   // by another core between its uses. A member keeps what the deepest trial's levels have held
   // at once, plus a node's worth (spare_cap); whatever is beyond is freed.
   std::size_t spare_cap() const { return spare_cap_ + kept_beliefs_peak_; }
-  // Only where a level's beliefs must go before it is next expanded (a deep trial's levels past
-  // kept_successors_mb): to the spares of the member that computed them.
+  // Only for a deep trial's levels past kept_successors_mb, whose beliefs must not stay in the
+  // node: to the spares of the member that computed them.
   void recycle(SparseVector&& belief, int member) {
     std::vector<SparseVector>& spare = workers_[std::size_t(member)]->spare;
     if (spare.size() < spare_cap()) spare.push_back(std::move(belief));
+  }
+  // After a trial: should the levels hold more than kept_successors_mb between them (their
+  // beliefs from different trials), the deepest give theirs back until they are within it.
+  void keep_levels_within_memory() {
+    levels_holding_ = std::max(levels_holding_, levels_in_trial_);
+    levels_in_trial_ = 0;
+    std::size_t held = 0;
+    for (std::size_t d = 0; d < levels_holding_; ++d) held += successors_held(nodes_[d]).second;
+    while (held > kept_entries_cap_ && levels_holding_ > 0) {
+      Node& deepest = nodes_[--levels_holding_];
+      held -= successors_held(deepest).second;
+      recycle(deepest);
+    }
   }
   void recycle(Node& n) {
     for (NodeAction& na : n.action) {
@@ -480,6 +495,8 @@ class Hsvi {
         return;
     }
     backup(b, b_key, n, best_a, successors_kept);
+    // A level past kept_successors_mb does not hold on to what its backup computed again.
+    if (!successors_kept) recycle(n);
   }
 
   // How many successor beliefs n holds, and their entries.
@@ -677,6 +694,8 @@ class Hsvi {
   const std::size_t kept_entries_cap_ =
       std::size_t((opt_.kept_successors_mb < 0 ? opt_.memory_mb / 10 : opt_.kept_successors_mb) * 1024 * 1024 / 12);
   std::size_t kept_entries_ = 0, kept_beliefs_ = 0, kept_beliefs_peak_ = 0;
+  // The levels the trial under way has used, and those that may hold beliefs (keep_levels_within_memory).
+  std::size_t levels_in_trial_ = 0, levels_holding_ = 0;
   // The bounds' readers (see the class comment).
   LowerBound::Reader lo_reader_;
   UpperBound::Reader hi_reader_;
