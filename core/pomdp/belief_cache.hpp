@@ -60,15 +60,16 @@ class BeliefCache {
   // The slot `key` would have, without counting an eviction or growing (for reads made while
   // others read the same table); nullptr before the first write.
   const Slot* find(std::uint64_t key) const { return slots_.empty() ? nullptr : &slots_[key & (slots_.size() - 1)]; }
-  // Asks the memory for key's slot ahead of a write to it: filing a batch of answers in order
-  // then waits for one slot's line at a time no longer.
-  void prefetch(std::uint64_t key) const {
-    if (!slots_.empty()) __builtin_prefetch(&slots_[key & (slots_.size() - 1)], 1);
-  }
-  // The same ahead of a look-up (find) on another thread than the one that wrote the slot: its
-  // line then comes over while that thread does other work.
-  void prefetch_to_read(std::uint64_t key) const {
-    if (!slots_.empty()) __builtin_prefetch(&slots_[key & (slots_.size() - 1)], 0);
+  // Asks the memory for key's slot ahead of a write to it (filing a batch of answers in order
+  // then waits for one slot's line at a time no longer) or, `to_write` false, ahead of a look-up
+  // on another thread than the one that wrote it (its line comes over while that thread works).
+  void prefetch(std::uint64_t key, bool to_write = true) const {
+    if (slots_.empty()) return;
+    const Slot* s = &slots_[key & (slots_.size() - 1)];
+    if (to_write)
+      __builtin_prefetch(s, 1);
+    else
+      __builtin_prefetch(s, 0);
   }
   std::size_t bytes() const { return slots_.size() * sizeof(Slot); }
   void clear() {

@@ -231,7 +231,9 @@ class Hsvi {
   Node& node_at(int depth) {
     while (nodes_.size() <= std::size_t(depth)) nodes_.emplace_back();
     levels_in_trial_ = std::max(levels_in_trial_, std::size_t(depth) + 1);
-    Node& n = nodes_[std::size_t(depth)];
+    return for_new_belief(nodes_[std::size_t(depth)]);
+  }
+  static Node& for_new_belief(Node& n) {
     n.rewards_known = false;  // so that expand computes the rewards of this node's belief
     return n;
   }
@@ -242,8 +244,8 @@ class Hsvi {
   // by another core between its uses. A member keeps what the deepest trial's levels have held
   // at once, plus a node's worth (spare_cap); whatever is beyond is freed.
   std::size_t spare_cap() const { return spare_cap_ + kept_beliefs_peak_; }
-  // Only for a deep trial's levels past kept_successors_mb, whose beliefs must not stay in the
-  // node: to the spares of the member that computed them.
+  // Only for levels whose beliefs must not stay in the node (past kept_successors_mb): to the
+  // spares of the member that computed them.
   void recycle(SparseVector&& belief, int member) {
     std::vector<SparseVector>& spare = workers_[std::size_t(member)]->spare;
     if (spare.size() < spare_cap()) spare.push_back(std::move(belief));
@@ -324,8 +326,8 @@ class Hsvi {
       // The readers' slots its reads will look up, asked for now: the calling thread filed them,
       // so with a team their lines are on another core, and they come over during the rest.
       for (std::size_t k = 0; k < count; ++k) {
-        if (reads.upper_at(a)) hi_reader_.cache.prefetch_to_read(na.key[k]);
-        if (reads.lower) lo_reader_.cache.prefetch_to_read(na.key[k]);
+        if (reads.upper_at(a)) hi_reader_.cache.prefetch(na.key[k], /*to_write=*/false);
+        if (reads.lower) lo_reader_.cache.prefetch(na.key[k], /*to_write=*/false);
       }
       if (rewards) na.reward = w.up.reward(b, int(a));
       if (reads.upper_at(a)) {
@@ -521,8 +523,7 @@ class Hsvi {
       SparseVector e;
       e.index = {s};
       e.value = {1.0};
-      Node& node = corner_node_;
-      node.rewards_known = false;
+      Node& node = for_new_belief(corner_node_);
       expand_and_read(e, node, false, {.lower = false});
       double v_up = -std::numeric_limits<double>::infinity();
       for (int a = 0; a < m_.num_actions; ++a) v_up = std::max(v_up, q_upper(node, a));
