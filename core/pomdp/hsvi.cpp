@@ -565,8 +565,8 @@ class Hsvi {
     }
     ++backups_;
     // Filing the answers and adding b's upper value touch nothing the vector's build reads: the
-    // first members out of its grains do them (the upper bound's answers filed before it
-    // changes), before the lower bound is next read.
+    // first members into its job do them (the upper bound's answers filed before it changes),
+    // before their grains, which the others then even out.
     std::atomic<int> next_tail{0};
     const auto alongside = [&](int) {
       for (int i; (i = next_tail.fetch_add(1, std::memory_order_relaxed)) < 2;)
@@ -602,8 +602,8 @@ class Hsvi {
   // with blocks (a MOMDP's fully observed part), α is computed on the blocks b touches only and
   // holds the floor R_min / (1-γ) elsewhere: no entry of any vector is below it (the blind
   // vectors' are not, and a backup of vectors at or above it is not), so α stays a lower bound.
-  // The states (or blocks) go to the team in grains, to whichever member is free; each member
-  // then calls alongside(member) (with no team job, the caller once).
+  // Each member first calls alongside(member) (with no team job, the caller once); then the
+  // states (or blocks) go to the team in grains, to whichever member is free.
   template <class Alongside>
   AlphaVector backed_up_vector(const SparseVector& b, const Node& n, int a, const std::vector<std::size_t>& by_o,
                                const Alongside& alongside) {
@@ -632,10 +632,10 @@ class Hsvi {
     // entries to whichever member is free; small vectors are not worth a hand-off.
     const auto share = [&](std::size_t count, std::size_t per_item, const auto& job) {
       if (count * per_item < kStatesWorthSharing) {
-        for (std::size_t i = 0; i < count; ++i) job(0, i);
         alongside(0);
+        for (std::size_t i = 0; i < count; ++i) job(0, i);
       } else {
-        team_.for_each(count, std::max<std::size_t>(1, kStatesPerGrain / per_item), job, alongside);
+        team_.for_each_after(alongside, count, std::max<std::size_t>(1, kStatesPerGrain / per_item), job);
       }
     };
     if (!blocked_) {  // one block of every state, rounded down by the members as they go

@@ -7,7 +7,9 @@
 // for_each(count, grain, job) gives each member a home range of the items, the same part of them
 // on every call (so its core's caches keep what that part reads from one call to the next), which
 // it takes a grain at a time from the front; a member done with its own takes grains from the back
-// of the others', so one that runs slower (its core shared) ends up with fewer.
+// of the others', so one that runs slower (its core shared) ends up with fewer. Work that goes
+// with the items runs in the same job: after a member's items (for_each with `then`) when it
+// needs them, before them (for_each_after) when it does not, so the grains even it out.
 #pragma once
 #include <algorithm>
 #include <atomic>
@@ -58,33 +60,48 @@ class Team {
   // caller does all: the items, then then(0).
   template <class Job, class Then>
   void for_each(std::size_t count, std::size_t grain, Job&& job, Then&& then) {
+    for_each_between([](int) {}, count, grain, job, then);
+  }
+  // first(k) on every member before it takes an item, then the items, in one job: work that
+  // does not touch the items, done by whichever member comes first (first claims it), with
+  // the items then evened out by the grains the other members take. With one member, or no
+  // more items than a grain, the caller does first(0), then the items.
+  template <class First, class Job>
+  void for_each_after(First&& first, std::size_t count, std::size_t grain, Job&& job) {
+    for_each_between(first, count, grain, job, [](int) {});
+  }
+
+ private:
+  template <class First, class Job, class Then>
+  void for_each_between(First&& first, std::size_t count, std::size_t grain, Job&& job, Then&& then) {
     grain = std::max<std::size_t>(grain, 1);
     if (size_ == 1 || count <= grain) {
+      first(0);
       for (std::size_t i = 0; i < count; ++i) job(0, i);
       then(0);
       return;
     }
     // A range's ends are 32 bits each: a longer job goes in windows of that many items.
-    for (std::size_t first = 0; first < count; first += kMaxRangeItems) {
-      const std::size_t n = std::min(count - first, kMaxRangeItems);
-      const bool last = first + n == count;
+    for (std::size_t begin_at = 0; begin_at < count; begin_at += kMaxRangeItems) {
+      const std::size_t n = std::min(count - begin_at, kMaxRangeItems);
+      const bool opening = begin_at == 0, last = begin_at + n == count;
       for (int k = 0; k < size_; ++k)
         ranges_[std::size_t(k)].ends.store(
             pack(n * std::size_t(k) / std::size_t(size_), n * std::size_t(k + 1) / std::size_t(size_)),
             std::memory_order_relaxed);
       run([&](int k) {
+        if (opening) first(k);
         std::size_t begin, end;
         while (take(ranges_[std::size_t(k)], grain, true, begin, end))
-          for (std::size_t i = begin; i < end; ++i) job(k, first + i);
+          for (std::size_t i = begin; i < end; ++i) job(k, begin_at + i);
         for (int other = 1; other < size_; ++other)
           while (take(ranges_[std::size_t((k + other) % size_)], grain, false, begin, end))
-            for (std::size_t i = begin; i < end; ++i) job(k, first + i);
+            for (std::size_t i = begin; i < end; ++i) job(k, begin_at + i);
         if (last) then(k);
       });
     }
   }
 
- private:
   using Call = void (*)(void*, int);
   void dispatch(void* job, Call call);
   void member(int k);  // a helper's loop

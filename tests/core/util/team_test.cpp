@@ -1,7 +1,8 @@
 // The fork-join team (core/util/team.hpp): every member runs every job once, the caller sees
 // what the members wrote, an exception comes back to the caller, and a team that fell asleep
 // between jobs wakes for the next; for_each hands every item out once, more of them to the
-// member that is free, and what follows the items runs once on each member after its own.
+// member that is free, and what follows (or goes before) the items runs once on each member
+// after (before) its own.
 // Also in solver_threads_tests, run under ThreadSanitizer.
 #include "core/util/team.hpp"
 
@@ -130,6 +131,30 @@ TEST(Team, ForEachThenRunsOnceOnEachMemberAfterItsItems) {
       EXPECT_EQ(total, count);
       // A member continues once no item is left to take; the last ones taken may still be under way.
       for (int k = 0; k < continuing; ++k) EXPECT_GE(seen_by_then[std::size_t(k)] + std::size_t(size), count);
+    }
+}
+
+TEST(Team, ForEachAfterRunsFirstOnceOnEachMemberBeforeItsItems) {
+  for (const int size : {1, 2, 3})
+    for (const std::size_t count : {std::size_t{0}, std::size_t{1}, std::size_t{40}}) {
+      SCOPED_TRACE(testing::Message() << size << " members, " << count << " items");
+      Team team(size);
+      std::vector<int> firsts(std::size_t(size), 0);
+      std::vector<std::size_t> taken(std::size_t(size), 0), taken_before_first(std::size_t(size), 0);
+      team.for_each_after(
+          [&](int k) {
+            ++firsts[std::size_t(k)];
+            taken_before_first[std::size_t(k)] = taken[std::size_t(k)];
+          },
+          count, 1, [&](int k, std::size_t) { ++taken[std::size_t(k)]; });
+      const int sharing = count > 1 ? size : 1;
+      std::size_t total = 0;
+      for (int k = 0; k < size; ++k) {
+        EXPECT_EQ(firsts[std::size_t(k)], k < sharing ? 1 : 0) << "member " << k;
+        EXPECT_EQ(taken_before_first[std::size_t(k)], 0u) << "member " << k << " took an item before";
+        total += taken[std::size_t(k)];
+      }
+      EXPECT_EQ(total, count);
     }
 }
 
