@@ -70,14 +70,17 @@ void LowerBound::init_blind(const Pomdp& m, const Termination& stop) {
   }
 }
 
-LowerBound::Found LowerBound::peek(const SparseVector& b, std::uint64_t key, const Reader& r) const {
+LowerBound::Found LowerBound::peek_part(const SparseVector& b, std::uint64_t key, const Reader& r, std::size_t part,
+                                        std::size_t parts) const {
   Found f;
   f.key_ = key;
   f.best_ = {0, 0, -std::numeric_limits<double>::infinity()};
   if (const auto* slot = r.cache.find(f.key_); slot && slot->key == f.key_ && slot->epoch == epoch_)
     f.best_ = slot->entry;
-  // As Policy::best: the first of equal maxima wins.
-  for (std::size_t i = f.best_.vectors; i < policy_.alpha.size(); ++i) {
+  // As Policy::best: the first of equal maxima wins. The vector the cache names is older than
+  // all still to try, so every part may start from it.
+  const std::size_t from = f.best_.vectors, to_try = policy_.alpha.size() - from;
+  for (std::size_t i = from + to_try * part / parts; i < from + to_try * (part + 1) / parts; ++i) {
     const double v = policy_.alpha[i].dot(b);
     if (v > f.best_.value) {
       f.best_.value = v;

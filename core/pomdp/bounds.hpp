@@ -69,8 +69,16 @@ class LowerBound {
   void prefetch(const Reader& r, std::span<const Found> found) const;
   // peek and value with b's belief_hash given: a caller that asks both bounds, or asks again,
   // hashes each belief once.
-  Found peek(const SparseVector& b, std::uint64_t key, const Reader& r) const;
+  Found peek(const SparseVector& b, std::uint64_t key, const Reader& r) const { return peek_part(b, key, r, 0, 1); }
   double value(const SparseVector& b, std::uint64_t key, Reader& r) const;
+  // One of `parts` shares of peek's work (of the vectors still to try, the part-th share by
+  // index), for several threads to split a long read; joined, the parts give peek's answer, in
+  // any order.
+  Found peek_part(const SparseVector& b, std::uint64_t key, const Reader& r, std::size_t part, std::size_t parts) const;
+  static Found joined(const Found& x, const Found& y) {
+    // The higher value; of equal ones the older vector, as a scan in order of index keeps.
+    return y.best_.value > x.best_.value || (y.best_.value == x.best_.value && y.best_.index < x.best_.index) ? y : x;
+  }
   // Bumped whenever vectors are dropped (their indices change): an index read before is stale.
   std::uint32_t epoch() const { return epoch_; }
   // Adds α (created at witness b by a backup that used the vectors `used` at b's successors)

@@ -175,6 +175,9 @@ class Hsvi {
   bool stop_requested() const { return opt_.stop.should_stop(backups_); }
   double gap() const { return p_.upper - p_.lower; }
   int members() const { return team_.size(); }
+  // The shares expand_and_read splits a lower-bound read into: with a team, two, so that the
+  // members' last reads in a job are short (one alone gains nothing by it).
+  std::size_t lower_parts() const { return members() > 1 ? 2 : 1; }
   // The upper bound sorts its points on the first read after a change: with a team, sort now,
   // before several members read it at once.
   void bounds_changed() {
@@ -293,7 +296,8 @@ class Hsvi {
     std::atomic<std::uint64_t> expanded{0};
     std::atomic<std::uint32_t> next{0};
     std::vector<UpperBound::Found> upper_found;  // [k]
-    std::vector<LowerBound::Found> lower_found;  // [k]
+    std::vector<LowerBound::Found> lower_found;  // [k], joined from lower_parts after the job
+    std::vector<LowerBound::Found> lower_parts;  // [k * lower_parts() + part]
   };
 
   // The successors of every action (unless `successors_kept`: the node has them from its last
@@ -334,7 +338,10 @@ class Hsvi {
         na.upper.resize(count);
         r.upper_found.assign(count, {});  // what is not read files nothing
       }
-      if (reads.lower) r.lower_found.resize(count);
+      if (reads.lower) {
+        r.lower_found.resize(count);
+        r.lower_parts.resize(count * lower_parts());
+      }
       if (!successors_kept) na.expanded_by = t;
       if (w.expanded_job() != job) w.expanded.clear();
       w.expanded.push_back(a);
@@ -342,12 +349,21 @@ class Hsvi {
       r.expanded.store(job, std::memory_order_release);
       w.expansions.store(job << kExpansionBits | w.expanded.size(), std::memory_order_release);
     };
-    const auto read = [&](Worker& w, std::size_t a, std::size_t k) {
+    // A successor's reads are items of their own, so that the members' last ones in a job are
+    // short: the upper bound (when asked) and the lower_parts() shares of the lower bound's.
+    const auto items_per_successor = [&](std::size_t a) {
+      return std::size_t(reads.upper_at(a) ? 1 : 0) + (reads.lower ? lower_parts() : 0);
+    };
+    const auto read = [&](Worker& w, std::size_t a, std::size_t item) {
       NodeAction& na = n.action[a];
       ActionReads& r = action_reads_[a];
+      const std::size_t per = items_per_successor(a), k = item / per;
       const Successor& x = na.next[k];
       const std::uint64_t key = na.key[k];
-      if (reads.upper_at(a)) {
+      if (const std::size_t role = item % per; !reads.upper_at(a) || role > 0) {
+        const std::size_t part = reads.upper_at(a) ? role - 1 : role;
+        r.lower_parts[k * lower_parts() + part] = lo_.peek_part(x.belief, key, lo_reader_, part, lower_parts());
+      } else {
         if (x.merged()) {  // a bound on V* at each merged belief, linear, so on their mixture: the corners'
           na.upper[k] = x.belief.dot(hi_.corners());
         } else {
@@ -355,12 +371,11 @@ class Hsvi {
           na.upper[k] = r.upper_found[k].value();
         }
       }
-      if (reads.lower) r.lower_found[k] = lo_.peek(x.belief, key, lo_reader_);
     };
-    // The successors of expanded action a not yet taken, one at a time.
+    // The items of expanded action a not yet taken, one at a time.
     const auto read_action = [&](Worker& w, std::size_t a) {
       ActionReads& r = action_reads_[a];
-      const std::size_t count = n.action[a].next.size();
+      const std::size_t count = n.action[a].next.size() * items_per_successor(a);
       if (r.next.load(std::memory_order_relaxed) >= count) return;
       for (std::size_t k; (k = r.next.fetch_add(1, std::memory_order_relaxed)) < count;) read(w, a, k);
     };
@@ -393,6 +408,16 @@ class Hsvi {
         while (expanded_so_far() == seen) Team::relax();
       }
     });
+    if (reads.lower)
+      for (std::size_t a = 0; a < A; ++a) {
+        ActionReads& r = action_reads_[a];
+        for (std::size_t k = 0; k < r.lower_found.size(); ++k) {
+          const LowerBound::Found* part = &r.lower_parts[k * lower_parts()];
+          r.lower_found[k] = part[0];
+          for (std::size_t p = 1; p < lower_parts(); ++p)
+            r.lower_found[k] = LowerBound::joined(r.lower_found[k], part[p]);
+        }
+      }
     if (file) {
       file_upper(reads);
       file_lower(reads);

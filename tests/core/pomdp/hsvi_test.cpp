@@ -261,6 +261,48 @@ TEST(LowerBound, ABestMetBeforeIsTheFirstMaximumAfterAddsPrunesAndDrops) {
   EXPECT_GT(lower.size(), 3u);
 }
 
+// A read split into parts (LowerBound::peek_part, for several threads) joins, in either order,
+// to the whole read: the same vector, the first of equal maxima (the values here are whole
+// numbers, so ties are common), whether the reader remembers the belief or not.
+TEST(LowerBound, TheJoinedPartsOfAReadAreTheWholeRead) {
+  const int S = 7;
+  const Pomdp m = random_pomdp(3, S, 2, 2, 0.9);
+  std::mt19937_64 rng(5);
+  std::uniform_int_distribution<int> whole(-3, 3);
+  std::vector<SparseVector> queries;
+  for (int i = 0; i < 40; ++i) queries.push_back(random_sparse_belief(rng, S));
+  for (int s = 0; s < S; ++s) queries.push_back(SparseVector{{s}, {1.0}});  // corners: whole values
+  LowerBound lower;
+  lower.init_blind(m);
+  LowerBound::Reader reader;
+  std::size_t ties = 0;
+  for (int step = 1; step <= 60; ++step) {
+    Eigen::VectorXd alpha(S);
+    for (int s = 0; s < S; ++s) alpha[s] = double(whole(rng));
+    lower.add(to_alpha(alpha), step % 2, queries[rng() % queries.size()]);
+    if (step % 20 == 0) lower.prune(queries[0]);
+    for (const SparseVector& q : queries) {
+      const std::uint64_t key = belief_hash(q);
+      const LowerBound::Found whole_read = lower.peek(q, key, reader);
+      for (const std::size_t parts : {2u, 3u}) {
+        LowerBound::Found forward = lower.peek_part(q, key, reader, 0, parts),
+                          backward = lower.peek_part(q, key, reader, parts - 1, parts);
+        for (std::size_t p = 1; p < parts; ++p) {
+          forward = LowerBound::joined(forward, lower.peek_part(q, key, reader, p, parts));
+          backward = LowerBound::joined(backward, lower.peek_part(q, key, reader, parts - 1 - p, parts));
+        }
+        EXPECT_EQ(forward.index(), whole_read.index()) << "step " << step << ", " << parts << " parts";
+        EXPECT_EQ(backward.index(), whole_read.index()) << "step " << step << ", " << parts << " parts";
+        EXPECT_EQ(forward.value(), whole_read.value());
+      }
+      for (std::size_t i = whole_read.index() + 1; i < lower.size(); ++i)
+        ties += q.dot(lower.alpha(i)) == whole_read.value();
+      if (rng() % 2) lower.remember(reader, whole_read);  // some met before, some not
+    }
+  }
+  EXPECT_GT(ties, 0u) << "no equal maxima met: the test says nothing about them";
+}
+
 TEST(Hsvi, BracketsExactValuesOfSmallRandomPomdps) {
   for (std::uint64_t seed = 1; seed <= 6; ++seed) {
     SCOPED_TRACE(seed);
