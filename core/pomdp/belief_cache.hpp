@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/pomdp/pomdp.hpp"
+#include "core/util/prefetch.hpp"
 
 namespace aspectlab::pomdp {
 
@@ -67,7 +68,7 @@ class BeliefCache {
     if (slots_.empty()) return;
     const Slot* s = &slots_[key & (slots_.size() - 1)];
     if (to_write)
-      __builtin_prefetch(s, 1);
+      prefetch_to_write(s);
     else
       __builtin_prefetch(s, 0);
   }

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "core/util/prefetch.hpp"
+
 namespace aspectlab::pomdp {
 
 void BeliefUpdater::predict_into(const SparseVector& b, int a, SparseVector& out) {
@@ -97,6 +99,9 @@ void BeliefUpdater::successors(const SparseVector& b, int a, std::vector<Success
     s.belief.value.clear();
     s.belief.index.reserve(entries);
     s.belief.value.reserve(entries);
+    // The storage is most often a spare: a belief other cores have read, whose lines they hold.
+    prefetch_range_to_write(s.belief.index.data(), entries * sizeof(int));
+    prefetch_range_to_write(s.belief.value.data(), entries * sizeof(double));
   };
   if (merged > 0) {
     Successor& m = by_o.back();
