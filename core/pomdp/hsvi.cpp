@@ -175,9 +175,11 @@ class Hsvi {
   bool stop_requested() const { return opt_.stop.should_stop(backups_); }
   double gap() const { return p_.upper - p_.lower; }
   int members() const { return team_.size(); }
-  // The shares expand_and_read splits a lower-bound read into: with a team, two, so that the
-  // members' last reads in a job are short (one alone gains nothing by it).
-  std::size_t lower_parts() const { return members() > 1 ? 2 : 1; }
+  // The shares expand_and_read splits a lower-bound read into: with a team and beliefs that
+  // can be long, two, so that the members' last reads in a job are short. One alone gains
+  // nothing by it, and on a small model (Tiger-grid's 36 states, Hallway2's 92) a read is so
+  // short that the extra claims and look-ups cost more than they even out.
+  std::size_t lower_parts() const { return split_lower_reads_ ? 2 : 1; }
   // The upper bound sorts its points on the first read after a change: with a team, sort now,
   // before several members read it at once.
   void bounds_changed() {
@@ -699,6 +701,7 @@ class Hsvi {
   const bool blocked_ =
       opt_.blocks && m_.block_size > 0 && m_.block_size < m_.num_states&& m_.num_states % m_.block_size == 0;
   const float floor_ = round_down(m_.R.minCoeff() / (1.0 - m_.discount));
+  const bool split_lower_reads_ = members() > 1 && std::size_t(m_.num_states) >= kStatesWorthSplitting;
   LowerBound lo_;
   UpperBound hi_;
   SparseVector b0_;
@@ -742,6 +745,8 @@ class Hsvi {
   // Below this many state updates a backed-up vector is built on the calling thread alone.
   static constexpr std::size_t kStatesWorthSharing = 512;
   static constexpr std::size_t kStatesPerGrain = 256;
+  // Below this many states expand_and_read keeps a lower-bound read in one item (lower_parts).
+  static constexpr std::size_t kStatesWorthSplitting = 512;
   int next_corner_ = 0;
   long corner_backups_ = 0;
 };
