@@ -298,8 +298,9 @@ class Hsvi {
     std::atomic<std::uint64_t> expanded{0};
     std::atomic<std::uint32_t> next{0};
     std::vector<UpperBound::Found> upper_found;  // [k]
-    std::vector<LowerBound::Found> lower_found;  // [k], joined from lower_parts after the job
-    std::vector<LowerBound::Found> lower_parts;  // [k * lower_parts() + part]
+    // [k]: the first part's answer, joined with the others' (other_parts) after the job
+    std::vector<LowerBound::Found> lower_found;
+    std::vector<LowerBound::Found> other_parts;  // [k * (lower_parts() - 1) + part - 1]
   };
 
   // The successors of every action (unless `successors_kept`: the node has them from its last
@@ -342,7 +343,7 @@ class Hsvi {
       }
       if (reads.lower) {
         r.lower_found.resize(count);
-        r.lower_parts.resize(count * lower_parts());
+        r.other_parts.resize(count * (lower_parts() - 1));
       }
       if (!successors_kept) na.expanded_by = t;
       if (w.expanded_job() != job) w.expanded.clear();
@@ -364,7 +365,8 @@ class Hsvi {
       const std::uint64_t key = na.key[k];
       if (const std::size_t role = item % per; !reads.upper_at(a) || role > 0) {
         const std::size_t part = reads.upper_at(a) ? role - 1 : role;
-        r.lower_parts[k * lower_parts() + part] = lo_.peek_part(x.belief, key, lo_reader_, part, lower_parts());
+        const LowerBound::Found f = lo_.peek_part(x.belief, key, lo_reader_, part, lower_parts());
+        (part == 0 ? r.lower_found[k] : r.other_parts[k * (lower_parts() - 1) + part - 1]) = f;
       } else {
         if (x.merged()) {  // a bound on V* at each merged belief, linear, so on their mixture: the corners'
           na.upper[k] = x.belief.dot(hi_.corners());
@@ -410,15 +412,12 @@ class Hsvi {
         while (expanded_so_far() == seen) Team::relax();
       }
     });
-    if (reads.lower)
+    if (reads.lower && lower_parts() > 1)
       for (std::size_t a = 0; a < A; ++a) {
         ActionReads& r = action_reads_[a];
-        for (std::size_t k = 0; k < r.lower_found.size(); ++k) {
-          const LowerBound::Found* part = &r.lower_parts[k * lower_parts()];
-          r.lower_found[k] = part[0];
+        for (std::size_t k = 0; k < r.lower_found.size(); ++k)
           for (std::size_t p = 1; p < lower_parts(); ++p)
-            r.lower_found[k] = LowerBound::joined(r.lower_found[k], part[p]);
-        }
+            r.lower_found[k] = LowerBound::joined(r.lower_found[k], r.other_parts[k * (lower_parts() - 1) + p - 1]);
       }
     if (file) {
       file_upper(reads);
