@@ -57,6 +57,7 @@ aspectlab_test(core_tests
   core/pomdp/pomdp_format_test.cpp
   core/pomdp/pomdpx_format_test.cpp
   core/pomdp/known_blocks_test.cpp
+  core/pomdp/policy_test.cpp
   core/pomdp/hsvi_test.cpp
   core/pomdp/hsvi_threads_test.cpp
   core/pomdp/pomdp_fuzz_test.cpp

@@ -85,12 +85,6 @@ Eigen::VectorXf AlphaVector::to_dense() const {
   return d;
 }
 
-float round_down(double v) {
-  float f = float(v);
-  if (double(f) > v) f = std::nextafter(f, -std::numeric_limits<float>::infinity());
-  return f;
-}
-
 AlphaVector to_alpha(const Eigen::VectorXd& v) {
   Eigen::VectorXf out(v.size());
   for (Eigen::Index i = 0; i < v.size(); ++i) out[i] = round_down(v[i]);

@@ -6,8 +6,10 @@
 // model with blocks (a MOMDP's fully observed part) a vector holds the blocks it was backed up
 // on; JSON and the XML then say so (block_size, blocks; APPL's numObsValue / obsValue).
 #pragma once
+#include <bit>
 #include <cstdint>
 #include <filesystem>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -56,8 +58,17 @@ class AlphaVector {
   Values values_;
 };
 
-// Rounds each entry towards -inf: the stored vector is pointwise <= the computed one.
-float round_down(double v);
+// The largest float not above v (NaN stays NaN): stored so, a vector computed as a lower bound
+// stays one. Inline, one step of the float's bits, as a backup rounds every entry it computes.
+inline float round_down(double v) {
+  const float f = float(v);
+  if (!(double(f) > v)) return f;
+  if (f == 0.0f) return -std::numeric_limits<float>::denorm_min();
+  // f above v and not 0: the next float towards -inf is one unit less in magnitude when f is
+  // positive, one more when negative (+inf steps to the largest finite float).
+  const auto bits = std::bit_cast<std::uint32_t>(f);
+  return std::bit_cast<float>(f > 0.0f ? bits - 1 : bits + 1);
+}
 AlphaVector to_alpha(const Eigen::VectorXd& v);
 
 class Policy {
