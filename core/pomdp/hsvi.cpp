@@ -305,9 +305,12 @@ class Hsvi {
 
   // The successors of every action (unless `successors_kept`: the node has them from its last
   // expansion) and its rewards (unless it has them), then `reads` at them, in one team job: the
-  // members take the actions to expand (one at a time: a few actions split evenly by count are
-  // uneven in work), and a member out of actions reads at the successors of those it expanded
-  // (in its cache still), then at any the other members have expanded, one successor at a time.
+  // members expand their home ranges of the actions, each taken whole (a member out of its own
+  // takes what is left of another's), and a member out of actions reads at the successors of
+  // those it expanded (in its cache still), then at any the other members have expanded, one
+  // successor at a time. Actions differ in work (RockSample's checks have two successors to a
+  // move's one), but the reads even that out; taking the actions one at a time instead cost more
+  // in hand-offs, and moved an action's beliefs, kept for its next expansion, between cores.
   // The answers are filed afterwards in the order of the actions and their successors.
   // `file`: file the answers before returning; else the caller files them (file_upper,
   // file_lower) before it next reads that bound.
@@ -392,7 +395,8 @@ class Hsvi {
       }
       return total;
     };
-    team_.for_each(A, 1, expand, [&](int t) {
+    const std::size_t home_range = (A + std::size_t(members()) - 1) / std::size_t(members());
+    team_.for_each(A, home_range, expand, [&](int t) {
       Worker& w = *workers_[std::size_t(t)];
       if ((reads.lower_also_at || reads.vector_room) &&
           own_belief_job_.exchange(job, std::memory_order_relaxed) != job) {
