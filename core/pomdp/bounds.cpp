@@ -8,6 +8,9 @@
 #if defined(__SSE2__)
 #include <emmintrin.h>
 #endif
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+#include <immintrin.h>
+#endif
 
 namespace aspectlab::pomdp {
 namespace {
@@ -18,8 +21,11 @@ constexpr std::size_t kFilingLookahead = 8;
 // A value iteration has settled when its last sweep changed no value by more than this.
 bool settled(double change, double largest_value) { return change < 1e-9 * (1.0 + largest_value); }
 
-// min_s a(s) b(s): the dense sawtooth ratio, two lanes at a time where SSE2 is there.
-double min_product(const double* a, const double* b, std::size_t n) {
+// min_s a(s) b(s): the dense sawtooth ratio, four lanes at a time where the processor has AVX2
+// (checked once), else two with SSE2; a minimum is the same in any order, so both give the same
+// bound. Nearly all of an upper-bound read on a model of up to kDenseStates states is spent
+// here. (AVX-512 was slower on this machine's 36-state Tiger-grid: its reduction costs more.)
+double min_product_portable(const double* a, const double* b, std::size_t n) {
   double ratio = std::numeric_limits<double>::infinity();
   std::size_t s = 0;
 #if defined(__SSE2__)
@@ -35,6 +41,33 @@ double min_product(const double* a, const double* b, std::size_t n) {
   for (; s < n; ++s) ratio = std::min(ratio, a[s] * b[s]);
   return ratio;
 }
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+__attribute__((target("avx2"))) double min_product_avx2(const double* a, const double* b, std::size_t n) {
+  __m256d r0 = _mm256_set1_pd(std::numeric_limits<double>::infinity()), r1 = r0;
+  std::size_t s = 0;
+  for (; s + 8 <= n; s += 8) {
+    r0 = _mm256_min_pd(r0, _mm256_mul_pd(_mm256_loadu_pd(a + s), _mm256_loadu_pd(b + s)));
+    r1 = _mm256_min_pd(r1, _mm256_mul_pd(_mm256_loadu_pd(a + s + 4), _mm256_loadu_pd(b + s + 4)));
+  }
+  if (s + 4 <= n) {
+    r0 = _mm256_min_pd(r0, _mm256_mul_pd(_mm256_loadu_pd(a + s), _mm256_loadu_pd(b + s)));
+    s += 4;
+  }
+  const __m256d r = _mm256_min_pd(r0, r1);
+  const __m128d half = _mm_min_pd(_mm256_castpd256_pd128(r), _mm256_extractf128_pd(r, 1));
+  double ratio = std::min(_mm_cvtsd_f64(half), _mm_cvtsd_f64(_mm_unpackhi_pd(half, half)));
+  for (; s < n; ++s) ratio = std::min(ratio, a[s] * b[s]);
+  return ratio;
+}
+#endif
+using MinProduct = double (*)(const double*, const double*, std::size_t);
+const MinProduct min_product = [] {
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+  __builtin_cpu_init();
+  if (__builtin_cpu_supports("avx2")) return MinProduct{min_product_avx2};
+#endif
+  return MinProduct{min_product_portable};
+}();
 
 }  // namespace
 
