@@ -113,12 +113,11 @@ LowerBound::Found LowerBound::peek_part(const SparseVector& b, std::uint64_t key
   // As Policy::best: the first of equal maxima wins. The vector the cache names is older than
   // all still to try, so every part may start from it.
   const std::size_t from = f.best_.vectors, to_try = policy_.alpha.size() - from;
-  for (std::size_t i = from + to_try * part / parts; i < from + to_try * (part + 1) / parts; ++i) {
-    const double v = policy_.alpha[i].dot(b);
-    if (v > f.best_.value) {
-      f.best_.value = v;
-      f.best_.index = std::uint32_t(i);
-    }
+  const std::size_t begin = from + to_try * part / parts, end = from + to_try * (part + 1) / parts;
+  if (const HighestDot h = highest_dot(policy_.alpha.data() + begin, end - begin, b, f.best_.value);
+      h.offset < end - begin) {
+    f.best_.value = h.value;
+    f.best_.index = std::uint32_t(begin + h.offset);
   }
   f.best_.vectors = std::uint32_t(policy_.alpha.size());
   return f;

@@ -91,17 +91,45 @@ AlphaVector to_alpha(const Eigen::VectorXd& v) {
   return AlphaVector(out);
 }
 
-std::size_t Policy::best(const SparseVector& b) const {
-  std::size_t best_i = 0;
-  double best_v = -std::numeric_limits<double>::infinity();
-  for (std::size_t i = 0; i < alpha.size(); ++i) {
-    const double v = alpha[i].dot(b);
-    if (v > best_v) {
-      best_v = v;
-      best_i = i;
+HighestDot highest_dot(const AlphaVector* first, std::size_t count, const SparseVector& b, double above) {
+  HighestDot h{count, above};
+  const auto consider = [&](std::size_t i, double v) {
+    if (v > h.value) {
+      h.value = v;
+      h.offset = i;
     }
+  };
+  const std::size_t n = b.index.size();
+  std::size_t i = 0;
+  for (; i + 4 <= count; i += 4) {
+    const AlphaVector* a = first + i;
+    if (!(a[0].dense() && a[1].dense() && a[2].dense() && a[3].dense())) {
+      for (std::size_t k = 0; k < 4; ++k) consider(i + k, a[k].dot(b));
+      continue;
+    }
+    const float *v0 = a[0].values().data(), *v1 = a[1].values().data(), *v2 = a[2].values().data(),
+                *v3 = a[3].values().data();
+    double s0 = 0, s1 = 0, s2 = 0, s3 = 0;
+    for (std::size_t e = 0; e < n; ++e) {  // as AlphaVector::dot on a dense vector, four times
+      const double p = b.value[e];
+      const auto x = std::size_t(b.index[e]);
+      s0 += p * double(v0[x]);
+      s1 += p * double(v1[x]);
+      s2 += p * double(v2[x]);
+      s3 += p * double(v3[x]);
+    }
+    consider(i, s0);
+    consider(i + 1, s1);
+    consider(i + 2, s2);
+    consider(i + 3, s3);
   }
-  return best_i;
+  for (; i < count; ++i) consider(i, first[i].dot(b));
+  return h;
+}
+
+std::size_t Policy::best(const SparseVector& b) const {
+  const HighestDot h = highest_dot(alpha.data(), alpha.size(), b, -std::numeric_limits<double>::infinity());
+  return h.offset < alpha.size() ? h.offset : 0;
 }
 
 json Policy::to_json() const {

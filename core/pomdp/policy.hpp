@@ -58,6 +58,16 @@ class AlphaVector {
   Values values_;
 };
 
+// The first vector of [first, first + count) whose b·α is the highest and above `above`, as its
+// offset and that value; {count, above} when none is above it. Each sum is dot's, to the bit;
+// dense vectors go four at a time with their sums interleaved, so that the processor overlaps
+// the additions each sum takes in turn (a lower-bound read is mostly these sums).
+struct HighestDot {
+  std::size_t offset;
+  double value;
+};
+HighestDot highest_dot(const AlphaVector* first, std::size_t count, const SparseVector& b, double above);
+
 // The largest float not above v (NaN stays NaN): stored so, a vector computed as a lower bound
 // stays one. Inline, one step of the float's bits, as a backup rounds every entry it computes.
 inline float round_down(double v) {
