@@ -8,7 +8,9 @@
 #if defined(__SSE2__)
 #include <emmintrin.h>
 #endif
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+
+#include "core/util/processor.hpp"
+#if defined(ASPECTLAB_PROCESSOR_CHECKS)
 #include <immintrin.h>
 #endif
 
@@ -41,7 +43,7 @@ double min_product_portable(const double* a, const double* b, std::size_t n) {
   for (; s < n; ++s) ratio = std::min(ratio, a[s] * b[s]);
   return ratio;
 }
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+#if defined(ASPECTLAB_PROCESSOR_CHECKS)
 __attribute__((target("avx2"))) double min_product_avx2(const double* a, const double* b, std::size_t n) {
   __m256d r0 = _mm256_set1_pd(std::numeric_limits<double>::infinity()), r1 = r0;
   std::size_t s = 0;
@@ -60,14 +62,12 @@ __attribute__((target("avx2"))) double min_product_avx2(const double* a, const d
   return ratio;
 }
 #endif
-using MinProduct = double (*)(const double*, const double*, std::size_t);
-const MinProduct min_product = [] {
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
-  __builtin_cpu_init();
-  if (__builtin_cpu_supports("avx2")) return MinProduct{min_product_avx2};
+double min_product(const double* a, const double* b, std::size_t n) {
+#if defined(ASPECTLAB_PROCESSOR_CHECKS)
+  if (kProcessorHasAvx2) return min_product_avx2(a, b, n);
 #endif
-  return MinProduct{min_product_portable};
-}();
+  return min_product_portable(a, b, n);
+}
 
 }  // namespace
 

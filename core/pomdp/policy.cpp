@@ -40,12 +40,29 @@ AlphaVector::AlphaVector(int num_states, int block_size, float floor, const std:
   }
 }
 
+namespace {
+
+// b·v for W dense vectors at once, each sum in b's order: dot and highest_dot share it, so the
+// interleaved sums are the same to the bit as one vector's.
+template <std::size_t W>
+void dense_dots(const float* const (&v)[W], const SparseVector& b, double (&sums)[W]) {
+  for (double& s : sums) s = 0;
+  for (std::size_t e = 0; e < b.index.size(); ++e) {
+    const double p = b.value[e];
+    const auto x = std::size_t(b.index[e]);
+    for (std::size_t k = 0; k < W; ++k) sums[k] += p * double(v[k][x]);
+  }
+}
+
+}  // namespace
+
 // b's entries are sorted: the block changes rarely, so the division does too.
 double AlphaVector::dot(const SparseVector& b) const {
   if (dense()) {
-    double s = 0;
-    for (std::size_t i = 0; i < b.index.size(); ++i) s += b.value[i] * double(values_[std::size_t(b.index[i])]);
-    return s;
+    const float* const v[1] = {values_.data()};
+    double sum[1];
+    dense_dots(v, b, sum);
+    return sum[0];
   }
   if (!b.index.empty()) {  // a belief inside one block this vector does not cover: the floor
     const int first = b.index.front() / block_size_;
@@ -99,7 +116,6 @@ HighestDot highest_dot(const AlphaVector* first, std::size_t count, const Sparse
       h.offset = i;
     }
   };
-  const std::size_t n = b.index.size();
   std::size_t i = 0;
   for (; i + 4 <= count; i += 4) {
     const AlphaVector* a = first + i;
@@ -107,21 +123,10 @@ HighestDot highest_dot(const AlphaVector* first, std::size_t count, const Sparse
       for (std::size_t k = 0; k < 4; ++k) consider(i + k, a[k].dot(b));
       continue;
     }
-    const float *v0 = a[0].values().data(), *v1 = a[1].values().data(), *v2 = a[2].values().data(),
-                *v3 = a[3].values().data();
-    double s0 = 0, s1 = 0, s2 = 0, s3 = 0;
-    for (std::size_t e = 0; e < n; ++e) {  // as AlphaVector::dot on a dense vector, four times
-      const double p = b.value[e];
-      const auto x = std::size_t(b.index[e]);
-      s0 += p * double(v0[x]);
-      s1 += p * double(v1[x]);
-      s2 += p * double(v2[x]);
-      s3 += p * double(v3[x]);
-    }
-    consider(i, s0);
-    consider(i + 1, s1);
-    consider(i + 2, s2);
-    consider(i + 3, s3);
+    const float* const v[4] = {a[0].values().data(), a[1].values().data(), a[2].values().data(), a[3].values().data()};
+    double sums[4];
+    dense_dots(v, b, sums);
+    for (std::size_t k = 0; k < 4; ++k) consider(i + k, sums[k]);
   }
   for (; i < count; ++i) consider(i, first[i].dot(b));
   return h;

@@ -6,17 +6,12 @@
 #pragma once
 #include <cstddef>
 
+#include "core/util/processor.hpp"
+
 namespace aspectlab {
 
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
-inline const bool kProcessorHasPrefetchw = [] {
-  __builtin_cpu_init();
-  return __builtin_cpu_supports("prfchw") != 0;
-}();
-#endif
-
 inline void prefetch_to_write(const void* p) {
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+#if defined(ASPECTLAB_PROCESSOR_CHECKS)
   if (kProcessorHasPrefetchw) {
     asm volatile("prefetchw %0" : : "m"(*static_cast<const char*>(p)));
     return;
